@@ -1,0 +1,173 @@
+"""Rigorous interval arithmetic with explicit precision.
+
+A thin immutable wrapper over mpmath's interval kernels (``mpmath.libmp.libmpi``),
+which round every endpoint outward.  Unlike ``mpmath.iv`` it keeps no global
+precision: each :class:`Interval` carries the precision, in bits, that its
+operations use.  Operands may be other intervals, ints or ``Fraction``s; exact
+operands are enclosed at the interval's precision.
+
+Division by an interval that contains zero raises :class:`PrecisionTooLow`: the
+caller raises the precision and tries again (symnurbs divides only by quantities
+that are provably nonzero, so this always ends).
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+from mpmath.libmp import from_int, libmpi, mpf_cmp, mpf_sign, to_rational
+
+__all__ = ["Interval", "PrecisionTooLow"]
+
+_ZERO = from_int(0)
+
+
+class PrecisionTooLow(ArithmeticError):
+    """An interval computation lost too much precision to go on (for instance a
+    divisor interval containing zero)."""
+
+
+def _exact(value: int | Fraction, prec: int) -> tuple:
+    if isinstance(value, int):
+        m = from_int(value)
+        return (m, m)
+    num = from_int(value.numerator)
+    den = from_int(value.denominator)
+    return libmpi.mpi_div((num, num), (den, den), prec)
+
+
+def _to_fraction(mpf_value: tuple) -> Fraction:
+    p, q = to_rational(mpf_value)
+    return Fraction(p, q)
+
+
+class Interval:
+    """A closed real interval [lo, hi] with outward-rounded arithmetic."""
+
+    __slots__ = ("_mpi", "prec")
+
+    def __init__(self, mpi: tuple, prec: int):
+        self._mpi = mpi
+        self.prec = prec
+
+    @classmethod
+    def enclose(cls, value: int | Fraction, prec: int) -> Interval:
+        """The tightest interval at ``prec`` bits around an exact rational."""
+        return cls(_exact(value, prec), prec)
+
+    # -- arithmetic -------------------------------------------------------
+    def _other(self, other) -> tuple | None:
+        if isinstance(other, Interval):
+            return other._mpi
+        if isinstance(other, (int, Fraction)) and not isinstance(other, bool):
+            return _exact(other, self.prec)
+        return None
+
+    def __add__(self, other):
+        o = self._other(other)
+        if o is None:
+            return NotImplemented
+        return Interval(libmpi.mpi_add(self._mpi, o, self.prec), self.prec)
+
+    __radd__ = __add__
+
+    def __sub__(self, other):
+        o = self._other(other)
+        if o is None:
+            return NotImplemented
+        return Interval(libmpi.mpi_sub(self._mpi, o, self.prec), self.prec)
+
+    def __rsub__(self, other):
+        o = self._other(other)
+        if o is None:
+            return NotImplemented
+        return Interval(libmpi.mpi_sub(o, self._mpi, self.prec), self.prec)
+
+    def __mul__(self, other):
+        o = self._other(other)
+        if o is None:
+            return NotImplemented
+        return Interval(libmpi.mpi_mul(self._mpi, o, self.prec), self.prec)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other):
+        o = self._other(other)
+        if o is None:
+            return NotImplemented
+        _check_divisor(o)
+        return Interval(libmpi.mpi_div(self._mpi, o, self.prec), self.prec)
+
+    def __rtruediv__(self, other):
+        o = self._other(other)
+        if o is None:
+            return NotImplemented
+        _check_divisor(self._mpi)
+        return Interval(libmpi.mpi_div(o, self._mpi, self.prec), self.prec)
+
+    def __neg__(self):
+        return Interval(libmpi.mpi_neg(self._mpi), self.prec)
+
+    def __pow__(self, exponent: int):
+        if not isinstance(exponent, int):
+            return NotImplemented
+        if exponent < 0:
+            return 1 / (self ** (-exponent))
+        return Interval(libmpi.mpi_pow_int(self._mpi, exponent, self.prec), self.prec)
+
+    def sqrt(self) -> Interval:
+        lo, _ = self._mpi
+        if mpf_sign(lo) < 0:
+            raise PrecisionTooLow("square root of an interval reaching below zero")
+        return Interval(libmpi.mpi_sqrt(self._mpi, self.prec), self.prec)
+
+    # -- inspection -------------------------------------------------------
+    @property
+    def lo(self) -> Fraction:
+        return _to_fraction(self._mpi[0])
+
+    @property
+    def hi(self) -> Fraction:
+        return _to_fraction(self._mpi[1])
+
+    def is_point_zero(self) -> bool:
+        lo, hi = self._mpi
+        return lo == _ZERO and hi == _ZERO
+
+    def contains_zero(self) -> bool:
+        lo, hi = self._mpi
+        return mpf_sign(lo) <= 0 <= mpf_sign(hi)
+
+    def sign(self) -> int | None:
+        """+1 or -1 if the whole interval is on one side of zero, 0 if it is the
+        point zero, ``None`` if undecided."""
+        lo, hi = self._mpi
+        if mpf_sign(lo) > 0:
+            return 1
+        if mpf_sign(hi) < 0:
+            return -1
+        if lo == _ZERO and hi == _ZERO:
+            return 0
+        return None
+
+    def __lt__(self, other: Interval) -> bool:
+        """Certainly less: every point of self is below every point of other."""
+        return mpf_cmp(self._mpi[1], other._mpi[0]) < 0
+
+    def __gt__(self, other: Interval) -> bool:
+        return mpf_cmp(self._mpi[0], other._mpi[1]) > 0
+
+    def mid(self) -> float:
+        return float((self.lo + self.hi) / 2)
+
+    def __float__(self) -> float:
+        return self.mid()
+
+    def __repr__(self) -> str:
+        return f"Interval({libmpi.mpi_str(self._mpi, 20)}, prec={self.prec})"
+
+
+def _check_divisor(mpi: tuple) -> None:
+    lo, hi = mpi
+    if mpf_sign(lo) <= 0 <= mpf_sign(hi):
+        raise PrecisionTooLow("division by an interval containing zero")

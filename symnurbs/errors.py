@@ -1,0 +1,68 @@
+"""The exceptions symnurbs raises.
+
+Every error a user can cause is a :class:`SymnurbsError`, itself a
+:class:`ValueError`, so ``except ValueError`` catches them all.  Messages name
+the problem and the offending value.
+"""
+
+__all__ = [
+    "SymnurbsError",
+    "InputError",
+    "DegreeError",
+    "MethodError",
+    "DegenerateDataError",
+    "ParameterError",
+    "KnotVectorError",
+    "WeightError",
+    "SingularSystemError",
+    "CertificationError",
+    "FormulaSyntaxError",
+]
+
+
+class SymnurbsError(ValueError):
+    """Base class of every error symnurbs raises on bad input."""
+
+
+class InputError(SymnurbsError):
+    """Data points that cannot be read: empty, ragged, non-numeric, NaN, infinite,
+    an unreadable file or broken JSON."""
+
+
+class DegreeError(SymnurbsError):
+    """A degree below 1, or too high for the number of points."""
+
+
+class MethodError(SymnurbsError):
+    """An unknown parametrization, knot-vector or weighting method name."""
+
+
+class DegenerateDataError(SymnurbsError):
+    """Data for which a method is undefined: a zero chord (repeated consecutive
+    points), all points equal, or a point at the centroid (zero weight)."""
+
+
+class ParameterError(SymnurbsError):
+    """An invalid explicit parameter vector H."""
+
+
+class KnotVectorError(SymnurbsError):
+    """An invalid explicit knot vector U."""
+
+
+class WeightError(SymnurbsError):
+    """Invalid explicit weights."""
+
+
+class SingularSystemError(SymnurbsError):
+    """The collocation system (5) is singular: the Schoenberg–Whitney condition
+    u_i < h_i < u_{i+p+1} fails."""
+
+
+class CertificationError(SymnurbsError):
+    """A value could not be certified to the requested digits within the
+    precision limit (it cannot be separated from zero or from a rounding tie)."""
+
+
+class FormulaSyntaxError(SymnurbsError):
+    """A user-typed formula that the restricted grammar does not accept."""

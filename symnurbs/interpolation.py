@@ -1,0 +1,165 @@
+"""The collocation system (5) and its solution (thesis Def. 6, section 3.5).
+
+With N = [N_{j,p}(h_i)], D = diag(w) and W(h) = N·w, the rational collocation matrix
+is R = diag(W(h))⁻¹·N·D, so R·P = Q is equivalent to
+
+    N · (D·P) = diag(W(h)) · Q,
+
+a banded system with the B-spline matrix N.  The homogeneous control points w_i·P_i
+come out linear in the weights, and the weights never enter an inversion
+(DESIGN.md, number policy).  N is totally positive, so Gaussian elimination without
+pivoting is stable and, once the Schoenberg–Whitney condition holds, never meets a
+zero pivot (de Boor, A Practical Guide to Splines, XIII).
+
+The construction below is generic in its number type: ``Fraction`` with
+:class:`~symnurbs._radicals.RootSum` weights on rational parameter and knot
+vectors, :class:`~symnurbs._interval.Interval` everywhere for certified decimals.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable, Sequence
+
+from . import _poly
+from .basis import basis_values, span_polynomials
+from .errors import SingularSystemError
+
+__all__ = ["Row", "locate_parameters", "check_schoenberg_whitney", "solve_banded", "construct"]
+
+
+@dataclass(frozen=True)
+class Row:
+    """Where a parameter value h_r falls: its nonempty span j (u_j <= h_r < u_{j+1},
+    the last span closed), how many of u_j, u_{j-1}, ... equal h_r, and whether h_r
+    is the last knot."""
+
+    span: int
+    at_knots: int
+    at_end: bool = False
+
+    def nonzero(self, degree: int) -> range:
+        """Indices of the basis functions that are nonzero at h_r: N_{j-p}..N_{j-mu},
+        or only N_j at the last knot."""
+        if self.at_end:
+            return range(self.span, self.span + 1)
+        return range(self.span - degree, self.span - self.at_knots + 1)
+
+
+def locate_parameters(
+    count: int, knots_count: int, degree: int, spans: Sequence[int], cmp: Callable[[int, int], int]
+) -> tuple[Row, ...]:
+    """Locate every parameter by bisection; ``cmp(r, j)`` compares h_r with u_j exactly."""
+    rows = []
+    for r in range(count):
+        if cmp(r, knots_count - 1) >= 0:
+            rows.append(Row(spans[-1], 0, at_end=True))
+            continue
+        lo, hi = 0, len(spans) - 1  # the largest span s with u_s <= h_r
+        while lo < hi:
+            mid = (lo + hi + 1) // 2
+            if cmp(r, spans[mid]) >= 0:
+                lo = mid
+            else:
+                hi = mid - 1
+        j = spans[lo]
+        mu = 0
+        while mu < degree and cmp(r, j - mu) == 0:
+            mu += 1
+        rows.append(Row(j, mu))
+    return tuple(rows)
+
+
+def check_schoenberg_whitney(
+    rows: Sequence[Row], degree: int, describe: Callable[[int], tuple[str, str, str]]
+) -> None:
+    """Raise :class:`SingularSystemError` unless N_{i,p}(h_i) != 0 for every i,
+    which (Schoenberg–Whitney) is exactly when the system (5) is regular."""
+    p = degree
+    for i, row in enumerate(rows):
+        if i not in row.nonzero(p):
+            h, left, right = describe(i)
+            raise SingularSystemError(
+                f"the collocation system is singular: the Schoenberg–Whitney condition "
+                f"u_{i} < h_{i} < u_{i + p + 1} fails for i = {i}: h_{i} = {h} is not inside "
+                f"(u_{i}, u_{i + p + 1}) = ({left}, {right}); choose other parameters or knots "
+                "(centroid knots ignore the parameters and do this on unevenly spaced data)"
+            )
+
+
+def solve_banded(rows: list[tuple[int, list]], rhs: list[list]) -> list[list]:
+    """Solve A·X = B for a banded A given row by row as (first column, values),
+    rows sorted by first column, each row's last column non-decreasing, by
+    Gaussian elimination without pivoting.  ``rhs`` holds one list per row."""
+    a = [(lo, list(values)) for lo, values in rows]
+    b = [list(r) for r in rhs]
+    size = len(a)
+    for k in range(size):
+        lo_k, row_k = a[k]
+        pivot = row_k[k - lo_k]
+        if _is_zero(pivot):
+            raise SingularSystemError(f"zero pivot in row {k} of the collocation system")
+        r = k + 1
+        while r < size and a[r][0] <= k:
+            lo_r, row_r = a[r]
+            factor = row_r[k - lo_r] / pivot
+            if not _is_zero(factor):
+                for c in range(k + 1, lo_k + len(row_k)):
+                    row_r[c - lo_r] = row_r[c - lo_r] - factor * row_k[c - lo_k]
+                b[r] = [x - y * factor for x, y in zip(b[r], b[k])]
+            r += 1
+    x: list[list] = [None] * size  # type: ignore[list-item]
+    for k in range(size - 1, -1, -1):
+        lo_k, row_k = a[k]
+        acc = b[k]
+        for c in range(k + 1, lo_k + len(row_k)):
+            coefficient = row_k[c - lo_k]
+            if not _is_zero(coefficient):
+                acc = [s - t * coefficient for s, t in zip(acc, x[c])]
+        pivot = row_k[k - lo_k]
+        x[k] = [s / pivot for s in acc]
+    return x
+
+
+def _is_zero(value: Any) -> bool:
+    check = getattr(value, "is_point_zero", None)
+    return check() if check is not None else value == 0
+
+
+@dataclass(frozen=True)
+class Construction:
+    """The raw results of one run of the construction in one number type."""
+
+    band: tuple[tuple[int, tuple], ...]  # N(H): (first column, values) per row
+    denominators_at_h: tuple  # W(h_r) = Σ_k N_k(h_r) w_k
+    homogeneous: tuple[tuple, ...]  # w_i · P_i
+    pieces: tuple[tuple[tuple[tuple, ...], tuple], ...]  # per span: (numerators, denominator)
+
+
+def construct(hs, us, ws, points, degree: int, rows: Sequence[Row], spans: Sequence[int]) -> Construction:
+    """Collocation matrix, solution and coordinate functions for one number type."""
+    p = degree
+    zero = ws[0] * 0
+    band, at_h, rhs = [], [], []
+    for r, row in enumerate(rows):
+        values = basis_values(us, row.span, p, hs[r], at_knots=row.at_knots)
+        lo = row.span - p
+        band.append((lo, tuple(values)))
+        w_h = zero
+        for k, v in enumerate(values):
+            w_h = w_h + ws[lo + k] * v
+        at_h.append(w_h)
+        rhs.append([w_h * q for q in points[r]])
+    homogeneous = solve_banded(band, rhs)
+    dimension = len(points[0])
+    pieces = []
+    for j in spans:
+        polys = span_polynomials(us, j, p)[p]
+        local = range(j - p, j + 1)
+        denominator = _poly.linear_combination(polys, [ws[i] for i in local], zero)
+        numerators = tuple(
+            _poly.linear_combination(polys, [homogeneous[i][d] for i in local], zero)
+            for d in range(dimension)
+        )
+        pieces.append((numerators, denominator))
+    return Construction(tuple(band), tuple(at_h), tuple(tuple(x) for x in homogeneous), tuple(pieces))
