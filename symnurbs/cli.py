@@ -10,6 +10,7 @@ Errors in the input print one line on stderr and exit with status 2.
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import sys
 from typing import Sequence
@@ -68,7 +69,16 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=("text", "json"), default="text", help="output format (default text)")
     p.add_argument("--digits", type=_digits, default=15, help="significant digits of certified decimals (default 15)")
     p.set_defaults(run=_run_interpolate)
+
+    for name in _COMMAND_MODULES:
+        importlib.import_module(name).add_parser(commands)
     return parser
+
+
+#: Modules that add further subcommands: each has ``add_parser(commands)``, which
+#: adds one subparser with ``set_defaults(run=...)``; ``run(args)`` returns the exit
+#: status and raises :class:`SymnurbsError` on bad input.
+_COMMAND_MODULES: tuple[str, ...] = ()
 
 
 def _run_interpolate(args) -> int:
