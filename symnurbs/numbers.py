@@ -133,6 +133,29 @@ def decimal_of_fraction(x: Fraction, digits: int) -> str:
     return format_decimal(round_significant(x, digits), digits)
 
 
+def round_places(x: Fraction, places: int) -> str:
+    """``x`` correctly rounded (to nearest, ties to even) to ``places`` decimal
+    places, as the thesis prints its numbers: ``round_places(Fraction(131, 18), 2)``
+    is ``"7.28"``."""
+    if places < 0:
+        raise ValueError(f"places must be non-negative, got {places}")
+    scaled = round(x * 10**places)
+    sign = "-" if scaled < 0 else ""
+    digits = str(abs(scaled)).rjust(places + 1, "0")
+    if places == 0:
+        return sign + digits
+    return f"{sign}{digits[:-places]}.{digits[-places:]}"
+
+
+def certified_places(interval: Interval, places: int) -> str | None:
+    """The ``places``-decimal rounding shared by every point of ``interval``, or
+    ``None`` if the interval is too wide to tell."""
+    lo, hi = round_places(interval.lo, places), round_places(interval.hi, places)
+    if lo != hi:
+        return None
+    return lo
+
+
 def certified_decimal(interval: Interval, digits: int) -> str | None:
     """The decimal every point of ``interval`` rounds to, or ``None`` if the
     interval is too wide to tell (rounding to nearest is monotone, so agreement
@@ -312,6 +335,24 @@ class Real:
         raise CertificationError(
             f"could not certify {digits} significant digits within {MAX_PRECISION} bits: "
             "the value cannot be separated from zero or from a rounding tie"
+        )
+
+    def fixed(self, places: int) -> str:
+        """Correctly rounded to ``places`` decimal places, every digit proven."""
+        if self._rational is not None:
+            return round_places(self._rational, places)
+        if self._zero:
+            return round_places(Fraction(0), places)
+        for prec in precisions(places + 20):
+            try:
+                text = certified_places(self._enclose(prec), places)
+            except PrecisionTooLow:
+                continue
+            if text is not None:
+                return text
+        raise CertificationError(
+            f"could not certify {places} decimal places within {MAX_PRECISION} bits: "
+            "the value cannot be separated from a rounding tie"
         )
 
     def __float__(self) -> float:
