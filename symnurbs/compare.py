@@ -34,6 +34,6 @@ def compare(a, b) -> int:
             continue
         if sign is not None:
             return sign
-    if sympy.simplify(difference) == 0 or sympy.nsimplify(difference) == 0:
+    if sympy.simplify(difference) == 0:
         return 0
     raise ArithmeticError(f"cannot decide the sign of {difference}")

@@ -153,7 +153,7 @@ class Curve:
         right at interior knots, from the left at u = 1)."""
         if not isinstance(order, int) or order < 0:
             raise ValueError(f"derivative order must be a non-negative integer, got {order!r}")
-        x = sympy.nsimplify(sympy.sympify(to_fraction(u, what="u") if not isinstance(u, sympy.Expr) else u))
+        x = u if isinstance(u, sympy.Expr) else to_sympy(to_fraction(u, what="u"))
         if compare(x, 0) < 0 or compare(x, 1) > 0:
             raise ValueError(f"u must lie in [0, 1], got {u}")
         s = self._locate(x)

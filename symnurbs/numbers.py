@@ -32,6 +32,9 @@ __all__ = [
 
 #: The highest working precision, in bits, that certification tries.
 MAX_PRECISION = 1 << 14
+#: Doublings of the precision after which a value whose enclosure still contains
+#: zero is reported as indistinguishable from zero, with its proven bound.
+_ZERO_PATIENCE = 3
 
 
 def to_fraction(value, *, what: str = "coordinate") -> Fraction:
@@ -320,21 +323,35 @@ class Real:
         return self._enclose(prec)
 
     def decimal(self, digits: int = 15) -> str:
-        """Correctly rounded to ``digits`` significant digits, every digit proven."""
+        """Correctly rounded to ``digits`` significant digits, every digit proven.
+
+        Raises :class:`CertificationError` when the value cannot be separated from
+        zero (its ``bound`` attribute is then a proven bound on the absolute value).
+        """
         if self._rational is not None:
             return decimal_of_fraction(self._rational, digits)
         if self._zero:
             return "0"
-        for prec in precisions(digits):
+        tried = list(precisions(digits))
+        for count, prec in enumerate(tried):
             try:
-                text = certified_decimal(self._enclose(prec), digits)
+                box = self._enclose(prec)
             except PrecisionTooLow:
                 continue
+            text = certified_decimal(box, digits)
             if text is not None:
                 return text
+            if box.contains_zero() and count >= _ZERO_PATIENCE:
+                bound = max(abs(box.lo), abs(box.hi))
+                error = CertificationError(
+                    f"cannot separate the value from zero: |x| <= {decimal_of_fraction(bound, 3)} "
+                    f"at {prec} bits (it may be exactly zero)"
+                )
+                error.bound = bound
+                raise error
         raise CertificationError(
             f"could not certify {digits} significant digits within {MAX_PRECISION} bits: "
-            "the value cannot be separated from zero or from a rounding tie"
+            "the value cannot be separated from a rounding tie"
         )
 
     def fixed(self, places: int) -> str:

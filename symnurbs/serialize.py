@@ -4,6 +4,8 @@
            "decimal": "<correctly rounded to `digits` significant digits>"}
 
 ``exact`` is null only where the value was computed as a certified decimal.
+A certified value that cannot be separated from zero carries ``abs_bound``
+instead of digits (see :func:`number`).
 """
 
 from __future__ import annotations
@@ -11,16 +13,28 @@ from __future__ import annotations
 import sympy
 
 from .curve import Curve
-from .numbers import Real
+from .errors import CertificationError
+from .numbers import Real, decimal_of_fraction
 
 __all__ = ["number", "curve_to_dict"]
 
 
 def number(value, digits: int) -> dict:
-    """One ``num`` object for a :class:`Real` or an exact SymPy number."""
+    """One ``num`` object for a :class:`Real` or an exact SymPy number.
+
+    A certified value that cannot be separated from zero (for instance a
+    coordinate that vanishes by symmetry on an irrational path) is written as
+    ``{"exact": null, "decimal": "0", "abs_bound": "<proven bound on |x|>"}``.
+    """
     real = value if isinstance(value, Real) else Real.from_expr(value)
     exact = real.exact
-    return {"exact": None if exact is None else sympy.sstr(exact), "decimal": real.decimal(digits)}
+    try:
+        decimal = real.decimal(digits)
+    except CertificationError as error:
+        if not hasattr(error, "bound"):
+            raise
+        return {"exact": None, "decimal": "0", "abs_bound": decimal_of_fraction(error.bound, 3)}
+    return {"exact": None if exact is None else sympy.sstr(exact), "decimal": decimal}
 
 
 def curve_to_dict(curve: Curve, digits: int = 15) -> dict:

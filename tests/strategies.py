@@ -36,7 +36,7 @@ def clamped_knot_vectors(draw, *, max_degree=5, max_interior=8):
     """(knots, degree): clamped on [0, 1], rational interior knots of multiplicity <= degree."""
     degree = draw(st.integers(0, max_degree))
     interior = sorted(draw(st.lists(
-        st.fractions(min_value=Fraction(1, 100), max_value=Fraction(99, 100), max_denominator=20),
+        st.fractions(min_value=Fraction(1, 20), max_value=Fraction(19, 20), max_denominator=20),
         max_size=max_interior,
     )))
     trimmed = [u for u in interior if interior.count(u) <= max(degree, 1)]
