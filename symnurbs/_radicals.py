@@ -155,9 +155,22 @@ class RootSum:
         quarter = sympy.Rational(1, 4)
         return sympy.Add(*[
             sympy.Rational(c.numerator, c.denominator)
-            * sympy.Pow(sympy.Rational(reps[k].numerator, reps[k].denominator), quarter)
+            # unevaluated: SymPy would factor the radicand to simplify the root
+            * sympy.Pow(sympy.Rational(reps[k].numerator, reps[k].denominator), quarter, evaluate=False)
             for k, c in sorted(self.terms.items())
         ])
+
+    def to_text(self) -> str:
+        """The exact value as a string that ``sympy.sympify`` parses back, built
+        without SymPy (its printer is slow on long radical sums)."""
+        if not self.terms:
+            return "0"
+        reps = self.basis.representatives
+        parts = []
+        for k, c in sorted(self.terms.items()):
+            s = reps[k]
+            parts.append(f"({c})" if s == 1 else f"({c})*({s})**(1/4)")
+        return " + ".join(parts)
 
     def enclose(self, prec: int) -> Interval:
         total = Interval.enclose(0, prec)

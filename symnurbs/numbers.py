@@ -231,7 +231,7 @@ class Real:
     is proven; ``enclosure(prec)`` is a rigorous interval.
     """
 
-    __slots__ = ("_rational", "_exact", "_exact_fn", "_enclose", "_zero", "_ratio")
+    __slots__ = ("_rational", "_exact", "_exact_fn", "_enclose", "_zero", "_ratio", "_text_fn")
 
     def __init__(
         self,
@@ -242,8 +242,10 @@ class Real:
         enclose: Callable[[int], Interval] | None = None,
         zero: bool | None = None,
         ratio: tuple | None = None,
+        text_fn: Callable[[], str] | None = None,
     ):
         self._ratio = ratio
+        self._text_fn = text_fn
         self._rational = rational
         self._exact = exact
         self._exact_fn = exact_fn
@@ -260,7 +262,7 @@ class Real:
         expr = sympy.sympify(expr)
         if expr.is_Rational:
             return cls(rational=Fraction(int(expr.p), int(expr.q)))
-        return cls(exact=expr, enclose=lambda prec: enclose_expr(expr, prec), zero=expr.is_zero)
+        return cls(exact=expr, enclose=lambda prec: enclose_expr(expr, prec))
 
     @classmethod
     def from_root_sum(cls, value) -> Real:
@@ -268,7 +270,8 @@ class Real:
         q = value.rational_value()
         if q is not None:
             return cls(rational=q)
-        return cls(exact_fn=value.to_sympy, enclose=value.enclose, zero=False, ratio=(value, None))
+        return cls(exact_fn=value.to_sympy, enclose=value.enclose, zero=False, ratio=(value, None),
+                   text_fn=value.to_text)
 
     @classmethod
     def quotient(cls, num, den) -> Real:
@@ -286,6 +289,7 @@ class Real:
             enclose=lambda prec: num.enclose(prec) / den.enclose(prec),
             zero=False,
             ratio=(num, den),
+            text_fn=lambda: f"({num.to_text()})/({den.to_text()})",
         )
 
     @classmethod
@@ -301,6 +305,15 @@ class Real:
         if self._exact is None and self._exact_fn is not None:
             self._exact = self._exact_fn()
         return self._exact
+
+    def exact_text(self) -> str | None:
+        """The exact value as a string that ``sympy.sympify`` parses back, or None."""
+        if self._rational is not None:
+            return str(self._rational)
+        if self._text_fn is not None:
+            return self._text_fn()
+        exact = self.exact
+        return None if exact is None else sympy.sstr(exact, order="none")
 
     @property
     def is_exact(self) -> bool:

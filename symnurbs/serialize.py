@@ -10,7 +10,6 @@ instead of digits (see :func:`number`).
 
 from __future__ import annotations
 
-import sympy
 
 from .curve import Curve
 from .errors import CertificationError
@@ -27,14 +26,13 @@ def number(value, digits: int) -> dict:
     ``{"exact": null, "decimal": "0", "abs_bound": "<proven bound on |x|>"}``.
     """
     real = value if isinstance(value, Real) else Real.from_expr(value)
-    exact = real.exact
     try:
         decimal = real.decimal(digits)
     except CertificationError as error:
         if not hasattr(error, "bound"):
             raise
         return {"exact": None, "decimal": "0", "abs_bound": decimal_of_fraction(error.bound, 3)}
-    return {"exact": None if exact is None else sympy.sstr(exact), "decimal": decimal}
+    return {"exact": real.exact_text(), "decimal": decimal}
 
 
 def curve_to_dict(curve: Curve, digits: int = 15) -> dict:
