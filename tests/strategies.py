@@ -4,7 +4,10 @@ from fractions import Fraction
 
 from hypothesis import strategies as st
 
-coordinates = st.fractions(min_value=-20, max_value=20, max_denominator=12)
+# numerator/denominator drawn directly: st.fractions with bounds generates slowly
+coordinates = st.builds(
+    Fraction, st.integers(-240, 240), st.sampled_from([1, 2, 3, 4, 5, 6, 8, 10, 12])
+)
 
 
 @st.composite
@@ -36,8 +39,7 @@ def clamped_knot_vectors(draw, *, max_degree=5, max_interior=8):
     """(knots, degree): clamped on [0, 1], rational interior knots of multiplicity <= degree."""
     degree = draw(st.integers(0, max_degree))
     interior = sorted(draw(st.lists(
-        st.fractions(min_value=Fraction(1, 20), max_value=Fraction(19, 20), max_denominator=20),
-        max_size=max_interior,
+        st.builds(Fraction, st.integers(1, 19), st.just(20)), max_size=max_interior,
     )))
     trimmed = [u for u in interior if interior.count(u) <= max(degree, 1)]
     return [Fraction(0)] * (degree + 1) + trimmed + [Fraction(1)] * (degree + 1), degree

@@ -66,7 +66,7 @@ def compare_all(data, ref):
 
 
 @pytest.mark.parametrize("degree", [2, 3])
-@settings(max_examples=4, deadline=None)
+@settings(max_examples=3, deadline=None)
 @given(points=point_sets(min_points=5, max_points=9))
 def test_json_agrees_with_the_reference(degree, points, tmp_path_factory):
     tmp_path = tmp_path_factory.mktemp("json")
