@@ -17,6 +17,7 @@ __all__ = [
     "SingularSystemError",
     "CertificationError",
     "FormulaSyntaxError",
+    "QuantityError",
 ]
 
 
@@ -66,3 +67,8 @@ class CertificationError(SymnurbsError):
 
 class FormulaSyntaxError(SymnurbsError):
     """A user-typed formula that the restricted grammar does not accept."""
+
+
+class QuantityError(SymnurbsError):
+    """A quantity id (such as ``N[4,2]@[1/3,1/2]`` or ``matrix[chord][4][6]``) that
+    is malformed or names nothing in the construction."""
