@@ -58,6 +58,9 @@ def _parser() -> argparse.ArgumentParser:
 
     p = commands.add_parser("thesis", help="the chapter-3 construction of the thesis, step by step")
     p.add_argument("--digits", type=_digits, default=6, help="significant digits of decimals (default 6)")
+    p.add_argument("--report", action="store_true",
+                   help="instead, the reproduction report: every printed item with its verdict, and the errata")
+    p.add_argument("--format", choices=("markdown", "json"), default=None, help="format of --report (default markdown)")
     p.set_defaults(run=_run_thesis)
 
     p = commands.add_parser("interpolate", help="interpolate the points of a CSV or JSON file")
@@ -78,7 +81,7 @@ def _parser() -> argparse.ArgumentParser:
 #: Modules that add further subcommands: each has ``add_parser(commands)``, which
 #: adds one subparser with ``set_defaults(run=...)``; ``run(args)`` returns the exit
 #: status and raises :class:`SymnurbsError` on bad input.
-_COMMAND_MODULES: tuple[str, ...] = ()
+_COMMAND_MODULES: tuple[str, ...] = ("symnurbs._cli_check",)
 
 
 def _run_interpolate(args) -> int:
@@ -128,6 +131,10 @@ def _coordinate_lines(curve: Curve, digits: int) -> list[str]:
 
 
 def _run_thesis(args) -> int:
+    if args.report or args.format:
+        from .report import run
+
+        return run(args)
     d = args.digits
     curves = thesis.curves()
     uniform = curves["uniform"]

@@ -59,7 +59,7 @@ from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from functools import lru_cache
 from importlib import resources
-from typing import Iterable, Sequence
+from typing import Callable, Iterable, Sequence
 
 import sympy
 
@@ -69,7 +69,7 @@ from .basis import U, basis_functions
 from .compare import compare
 from .curve import Curve, interpolate
 from .errors import CertificationError, FormulaSyntaxError, QuantityError, SymnurbsError
-from .formula import Binary, Formula, Neg, Node, Number, parse
+from .formula import Binary, Formula, Neg, Node, Number, Power, Var, parse
 from .numbers import Real, enclose_expr, precisions, to_fraction, to_sympy
 from .parametrization import PARAMETRIZATIONS
 from .points import as_points
@@ -227,15 +227,13 @@ def thesis_alternatives() -> tuple[Alternative, ...]:
         for name in ("chord", "centripetal")
     )
     shown_t = f"[{printed['T.x']}; {printed['T.y']}]"
-    shown_w = "; ".join(printed[f"w[{i}]"] for i in range(len(base.points)))
     rounded_h = frozenset(name for name, _ in hs)
     return (
-        Alternative(f"T rounded as printed in 3.4, T ≐ {shown_t}", base.evolve(centroid=t), frozenset({"w"})),
-        Alternative(f"the weights rounded as printed in 3.4 (w ≐ {shown_w})", base.evolve(weights=ws),
-                    _DOWNSTREAM_OF_WEIGHTS),
-        Alternative("the parameters rounded as printed in (16)–(17)", base.evolve(parameter_values=hs),
+        Alternative(f"T as printed in 3.4 ({shown_t})", base.evolve(centroid=t), frozenset({"w"})),
+        Alternative("the weights as printed in 3.4", base.evolve(weights=ws), _DOWNSTREAM_OF_WEIGHTS),
+        Alternative("the parameters as printed in (16)–(17)", base.evolve(parameter_values=hs),
                     _DOWNSTREAM_OF_PARAMETERS, rounded_h),
-        Alternative("the weights of 3.4 and the parameters of (16)–(17), both rounded as printed",
+        Alternative("the weights of 3.4 and the parameters of (16)–(17) as printed",
                     base.evolve(weights=ws, parameter_values=hs), _DOWNSTREAM_OF_WEIGHTS, rounded_h),
     )
 
@@ -280,8 +278,13 @@ def _as_real(value) -> Real:
     return Real.from_expr(sympy.sympify(value))
 
 
-def _enclosures(x: Real, digits: int = 30):
-    for prec in precisions(digits):
+#: Working precisions, in bits, for every enclosure: one fixed sequence, so that a
+#: certified curve computes its construction once per precision for all checks.
+_PRECISIONS = tuple(128 << k for k in range(8))
+
+
+def _enclosures(x: Real):
+    for prec in _PRECISIONS:
         try:
             yield x.enclosure(prec)
         except PrecisionTooLow:
@@ -294,11 +297,11 @@ def _sign(x: Real) -> int:
         return (x.fraction > 0) - (x.fraction < 0)
     if x.is_zero():
         return 0
-    for i, interval in enumerate(_enclosures(x, 20)):
+    for i, interval in enumerate(_enclosures(x)):
         sign = interval.sign()
         if sign is not None:
             return sign
-        if i == 3 and x.exact is not None:
+        if i == 2 and x.is_exact:
             break
     exact = x.exact
     if exact is not None and (sympy.expand(exact) == 0 or exact.equals(0)):
@@ -306,33 +309,56 @@ def _sign(x: Real) -> int:
     raise CertificationError(f"cannot decide the sign of {x!r}")
 
 
-def _affine(e: Real, a: sympy.Expr, b: sympy.Expr) -> Real:
-    """(e - b) / a for exact constants a != 0 and b."""
-    if e.fraction is not None and a.is_Rational and b.is_Rational:
-        return Real.rational((e.fraction - _fraction(b)) / _fraction(a))
-    exact = (lambda: (e.exact - b) / a) if e.is_exact else None
+def _is_rational(c) -> bool:
+    return isinstance(c, (int, Fraction)) or getattr(c, "is_Rational", False)
+
+
+def _as_fraction(c) -> Fraction:
+    return Fraction(c) if isinstance(c, (int, Fraction)) else Fraction(int(c.p), int(c.q))
+
+
+def _enclose_constant(c, prec: int) -> Interval:
+    if _is_rational(c):
+        return Interval.enclose(_as_fraction(c), prec)
+    return enclose_expr(c, prec)
+
+
+def _sympy_constant(c) -> sympy.Expr:
+    return to_sympy(c) if isinstance(c, (int, Fraction)) else c
+
+
+def _affine(e: Real, a, b) -> Real:
+    """(e - b) / a for exact constants a != 0 and b (Fractions or SymPy numbers)."""
+    if e.fraction is not None and _is_rational(a) and _is_rational(b):
+        return Real.rational((e.fraction - _as_fraction(b)) / _as_fraction(a))
+    exact = (lambda: (e.exact - _sympy_constant(b)) / _sympy_constant(a)) if e.is_exact else None
 
     def enclose(prec):
-        return (e.enclosure(prec) - enclose_expr(b, prec)) / enclose_expr(a, prec)
+        return (e.enclosure(prec) - _enclose_constant(b, prec)) / _enclose_constant(a, prec)
 
     return Real(exact_fn=exact, enclose=enclose)
 
 
-def _combination(terms: Sequence[tuple[sympy.Expr, Real]]) -> Real:
-    """Σ c·x for exact constants c and Reals x."""
-    if all(c.is_Rational and x.fraction is not None for c, x in terms):
-        return Real.rational(sum((_fraction(c) * x.fraction for c, x in terms), Fraction(0)))
+def _combination(terms: Sequence[tuple]) -> Real:
+    """Σ c·x for exact constants c (Fractions or SymPy numbers) and Reals x."""
+    if all(_is_rational(c) and x.fraction is not None for c, x in terms):
+        return Real.rational(sum((_as_fraction(c) * x.fraction for c, x in terms), Fraction(0)))
     exact = None
     if all(x.is_exact for _, x in terms):
-        exact = lambda: sympy.Add(*[c * x.exact for c, x in terms])  # noqa: E731
+        exact = lambda: sympy.Add(*[_sympy_constant(c) * x.exact for c, x in terms])  # noqa: E731
 
     def enclose(prec):
         total = Interval.enclose(0, prec)
         for c, x in terms:
-            total = total + enclose_expr(c, prec) * x.enclosure(prec)
+            if c:
+                total = total + _enclose_constant(c, prec) * x.enclosure(prec)
         return total
 
     return Real(exact_fn=exact, enclose=enclose)
+
+
+def _difference(a: Real, b) -> Real:
+    return _combination([(1, a), (-1, _as_real(b))])
 
 
 def _fraction(x: sympy.Expr) -> Fraction:
@@ -363,7 +389,7 @@ def round_decimals(value, decimals: int) -> str:
     x = _as_real(value)
     if x.fraction is not None:
         return _fixed(_round_fraction(x.fraction, decimals), decimals)
-    for interval in _enclosures(x, decimals + 10):
+    for interval in _enclosures(x):
         lo, hi = _round_fraction(interval.lo, decimals), _round_fraction(interval.hi, decimals)
         if lo == hi:
             return _fixed(lo, decimals)
@@ -376,7 +402,7 @@ def _truncate(x: Real, k: int) -> Fraction | None:
     cut = lambda q: Fraction(int(q * scale), scale)  # noqa: E731  int() truncates towards zero
     if x.fraction is not None:
         return cut(x.fraction)
-    for interval in _enclosures(x, k + 10):
+    for interval in _enclosures(x):
         if cut(interval.lo) == cut(interval.hi):
             return cut(interval.lo)
     return None
@@ -389,7 +415,7 @@ def _classify(x: Real, printed: Fraction, k: int) -> str:
     if x.fraction is not None:
         diff = abs(x.fraction - printed)
         return EXACT if diff == 0 else ROUNDED if diff <= half else SLIP if diff <= step else WRONG
-    for interval in _enclosures(x, k + 20):
+    for interval in _enclosures(x):
         lo, hi = interval.lo - printed, interval.hi - printed
         low = lo if lo > 0 else -hi if hi < 0 else Fraction(0)
         high = max(abs(lo), abs(hi))
@@ -461,8 +487,20 @@ class Quantity:
     description: str
     value: Real | None = None
     pieces: tuple[Piece, ...] = ()
-    family: tuple = ()  # for functions: what a misplaced claim may be instead
+    family: Callable | None = None  # for functions: () -> ((id, Piece), ...) a misplaced claim may be
     context: dict = field(default_factory=dict)
+    show_exact: bool = True  # print the exact SymPy form (false where it is a page long)
+
+    def text(self) -> str:
+        """The value: exact where rational, else a certified decimal (15 decimals);
+        for a function its exact form on each span."""
+        if self.value is not None:
+            return _decimal_text(self.value, 15)
+        return _correct_form(self.pieces)
+
+    def exact_text(self) -> str | None:
+        """The exact SymPy value of a number, where it is short enough to read."""
+        return None if self.value is None else _exact_text(self.value, self.show_exact)
 
 
 _NAME = re.compile(r"^(?P<name>data\.Q|Q|H|U|T|w|N|R|matrix|P|[xyz]\(u\))(?:\[(?P<param>[A-Za-z_]+)\])?(?P<rest>.*)$")
@@ -586,7 +624,7 @@ def _q_matrix(qid, construction, curve, g, label, name):
     return Quantity(
         qid, "number",
         f"collocation matrix entry R_{{{c},{curve.degree}}}(h_{r}), {curve.parametrization} parametrization",
-        curve.rational_matrix[r][c],
+        curve.rational_matrix[r][c], show_exact=False,
     )
 
 
@@ -594,7 +632,7 @@ def _q_control(qid, construction, curve, g, label, name):
     i = _index(g["i"], len(curve.points), "control point index", qid)
     d = _axis(g["c"], curve, qid)
     return Quantity(qid, "number", f"{g['c']}-coordinate of the control point P_{i}, "
-                    f"{curve.parametrization} parametrization", curve.control_points[i][d])
+                    f"{curve.parametrization} parametrization", curve.control_points[i][d], show_exact=False)
 
 
 def _spans(curve: Curve, g: dict, qid: str) -> list[int]:
@@ -602,34 +640,47 @@ def _spans(curve: Curve, g: dict, qid: str) -> list[int]:
     spans = curve.spans
     if "s" in g:
         return [_index(g["s"], len(spans), "span index", qid)]
-    a, b = (to_sympy(Fraction(g[x])) for x in "ab")
-    if compare(a, b) >= 0:
+    a, b = (Fraction(g[x]) for x in "ab")
+    if a >= b:
         raise QuantityError(f"{qid}: the span [{a}, {b}] is empty")
-    starts = [s for s, (lo, _) in enumerate(spans) if compare(lo, a) == 0]
-    ends = [s for s, (_, hi) in enumerate(spans) if compare(hi, b) == 0]
+    starts = [s for s, (lo, _) in enumerate(spans) if _equal(lo, a)]
+    ends = [s for s, (_, hi) in enumerate(spans) if _equal(hi, b)]
     if not starts or not ends:
         knots = ", ".join(str(u) for u in dict.fromkeys(curve.knots))
         raise QuantityError(f"{qid}: [{a}, {b}] does not start and end at knots; the knots are {knots}")
     return list(range(starts[0], ends[0] + 1))
 
 
-def _basis_piece(functions, s: int, closed: bool) -> Piece:
-    (a, b), coefficients = functions.pieces[s]
-    return Piece((a, b), closed, tuple(_as_real(c) for c in coefficients), (Real.rational(1),))
+def _equal(knot: sympy.Expr, value: Fraction) -> bool:
+    if knot.is_Rational:
+        return Fraction(int(knot.p), int(knot.q)) == value
+    return compare(knot, to_sympy(value)) == 0
+
+
+@lru_cache(maxsize=32)
+def _basis_pieces(knots: tuple, degree: int) -> tuple[tuple[Piece, ...], ...]:
+    """Per basis function N_{i,degree}, its piece on every nonempty span."""
+    functions = basis_functions(knots, degree)
+    one = (Real.rational(1),)
+    out = []
+    for f in functions:
+        last = len(f.pieces) - 1
+        out.append(tuple(Piece(span, s == last, tuple(_as_real(c) for c in coefficients), one)
+                         for s, (span, coefficients) in enumerate(f.pieces)))
+    return tuple(out)
 
 
 def _q_basis(qid, construction, curve, g, label, name):
     i, k = int(g["i"]), int(g["k"])
     if k > curve.degree:
         raise QuantityError(f"{qid}: degree {k} is above the curve's degree {curve.degree}")
-    functions = _basis(curve.knots, k)
-    i = _index(str(i), len(functions), f"index of N_{{i,{k}}}", qid)
-    last = len(curve.spans) - 1
-    pieces = tuple(_basis_piece(functions[i], s, s == last) for s in _spans(curve, g, qid))
-    family = tuple(
-        (f"N[{j},{k}]@{_span_id(functions[j].pieces[s][0])}", _basis_piece(functions[j], s, s == last))
-        for j in range(len(functions)) for s in range(len(curve.spans))
-    )
+    table = _basis_pieces(curve.knots, k)
+    i = _index(str(i), len(table), f"index of N_{{i,{k}}}", qid)
+    pieces = tuple(table[i][s] for s in _spans(curve, g, qid))
+
+    def family():
+        return tuple((f"N[{j},{k}]@{_span_id(piece.span)}", piece) for j, row in enumerate(table) for piece in row)
+
     return Quantity(qid, "function", f"B-spline basis function N_{{{i},{k}}}", pieces=pieces, family=family)
 
 
@@ -688,7 +739,7 @@ def _coefficient_of(q: Quantity, g: dict, qid: str) -> Quantity:
     value = coefficients[e] if e < len(coefficients) else Real.rational(0)
     part = "numerator" if g["part"] == "num" else "denominator"
     return Quantity(qid, "number", f"coefficient of u^{e} in the {part} of the {q.description} "
-                    f"on {_show_span(piece)}", value)
+                    f"on {_show_span(piece)}", value, show_exact=False)
 
 
 _LOOKUP = {
@@ -775,6 +826,8 @@ class Check:
             lines.append(f"  correct:  {self.correction}")
         lines += [f"  - {d}" for d in self.differences]
         for c in self.coefficients:
+            if c.where == "value":
+                continue
             if c.verdict not in (EXACT, ROUNDED) or len(self.coefficients) > 1:
                 lines.append(f"  · {c.where}: printed {c.printed}, exact {c.computed_text()}: {c.verdict}")
                 lines += [f"      {e}" for e in c.explanations]
@@ -804,8 +857,8 @@ def check(
     q = quantity(qid, construction)
     formula = parse(claim)
     result = _judge(q, formula, decimals)
-    if result.verdict in (SLIP, WRONG):
-        result = replace(result, differences=result.differences + _slip_kinds(result))
+    if result.verdict in (SLIP, WRONG) and q.kind != "weight formula":
+        result = _with_slip_kinds(result)
         if alternatives is None:
             alternatives = _default_alternatives(construction, formula, decimals)
         name, param = _name_of(qid)
@@ -820,31 +873,36 @@ def _name_of(qid: str) -> tuple[str, str | None]:
     return ("Q" if name == "data.Q" else "x(u)" if name.endswith("(u)") else name), match["param"]
 
 
-def _slip_kinds(result: Check) -> tuple[str, ...]:
-    """Typical misprints of a single printed number: a shifted decimal point,
-    two swapped digits, a lost minus sign."""
+def _with_slip_kinds(result: Check) -> Check:
+    """Name the typical misprint behind each incorrect printed number: in the
+    differences of a number, in the explanations of a number inside a formula."""
+    if len(result.coefficients) == 1 and result.coefficients[0].where == "value":
+        return replace(result, differences=result.differences + _slip_kinds(result.coefficients[0]))
+    coefficients = tuple(replace(c, explanations=c.explanations + _slip_kinds(c)) for c in result.coefficients)
+    return replace(result, coefficients=coefficients)
+
+
+def _slip_kinds(c: Coefficient) -> tuple[str, ...]:
+    """Typical misprints of one printed number: truncation instead of rounding,
+    a shifted decimal point, two swapped digits, a lost minus sign."""
+    if c.verdict not in (SLIP, WRONG) or c.computed is None:
+        return ()
     notes = []
-    for c in result.coefficients:
-        if c.verdict not in (SLIP, WRONG) or c.computed is None:
-            continue
-        printed = Fraction(c.printed.replace(",", "."))
-        at = "" if c.where == "value" else f"{c.where}: "
-        for factor, places in ((Fraction(1, 10), 1), (Fraction(10), -1)):
-            k = c.decimals + places
-            if k >= 0 and _classify(c.computed, printed * factor, k) in (EXACT, ROUNDED):
-                notes.append(f"{at}the printed digits are those of {round_decimals(c.computed, k)} with the "
-                             "decimal point shifted by one place")
-        if _classify(c.computed, -printed, c.decimals) in (EXACT, ROUNDED) and printed != 0:
-            notes.append(f"{at}the sign is wrong")
-        if c.verdict == SLIP and printed == _truncate(c.computed, c.decimals):
-            notes.append(f"{at}the exact value truncated, not rounded, to {c.decimals} decimals")
-        correct = round_decimals(c.computed, c.decimals)
-        shown = c.printed.replace(",", ".")
-        if len(correct) == len(shown) and correct != shown:
-            where = [j for j, (x, y) in enumerate(zip(correct, shown)) if x != y]
-            if len(where) == 2 and where[1] == where[0] + 1 and correct[where[0]] == shown[where[1]] \
-                    and correct[where[1]] == shown[where[0]]:
-                notes.append(f"{at}two adjacent digits are swapped ({shown} for {correct})")
+    printed = Fraction(c.printed.replace(",", "."))
+    if c.verdict == SLIP and printed == _truncate(c.computed, c.decimals):
+        notes.append(f"the exact value truncated, not rounded, to {c.decimals} decimals")
+    for factor, places in ((Fraction(1, 10), 1), (Fraction(10), -1)):
+        k = c.decimals + places
+        if printed != 0 and k >= 0 and _classify(c.computed, printed * factor, k) in (EXACT, ROUNDED):
+            notes.append(f"the digits of {round_decimals(c.computed, k)} with the decimal point shifted by one place")
+    if printed != 0 and _classify(c.computed, -printed, c.decimals) in (EXACT, ROUNDED):
+        notes.append("the sign is wrong")
+    correct, shown = round_decimals(c.computed, c.decimals), c.printed.replace(",", ".")
+    if len(correct) == len(shown) and correct != shown:
+        where = [j for j, (x, y) in enumerate(zip(correct, shown)) if x != y]
+        if len(where) == 2 and where[1] == where[0] + 1 and correct[where[0]] == shown[where[1]] \
+                and correct[where[1]] == shown[where[0]]:
+            notes.append(f"two adjacent digits swapped ({shown} for {correct})")
     return tuple(notes)
 
 
@@ -886,12 +944,13 @@ def _explain(result: Check, qid, formula, decimals, alternatives) -> Check:
         if result.verdict in (SLIP, WRONG) and other.verdict in (EXACT, ROUNDED):
             how = "exactly" if other.verdict == EXACT else "correctly rounded"
             notes.append(f"the printed value is reproduced ({how}) with {alternative.label}")
-    if result.coefficients and any(c.explanations for c in coefficients):
+    if result.coefficients and not single:
         bad = [c for c in coefficients if c.verdict in (SLIP, WRONG)]
-        unexplained = [c for c in bad if not c.explanations]
+        unexplained = [c for c in bad if not any(e.startswith("reproduced") for e in c.explanations)]
         if not unexplained and not any("the printed value is reproduced" in n for n in notes):
-            notes.append("every incorrect printed number is reproduced by a rounded intermediate (see above)")
-    explained = any("reproduced" in n for n in notes) or any(c.explanations for c in coefficients)
+            notes.append("every incorrect printed number is reproduced by a rounded intermediate (see the numbers)")
+    explained = any("reproduced" in n for n in notes) or any(
+        e.startswith("reproduced") for c in coefficients for e in c.explanations)
     if alternatives and not explained:
         notes.append("not reproduced with " + ", nor with ".join(a.label for a in alternatives))
     return replace(result, coefficients=tuple(coefficients), explanations=tuple(dict.fromkeys(notes)))
@@ -905,7 +964,7 @@ def _judge_number(q: Quantity, formula: Formula, decimals: int | None) -> Check:
         raise QuantityError(f"{q.id} is a number, but the claim {formula.text!r} contains u")
     x = q.value
     single = _single_number(formula)
-    exact = _exact_text(x)
+    exact = _exact_text(x, q.show_exact)
     if single is not None:
         number, own = single
         k = max(own, decimals or 0)
@@ -914,13 +973,13 @@ def _judge_number(q: Quantity, formula: Formula, decimals: int | None) -> Check:
         computed = _decimal_text(x, k + 3)
         coefficient = Coefficient("value", formula.text, x, k, verdict, correction, position=1)
         differences = ()
-        if k > own and verdict in (SLIP, WRONG) and _classify(x, number, own) in (EXACT, ROUNDED):
+        if own and k > own and verdict in (SLIP, WRONG) and _classify(x, number, own) in (EXACT, ROUNDED):
             differences = (f"read with its own {own} decimal{'s' if own != 1 else ''} it would be correctly "
                            f"rounded; the context prints {k} decimals, dropping trailing zeros",)
         return Check(q.id, q.description, formula.text, verdict, computed, correction, exact,
                      differences=differences, coefficients=(coefficient,))
     claimed = _as_real(formula.expr)
-    equal = _sign(_combination([(sympy.S.One, x), (sympy.S.NegativeOne, claimed)])) == 0
+    equal = _sign(_difference(x, claimed)) == 0
     verdict = EXACT if equal else WRONG
     differences = () if equal else (f"the claim's value is {_decimal_text(claimed, 12)}",)
     computed = exact or _decimal_text(x, 15)
@@ -928,11 +987,14 @@ def _judge_number(q: Quantity, formula: Formula, decimals: int | None) -> Check:
                  differences=differences)
 
 
-def _exact_text(x: Real) -> str | None:
+def _exact_text(x: Real, show: bool = True) -> str | None:
+    """The exact value as SymPy prints it (rationals always; irrational values
+    only where ``show``: a control point's exact form runs to a page)."""
     if x.fraction is not None:
-        return str(x.exact)
-    exact = x.exact if x.is_exact else None
-    return None if exact is None else sympy.sstr(exact)
+        return str(x.fraction)
+    if not show or not x.is_exact:
+        return None
+    return sympy.sstr(x.exact)
 
 
 def _decimal_text(x: Real, k: int) -> str:
@@ -1019,7 +1081,8 @@ def _outer_numbers(node: Node, top: bool) -> list[Number]:
 
 
 def _poly(expr: sympy.Expr) -> list[sympy.Expr] | None:
-    """Ascending coefficients of a polynomial in u, or None."""
+    """Ascending coefficients of a polynomial in u, or None (the SymPy path, for
+    claims with roots)."""
     try:
         poly = sympy.Poly(sympy.expand(expr), U)
     except sympy.PolynomialError:
@@ -1029,6 +1092,128 @@ def _poly(expr: sympy.Expr) -> list[sympy.Expr] | None:
     return list(reversed(poly.all_coeffs()))
 
 
+class _NotPolynomial(Exception):
+    """The node divides by an expression in u."""
+
+
+class _Irrational(Exception):
+    """The node has a root or a fractional power: use the SymPy path."""
+
+
+class _Nonlinear(Exception):
+    """A printed number multiplies or divides another printed number."""
+
+    def __init__(self, key):
+        super().__init__(key)
+        self.key = key
+
+
+def _linear(node: Node, keys: dict) -> list[dict]:
+    """Ascending u-coefficients of ``node``, each an affine form in the printed
+    numbers: ``{None: constant, key: slope}`` with exact Fractions.  ``keys`` maps
+    ``id(Number)`` to the key of each printed number; other numbers are exact.
+    Plain Fraction arithmetic: SymPy is far slower for these small polynomials."""
+    if isinstance(node, Number):
+        key = keys.get(id(node))
+        return [{key: Fraction(1)}] if key is not None else [{None: node.value}]
+    if isinstance(node, Neg):
+        return [_scale(a, -1) for a in _linear(node.operand, keys)]
+    if isinstance(node, Binary):
+        left, right = _linear(node.left, keys), _linear(node.right, keys)
+        if node.op in "+-":
+            sign = 1 if node.op == "+" else -1
+            size = max(len(left), len(right))
+            return [_add(left[k] if k < len(left) else {}, right[k] if k < len(right) else {}, sign)
+                    for k in range(size)]
+        if node.op == "*":
+            return _multiply(left, right)
+        return _divide(left, right)
+    if isinstance(node, Power):
+        exponent = _linear(node.exponent, {})
+        if len(exponent) > 1 or set(exponent[0]) - {None}:
+            raise _Irrational()
+        e = exponent[0].get(None, Fraction(0))
+        if e.denominator != 1:
+            raise _Irrational()
+        base = _linear(node.base, keys)
+        if e < 0:
+            return _divide([{None: Fraction(1)}], _power_of(base, int(-e)))
+        return _power_of(base, int(e))
+    if isinstance(node, Var):
+        return [{}, {None: Fraction(1)}]
+    raise _Irrational()
+
+
+def _scale(a: dict, c) -> dict:
+    return {k: v * c for k, v in a.items() if v * c != 0}
+
+
+def _add(a: dict, b: dict, sign: int = 1) -> dict:
+    out = dict(a)
+    for k, v in b.items():
+        total = out.get(k, 0) + sign * v
+        if total:
+            out[k] = total
+        else:
+            out.pop(k, None)
+    return out
+
+
+def _times(a: dict, b: dict) -> dict:
+    sa, sb = set(a) - {None}, set(b) - {None}
+    if sa and sb:
+        raise _Nonlinear(min(sa | sb))
+    ca, cb = a.get(None, 0), b.get(None, 0)
+    out = {k: v * cb for k, v in a.items() if k is not None and v * cb}
+    out.update({k: v * ca for k, v in b.items() if k is not None and v * ca})
+    if ca * cb:
+        out[None] = Fraction(ca * cb)
+    return out
+
+
+def _multiply(p: list[dict], q: list[dict]) -> list[dict]:
+    out = [{} for _ in range(len(p) + len(q) - 1)]
+    for i, a in enumerate(p):
+        if not a:
+            continue
+        for j, b in enumerate(q):
+            if b:
+                out[i + j] = _add(out[i + j], _times(a, b))
+    return out
+
+
+def _trim(p: list[dict]) -> list[dict]:
+    while len(p) > 1 and not p[-1]:
+        p = p[:-1]
+    return p
+
+
+def _divide(p: list[dict], q: list[dict]) -> list[dict]:
+    q = _trim(q)
+    if len(q) > 1:
+        raise _NotPolynomial()
+    slopes = set(q[0]) - {None}
+    if slopes:
+        raise _Nonlinear(min(slopes))
+    return [_scale(a, 1 / q[0][None]) for a in p]
+
+
+def _power_of(p: list[dict], e: int) -> list[dict]:
+    out = [{None: Fraction(1)}]
+    for _ in range(e):
+        out = _multiply(out, p)
+    return out
+
+
+def _constants(node: Node) -> list | None:
+    """Exact rational coefficients of a claim part without printed numbers, or
+    None when it needs SymPy (roots) or is not a polynomial."""
+    try:
+        return [a.get(None, Fraction(0)) for a in _trim(_linear(node, {}))]
+    except (_Irrational, _NotPolynomial):
+        return None
+
+
 def _show_span(piece: Piece) -> str:
     a, b = piece.span
     return f"⟨{a}, {b}{'⟩' if piece.closed else ')'}"
@@ -1036,24 +1221,30 @@ def _show_span(piece: Piece) -> str:
 
 def _judge_exact_function(q: Quantity, formula: Formula) -> Check:
     """A claim without printed decimals: equal as a function on every span?"""
-    num, den = sympy.fraction(sympy.together(formula.expr))
-    cn, cd = _poly(num), _poly(den)
+    num_node, den_node = formula.parts()
+    cn = _constants(num_node)
+    cd = [Fraction(1)] if den_node is None else _constants(den_node)
+    if cn is None or cd is None:
+        num, den = sympy.fraction(sympy.together(formula.expr))
+        cn, cd = _poly(num), _poly(den)
     if cn is None or cd is None:
         raise FormulaSyntaxError(f"the claim {formula.text!r} is not a rational function of u")
-    differences, spans_wrong = [], []
+    by_message: dict[str, list[str]] = {}
+    spans_wrong = []
     for piece in q.pieces:
         diff = _cross(cn, cd, piece)
         if all(_sign(d) == 0 for d in diff):
             continue
         spans_wrong.append(piece)
-        differences.append(f"on {_show_span(piece)}: " + _where_differs(cn, cd, piece))
+        by_message.setdefault(_where_differs(cn, cd, piece), []).append(_show_span(piece))
+    differences = [f"on {', '.join(spans)}: {message}" for message, spans in by_message.items()]
     verdict = WRONG if spans_wrong else EXACT
     computed = _correct_form(q.pieces)
     if spans_wrong and len(spans_wrong) < len(q.pieces):
         good = [_show_span(p) for p in q.pieces if p not in spans_wrong]
         differences.append(f"equal on {', '.join(good)}")
-    if spans_wrong and q.family and any(c != 0 for c in cn):
-        twins = [name for name, piece in q.family if all(_sign(d) == 0 for d in _cross(cn, cd, piece))]
+    if spans_wrong and q.family is not None and any(c != 0 for c in cn):
+        twins = [name for name, piece in q.family() if all(_sign(d) == 0 for d in _cross(cn, cd, piece))]
         if twins:
             differences.append("the claim is exactly " + ", ".join(twins))
     return Check(q.id, q.description, formula.text, verdict, computed, None if verdict == EXACT else computed,
@@ -1075,13 +1266,12 @@ def _where_differs(cn, cd, piece: Piece) -> str:
     polynomial = len(piece.denominator) == 1 and len(cd) == 1
     if not polynomial:
         return f"the rational functions differ; exact: {_piece_text(piece)}"
-    scale = _fraction(cd[0]) if cd[0].is_Rational else None
     parts = []
     for k in range(max(len(cn), len(piece.numerator)) - 1, -1, -1):
-        claimed = cn[k] if k < len(cn) else sympy.S.Zero
+        claimed = cn[k] if k < len(cn) else 0
         exact = piece.numerator[k] if k < len(piece.numerator) else Real.rational(0)
-        c = _as_real(claimed / cd[0]) if scale is not None else _as_real(claimed)
-        if _sign(_combination([(sympy.S.One, c), (sympy.S.NegativeOne, exact)])) != 0:
+        c = _as_real(claimed / cd[0] if _is_rational(cd[0]) else _sympy_constant(claimed) / cd[0])
+        if _sign(_difference(c, exact)) != 0:
             parts.append(f"coefficient of {_power(k)}: claimed {_number_text(c)}, exact {_number_text(exact)}")
     return "; ".join(parts)
 
@@ -1111,7 +1301,7 @@ def _polynomial_text(coefficients: Sequence[Real], digits: int = 2) -> str:
         c = coefficients[k]
         if _sign(c) == 0:
             continue
-        text = str(c.exact) if c.fraction is not None else round_decimals(c, digits)
+        text = str(c.fraction) if c.fraction is not None else round_decimals(c, digits)
         negative = text.startswith("-")
         body = text.lstrip("-")
         if k and body == "1":
@@ -1133,11 +1323,19 @@ def _correct_form(pieces: Sequence[Piece]) -> str:
 
 
 def _piece_form(piece: Piece) -> str:
-    text = _piece_text(piece)
     rational = all(c.fraction is not None for c in piece.numerator) and len(piece.denominator) == 1
-    if rational and len(piece.numerator) > 1:
-        expr = sympy.Add(*[c.exact * U**k for k, c in enumerate(piece.numerator)])
-        factored = sympy.factor(expr)
+    if rational:
+        return _rational_form(tuple(c.fraction for c in piece.numerator))
+    return _piece_text(piece)
+
+
+@lru_cache(maxsize=1024)
+def _rational_form(coefficients: tuple[Fraction, ...]) -> str:
+    """An exact polynomial, expanded, and factored too where that shows a power
+    or several factors, as the thesis writes 2(3u - 1)^2."""
+    text = _polynomial_text(tuple(Real.rational(c) for c in coefficients))
+    if sum(1 for c in coefficients if c) > 1:
+        factored = sympy.factor(sympy.Add(*[to_sympy(c) * U**k for k, c in enumerate(coefficients)]))
         factors = [f for f in sympy.Mul.make_args(factored) if f.has(U)]
         if any(f.is_Pow for f in factors) or len(factors) > 1:
             return f"{text} = {_plain(factored)}"
@@ -1197,10 +1395,8 @@ def _judge_slot(slot: _Slot, decimals: int | None) -> Coefficient:
         return Coefficient(slot.where, shown, None, k, WRONG, position=n.position)
     verdict = _classify(slot.target, slot.sign * n.value, k)
     correction = None
-    if verdict != EXACT:
-        value = slot.sign * Fraction(round_decimals(slot.target, k))  # the number as it should be printed
-        text = _styled(_fixed(abs(value), k), n.text)
-        correction = text if value >= 0 else f"(-{text})"
+    if verdict in (SLIP, WRONG):  # the coefficient as it should be printed
+        correction = _styled(round_decimals(slot.target, k), n.text)
     return Coefficient(slot.where, shown, slot.target, k, verdict, correction, position=n.position)
 
 
@@ -1209,43 +1405,65 @@ def _match_part(formula, node, exact, printed, part, where, scale=None, shape=No
     exact value it stands for; exact coefficients of the claim are compared
     exactly (``notes`` lists those that differ)."""
     mine = [n for n in printed if any(n is m for m in _numbers_in(node))]
-    symbols = {id(n): sympy.Dummy(f"d{j}") for j, n in enumerate(mine)}
-    expr = formula.build(
-        lambda n: symbols.get(id(n)) or sympy.Rational(n.value.numerator, n.value.denominator), node
-    )
-    coefficients = _poly(expr)
-    if coefficients is None:
-        raise FormulaSyntaxError(f"the {part} of the claim {formula.text!r} is not a polynomial in u")
-    dummies = {symbols[id(n)]: n for n in mine}
-    forms = [_affine_form(c, dummies, formula.text) for c in coefficients]
+    forms, numbers = _affine_forms(formula, node, mine, part)
     uses: dict = {}
     for k, (slopes, _) in enumerate(forms):
-        for d in slopes:
-            uses.setdefault(d, []).append(k)
+        for key in slopes:
+            uses.setdefault(key, []).append(k)
     at = f" on {where}" if where else ""
     value = lambda k: exact[k] if k < len(exact) else Real.rational(0)  # noqa: E731
     slots, notes = [], []
     for k in range(max(len(forms), len(exact))):
-        slopes, b = forms[k] if k < len(forms) else ({}, sympy.S.Zero)
+        slopes, b = forms[k] if k < len(forms) else ({}, 0)
         if len(slopes) > 1:
-            shown = ", ".join(dummies[d].text for d in slopes)
+            shown = ", ".join(numbers[key].text for key in slopes)
             raise FormulaSyntaxError(f"the printed numbers {shown} share one coefficient of the claim "
                                      f"{formula.text!r}; give one printed number per coefficient")
         if slopes:
-            (d, a), = slopes.items()
-            if len(uses[d]) > 1:
+            (key, a), = slopes.items()
+            if len(uses[key]) > 1:
                 continue  # a factor of a whole polynomial: below
             label = f"{part} {_power(k)}{at}"
-            if a in (1, -1) and b == 0:
-                slots.append(_Slot(dummies[d], label, value(k), int(a)))
+            if a in (1, -1) and _is_zero(b):
+                slots.append(_Slot(numbers[key], label, value(k), int(a)))
             else:
-                slots.append(_Slot(dummies[d], label, _affine(value(k), a, b)))
-        elif _sign(_combination([(b, Real.rational(1)), (sympy.S.NegativeOne, value(k))])) != 0:
-            notes.append(f"{part} {_power(k)}{at}: claimed {_plain(b)}, exact {_number_text(value(k))}")
-    for d, ks in uses.items():
+                slots.append(_Slot(numbers[key], label, _affine(value(k), a, b)))
+        elif _sign(_difference(value(k), b)) != 0:
+            notes.append(f"{part} {_power(k)}{at}: claimed {_plain(_sympy_constant(b))}, "
+                         f"exact {_number_text(value(k))}")
+    for key, ks in uses.items():
         if len(ks) > 1:
-            slots.append(_scaled_slot(dummies[d], d, forms, exact, scale, shape, part, at, notes, formula.text))
+            slots.append(_scaled_slot(numbers[key], key, forms, exact, scale, shape, part, at, notes, formula.text))
     return slots, notes
+
+
+def _affine_forms(formula: Formula, node: Node, mine: list[Number], part: str):
+    """Per coefficient of u^k, (slopes {key: a}, constant b): the coefficient is
+    Σ a·(printed number) + b.  Exact Fractions, or SymPy numbers for claims with
+    roots."""
+    keys = {id(n): j for j, n in enumerate(mine)}
+    numbers = {j: n for j, n in enumerate(mine)}
+    try:
+        linear = _trim(_linear(node, keys))
+        return [({k: v for k, v in a.items() if k is not None}, a.get(None, Fraction(0))) for a in linear], numbers
+    except _NotPolynomial:
+        raise FormulaSyntaxError(f"the {part} of the claim {formula.text!r} is not a polynomial in u") from None
+    except _Nonlinear as error:
+        raise FormulaSyntaxError(f"the printed number {numbers[error.key].text} enters the claim {formula.text!r} "
+                                 "nonlinearly; a printed number may only multiply or be added") from None
+    except _Irrational:
+        pass
+    symbols = {id(n): sympy.Dummy(f"d{j}") for j, n in enumerate(mine)}
+    expr = formula.build(lambda n: symbols.get(id(n)) or to_sympy(n.value), node)
+    coefficients = _poly(expr)
+    if coefficients is None:
+        raise FormulaSyntaxError(f"the {part} of the claim {formula.text!r} is not a polynomial in u")
+    dummies = {symbols[id(n)]: n for n in mine}
+    return [_affine_form(c, dummies, formula.text) for c in coefficients], dummies
+
+
+def _is_zero(c) -> bool:
+    return c == 0 if _is_rational(c) else sympy.expand(c) == 0
 
 
 def _numbers_in(node: Node) -> list[Number]:
@@ -1253,15 +1471,16 @@ def _numbers_in(node: Node) -> list[Number]:
         return [node]
     if isinstance(node, Binary):
         return _numbers_in(node.left) + _numbers_in(node.right)
-    if hasattr(node, "exponent"):
+    if isinstance(node, Power):
         return _numbers_in(node.base) + _numbers_in(node.exponent)
-    if hasattr(node, "operand"):
-        return _numbers_in(node.operand)
-    return []
+    if isinstance(node, Var):
+        return []
+    return _numbers_in(node.operand)
 
 
 def _affine_form(c: sympy.Expr, dummies: dict, text: str) -> tuple[dict, sympy.Expr]:
-    """c = Σ a_d·d + b with constants a_d != 0 and b; refuse anything else."""
+    """c = Σ a_d·d + b with constants a_d != 0 and b; refuse anything else (the
+    SymPy path)."""
     c = sympy.expand(c)
     slopes = {}
     for d in dummies:
@@ -1275,16 +1494,16 @@ def _affine_form(c: sympy.Expr, dummies: dict, text: str) -> tuple[dict, sympy.E
     return slopes, sympy.expand(c.subs({d: 0 for d in dummies}))
 
 
-def _scaled_slot(number, d, forms, exact, scale, shape, part, at, notes, text) -> _Slot:
+def _scaled_slot(number, key, forms, exact, scale, shape, part, at, notes, text) -> _Slot:
     """A printed number times a whole polynomial, as in 2,12(378u^3 - 162u^2 + 18u):
     the part is (d + β)·A(u) and the exact one scale·shape(u); with
     shape = ρ·A the number stands for scale·ρ − β."""
-    a_poly = [form[0].get(d, sympy.S.Zero) for form in forms]
+    a_poly = [form[0].get(key, 0) for form in forms]
     b_poly = [form[1] for form in forms]
     where = f"{part}: the factor {number.text}{at}"
-    lead = max(k for k, c in enumerate(a_poly) if c != 0)
+    lead = max(k for k, c in enumerate(a_poly) if not _is_zero(c))
     beta = b_poly[lead] / a_poly[lead]
-    if any(sympy.expand(b - beta * a) != 0 for a, b in zip(a_poly, b_poly)):
+    if any(not _is_zero(b - beta * a) for a, b in zip(a_poly, b_poly)):
         raise FormulaSyntaxError(f"the printed number {number.text} must multiply one whole polynomial "
                                  f"in the claim {text!r}")
     if shape is None:
@@ -1294,22 +1513,24 @@ def _scaled_slot(number, d, forms, exact, scale, shape, part, at, notes, text) -
                 "the polynomial expanded, one printed number per coefficient"
             )
         shape, scale = tuple(c.fraction for c in exact), Real.rational(1)
+    convert = (lambda c: c) if _is_rational(a_poly[lead]) else to_sympy  # noqa: E731
     size = max(len(shape), len(a_poly))
-    s_poly = [to_sympy(shape[k]) if k < len(shape) else sympy.S.Zero for k in range(size)]
-    a_poly += [sympy.S.Zero] * (size - len(a_poly))
+    s_poly = [convert(shape[k]) if k < len(shape) else 0 for k in range(size)]
+    a_poly += [0] * (size - len(a_poly))
     rho = s_poly[lead] / a_poly[lead]
-    if rho == 0 or any(sympy.expand(s - rho * a) != 0 for s, a in zip(s_poly, a_poly)):
-        notes.append(f"{part}{at}: the polynomial multiplied by {number.text} is not the exact one's shape "
-                     f"({_plain(sympy.Add(*[c * U**k for k, c in enumerate(s_poly)]))} times a constant)")
+    if _is_zero(rho) or any(not _is_zero(s - rho * a) for s, a in zip(s_poly, a_poly)):
+        shown = _plain(sympy.Add(*[to_sympy(Fraction(c)) * U**k for k, c in enumerate(shape)]))
+        notes.append(f"{part}{at}: the polynomial multiplied by {number.text} is not proportional to the "
+                     f"exact one, {shown} times a constant")
         return _Slot(number, where, None)
-    target = scale if rho == 1 and beta == 0 else _affine(scale, 1 / rho, beta / rho)
+    target = scale if rho == 1 and _is_zero(beta) else _affine(scale, 1 / rho, beta / rho)
     return _Slot(number, where, target)
 
 
 def _corrected_text(formula: Formula, coefficients: Sequence[Coefficient]) -> str | None:
     """The claim with each incorrectly printed number replaced by its correct
     rounding (numbers that are right stay as printed)."""
-    fixes = {c.position: c.correction for c in coefficients
+    fixes = {c.position: _literal(c) for c in coefficients
              if c.correction is not None and c.verdict in (SLIP, WRONG) and c.position is not None}
     if not fixes:
         return None
@@ -1323,6 +1544,15 @@ def _corrected_text(formula: Formula, coefficients: Sequence[Coefficient]) -> st
         last = end
     out.append(formula.text[last:])
     return "".join(out)
+
+
+def _literal(c: Coefficient) -> str:
+    """The text that replaces the printed number so that the coefficient reads
+    ``c.correction`` (the number may stand after a minus sign)."""
+    signed = c.correction
+    if c.printed.startswith("-"):
+        return signed[1:] if signed.startswith("-") else f"(-{signed})"
+    return f"({signed})" if signed.startswith("-") else signed
 
 
 def _source_length(text: str, start: int, number: Number) -> int:
