@@ -94,11 +94,26 @@ class Neg:
 
 
 @dataclass(frozen=True, eq=False)
-class Binary:
-    op: str  # one of + - * /
-    left: "Node"
-    right: "Node"
+class Sum:
+    """t_0 ± t_1 ± ...: ``terms`` pairs each term with its sign (+1 or -1).  Kept
+    flat, not as a chain of binary nodes, so that a long sum never nests deep."""
+
+    terms: tuple[tuple[int, "Node"], ...]
     position: int
+
+
+@dataclass(frozen=True, eq=False)
+class Product:
+    """f_0 · f_1 / f_2 ...: ``factors`` pairs each factor with ``"*"`` or ``"/"``
+    (the first always ``"*"``); implicit multiplication is ``"*"``."""
+
+    factors: tuple[tuple[str, "Node"], ...]
+    position: int
+    operators: tuple[int, ...] = ()  # where each factor's operator stands (0: implicit or first)
+
+    @property
+    def has_division(self) -> bool:
+        return any(op == "/" for op, _ in self.factors)
 
 
 @dataclass(frozen=True, eq=False)
@@ -115,7 +130,7 @@ class Root:
     position: int
 
 
-Node = Union[Number, Var, Neg, Binary, Power, Root]
+Node = Union[Number, Var, Neg, Sum, Product, Power, Root]
 
 # -- tokens ----------------------------------------------------------------------
 
@@ -287,24 +302,30 @@ class _Parser:
 
     def expr(self) -> Node:
         self.nested()
-        node = self.term()
+        start = self.token.position
+        terms = [(1, self.term())]
         while self.token.kind == "op" and self.token.text in "+-":
-            op = self.take()
-            node = Binary(op.text, node, self.term(), op.position)
+            sign = 1 if self.take().text == "+" else -1
+            terms.append((sign, self.term()))
         self.depth -= 1
-        return node
+        return terms[0][1] if len(terms) == 1 else Sum(tuple(terms), start)
 
     def term(self) -> Node:
-        node = self.unary()
+        start = self.token.position
+        factors, operators = [("*", self.unary())], [0]
         while True:
             token = self.token
             if token.kind == "op" and token.text in "*/":
                 self.take()
-                node = Binary(token.text, node, self.unary(), token.position)
+                factors.append((token.text, self.unary()))
+                operators.append(token.position)
             elif token.kind in ("num", "var", "sqrt", "frac", "open"):
-                node = Binary("*", node, self.power(), token.position)
+                factors.append(("*", self.power()))
+                operators.append(0)
             else:
-                return node
+                if len(factors) == 1:
+                    return factors[0][1]
+                return Product(tuple(factors), start, tuple(operators))
 
     def unary(self) -> Node:
         token = self.token
@@ -321,7 +342,10 @@ class _Parser:
         token = self.token
         if token.kind == "op" and token.text == "^":
             self.take()
-            return Power(base, self.exponent(), token.position)
+            self.nested()
+            exponent = self.exponent()
+            self.depth -= 1
+            return Power(base, exponent, token.position)
         if token.kind == "op" and token.text in "²³":
             self.take()
             two_or_three = Number(token.text, Fraction(2 if token.text == "²" else 3), 0, token.position)
@@ -351,7 +375,7 @@ class _Parser:
         if token.kind == "frac":
             numerator = self.braced(token)
             denominator = self.braced(token)
-            return Binary("/", numerator, denominator, token.position)
+            return Product((("*", numerator), ("/", denominator)), token.position, (0, token.position))
         if token.kind == "sqrt":
             return self.root(token)
         found = "the end of the formula" if token.kind == "end" else repr(token.text)
@@ -412,10 +436,12 @@ def _size(node: Node) -> _Size:
         return _size(node.operand)
     if isinstance(node, Root):
         return _size(node.operand)
-    if isinstance(node, Binary):
-        a, b = _size(node.left), _size(node.right)
-        degree = max(a.degree, b.degree) if node.op in "+-" else a.degree + b.degree
-        return _checked(_Size(degree, a.bits + b.bits + 1), node)
+    if isinstance(node, Sum):
+        sizes = [_size(t) for _, t in node.terms]
+        return _checked(_Size(max(z.degree for z in sizes), sum(z.bits for z in sizes) + len(sizes)), node)
+    if isinstance(node, Product):
+        sizes = [_size(f) for _, f in node.factors]
+        return _checked(_Size(sum(z.degree for z in sizes), sum(z.bits for z in sizes)), node)
     base = _size(node.base)
     exponent_size = _size(node.exponent)
     if exponent_size.bits > 64:
@@ -448,17 +474,18 @@ def _build(node: Node, number: Callable[[Number], sympy.Expr]) -> sympy.Expr:
         return U
     if isinstance(node, Neg):
         return -_build(node.operand, number)
-    if isinstance(node, Binary):
-        a, b = _build(node.left, number), _build(node.right, number)
-        if node.op == "+":
-            return a + b
-        if node.op == "-":
-            return a - b
-        if node.op == "*":
-            return a * b
-        if b == 0:
-            raise _error("division by zero", node.position)
-        return a / b
+    if isinstance(node, Sum):
+        return sympy.Add(*[sign * _build(t, number) for sign, t in node.terms])
+    if isinstance(node, Product):
+        value = sympy.S.One
+        for (op, factor), at in zip(node.factors, node.operators):
+            f = _build(factor, number)
+            if op == "/":
+                if f == 0:
+                    raise _error("division by zero", at)
+                f = 1 / f
+            value = value * f
+        return value
     if isinstance(node, Root):
         radicand = _build(node.operand, number)
         if radicand.has(U):
@@ -508,9 +535,10 @@ class Formula:
     def parts(self) -> tuple[Node, Node | None]:
         """(numerator, denominator) when the formula is a quotient at the top
         level, as the thesis prints x(u) and R_{i,p}; else (tree, None)."""
-        if isinstance(self.tree, Binary) and self.tree.op == "/":
-            return self.tree.left, self.tree.right
-        return self.tree, None
+        tree = self.tree
+        if isinstance(tree, Product) and len(tree.factors) == 2 and tree.factors[1][0] == "/":
+            return tree.factors[0][1], tree.factors[1][1]
+        return tree, None
 
 
 def parse(text: str) -> Formula:

@@ -69,7 +69,7 @@ from .basis import U, basis_functions
 from .compare import compare
 from .curve import Curve, interpolate
 from .errors import CertificationError, FormulaSyntaxError, QuantityError, SymnurbsError
-from .formula import Binary, Formula, Neg, Node, Number, Power, Var, parse
+from .formula import Formula, Neg, Node, Number, Power, Product, Sum, Var, parse
 from .numbers import Real, enclose_expr, precisions, to_fraction, to_sympy
 from .parametrization import PARAMETRIZATIONS
 from .points import as_points
@@ -254,10 +254,12 @@ def rounded_alternatives(construction: Construction, decimals: int) -> tuple[Alt
         if not all(h.is_Rational for h in params):
             hs.append((name, tuple(Fraction(round_decimals(Real.from_expr(h), k)) for h in params)))
     hs = tuple(hs)
-    out = [
-        Alternative(f"T rounded to {k} decimals", construction.evolve(centroid=t), frozenset({"w"})),
-        Alternative(f"the weights rounded to {k} decimals", construction.evolve(weights=ws), _DOWNSTREAM_OF_WEIGHTS),
-    ]
+    out = []
+    if curve.weighting == "centroid" and t != tuple(Fraction(c.p, c.q) for c in curve.centroid):
+        out.append(Alternative(f"T rounded to {k} decimals", construction.evolve(centroid=t), frozenset({"w"})))
+    if not all(w.is_Rational for w in curve.weights):
+        out.append(Alternative(f"the weights rounded to {k} decimals", construction.evolve(weights=ws),
+                               _DOWNSTREAM_OF_WEIGHTS))
     if hs:
         names = frozenset(name for name, _ in hs)
         out.append(Alternative(f"the parameters rounded to {k} decimals", construction.evolve(parameter_values=hs),
@@ -1069,14 +1071,16 @@ def _printed_numbers(formula: Formula, decimals: int | None) -> list[Number]:
 
 
 def _outer_numbers(node: Node, top: bool) -> list[Number]:
+    """Numbers standing alone as a coefficient: a term of the part, or a factor of
+    a term without division (the 2 of 2(3u-1)^3, not the 3 inside it)."""
     if isinstance(node, Number):
         return [node]
     if isinstance(node, Neg):
         return _outer_numbers(node.operand, top)
-    if isinstance(node, Binary) and node.op in "+-":
-        return _outer_numbers(node.left, top) + _outer_numbers(node.right, top) if top else []
-    if isinstance(node, Binary) and node.op == "*":
-        return _outer_numbers(node.left, False) + _outer_numbers(node.right, False)
+    if isinstance(node, Sum):
+        return [n for _, t in node.terms for n in _outer_numbers(t, top)] if top else []
+    if isinstance(node, Product) and not node.has_division:
+        return [n for _, f in node.factors for n in _outer_numbers(f, False)]
     return []
 
 
@@ -1118,16 +1122,19 @@ def _linear(node: Node, keys: dict) -> list[dict]:
         return [{key: Fraction(1)}] if key is not None else [{None: node.value}]
     if isinstance(node, Neg):
         return [_scale(a, -1) for a in _linear(node.operand, keys)]
-    if isinstance(node, Binary):
-        left, right = _linear(node.left, keys), _linear(node.right, keys)
-        if node.op in "+-":
-            sign = 1 if node.op == "+" else -1
-            size = max(len(left), len(right))
-            return [_add(left[k] if k < len(left) else {}, right[k] if k < len(right) else {}, sign)
-                    for k in range(size)]
-        if node.op == "*":
-            return _multiply(left, right)
-        return _divide(left, right)
+    if isinstance(node, Sum):
+        out: list[dict] = []
+        for sign, term in node.terms:
+            p = _linear(term, keys)
+            out += [{} for _ in range(len(p) - len(out))]
+            out = [_add(out[k], p[k], sign) if k < len(p) else out[k] for k in range(len(out))]
+        return out
+    if isinstance(node, Product):
+        out = [{None: Fraction(1)}]
+        for op, factor in node.factors:
+            p = _linear(factor, keys)
+            out = _multiply(out, p) if op == "*" else _divide(out, p)
+        return out
     if isinstance(node, Power):
         exponent = _linear(node.exponent, {})
         if len(exponent) > 1 or set(exponent[0]) - {None}:
@@ -1288,7 +1295,8 @@ def _number_text(x: Real) -> str:
 
 def _piece_text(piece: Piece) -> str:
     num = _polynomial_text(piece.numerator)
-    if num == "0" or len(piece.denominator) == 1 and piece.denominator[0].fraction == 1:
+    one = piece.denominator[0].fraction == 1 and all(_sign(c) == 0 for c in piece.denominator[1:])
+    if num == "0" or one and piece.denominator[0].fraction == 1:
         return num
     return f"({num}) / ({_polynomial_text(piece.denominator)})"
 
@@ -1366,16 +1374,11 @@ def _judge_printed_function(q: Quantity, formula: Formula, printed: list[Number]
     num_node, den_node = formula.parts()
     coefficients, differences = [], []
     for piece in q.pieces:
-        zero = all(_sign(c) == 0 for c in piece.numerator)
-        polynomial = len(piece.denominator) == 1
-        if den_node is None and not zero and not polynomial:
-            raise FormulaSyntaxError(
-                "to compare coefficient by coefficient, write the claim as (numerator)/(denominator) "
-                f"with the denominator Σ N_i w_i, as the thesis does; got {formula.text!r}"
-            )
+        numerator, scale = piece.numerator, piece.scale
+        if den_node is None:  # a polynomial claim: the quantity must be one (a constant denominator)
+            numerator, scale = _over_constant(piece, formula)
         where = _show_span(piece) if len(q.pieces) > 1 else ""
-        slots, notes = _match_part(formula, num_node, piece.numerator, printed, "numerator", where,
-                                   piece.scale, piece.shape)
+        slots, notes = _match_part(formula, num_node, numerator, printed, "numerator", where, scale, piece.shape)
         if den_node is not None:
             more, more_notes = _match_part(formula, den_node, piece.denominator, printed, "denominator", where)
             slots, notes = slots + more, notes + more_notes
@@ -1385,6 +1388,30 @@ def _judge_printed_function(q: Quantity, formula: Formula, printed: list[Number]
     correction = _corrected_text(formula, coefficients) if verdict not in (EXACT, ROUNDED) else None
     return Check(q.id, q.description, formula.text, verdict, _correct_form(q.pieces), correction,
                  differences=tuple(differences), coefficients=tuple(coefficients))
+
+
+def _over_constant(piece: Piece, formula: Formula):
+    """The numerator divided by a constant denominator (1 for unit weights, as Σ N_i = 1)."""
+    if all(_sign(c) == 0 for c in piece.numerator):
+        return piece.numerator, piece.scale
+    if any(_sign(c) != 0 for c in piece.denominator[1:]):
+        raise FormulaSyntaxError(
+            "to compare coefficient by coefficient, write the claim as (numerator)/(denominator) "
+            f"with the denominator Σ N_i w_i, as the thesis does; got {formula.text!r}"
+        )
+    c = piece.denominator[0]
+    if c.fraction == 1:
+        return piece.numerator, piece.scale
+    scale = None if piece.scale is None else _quotient(piece.scale, c)
+    return tuple(_quotient(x, c) for x in piece.numerator), scale
+
+
+def _quotient(x: Real, c: Real) -> Real:
+    """x / c for a nonzero c."""
+    if x.fraction is not None and c.fraction is not None:
+        return Real.rational(x.fraction / c.fraction)
+    exact = (lambda: x.exact / c.exact) if x.is_exact and c.is_exact else None
+    return Real(exact_fn=exact, enclose=lambda prec: x.enclosure(prec) / c.enclosure(prec))
 
 
 def _judge_slot(slot: _Slot, decimals: int | None) -> Coefficient:
@@ -1469,8 +1496,10 @@ def _is_zero(c) -> bool:
 def _numbers_in(node: Node) -> list[Number]:
     if isinstance(node, Number):
         return [node]
-    if isinstance(node, Binary):
-        return _numbers_in(node.left) + _numbers_in(node.right)
+    if isinstance(node, Sum):
+        return [n for _, t in node.terms for n in _numbers_in(t)]
+    if isinstance(node, Product):
+        return [n for _, f in node.factors for n in _numbers_in(f)]
     if isinstance(node, Power):
         return _numbers_in(node.base) + _numbers_in(node.exponent)
     if isinstance(node, Var):
