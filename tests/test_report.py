@@ -1,0 +1,378 @@
+"""The thesis reproduction report (symnurbs.report, symnurbs thesis --report).
+
+Expected verdicts are computed here, independently of symnurbs: exact values
+from the definitions (Fractions) or from the naive 50-digit mpmath reference
+tests/reference.py, classified by the rules of the issue.  Nothing of what the
+report prints is copied into the expectations."""
+
+import json
+import os
+import re
+import sys
+from fractions import Fraction as F
+from pathlib import Path
+
+import pytest
+from mpmath import mp, mpf
+
+from symnurbs import cli
+from symnurbs.basis import U as u
+from symnurbs.formula import parse
+from symnurbs.report import COMMAND, Report, thesis_report
+from symnurbs.verify import load_transcription
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import reference as ref  # noqa: E402
+
+POINTS = [[F(1), F(2)], [F(3), F(2)], [F(5), F(7, 2)], [F(4), F(5)], [F(7), F(5)],
+          [F(19, 2), F(7, 2)], [F(11), F(4)], [F(13), F(3)], [F(12), F(2)]]
+N, P = 8, 3
+KNOTS = [F(0)] * 4 + [F(k, 6) for k in range(1, 6)] + [F(1)] * 4
+ORDER = ["exact", "correctly rounded", "last-digit slip", "wrong", "undefined"]
+
+
+@pytest.fixture(scope="module")
+def report():
+    return thesis_report()
+
+
+@pytest.fixture(scope="module")
+def items():
+    return {item["id"]: item for item in load_transcription()["items"]}
+
+
+@pytest.fixture(scope="module")
+def curves():
+    return {m: ref.reference_curve(POINTS, P, m, "uniform") for m in ("uniform", "chord", "centripetal")}
+
+
+# -- an independent classifier ---------------------------------------------------------
+
+
+def decimals(printed: str, context) -> int:
+    shown = printed.split(".")[1] if "." in printed else ""
+    return max(len(shown), context or 0)
+
+
+def classify(printed: str, exact, k: int) -> str:
+    """The rules of the issue, on an exact Fraction or a 50-digit mpf."""
+    p = F(printed)
+    step, half = F(1, 10**k), F(1, 2 * 10**k)
+    if isinstance(exact, F):
+        d = abs(exact - p)
+        return "exact" if d == 0 else "correctly rounded" if d <= half else "last-digit slip" if d <= step else "wrong"
+    with mp.workdps(60):
+        d = abs(exact - mpf(p.numerator) / p.denominator)
+        margin = mpf(10) ** -35
+        # an irrational value never sits on a boundary; make sure 50 digits decide
+        assert abs(d - mpf(half.numerator) / half.denominator) > margin
+        assert abs(d - mpf(step.numerator) / step.denominator) > margin
+        if d <= mpf(half.numerator) / half.denominator:
+            return "correctly rounded"
+        return "last-digit slip" if d <= mpf(step.numerator) / step.denominator else "wrong"
+
+
+def as_exact(value):
+    """mpf results that are exactly 0 or 1 (structural zeros, rows of the identity)."""
+    if isinstance(value, F):
+        return value
+    return F(int(value)) if value in (0, 1) else value
+
+
+def reference_number(item_id, curves):
+    """The exact value of a numeric item, from the definitions or the reference."""
+    m = re.fullmatch(r"data\.Q\[(\d)\]\.([xy])", item_id)
+    if m:
+        return POINTS[int(m[1])]["xy".index(m[2])]
+    m = re.fullmatch(r"H\[(\w+)\]\[(\d)\]", item_id)
+    if m:
+        return F(int(m[2]), N) if m[1] == "uniform" else as_exact(curves[m[1]]["parameters"][int(m[2])])
+    m = re.fullmatch(r"U\[(\d+)\]", item_id)
+    if m:
+        return KNOTS[int(m[1])]
+    m = re.fullmatch(r"T\.([xy])", item_id)
+    if m:
+        d = "xy".index(m[1])
+        return sum(q[d] for q in POINTS) / len(POINTS)
+    m = re.fullmatch(r"w\[(\d)\]", item_id)
+    if m:
+        return curves["uniform"]["weights"][int(m[1])]
+    m = re.fullmatch(r"matrix\[(\w+)\]\[(\d)\]\[(\d)\]", item_id)
+    if m:
+        c = curves[m[1]]
+        with mp.workdps(60):
+            return as_exact(ref.rational_basis_function(int(m[3]), P, c["knots"], c["weights"], c["parameters"][int(m[2])]))
+    m = re.fullmatch(r"P\[(\w+)\]\[(\d)\]\.([xy])", item_id)
+    if m:
+        i, d = int(m[2]), "xy".index(m[3])
+        return POINTS[i][d] if i in (0, N) else curves[m[1]]["control_points"][i][d]
+    return None
+
+
+# -- the report as a whole -------------------------------------------------------------
+
+
+def test_every_transcribed_item_appears_once_as_printed(report, items):
+    assert [i.id for i in report.items] == list(items)
+    for item in report.items:
+        assert item.printed == items[item.id]["printed"]  # never "fixed"
+        assert item.place == items[item.id]["place"]
+        assert item.verdict in ORDER
+
+
+def test_totals_are_counted_from_the_items(report):
+    counted = {v: 0 for v in ORDER}
+    for item in report.items:
+        counted[item.verdict] += 1
+    assert report.totals() == counted
+    assert sum(report.totals().values()) == len(report.items)
+    inside = {v: 0 for v in ORDER}
+    for item in report.items:
+        for c in item.coefficients:
+            inside[c["verdict"]] += 1
+    assert report.coefficient_totals() == inside
+    # a report of fewer items has its own totals: nothing is typed in
+    first = Report(report.source, report.items[:40])
+    assert first.totals() == {v: sum(1 for i in report.items[:40] if i.verdict == v) for v in ORDER}
+    assert sum(first.totals().values()) == 40
+
+
+def test_errata_are_exactly_the_incorrect_items(report):
+    assert report.errata() == tuple(i for i in report.items if i.verdict in ORDER[2:])
+    for item in report.errata():
+        assert item.correction or item.verdict == "undefined"
+
+
+# -- numbers -----------------------------------------------------------------------------
+
+
+def test_every_printed_number_has_the_verdict_of_its_exact_value(report, items, curves):
+    checked, mismatches = 0, []
+    for item in report.items:
+        exact = reference_number(item.id, curves)
+        if exact is None:
+            continue
+        expected = classify(item.printed, exact, decimals(item.printed, items[item.id].get("decimals")))
+        checked += 1
+        if item.verdict != expected:
+            mismatches.append((item.id, item.printed, item.verdict, expected))
+    assert checked == 18 + 27 + 13 + 2 + 9 + 243 + 54
+    assert mismatches == []
+
+
+def test_known_misprinted_numbers_are_in_the_errata(report, items, curves):
+    errata = {i.id for i in report.errata()}
+    for item_id in ["w[5]", "w[8]", "matrix[uniform][2][4]", "matrix[uniform][7][5]", "matrix[centripetal][7][8]",
+                    "matrix[chord][4][6]", "P[uniform][1].y"]:
+        exact = reference_number(item_id, curves)
+        printed = items[item_id]["printed"]
+        expected = classify(printed, exact, decimals(printed, items[item_id].get("decimals")))
+        assert expected in ("last-digit slip", "wrong")
+        assert item_id in errata
+
+
+def test_a_shifted_decimal_point_is_named(report, items, curves):
+    for item_id in ["matrix[uniform][2][4]", "matrix[uniform][7][5]", "matrix[centripetal][7][8]"]:
+        exact, printed = reference_number(item_id, curves), items[item_id]["printed"]
+        # the printed digits, one place further right, round the exact value correctly
+        assert classify(str(F(printed) / 10), exact, 4) in ("exact", "correctly rounded")
+        assert any("decimal point shifted" in n for n in report.item(item_id).notes)
+    assert not any("decimal point shifted" in n for n in report.item("matrix[chord][4][6]").notes)
+
+
+def test_w8_is_explained_by_the_rounded_centroid_and_w5_is_not(report, items):
+    t = (F(items["T.x"]["printed"]), F(items["T.y"]["printed"]))
+    with mp.workdps(60):
+        def weight(i):
+            x, y = POINTS[i]
+            return mp.sqrt(mp.sqrt((mpf(x.numerator) / x.denominator - mpf(t[0].numerator) / t[0].denominator) ** 2
+                                   + (mpf(y.numerator) / y.denominator - mpf(t[1].numerator) / t[1].denominator) ** 2))
+        w8, w5 = weight(8), weight(5)
+    assert classify(items["w[8]"]["printed"], w8, 2) in ("exact", "correctly rounded")
+    assert classify(items["w[5]"]["printed"], w5, 2) not in ("exact", "correctly rounded")
+    assert any(n.startswith("the printed value is reproduced") for n in report.item("w[8]").notes)
+    assert not any(n.startswith("the printed value is reproduced") for n in report.item("w[5]").notes)
+
+
+# -- basis functions ---------------------------------------------------------------------
+
+
+def _samples(a: F, b: F):
+    """Four rational points inside each nonempty knot span of [a, b]."""
+    knots = sorted(set(KNOTS))
+    out = []
+    for lo, hi in zip(knots, knots[1:]):
+        if a <= lo and hi <= b:
+            out += [lo + (hi - lo) * F(k, 5) for k in range(1, 5)]
+    return out
+
+
+def _printed_at(printed: str, x: F) -> F:
+    value = parse(printed).expr.subs(u, x)
+    return F(int(value.p), int(value.q))
+
+
+def test_every_basis_piece_has_the_verdict_of_exact_cox_de_boor(report, items):
+    mismatches = []
+    for item_id, item in items.items():
+        m = re.fullmatch(r"N\[(\d+),(\d)\]@\[([\d/]+),([\d/]+)\]", item_id)
+        if not m:
+            continue
+        i, k, a, b = int(m[1]), int(m[2]), F(m[3]), F(m[4])
+        equal = all(_printed_at(item["printed"], x) == ref.basis_function(i, k, KNOTS, x) for x in _samples(a, b))
+        expected = "exact" if equal else "wrong"
+        if report.item(item_id).verdict != expected:
+            mismatches.append((item_id, report.item(item_id).verdict, expected))
+    assert mismatches == []
+    assert {"N[4,2]@[1/3,1/2]", "N[5,2]@[1/3,1/2]", "N[7,1]@[0,2/3]"} <= {i.id for i in report.errata()}
+
+
+def test_misplaced_pieces_name_the_piece_they_are(report, items):
+    """N_{7,1}'s printed pieces are shifted one span, and N_{5,2} on <1/3,1/2)
+    repeats N_{4,2} on <1/2,2/3): the report names the exact piece each one is."""
+    cases = {"N[7,1]@[0,2/3]": (7, 1, F(2, 3), F(5, 6)), "N[7,1]@[2/3,5/6]": (7, 1, F(5, 6), F(1)),
+             "N[5,2]@[1/3,1/2]": (4, 2, F(1, 2), F(2, 3))}
+    for item_id, (i, k, a, b) in cases.items():
+        printed = items[item_id]["printed"]
+        assert all(_printed_at(printed, x) == ref.basis_function(i, k, KNOTS, x) for x in _samples(a, b))
+        twin = f"N[{i},{k}]@[{a},{b}]"
+        assert any(twin in n for n in report.item(item_id).notes), report.item(item_id).notes
+
+
+# -- formulas with printed decimals -------------------------------------------------------
+
+_TERM = re.compile(r"([+-]?[\d.]+)(?:\*u(?:\^(\d))?)?")
+
+
+def _expanded(text: str) -> dict[int, str]:
+    """{power: printed coefficient} of an expanded polynomial such as -4126.69*u^3+...+2.53."""
+    out = {}
+    for m in _TERM.finditer(text):
+        power = 0 if "*u" not in m[0] else int(m[2] or 1)
+        out[power] = m[1].lstrip("+")
+    return out
+
+
+def _span_index(item_id: str) -> int:
+    return int(F(re.search(r"@\[([\d/]+),", item_id)[1]) * 6)
+
+
+def _label(part: str, power: int) -> str:
+    return f"{part} {'1' if power == 0 else 'u' if power == 1 else f'u^{power}'}"
+
+
+def test_coordinate_functions_coefficient_by_coefficient(report, items, curves):
+    coords = curves["uniform"]["coordinates"]
+    checked = 0
+    for item_id, item in items.items():
+        m = re.fullmatch(r"([xy])\(u\)@.*", item_id)
+        if not m:
+            continue
+        d = "xy".index(m[1])
+        piece = coords[_span_index(item_id)]
+        numerator, denominator = item["printed"][1:-1].split(")/(")
+        expected = {}
+        for part, text, exact in (("numerator", numerator, piece["numerators"][d]),
+                                  ("denominator", denominator, piece["denominator"])):
+            for power, printed in _expanded(text).items():
+                expected[_label(part, power)] = classify(printed, exact[power], decimals(printed, 2))
+        got = {c["where"]: c["verdict"] for c in report.item(item_id).coefficients}
+        assert got == expected, item_id
+        assert report.item(item_id).verdict == max(expected.values(), key=ORDER.index)
+        checked += 1
+    assert checked == 12
+    u2 = next(c for c in report.item("y(u)@[1/3,1/2]").coefficients if c["where"] == "numerator u^2")
+    assert u2["verdict"] == "wrong"
+
+
+def test_rational_basis_denominators_coefficient_by_coefficient(report, items, curves):
+    coords = curves["uniform"]["coordinates"]
+    for item_id, item in items.items():
+        if not item_id.startswith("R[") or item["printed"] == "0":
+            continue
+        denominator = item["printed"].rsplit(")/(", 1)[1][:-1]
+        exact = coords[_span_index(item_id)]["denominator"]
+        got = {c["where"]: c["verdict"] for c in report.item(item_id).coefficients}
+        for power, printed in _expanded(denominator).items():
+            assert got[_label("denominator", power)] == classify(printed, exact[power], decimals(printed, 2)), item_id
+
+
+def test_a_printed_weight_factor_and_its_rounded_weight(report, items, curves):
+    """R_{2,3} on <1/3,1/2) is w_2·N_{2,3}/Σ w_j N_j with N_{2,3} = -(9/2)(2u-1)^3
+    (3.3), so the printed -(13,59/2)(2u-1)^3 means 13,59 for 9·w_2; and 9 times
+    the printed w_2 = 1,51 is 13,59 exactly."""
+    w2 = curves["uniform"]["weights"][2]
+    with mp.workdps(60):
+        expected = classify("13.59", 9 * w2, 2)
+    factor = report.item("R[2,3]@[1/3,1/2]").coefficients[0]
+    assert factor["where"].startswith("numerator: the factor 13.59") and factor["verdict"] == expected
+    assert 9 * F(items["w[2]"]["printed"]) == F("13.59")
+    assert any(e.startswith("reproduced (exactly) with the weights as printed") for e in factor["explanations"])
+
+
+# -- index ranges, the undefined error ----------------------------------------------------
+
+
+def _count(bounds, env):
+    def value(text):
+        return sum((1 if s != "-" else -1) * (int(t) if t.isdigit() else env[t])
+                   for s, t in re.findall(r"([+-]?)(\d+|[nmp])", text.replace(" ", "")))
+    lo, hi = bounds
+    return value(hi) - value(lo) + 1
+
+
+def test_index_ranges_against_the_reference(report, items):
+    knots = ref.knot_vector(POINTS, P, "uniform")
+    centroids, distances = ref._centroid_distances(ref._points(POINTS), P)
+    env = {"n": N, "p": P, "m": len(knots) - 1}
+    uses = {  # how many indices the construction uses
+        "range[Def.6].U": {"u_i": len(knots)},
+        "range[Def.9].l": {"l_i": len(distances)},
+        "range[Def.9].T": {"T_i": len(centroids) - 2},
+        "range[Def.10].h": {"h_i": len(ref.parameters(POINTS, "uniform"))},
+        "range[Def.13].w": {"w_i": len(ref.weights(POINTS))},
+        "range[Def.7].u": {"zeros": P + 1, "interior": len(knots) - 2 * (P + 1), "ones": P + 1},
+    }
+    for item_id, counts in uses.items():
+        bounds = items[item_id]["bounds"]
+        right = all(_count(bounds[name], env) == count for name, count in counts.items())
+        assert report.item(item_id).verdict == ("exact" if right else "wrong"), item_id
+    assert report.item("range[Def.6].U").verdict == "wrong"
+    assert report.item("range[Def.9].l").verdict == "wrong"
+    assert "i = 1..n-p+1" in report.item("range[Def.9].l").correction
+    assert "i = 0..m" in report.item("range[Def.6].U").correction
+
+
+def test_chapter_4_error_is_undefined(report):
+    item = report.item("error[chapter4]")
+    assert item.verdict == "undefined" and item in report.errata()
+    assert report.totals()["undefined"] == 1
+
+
+# -- output ----------------------------------------------------------------------------
+
+
+def test_json_report_from_the_command_line(capsys, report):
+    assert cli.main(["thesis", "--report", "--format", "json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert len(data["items"]) == len(report.items)
+    for entry in data["items"]:
+        assert {"id", "place", "quantity", "printed", "computed", "verdict"} <= set(entry)
+    counted = {v: sum(1 for e in data["items"] if e["verdict"] == v) for v in ORDER}
+    assert data["totals"] == counted
+    assert data["errata"] == [i.id for i in report.errata()]
+
+
+def test_markdown_report_lists_every_erratum(capsys, report):
+    assert cli.main(["thesis", "--report"]) == 0
+    text = capsys.readouterr().out
+    assert text.startswith("# The thesis reproduced")
+    assert COMMAND in text
+    errata = text.split("## Errata", 1)[1].split("## All items", 1)[0]
+    for item in report.errata():
+        assert f"`{item.id}`" in errata
+
+
+def test_the_committed_errata_are_current(report):
+    committed = Path(__file__).resolve().parent.parent / "docs" / "errata.md"
+    assert committed.read_text(encoding="utf-8") == report.to_markdown(), f"regenerate with: {COMMAND}"
