@@ -160,12 +160,8 @@ def _item(raw: dict) -> Item:
     if raw["kind"] == "index_range":
         verdict, computed, correction, notes = _RANGE_CHECKS[raw["id"]](raw["bounds"], _environment())
         return Item(**base, verdict=verdict, computed=computed, correction=correction, notes=tuple(notes))
-    result = check(_verify_id(raw["id"]), raw["printed"], decimals=raw.get("decimals"))
+    result = check(raw["id"], raw["printed"], decimals=raw.get("decimals"))
     return _from_check(base, result)
-
-
-def _verify_id(item_id: str) -> str:
-    return item_id
 
 
 def _from_check(base: dict, result: Check) -> Item:

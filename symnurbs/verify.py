@@ -70,7 +70,7 @@ from .compare import compare
 from .curve import Curve, interpolate
 from .errors import CertificationError, FormulaSyntaxError, QuantityError, SymnurbsError
 from .formula import Formula, Neg, Node, Number, Power, Product, Sum, Var, parse
-from .numbers import Real, enclose_expr, precisions, to_fraction, to_sympy
+from .numbers import Real, enclose_expr, to_fraction, to_sympy
 from .parametrization import PARAMETRIZATIONS
 from .points import as_points
 from .weights import centroid
@@ -363,10 +363,6 @@ def _difference(a: Real, b) -> Real:
     return _combination([(1, a), (-1, _as_real(b))])
 
 
-def _fraction(x: sympy.Expr) -> Fraction:
-    return Fraction(int(x.p), int(x.q))
-
-
 def _round_fraction(x: Fraction, k: int) -> Fraction:
     return Fraction(round(x * 10**k), 10**k)  # half to even, exactly
 
@@ -497,7 +493,7 @@ class Quantity:
         """The value: exact where rational, else a certified decimal (15 decimals);
         for a function its exact form on each span."""
         if self.value is not None:
-            return _decimal_text(self.value, 15)
+            return str(self.value.fraction) if self.value.fraction is not None else round_decimals(self.value, 15)
         return _correct_form(self.pieces)
 
     def exact_text(self) -> str | None:
@@ -1569,7 +1565,10 @@ def _corrected_text(formula: Formula, coefficients: Sequence[Coefficient]) -> st
             continue
         start = number.position - 1
         end = start + _source_length(formula.text, start, number)
-        out += [formula.text[last:start], fixes[number.position]]
+        fix = fixes[number.position]
+        if "{,}" in formula.text[start:end]:  # keep LaTeX's decimal comma
+            fix = fix.replace(",", "{,}")
+        out += [formula.text[last:start], fix]
         last = end
     out.append(formula.text[last:])
     return "".join(out)
