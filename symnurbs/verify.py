@@ -35,7 +35,9 @@ rounded`` (|exact - printed| <= 1/2·10^-k), a ``last-digit slip`` (within
 10^-k, e.g. truncated) or ``wrong``, decided from exact values or rigorous
 interval enclosures, never from floats.  ``decimals`` gives the precision of the
 context when trailing zeros were dropped (the thesis prints 1,3 for 1.30): a
-number is then read with max(its own decimals, decimals).  A formula without
+number is then read with max(its own decimals, decimals).  A claimed number
+that is an expression rather than one printed number (``1/6``,
+``sqrt(2)*7801^(1/4)/6``) is ``exact`` or ``wrong``.  A formula without
 printed decimals is ``exact`` (equal to the exact one) or ``wrong``, with the
 spans and coefficients where it differs and the correct form.  A formula with
 printed decimals (the R_{i,3} of section 3.4, x(u) of (20)) is compared
