@@ -166,6 +166,26 @@ class Curve:
                 return s
         return len(spans) - 1
 
+    def exact_control_points(self) -> tuple[tuple[sympy.Expr, ...], ...]:
+        """The control points as exact SymPy expressions on any path.
+
+        On rational H and U this is ``control_points``' exact values.  Otherwise
+        the same banded construction runs on SymPy's radical expressions: exact,
+        but the expressions grow quickly with the number of points and are slow to
+        simplify -- the certified decimals of ``control_points`` are the fast way.
+        """
+        if self.is_exact:
+            return tuple(tuple(c.exact for c in p) for p in self.control_points)
+        data = self._data
+        construction = construct(
+            self.parameters, self.knots, list(self.weights), data.points, self.degree, data.rows, data.spans
+        )
+        n = len(self.points) - 1
+        return tuple(
+            self.points[i] if i in (0, n) else tuple(x / self.weights[i] for x in construction.homogeneous[i])
+            for i in range(n + 1)
+        )
+
     def __repr__(self) -> str:
         kind = "exact" if self.is_exact else "certified"
         return (

@@ -134,3 +134,13 @@ def test_unit_weights_agree_with_geomdl(centripetal):
     assert [float(u.evalf(30)) for u in ours.knots] == pytest.approx(theirs.knotvector, rel=1e-13, abs=1e-13)
     for p, q in zip(ours.control_points, theirs.ctrlpts):
         assert [float(c) for c in p] == pytest.approx(q, rel=1e-10, abs=1e-10)
+
+
+def test_exact_closed_form_on_an_irrational_path():
+    points = [(0, 0), (1, 2), (3, 2), (4, 0)]
+    curve = symnurbs.interpolate(points, 2, "chord", "average")
+    assert not curve.is_exact
+    exact = curve.exact_control_points()
+    for p, q in zip(exact, curve.control_points):
+        for e, c in zip(p, q):
+            assert abs(Fraction(str(sympy.N(e, 40))) - Fraction(c.decimal(35))) < Fraction(1, 10**33) * (1 + abs(Fraction(c.decimal(35))))
