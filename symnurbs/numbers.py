@@ -24,6 +24,7 @@ __all__ = [
     "to_sympy",
     "round_significant",
     "format_decimal",
+    "round_places",
     "certified_decimal",
     "enclose_expr",
     "Real",
@@ -131,6 +132,29 @@ def format_decimal(rounded: tuple[int, int, int], digits: int) -> str:
 def decimal_of_fraction(x: Fraction, digits: int) -> str:
     """The correctly rounded decimal of an exact rational."""
     return format_decimal(round_significant(x, digits), digits)
+
+
+def round_places(x: Fraction, places: int) -> str:
+    """``x`` correctly rounded to ``places`` digits after the decimal point (to
+    nearest, ties to even), as a positional decimal keeping trailing zeros; a
+    value that rounds to zero is ``"0"`` followed by its places, without sign.
+
+    This is how the thesis prints its numbers ("0,125", "2,53"), so a printed
+    value can be compared with the same rounding of the computed one.
+
+    >>> round_places(Fraction(1, 8), 2), round_places(Fraction(-7, 3), 3), round_places(Fraction(-1, 1000), 2)
+    ('0.12', '-2.333', '0.00')
+    >>> round_places(Fraction(5, 2), 0)
+    '2'
+    """
+    if places < 0:
+        raise ValueError(f"places must be at least 0, got {places}")
+    scaled = round(x * 10**places)  # Fraction.__round__ is exact, half-even
+    sign = "-" if scaled < 0 else ""
+    text = str(abs(scaled)).rjust(places + 1, "0")
+    if places == 0:
+        return sign + text
+    return f"{sign}{text[:-places]}.{text[-places:]}"
 
 
 def certified_decimal(interval: Interval, digits: int) -> str | None:
@@ -312,6 +336,31 @@ class Real:
         raise CertificationError(
             f"could not certify {digits} significant digits within {MAX_PRECISION} bits: "
             "the value cannot be separated from zero or from a rounding tie"
+        )
+
+    def decimal_places(self, places: int) -> str:
+        """Correctly rounded to ``places`` digits after the decimal point, every
+        digit proven (see :func:`round_places`): the endpoints of an enclosure
+        round alike, and rounding is monotone, so every point between does too.
+
+        >>> Real.from_expr(sympy.sqrt(2)).decimal_places(3), Real.rational(Fraction(1, 8)).decimal_places(2)
+        ('1.414', '0.12')
+        """
+        if self._rational is not None:
+            return round_places(self._rational, places)
+        if self._zero:
+            return round_places(Fraction(0), places)
+        for prec in precisions(places + 20):
+            try:
+                interval = self._enclose(prec)
+            except PrecisionTooLow:
+                continue
+            lo, hi = round_places(interval.lo, places), round_places(interval.hi, places)
+            if lo == hi:
+                return lo
+        raise CertificationError(
+            f"could not certify {places} decimal places within {MAX_PRECISION} bits: "
+            "the value cannot be separated from a rounding tie"
         )
 
     def __float__(self) -> float:
