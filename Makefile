@@ -1,11 +1,12 @@
-# symnurbs: `make thesis` runs the main job, `make test` the whole test suite.
+# symnurbs: `make thesis` runs the main job, `make test` the whole test suite,
+# `make notebooks` opens the teaching notebooks in JupyterLab.
 # Both create a local virtual environment in .venv and install the project into it.
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 EXTRAS ?= test
 
-.PHONY: thesis test venv clean
+.PHONY: thesis test venv notebooks clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -20,5 +21,12 @@ thesis: venv
 test: venv
 	$(BIN)/python -m pytest
 
+# The notebooks are kept as jupytext scripts (notebooks/NN-name.py); the paired
+# .ipynb files are made here, are not tracked, and JupyterLab saves edits to both.
+notebooks: EXTRAS = notebooks
+notebooks: venv
+	$(BIN)/jupytext --sync notebooks/[0-9][0-9]-*.py
+	$(BIN)/jupyter lab notebooks/
+
 clean:
-	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis
+	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis notebooks/*.ipynb notebooks/.ipynb_checkpoints

@@ -1,0 +1,268 @@
+# ---
+# jupyter:
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # 2 · Forming tools: parameters, knots and weights
+#
+# Chapter 2 of the thesis, *Tvarovací nástroje* (forming tools): the methods that
+# choose the **parameter vector** $H$ (*vektor parametrizace*, Def. 10–12), the
+# **knot vector** $U$ (*uzlový vektor*, Def. 7–9) and the **weights** of the control
+# points (*váhy řídicích bodů*, Def. 13). Each method is computed here, exactly, on a
+# small example, next to its formula.
+#
+# Notation as in the thesis: data points $\mathbf{Q}_0, \dots, \mathbf{Q}_n$, degree
+# $p$, knots $u_0, \dots, u_m$ with $m = n + p + 1$, and $|\mathbf{AB}|$ the distance
+# of two points.
+
+# %%
+import matplotlib.pyplot as plt
+import sympy
+from IPython.display import Markdown, Math, display
+
+import symnurbs
+from symnurbs import Real
+from symnurbs.knots import centroids, knot_vector
+from symnurbs.parametrization import parameter_vector
+from symnurbs.weights import centroid
+
+sympy.init_printing(use_latex="mathjax")  # formulas render as LaTeX in the notebook
+
+
+def table(header, rows):
+    """A Markdown table (display only)."""
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    return Markdown("\n".join(lines + ["| " + " | ".join(map(str, row)) + " |" for row in rows]))
+
+
+def show(name, values):
+    """A vector as an exact formula and, if irrational, as correctly rounded decimals."""
+    display(Math(name + " = " + sympy.latex(tuple(values))))
+    if not all(v.is_Rational for v in values):
+        display(Math(r"\approx (" + ";\\ ".join(Real.from_expr(v).decimal_places(6) for v in values) + ")"))
+
+
+# %% [markdown]
+# ## The example
+#
+# Five points, chosen so that the sides of the data polygon have the lengths 5, 5,
+# 13 and 8: chord-length parameters come out rational, centripetal ones do not.
+# Degree $p = 2$, so $n = 4$ and $m = 7$.
+
+# %%
+Q = [(0, 0), (3, 4), (3, 9), (15, 14), (15, 22)]
+p = 2
+n, m = len(Q) - 1, len(Q) + p
+
+# %% [markdown]
+# ## 2.2 Parameter vector (*vektor parametrizace*)
+#
+# ### Definition 10 — uniform (*uniformní*)
+#
+# The parameter values are evenly spaced, whatever the data:
+#
+# $$h_i = \frac{i}{n}, \quad i = 0, \dots, n. \tag{10}$$
+
+# %%
+H_uniform = parameter_vector(Q, "uniform")
+show("H_u", H_uniform)
+
+# %% [markdown]
+# ### Definition 11 — chord length (*tětivový*)
+#
+# The parameter values follow the lengths of the sides of the data polygon, an
+# approximation of the arc length:
+#
+# $$h_0 = 0, \qquad h_i = \frac{\sum_{j=1}^{i} |\mathbf{Q}_{j-1}\mathbf{Q}_j|}{\sum_{j=1}^{n} |\mathbf{Q}_{j-1}\mathbf{Q}_j|},
+#   \quad i = 1, \dots, n. \tag{11}$$
+#
+# With sides 5, 5, 13, 8 (total 31):
+
+# %%
+H_chord = parameter_vector(Q, "chord")
+show("H_t", H_chord)
+
+# %% [markdown]
+# ### Definition 12 — centripetal (*dostředivý*)
+#
+# The square roots of the side lengths, which damp the overshoots at sharp corners of
+# the data polygon:
+#
+# $$h_0 = 0, \qquad h_i = \frac{\sum_{j=1}^{i} \sqrt{|\mathbf{Q}_{j-1}\mathbf{Q}_j|}}{\sum_{j=1}^{n} \sqrt{|\mathbf{Q}_{j-1}\mathbf{Q}_j|}},
+#   \quad i = 1, \dots, n. \tag{12}$$
+#
+# Now the values are irrational; the library keeps them exactly, as sums of roots.
+
+# %%
+H_centripetal = parameter_vector(Q, "centripetal")
+show("H_d", H_centripetal)
+
+# %% [markdown]
+# The three side by side:
+
+# %%
+parameters = {"uniform": H_uniform, "chord": H_chord, "centripetal": H_centripetal}
+table(
+    ["$i$"] + [f"{name} $h_i$" for name in parameters],
+    [[i] + [Real.from_expr(H[i]).decimal_places(4) for H in parameters.values()] for i in range(n + 1)],
+)
+
+# %% [markdown]
+# ## 2.1 Knot vector (*uzlový vektor*)
+#
+# All three methods give a clamped vector: $u_0 = \dots = u_p = 0$ and
+# $u_{m-p} = \dots = u_m = 1$. They differ in the $n - p$ interior knots.
+#
+# ### Definition 7 — uniform (*uniformní*)
+#
+# $$u_i = \frac{i - p}{m - 2p}, \quad i = p + 1, \dots, m - p - 1. \tag{6}$$
+
+# %%
+show("U", knot_vector(Q, p, "uniform"))
+
+# %% [markdown]
+# ### Definition 8 — averaging (*průměrový*)
+#
+# Each interior knot is the mean of $p$ consecutive parameter values, so this vector
+# depends on the parametrization:
+#
+# $$u_i = \frac{1}{p} \sum_{j=i-p}^{i-1} h_j, \quad i = p + 1, \dots, m - p - 1. \tag{7}$$
+
+# %%
+for name, H in parameters.items():
+    show(rf"U_{{\text{{average}}}}(H_{{\text{{{name}}}}})", knot_vector(Q, p, "average", parameters=H))
+
+# %% [markdown]
+# ### Definition 9 — centroid (*těžišťový*)
+#
+# The knots follow the distances between the centroids $\mathbf{T}_i$ (*těžiště*) of
+# $p + 2$ consecutive data points; the parameter vector plays no part:
+#
+# $$\mathbf{T}_0 = \mathbf{Q}_0, \qquad \mathbf{T}_i = \frac{1}{p+2} \sum_{j=i-1}^{i+p} \mathbf{Q}_j, \quad i = 1, \dots, n-p,
+#   \qquad \mathbf{T}_{n-p+1} = \mathbf{Q}_n, \tag{8}$$
+#
+# $$u_i = \frac{1}{L} \sum_{j=1}^{i-p} l_j, \quad i = p + 1, \dots, m - p - 1, \tag{9}$$
+#
+# with $l_j = |\mathbf{T}_{j-1}\mathbf{T}_j|$ and $L$ the sum of all these distances.
+
+# %%
+T = centroids(Q, p)
+table(["$i$", "$\\mathbf{T}_i$"], [(i, f"[{t[0]}; {t[1]}]") for i, t in enumerate(T)])
+
+# %%
+show("U_{\\text{centroid}}", knot_vector(Q, p, "centroid"))
+
+# %% [markdown]
+# Equation (8) defines $n - p + 2 = 4$ centroids, hence $n - p + 1 = 3$ distances
+# $l_1, l_2, l_3$, and $L$ is their sum; the thesis declares only
+# $l_1, \dots, l_{n-p}$. The library uses all of them: that is the only reading under
+# which $u_{m-p} = 1$. The transcription of the thesis
+# (`symnurbs/data/thesis_printed.json`) records the point:
+
+# %%
+import json
+from importlib import resources
+
+printed = {
+    item["id"]: item
+    for item in json.loads(resources.files("symnurbs").joinpath("data/thesis_printed.json").read_text())["items"]
+}
+printed["range[Def.9].l"]["note"]
+
+# %% [markdown]
+# ### When the knots do not fit the parameters
+#
+# Centroid knots ignore $H$, so on unevenly spaced data the **Schoenberg–Whitney
+# condition** $u_i < h_i < u_{i+p+1}$ can fail, and the system (5) has no solution.
+# The library says so, naming the offending values:
+
+# %%
+uneven = [(0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (50, 1), (51, 1)]
+try:
+    symnurbs.interpolate(uneven, degree=2, parametrization="uniform", knots="centroid")
+except symnurbs.SymnurbsError as error:
+    print(type(error).__name__ + ":", error)
+
+# %% [markdown]
+# ## 2.3 Weights of the control points (*váhy řídicích bodů*)
+#
+# ### Definition 13 — centroid weights (*těžišťové váhy*)
+#
+# With $\mathbf{T}$ the centroid of the whole data polygon,
+#
+# $$\mathbf{T} = \frac{1}{n+1} \sum_{i=0}^{n} \mathbf{Q}_i, \tag{13}$$
+#
+# $$w_i = \sqrt{|\mathbf{Q}_i \mathbf{T}|}, \quad i = 0, \dots, n. \tag{14}$$
+#
+# Each weight is a fourth root of a rational number: the points far from the centroid
+# weigh more.
+
+# %%
+T_all = centroid(Q)
+display(Math(rf"\mathbf{{T}} = [{sympy.latex(sympy.Rational(T_all[0]))};\ {sympy.latex(sympy.Rational(T_all[1]))}]"))
+
+# %%
+curve = symnurbs.interpolate(Q, degree=p, weights="centroid")
+show("W", curve.weights)
+
+# %% [markdown]
+# ### Other weights
+#
+# Equal weights give a B-spline curve (Remark 1 of the thesis); the library calls them
+# `"unit"`. Any positive numbers can also be given, one per point; notebook 5 moves
+# them one at a time to show what a weight does.
+
+# %%
+for weights in ("unit", [1, 2, 3, 2, 1]):
+    print(weights, "->", symnurbs.interpolate(Q, degree=p, weights=weights).weights)
+
+# %% [markdown]
+# ## Where the values fall
+#
+# Each row marks on $\langle 0, 1\rangle$ the parameter values (dots) or the interior
+# knots (bars) of one method, in the thesis's colours: uniform green, chord-length
+# blue, centripetal red; the knot vectors that ignore the parameters in black.
+
+# %%
+COLOURS = {"uniform": "green", "chord": "blue", "centripetal": "red"}
+rows = [(f"$H$ {name}", H, "o", COLOURS[name]) for name, H in parameters.items()]
+rows += [("$U$ uniform", knot_vector(Q, p, "uniform")[p + 1:-p - 1], "|", "black")]
+rows += [(f"$U$ average of $H$ {name}", knot_vector(Q, p, "average", parameters=H)[p + 1:-p - 1], "|", COLOURS[name])
+         for name, H in parameters.items()]
+rows += [("$U$ centroid", knot_vector(Q, p, "centroid")[p + 1:-p - 1], "|", "black")]
+fig, ax = plt.subplots(figsize=(8, 3.2))
+for y, (label, values, marker, colour) in enumerate(reversed(rows)):
+    ax.hlines(y, 0, 1, color="0.85")
+    ax.plot([float(v) for v in values], [y] * len(values), marker, color=colour, markersize=7 if marker == "o" else 12, markeredgewidth=2)
+ax.set_yticks(range(len(rows)), [label for label, *_ in reversed(rows)])
+ax.set_xlim(-0.02, 1.02)
+ax.set_xlabel("$u$")
+ax.set_title("Parameter values and interior knots of the example")
+plt.show()
+
+# %% [markdown]
+# ## Putting it together
+#
+# `symnurbs.interpolate(points, degree, parametrization=…, knots=…, weights=…)` takes
+# the name of each method (or explicit values). The curve keeps all three vectors; the
+# later notebooks use them on the thesis's data.
+
+# %%
+curve = symnurbs.interpolate(Q, degree=p, parametrization="centripetal", knots="average")
+curve, curve.is_exact
+
+# %% [markdown]
+# Irrational parameters make every derived number irrational. The library then gives
+# **certified decimals**, computed in interval arithmetic with every digit proven
+# (`is_exact` is `False`); the control points of this curve to 12 digits:
+
+# %%
+[[c.decimal(12) for c in P] for P in curve.control_points]
+
+# %% [markdown]
+# *Coming later:* with `symnurbs.latex`, the vectors above will render directly from
+# the library (`_repr_latex_`) rather than through `sympy.latex` in this notebook.
