@@ -32,7 +32,9 @@ from symnurbs.weights import centroid
 
 sympy.init_printing(use_latex="mathjax")  # formulas render as LaTeX in the notebook
 
-
+# %% jupyter={"source_hidden": true}
+# Display helpers (Markdown tables, points of the curves for matplotlib): they
+# compute nothing about NURBS; every number comes from symnurbs.
 def table(header, rows):
     """A Markdown table (display only)."""
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]

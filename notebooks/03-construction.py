@@ -20,9 +20,10 @@
 # to the same number of places* (`Real.decimal_places`, every digit proven):
 #
 # - ⚠ — the printed value is not the correct rounding of the true value;
-# - ◦ — it is, but only to the places printed: the thesis drops trailing zeros
-#   ($1{,}3$ for $1{,}30$, $0$ for $0{,}000$), and at the precision of its table (three
-#   places in the matrices, two elsewhere) the value would read differently;
+# - ◐ — it is the correct rounding to the places printed, but not to the precision
+#   of its table (three places in the matrices, two elsewhere): a $0$ printed where
+#   three places give $0{,}001$, or $1{,}5$ where two places give $1{,}49$. The thesis
+#   drops trailing zeros ($1{,}3$ for $1{,}30$), so a shorter value alone is no error;
 # - no mark — the printed value is the correct rounding at the table's precision.
 #
 # The computed column shows the value at the table's precision. Printed fractions are
@@ -54,7 +55,9 @@ printed = {
     for item in json.loads(resources.files("symnurbs").joinpath("data/thesis_printed.json").read_text())["items"]
 }
 
-
+# %% jupyter={"source_hidden": true}
+# Display helpers (Markdown tables, points of the curves for matplotlib): they
+# compute nothing about NURBS; every number comes from symnurbs.
 def compare(value, item_id, places):
     """(printed, computed, status) for one printed number from a table of `places`
     decimals; status is "agrees", "fewer places" or "differs" (see above)."""
@@ -77,7 +80,7 @@ def row(value, item_id, places):
 
 
 def flag(status):
-    return {"agrees": "", "fewer places": "◦", "differs": "⚠"}[status]
+    return {"agrees": "", "fewer places": "◐", "differs": "⚠"}[status]
 
 
 def simplest(expr):
@@ -170,8 +173,9 @@ curves
 
 # %%
 places = {"uniform": 3, "chord": 2, "centripetal": 2}
+symbols = {"uniform": "$H_u$", "chord": "$H_t$", "centripetal": "$H_d$"}
 table(
-    ["$i$"] + [f"{name} {column}" for name in curves for column in ("printed", "computed", "")],
+    ["$i$"] + [f"{symbols[name]} {column}" for name in curves for column in ("printed", "computed", "")],
     [
         [i] + [cell for name, c in curves.items() for cell in row(Real.from_expr(c.parameters[i]), f"H[{name}][{i}]", places[name])]
         for i in range(len(thesis.POINTS))
@@ -205,7 +209,7 @@ table(
 # %%
 N = symnurbs.basis_functions(U, 3, lower=True)
 
-
+# %% jupyter={"source_hidden": true}
 def computed_pieces(f):
     """The library's pieces of one basis function, equal neighbours merged."""
     pieces = merged((a, b, simplest(f.polynomial(s))) for s, (a, b) in enumerate(f.spans))
@@ -328,7 +332,7 @@ table(
 # %%
 R = curves["uniform"].rational_basis()
 
-
+# %% jupyter={"source_hidden": true}
 def rational_pieces(i):
     """Computed R_{i,3}: w_i * N_{i,3} over the common denominator, per span."""
     w = Real.from_expr(R[i].weight).decimal_places(2)
@@ -340,6 +344,7 @@ def rational_pieces(i):
     return "<br>".join(f"`{text}` on {span(a, b)}" for a, b, text in merged(shown))
 
 
+# %%
 table(
     ["function", "printed", "computed", "note"],
     [(f"$R_{{{i},3}}$", printed_pieces(f"R[{i},3]")[0], rational_pieces(i), printed_pieces(f"R[{i},3]")[1]) for i in range(9)],
@@ -367,7 +372,7 @@ plt.show()
 # parametrization: the computed matrix to three places; where the printed entry
 # differs, the cell shows **computed**, the mark and the printed value.
 
-# %%
+# %% jupyter={"source_hidden": true}
 def matrix_table(name):
     rows = []
     for i, entries in enumerate(curves[name].rational_matrix):
@@ -411,7 +416,7 @@ display(matrix_table("centripetal"), matrix_notes("centripetal"))
 #
 # ### Table 1 — the computed control points (*vypočtené řídicí body*)
 
-# %%
+# %% jupyter={"source_hidden": true}
 def point_cell(name, i):
     cells = []
     for a, c in zip("xy", curves[name].control_points[i]):
@@ -420,6 +425,7 @@ def point_cell(name, i):
     return "[" + "; ".join(cells) + "]"
 
 
+# %%
 table(
     ["", "uniform", "chord", "centripetal", "note"],
     [

@@ -29,7 +29,9 @@ printed = {
     for item in json.loads(resources.files("symnurbs").joinpath("data/thesis_printed.json").read_text())["items"]
 }
 
-
+# %% jupyter={"source_hidden": true}
+# Display helpers (Markdown tables, points of the curves for matplotlib): they
+# compute nothing about NURBS; every number comes from symnurbs.
 def table(header, rows):
     """A Markdown table (display only)."""
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
@@ -89,7 +91,7 @@ table(
 # chord-length one blue, the centripetal one red. The data polygon is dotted, each
 # control polygon dashed in the colour of its curve.
 
-# %%
+# %% jupyter={"source_hidden": true}
 COLOURS = {"uniform": "green", "chord": "blue", "centripetal": "red"}
 
 
