@@ -24,9 +24,11 @@ test: venv
 # The notebooks are kept as jupytext scripts (notebooks/NN-name.py); the paired
 # .ipynb files are made here, are not tracked, and JupyterLab saves edits to both.
 notebooks: EXTRAS = notebooks
+# JupyterLab refuses to run as root unless told; root is usual in a container.
+notebooks: LAB_FLAGS ?= $(if $(filter 0,$(shell id -u)),--allow-root)
 notebooks: venv
 	$(BIN)/jupytext --sync notebooks/[0-9][0-9]-*.py
-	$(BIN)/jupyter lab notebooks/
+	$(BIN)/jupyter lab $(LAB_FLAGS) notebooks/
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis notebooks/*.ipynb notebooks/.ipynb_checkpoints
