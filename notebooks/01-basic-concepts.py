@@ -46,6 +46,23 @@ def table(header, rows):
     return Markdown("\n".join(lines + ["| " + " | ".join(map(str, row)) + " |" for row in rows]))
 
 
+def cases(f):
+    """The pieces of a basis function as LaTeX cases, equal neighbours merged as
+    the thesis prints them (display only)."""
+    merged = []
+    for s, (a, b) in enumerate(f.spans):
+        piece = sympy.expand(f.polynomial(s))
+        if merged and merged[-1][2] == piece:
+            merged[-1][1] = b
+        else:
+            merged.append([a, b, piece])
+    if len(merged) == 1:
+        return sympy.latex(merged[0][2])
+    rows = [rf"{sympy.latex(e)}, & u \in \langle {sympy.latex(a)}, {sympy.latex(b)}" + (r"\rangle" if b == f.spans[-1][1] else ")")
+            for a, b, e in merged]
+    return r"\begin{cases}" + r" \\ ".join(rows) + r"\end{cases}"
+
+
 def sample(curve, count=60):
     """Points of C(u) for drawing, one array per knot span: the library's exact
     coefficients of the coordinate functions, evaluated in floating point."""
@@ -119,7 +136,7 @@ curve.spans
 N = symnurbs.basis_functions(U, p, lower=True)
 for k in range(p + 1):
     for f in N[k]:
-        display(Math(rf"N_{{{f.index},{k}}}(u) = " + sympy.latex(f.as_piecewise())))
+        display(Math(rf"N_{{{f.index},{k}}}(u) = " + cases(f)))
 
 # %% [markdown]
 # The basis functions of degree $p$ sum to one on every span (a *partition of
