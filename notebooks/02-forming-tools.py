@@ -161,8 +161,9 @@ show("U_{\\text{centroid}}", knot_vector(Q, p, "centroid"))
 # %% [markdown]
 # Equation (8) defines $n - p + 2 = 4$ centroids, hence $n - p + 1 = 3$ distances
 # $l_1, l_2, l_3$, and $L$ is their sum; the thesis declares only
-# $l_1, \dots, l_{n-p}$. The library uses all of them: that is the only reading under
-# which $u_{m-p} = 1$. The transcription of the thesis
+# $l_1, \dots, l_{n-p}$. The library uses all of them: with $L = l_1 + \dots + l_{n-p}$
+# the last interior knot $u_{m-p-1}$ would equal 1, a knot of multiplicity $p + 2$.
+# The transcription of the thesis
 # (`symnurbs/data/thesis_printed.json`) records the point:
 
 # %%

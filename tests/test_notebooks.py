@@ -62,7 +62,7 @@ def test_notebook_runs_without_errors(name, kernel):
         resources={"metadata": {"path": str(NOTEBOOKS)}},
     )
     client.execute()  # raises CellExecutionError, naming the cell, on any error
-    executable, module = notebook.cells[-1].outputs[0]["text"].split()
+    executable, module = notebook.cells[-1].outputs[0]["text"].splitlines()
     assert Path(executable) == Path(sys.executable)
     import symnurbs
 
