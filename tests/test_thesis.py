@@ -159,7 +159,7 @@ def number_items():
 def test_printed_numbers_at_printed_precision(item):
     places = decimals_of(item["printed"])
     value = computed_number(item["id"])
-    agrees = Fraction(value.fixed(places)) == Fraction(item["printed"])
+    agrees = Fraction(value.decimal_places(places)) == Fraction(item["printed"])
     assert agrees is (item["id"] not in MISPRINTS)
 
 
@@ -186,7 +186,7 @@ def test_coordinate_functions_eq_20_21(item):
             number, _, power = term.partition("*u")
             degree = 0 if not _ else (int(power[1:]) if power else 1)
             places = decimals_of(number)
-            agree &= Fraction(reals[degree].fixed(places)) == Fraction(number)
+            agree &= Fraction(reals[degree].decimal_places(places)) == Fraction(number)
     assert agree is (item["id"] not in MISPRINTS)
 
 
