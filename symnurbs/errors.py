@@ -17,6 +17,7 @@ __all__ = [
     "SingularSystemError",
     "CertificationError",
     "FormulaSyntaxError",
+    "LatexError",
 ]
 
 
@@ -66,3 +67,8 @@ class CertificationError(SymnurbsError):
 
 class FormulaSyntaxError(SymnurbsError):
     """A user-typed formula that the restricted grammar does not accept."""
+
+
+class LatexError(SymnurbsError):
+    """An invalid LaTeX export option: an unknown interval notation, form or
+    matrix kind, or a number of decimal places out of range."""
