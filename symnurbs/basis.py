@@ -139,6 +139,18 @@ class BasisFunction:
     def __repr__(self) -> str:
         return f"N[{self.index},{self.degree}]"
 
+    def _latex(self, printer) -> str:
+        """``sympy.latex(obj)``: see :func:`symnurbs.latex.to_latex`."""
+        from .latex import to_latex  # lazy: symnurbs.latex imports this module
+
+        return to_latex(self)
+
+    def _repr_latex_(self) -> str:
+        """Jupyter's rendered math."""
+        from .latex import display
+
+        return display(self)
+
 
 def basis_functions(knots: Sequence, degree: int, *, lower: bool = False):
     """The B-spline basis functions N_{i,degree}, i = 0..m-degree-1, on ``knots``.

@@ -55,6 +55,22 @@ class SpanFunction:
         den = _as_polynomial(self.denominator, u)
         return tuple(_as_polynomial(num, u) / den for num in self.numerators)
 
+    def __repr__(self) -> str:
+        a, b = self.span
+        return f"SpanFunction(span=({a}, {b}), dimension={len(self.numerators)}, degree={len(self.denominator) - 1})"
+
+    def _latex(self, printer) -> str:
+        """``sympy.latex(obj)``: see :func:`symnurbs.latex.to_latex`."""
+        from .latex import to_latex  # lazy: symnurbs.latex imports this module
+
+        return to_latex(self)
+
+    def _repr_latex_(self) -> str:
+        """Jupyter's rendered math."""
+        from .latex import display
+
+        return display(self)
+
 
 def _as_polynomial(coefficients: Sequence[Real], u: sympy.Symbol) -> sympy.Expr:
     return sympy.Add(*[c.exact * u**k for k, c in enumerate(coefficients)])
@@ -173,6 +189,18 @@ class Curve:
             f"parametrization={self.parametrization!r}, knot_vector={self.knot_vector!r}, "
             f"weighting={self.weighting!r}, {kind})"
         )
+
+    def _latex(self, printer) -> str:
+        """``sympy.latex(obj)``: see :func:`symnurbs.latex.to_latex`."""
+        from .latex import to_latex  # lazy: symnurbs.latex imports this module
+
+        return to_latex(self)
+
+    def _repr_latex_(self) -> str:
+        """Jupyter's rendered math."""
+        from .latex import display
+
+        return display(self)
 
 
 # -- the numbers behind a curve ---------------------------------------------

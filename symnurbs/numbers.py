@@ -348,3 +348,15 @@ class Real:
             return f"Real(≈{self.decimal(15)})"
         except CertificationError:
             return "Real(<uncertified>)"
+
+    def _latex(self, printer) -> str:
+        """``sympy.latex(obj)``: see :func:`symnurbs.latex.to_latex`."""
+        from .latex import to_latex  # lazy: symnurbs.latex imports this module
+
+        return to_latex(self)
+
+    def _repr_latex_(self) -> str:
+        """Jupyter's rendered math."""
+        from .latex import display
+
+        return display(self)

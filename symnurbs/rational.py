@@ -41,6 +41,18 @@ class RationalBasisFunction:
     def __repr__(self) -> str:
         return f"R[{self.index},{self.degree}]"
 
+    def _latex(self, printer) -> str:
+        """``sympy.latex(obj)``: see :func:`symnurbs.latex.to_latex`."""
+        from .latex import to_latex  # lazy: symnurbs.latex imports this module
+
+        return to_latex(self)
+
+    def _repr_latex_(self) -> str:
+        """Jupyter's rendered math."""
+        from .latex import display
+
+        return display(self)
+
 
 def rational_basis_functions(knots: Sequence, degree: int, weights: Sequence) -> tuple[RationalBasisFunction, ...]:
     """R_{i,degree} for i = 0..n on ``knots`` with exact ``weights``.
