@@ -13,7 +13,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from . import latex, thesis
+from . import latex
 from .curve import interpolate
 from .errors import LatexError
 from .io import read_points
