@@ -155,8 +155,7 @@ class RootSum:
         quarter = sympy.Rational(1, 4)
         return sympy.Add(*[
             sympy.Rational(c.numerator, c.denominator)
-            # unevaluated: SymPy would factor the radicand to simplify the root
-            * sympy.Pow(sympy.Rational(reps[k].numerator, reps[k].denominator), quarter, evaluate=False)
+            * sympy.Pow(sympy.Rational(reps[k].numerator, reps[k].denominator), quarter)
             for k, c in sorted(self.terms.items())
         ])
 

@@ -18,6 +18,7 @@ __all__ = [
     "CertificationError",
     "FormulaSyntaxError",
     "QuantityError",
+    "LatexError",
 ]
 
 
@@ -72,3 +73,8 @@ class FormulaSyntaxError(SymnurbsError):
 class QuantityError(SymnurbsError):
     """A quantity id (such as ``N[4,2]@[1/3,1/2]`` or ``matrix[chord][4][6]``) that
     is malformed or names nothing in the construction."""
+
+
+class LatexError(SymnurbsError):
+    """An invalid LaTeX export option: an unknown interval notation, form or
+    matrix kind, or a number of decimal places out of range."""
