@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 import sys
 
+from ._cli_args import int_in_range
 from .errors import InputError
 from .io import read_points
 from .knots import KNOT_METHODS
@@ -24,6 +25,9 @@ from .verify import EXACT, ROUNDED, Construction, check, quantity, quantity_ids
 from .weights import WEIGHTINGS
 
 __all__ = ["add_parser"]
+
+
+_DECIMALS = int_in_range("decimals", 0, 100)
 
 
 def add_parser(commands) -> None:
@@ -37,7 +41,7 @@ def add_parser(commands) -> None:
     p.add_argument("id", nargs="?", help="quantity id, e.g. 'N[4,2]@[1/3,1/2]' or 'w[8]'")
     p.add_argument("claim", nargs="?", help="claimed value or formula, e.g. '2(3u-1)^2' or '2,21'")
     p.add_argument("--claim", dest="claim_option", metavar="TEXT", help="the claim, for one starting with '-'")
-    p.add_argument("--decimals", type=_decimals, default=None,
+    p.add_argument("--decimals", type=_DECIMALS, default=None,
                    help="decimals of the context when trailing zeros were dropped (1,3 printed for 1,30)")
     p.add_argument("--data", metavar="FILE", help="CSV or JSON file of points (default: the thesis example)")
     p.add_argument("--degree", type=int, default=3, help="degree p (default 3)")
@@ -49,18 +53,6 @@ def add_parser(commands) -> None:
                    help="do not recompute with rounded intermediates when a printed number is wrong")
     p.add_argument("--list", action="store_true", help="list the quantity ids of the construction")
     p.set_defaults(run=_run)
-
-
-def _decimals(text: str) -> int:
-    import argparse
-
-    try:
-        k = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"decimals must be an integer, got {text!r}") from None
-    if not 0 <= k <= 100:
-        raise argparse.ArgumentTypeError(f"decimals must be between 0 and 100, got {k}")
-    return k
 
 
 def _construction(args) -> Construction:

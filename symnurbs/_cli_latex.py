@@ -14,6 +14,7 @@ import sys
 from pathlib import Path
 
 from . import latex
+from ._cli_args import int_in_range
 from .curve import interpolate
 from .errors import LatexError
 from .io import read_points
@@ -24,6 +25,9 @@ from .weights import WEIGHTINGS
 __all__ = ["add_parser"]
 
 _DATA_OPTIONS = ("degree", "param", "knots", "weights")
+
+
+_PLACES = int_in_range("decimal places", 0, 1000)
 
 
 def add_parser(commands) -> None:
@@ -42,11 +46,11 @@ def add_parser(commands) -> None:
     p.add_argument("--knots", choices=KNOT_METHODS, default=None, help="knot vector (default uniform)")
     p.add_argument("--weights", choices=WEIGHTINGS, default=None, help="weights (default centroid)")
     numbers = p.add_mutually_exclusive_group()
-    numbers.add_argument("--digits", type=_places, default=None,
+    numbers.add_argument("--digits", type=_PLACES, default=None,
                          help="decimal places of irrational numbers (default 2, as the thesis); rationals stay exact")
     numbers.add_argument("--exact", action="store_true",
                          help="every number exact where it has an exact value (radicals), else 2 decimal places")
-    p.add_argument("--matrix-digits", type=_places, default=None,
+    p.add_argument("--matrix-digits", type=_PLACES, default=None,
                    help="decimal places in the collocation matrices (default: 3 for thesis, else as --digits)")
     p.add_argument("--decimal-comma", action="store_true", help="typeset 2{,}53 instead of 2.53")
     p.add_argument("--intervals", choices=latex.INTERVALS, default="half-open",
@@ -54,16 +58,6 @@ def add_parser(commands) -> None:
     p.add_argument("--form", choices=latex.FORMS, default="factored",
                    help="polynomials factored as in the thesis (default) or expanded")
     p.set_defaults(run=_run)
-
-
-def _places(value: str) -> int:
-    try:
-        k = int(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"decimal places must be an integer, got {value!r}") from None
-    if not 0 <= k <= 1000:
-        raise argparse.ArgumentTypeError(f"decimal places must be from 0 to 1000, got {k}")
-    return k
 
 
 def _run(args) -> int:

@@ -15,7 +15,7 @@ import sympy
 
 from ._interval import Interval, PrecisionTooLow
 from .errors import CertificationError
-from .numbers import Real, enclose_expr, to_sympy
+from .numbers import Real, enclose_expr, round_places, to_sympy
 
 EXACT, ROUNDED, SLIP, WRONG, UNDEFINED = "exact", "correctly rounded", "last-digit slip", "wrong", "undefined"
 
@@ -140,16 +140,6 @@ def _round_fraction(x: Fraction, k: int) -> Fraction:
     return Fraction(round(x * 10**k), 10**k)  # half to even, exactly
 
 
-def _fixed(x: Fraction, k: int) -> str:
-    """A multiple of 10^-k written with exactly k decimals."""
-    scaled = x * 10**k
-    assert scaled.denominator == 1
-    n = int(scaled)
-    sign = "-" if n < 0 else ""
-    digits = str(abs(n)).rjust(k + 1, "0")
-    return sign + (digits[:-k] + "." + digits[-k:] if k else digits)
-
-
 def round_decimals(value, decimals: int) -> str:
     """``value`` correctly rounded to ``decimals`` decimals (half to even), every
     digit proven.
@@ -157,14 +147,7 @@ def round_decimals(value, decimals: int) -> str:
     >>> round_decimals(sympy.sqrt(2), 3), round_decimals(Fraction(1, 8), 2)
     ('1.414', '0.12')
     """
-    x = _as_real(value)
-    if x.fraction is not None:
-        return _fixed(_round_fraction(x.fraction, decimals), decimals)
-    for interval in _enclosures(x):
-        lo, hi = _round_fraction(interval.lo, decimals), _round_fraction(interval.hi, decimals)
-        if lo == hi:
-            return _fixed(lo, decimals)
-    raise CertificationError(f"cannot round {x!r} to {decimals} decimals: it is too close to a rounding tie")
+    return _as_real(value).decimal_places(decimals)
 
 
 def _truncate(x: Real, k: int) -> Fraction | None:
@@ -211,7 +194,7 @@ def _exact_text(x: Real, show: bool = True) -> str | None:
 
 def _decimal_text(x: Real, k: int) -> str:
     if x.fraction is not None and (x.fraction * 10**k).denominator == 1:
-        text = _fixed(x.fraction, k)
+        text = round_places(x.fraction, k)
         return text.rstrip("0").rstrip(".") if "." in text else text
     return round_decimals(x, k)
 

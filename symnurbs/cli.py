@@ -19,6 +19,7 @@ from . import text, thesis
 from .basis import basis_functions
 from .curve import Curve, interpolate
 from .errors import SymnurbsError
+from ._cli_args import int_in_range
 from .io import read_points
 from .knots import KNOT_METHODS
 from .parametrization import PARAMETRIZATIONS
@@ -26,6 +27,8 @@ from .serialize import curve_to_dict
 from .weights import WEIGHTINGS
 
 __all__ = ["main"]
+
+_DIGITS = int_in_range("digits", 1, 1000)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -40,16 +43,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
 
 
-def _digits(value: str) -> int:
-    try:
-        d = int(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"digits must be an integer, got {value!r}") from None
-    if not 1 <= d <= 1000:
-        raise argparse.ArgumentTypeError(f"digits must be between 1 and 1000, got {d}")
-    return d
-
-
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="symnurbs", description="Exact interpolating NURBS curves (simple, clamped)."
@@ -57,7 +50,7 @@ def _parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = commands.add_parser("thesis", help="the chapter-3 construction of the thesis, step by step")
-    p.add_argument("--digits", type=_digits, default=6, help="significant digits of decimals (default 6)")
+    p.add_argument("--digits", type=_DIGITS, default=6, help="significant digits of decimals (default 6)")
     p.add_argument("--report", action="store_true",
                    help="instead, the reproduction report: every printed item with its verdict, and the errata")
     p.add_argument("--format", choices=("markdown", "json"), default=None, help="format of --report (default markdown)")
@@ -70,7 +63,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--knots", choices=KNOT_METHODS, default="uniform", help="knot vector (default uniform)")
     p.add_argument("--weights", choices=WEIGHTINGS, default="centroid", help="weights (default centroid)")
     p.add_argument("--format", choices=("text", "json"), default="text", help="output format (default text)")
-    p.add_argument("--digits", type=_digits, default=15, help="significant digits of certified decimals (default 15)")
+    p.add_argument("--digits", type=_DIGITS, default=15, help="significant digits of certified decimals (default 15)")
     p.set_defaults(run=_run_interpolate)
 
     for name in _COMMAND_MODULES:

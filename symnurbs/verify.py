@@ -67,14 +67,14 @@ import sympy
 from ._claims import (_Slot, _constants, _cross, _match_part, _over_constant, _poly, _printed_numbers,
                       _single_number)
 from ._exact import (EXACT, ROUNDED, SLIP, UNDEFINED, VERDICTS, WRONG, _as_real, _classify, _decimal_text,
-                     _difference, _exact_text, _fixed, _is_rational, _round_fraction, _sign, _styled, _sympy_constant,
+                     _difference, _exact_text, _is_rational, _round_fraction, _sign, _styled, _sympy_constant,
                      _truncate, _worst, round_decimals)
 from ._quantities import (Construction, Piece, Quantity, _correct_form, _name_of, _number_text, _piece_text,
                           _power, _show_span, _weight_expr, quantity, quantity_ids)
 from .compare import compare
 from .errors import FormulaSyntaxError, QuantityError, SymnurbsError
 from .formula import Formula, Number, parse
-from .numbers import Real
+from .numbers import Real, round_places
 
 __all__ = [
     "VERDICTS",
@@ -442,7 +442,7 @@ def _judge_weight_formula(q: Quantity, formula: Formula, decimals: int | None) -
     if compare(claimed, exact_formula) == 0:
         return Check(q.id, q.description, formula.text, EXACT, computed, exact=sympy.sstr(exact_formula))
     if compare(claimed, _weight_expr(points[i], t_rounded)) == 0:
-        note = f"the formula of Def. 13 with T rounded to {k} decimals, T ≐ [{'; '.join(_fixed(c, k) for c in t_rounded)}]"
+        note = f"the formula of Def. 13 with T rounded to {k} decimals, T ≐ [{'; '.join(round_places(c, k) for c in t_rounded)}]"
         return Check(q.id, q.description, formula.text, ROUNDED, computed, exact=sympy.sstr(exact_formula),
                      differences=(note,))
     differences = []
@@ -458,7 +458,7 @@ def _judge_weight_formula(q: Quantity, formula: Formula, decimals: int | None) -
 
 
 def _squares(point, t, k) -> str:
-    show = (lambda c: str(c)) if k is None else (lambda c: _fixed(c, k))  # noqa: E731
+    show = (lambda c: str(c)) if k is None else (lambda c: round_places(c, k))  # noqa: E731
     return " + ".join(f"({show(s)} - {c})^2" for c, s in zip(point, t))
 
 
