@@ -9,7 +9,6 @@ The document's sections mirror the thesis's chapter 3 (see
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 

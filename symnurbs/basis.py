@@ -10,7 +10,6 @@ knots; this module does not.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from fractions import Fraction
 from typing import Any, Sequence
 
 import sympy

@@ -18,12 +18,12 @@ from typing import Any, Literal, Sequence
 import sympy
 
 from . import _poly
-from ._arith import EXACT, interval_arithmetic
+from ._arith import interval_arithmetic
 from ._interval import Interval
 from ._radicals import RootBasis
-from .basis import U, BasisFunction, basis_functions, nonempty_spans
+from .basis import U, basis_functions, nonempty_spans
 from .compare import compare
-from .errors import DegreeError, DegenerateDataError, KnotVectorError, MethodError, ParameterError
+from .errors import DegreeError, DegenerateDataError, MethodError
 from .interpolation import Construction, Row, check_schoenberg_whitney, construct, locate_parameters
 from .knots import KNOT_METHODS, check_knots, knot_vector
 from .numbers import Real, enclose_expr, to_fraction, to_sympy
@@ -236,9 +236,6 @@ class _Numbers:
         self.spans: tuple[int, ...] = spans
         self.radicands = radicands
         self.exact = exact
-
-    def _band_value(self, r: int, c: int):
-        return None
 
     def basis_entry(self, r: int, c: int) -> Real:
         if c not in self.rows[r].nonzero(self.degree):

@@ -285,7 +285,7 @@ def _range_def3(bounds, env):
     count = len(basis_functions(knots, env["p"]))
     _compare_range("N_{i,p}", bounds["N_{i,p}"], (0, count - 1), env, problems, fixes)
     lower = [f"N_{{i,{k}}}, i = 0..{_name_bound(len(basis_functions(knots, k)) - 1, env)}"
-             if k else f"N_{{i,0}}, i = 0..m-1"
+             if k else "N_{i,0}, i = 0..m-1"
              for k in range(env["p"])]
     notes = ["the recursion (2) also uses the lower-degree functions " + ", ".join(lower)
              + f" (3.3 lists N_{{0,0}}..N_{{{len(knots) - 2},0}}), whose range Def. 3 does not state"]
@@ -303,7 +303,7 @@ def _range_def6(bounds, env):
 
 def _range_def7(bounds, env):
     knots = knot_vector(_points(), env["p"], "uniform")
-    n, p, m = env["n"], env["p"], env["m"]
+    p, m = env["p"], env["m"]
     problems, fixes = [], []
     _check_blocks(bounds, env, knots, lambda i: sympy.Rational(i - p, m - 2 * p), problems, fixes)
     return _verdict(problems, "zeros i = 0..p, interior i = p+1..m-p-1, ones i = m-p..m", fixes, [])
@@ -331,7 +331,7 @@ def _distances(ts):
 def _range_def9_t(bounds, env):
     qs = _points()
     ts = centroids(qs, env["p"])
-    n, p = env["n"], env["p"]
+    p = env["p"]
     lo, hi = (_bound(b, env) for b in bounds["T_i"])
     problems, fixes = [], []
     _compare_range("T_i", bounds["T_i"], (1, len(ts) - 2), env, problems, fixes)

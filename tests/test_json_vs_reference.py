@@ -11,7 +11,7 @@ from fractions import Fraction
 import mpmath
 import pytest
 import sympy
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
 
 import reference
 from symnurbs import cli
