@@ -1,0 +1,862 @@
+"""Quality metrics of an interpolating curve against its data (thesis chapter 4).
+
+Chapter 4 of the thesis sorts its nine methods (Table 2) into "very precise",
+"medium" and "imprecise" by an "error" it never defines.  This module defines the
+measures instead; :mod:`symnurbs.compare_methods` applies them to the nine methods.
+Every metric below is *lower is better* except where noted, and every one is
+computed from the per-span polynomials of eq. (20)–(21) (``Curve.coordinates()``),
+never by evaluating SymPy expressions in a loop.
+
+What is proven and what is estimated
+------------------------------------
+- **exact**: the turning-sign changes of the data polygon; the inflection count
+  of a curve whose span polynomials have rational coefficients (unit weights on
+  rational H and U), by SymPy's exact real-root counting over QQ;
+- **certified** (every digit proven by interval arithmetic): ``max |P_i − Q_i|``;
+  the inflection count of every other curve (a Bernstein subdivision in interval
+  arithmetic that proves each sign change; if it cannot, the count is ``None``
+  with the reason, never a guess); the polygon length;
+- **quadrature estimates** (mpmath tanh–sinh with its own error estimate, which
+  is an estimate and not a bound): arc length and its excess, bending energy, the
+  mean distance from the data polygon;
+- **numerical maxima** (no error bound): the maximum distance from the data
+  polygon (dense sampling refined by golden-section search) and the parametric
+  speed ratio (the real roots of the critical-point polynomial, found by
+  ``mpmath.polyroots``).
+
+The numeric work runs on ``mpf`` midpoints of :data:`COEFFICIENT_BITS`-bit
+enclosures of the exact coefficients, at :data:`WORKING_DIGITS` decimal digits.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Callable, Sequence
+
+import mpmath
+import sympy
+from mpmath import mp, mpf
+
+from ._interval import Interval, PrecisionTooLow
+from .basis import U
+from .curve import Curve
+from .numbers import Real, enclose_expr
+
+__all__ = [
+    "Estimate",
+    "Inflections",
+    "Deviation",
+    "SpeedRange",
+    "Quality",
+    "measure",
+    "polygon_length",
+    "arc_length",
+    "arc_length_excess",
+    "bending_energy",
+    "polygon_distance",
+    "inflections",
+    "polygon_turning_changes",
+    "max_control_deviation",
+    "speed_range",
+    "curvature_numerators",
+    "curvature_expressions",
+    "curve_samples",
+    "COEFFICIENT_BITS",
+    "WORKING_DIGITS",
+    "SAMPLES_PER_SPAN",
+]
+
+#: Precision, in bits, of the coefficient enclosures the numeric work starts from (≈ 60 digits).
+COEFFICIENT_BITS = 200
+#: Decimal working precision of quadrature, root finding and searches.
+WORKING_DIGITS = 20
+#: Samples per span for locating kinks and maxima of the distance from the polygon.
+SAMPLES_PER_SPAN = 32
+#: Working precisions, in bits, that the certified inflection count tries in turn.
+_INFLECTION_BITS = (128, 256, 512, 1024)
+_MAX_DEPTH = 48
+
+
+# -- result types ------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """A numerically computed value with the error estimate of its method
+    (``error`` is ``None`` where the method gives none)."""
+
+    value: mpf
+    error: mpf | None
+    method: str
+
+    def decimal(self, digits: int = 6) -> str:
+        return mpmath.nstr(self.value, digits)
+
+    def __float__(self) -> float:
+        return float(self.value)
+
+
+@dataclass(frozen=True)
+class Inflections:
+    """Sign changes of the signed curvature of a planar curve, against the
+    turning-sign changes of its data polygon.
+
+    ``curve`` is ``None`` when the count could not be proven (``reason`` says
+    why).  ``locations`` are isolating intervals ``(lo, hi)`` of the parameter u,
+    one per sign change (a sign change across a knot is the point interval there).
+    """
+
+    curve: int | None
+    polygon: int
+    method: str
+    locations: tuple[tuple[Fraction, Fraction], ...] = ()
+    reason: str | None = None
+
+    @property
+    def excess(self) -> int | None:
+        """|curve − polygon|: how far the curve's count is from the polygon's."""
+        return None if self.curve is None else abs(self.curve - self.polygon)
+
+    @property
+    def certified(self) -> bool:
+        return self.curve is not None
+
+
+@dataclass(frozen=True)
+class Deviation:
+    """max_i |P_i − Q_i| (a certified :class:`Real`) and the index where it occurs."""
+
+    value: Real
+    index: int
+
+
+@dataclass(frozen=True)
+class SpeedRange:
+    """min and max of |C'(u)| over [0, 1] and the ratio max/min (≥ 1)."""
+
+    minimum: mpf
+    maximum: mpf
+    method: str
+
+    @property
+    def ratio(self) -> mpf:
+        return self.maximum / self.minimum if self.minimum else mpmath.inf
+
+
+@dataclass(frozen=True)
+class Quality:
+    """All metrics of one curve (see :func:`measure`)."""
+
+    polygon_length: Real
+    arc_length: Estimate
+    arc_length_excess: Estimate
+    max_distance: Estimate
+    mean_distance: Estimate
+    bending_energy: Estimate
+    inflections: Inflections | None
+    max_control_deviation: Deviation
+    speed: SpeedRange
+
+
+# -- polynomials (ascending coefficients, any ring) -------------------------------------
+
+
+def _pmul(a, b):
+    out = [a[0] * 0] * (len(a) + len(b) - 1)
+    for i, x in enumerate(a):
+        for j, y in enumerate(b):
+            out[i + j] = out[i + j] + x * y
+    return tuple(out)
+
+
+def _padd(a, b):
+    if len(a) < len(b):
+        a, b = b, a
+    return tuple(x + y for x, y in zip(a, b)) + tuple(a[len(b):])
+
+
+def _psub(a, b):
+    return _padd(a, tuple(-y for y in b))
+
+
+def _pder(a):
+    return tuple(a[k] * k for k in range(1, len(a))) or (a[0] * 0,)
+
+
+def _peval(a, u):
+    result = a[-1]
+    for x in reversed(a[:-1]):
+        result = result * u + x
+    return result
+
+
+def _local(a, start, width):
+    """q(t) = a(start + width·t): the span's polynomial in its local parameter t ∈ [0, 1]
+    (better conditioned than the global powers of u on short spans)."""
+    c = list(a)
+    n = len(c) - 1
+    for i in range(n):  # Taylor shift, de Casteljau-free: c(u) -> c(start + s)
+        for j in range(n - 1, i - 1, -1):
+            c[j] = c[j] + c[j + 1] * start
+    return tuple(c[k] * width**k for k in range(n + 1))
+
+
+def _speed_numerators(numerators, denominator):
+    """G_d = N_d'W − N_dW' (so C' = G/W²) and A = Σ G_d² (so |C'|² = A/W⁴)."""
+    g = [_psub(_pmul(_pder(n), denominator), _pmul(n, _pder(denominator))) for n in numerators]
+    a = _pmul(g[0], g[0])
+    for gd in g[1:]:
+        a = _padd(a, _pmul(gd, gd))
+    return g, a
+
+
+# -- the numeric form of a curve -----------------------------------------------------
+
+
+def _mpf(x: Fraction) -> mpf:
+    return mpf(x.numerator) / x.denominator
+
+
+def _midpoint(interval: Interval) -> mpf:
+    return _mpf((interval.lo + interval.hi) / 2)
+
+
+def _jet(coefficients: Sequence[mpf], t: mpf) -> tuple[mpf, mpf, mpf]:
+    """p(t), p'(t), p''(t) by Horner's rule."""
+    f = df = half = mpf(0)
+    for c in reversed(coefficients):
+        half = half * t + df
+        df = df * t + f
+        f = f * t + c
+    return f, df, 2 * half
+
+
+class _Piece:
+    """One span ⟨a, b) of eq. (20)–(21) in its local parameter t = (u − a)/(b − a):
+    x_d = N_d(t)/W(t), with the derived polynomials G_d, A and (planar curves) D."""
+
+    def __init__(self, a: mpf, b: mpf, numerators, denominator):
+        self.a, self.b, self.width = a, b, b - a
+        self.numerators = tuple(_local(n, a, self.width) for n in numerators)
+        self.denominator = _local(denominator, a, self.width)
+        _, self.a_poly = _speed_numerators(self.numerators, self.denominator)
+        self.d_poly = (
+            _determinant_polynomial(self.numerators, self.denominator) if len(numerators) == 2 else None
+        )
+
+    def u(self, t: mpf) -> mpf:
+        return self.a + self.width * t
+
+    def point(self, t: mpf) -> list[mpf]:
+        w = _peval(self.denominator, t)
+        return [_peval(n, t) / w for n in self.numerators]
+
+    def speed(self, t: mpf) -> mpf:
+        """|dC/dt| = sqrt(A)/W² (divide by the width for |dC/du|)."""
+        return mpmath.sqrt(max(_peval(self.a_poly, t), mpf(0))) / _peval(self.denominator, t) ** 2
+
+    def curvature_squared_speed(self, t: mpf) -> mpf:
+        """κ²·|dC/dt|: D²W⁴/A^(5/2) on planar curves, else (|C'|²|C''|² − (C'·C'')²)/|C'|⁵."""
+        if self.d_poly is not None:
+            a = _peval(self.a_poly, t)
+            return _peval(self.d_poly, t) ** 2 * _peval(self.denominator, t) ** 4 / (a * a * mpmath.sqrt(a))
+        _, d1, d2 = self.jet(t)
+        s2 = _dot(d1, d1)
+        return max(s2 * _dot(d2, d2) - _dot(d1, d2) ** 2, mpf(0)) / (s2 * s2 * mpmath.sqrt(s2))
+
+    def jet(self, t: mpf) -> tuple[list[mpf], list[mpf], list[mpf]]:
+        """C, dC/dt, d²C/dt² from N = W·x: x' = (N' − W'x)/W, x'' = (N'' − 2W'x' − W''x)/W."""
+        w, w1, w2 = _jet(self.denominator, t)
+        c0, c1, c2 = [], [], []
+        for num in self.numerators:
+            n0, n1, n2 = _jet(num, t)
+            x = n0 / w
+            x1 = (n1 - w1 * x) / w
+            c0.append(x)
+            c1.append(x1)
+            c2.append((n2 - 2 * w1 * x1 - w2 * x) / w)
+        return c0, c1, c2
+
+
+class _Numeric:
+    """A curve's spans and data as mpf numbers, converted once from
+    :data:`COEFFICIENT_BITS`-bit enclosures."""
+
+    def __init__(self, curve: Curve):
+        self.curve = curve
+        with mp.workdps(WORKING_DIGITS + 40):
+            self.pieces = tuple(_piece(f) for f in curve.coordinates())
+            self.points = tuple(tuple(_mpf(Fraction(int(c.p), int(c.q))) for c in q) for q in curve.points)
+            self.parameters = tuple(_midpoint(enclose_expr(h, COEFFICIENT_BITS)) for h in curve.parameters)
+            self.polygon_length = _midpoint(polygon_length(curve).enclosure(COEFFICIENT_BITS))
+
+
+def _piece(f) -> _Piece:
+    a, b = (_midpoint(enclose_expr(sympy.sympify(x), COEFFICIENT_BITS)) for x in f.span)
+    convert = lambda cs: tuple(_midpoint(c.enclosure(COEFFICIENT_BITS)) for c in cs)  # noqa: E731
+    return _Piece(a, b, tuple(convert(num) for num in f.numerators), convert(f.denominator))
+
+
+def _numeric(curve) -> _Numeric:
+    return curve if isinstance(curve, _Numeric) else _Numeric(curve)
+
+
+def _dot(a, b) -> mpf:
+    return mpmath.fsum(x * y for x, y in zip(a, b))
+
+
+def _integrate(function: Callable[[mpf], mpf], lo: mpf, hi: mpf, depth: int = 0) -> tuple[mpf, mpf]:
+    """∫_lo^hi by tanh–sinh quadrature with its error estimate, halving the interval
+    while the estimate is above 10^-(WORKING_DIGITS − 5) relative."""
+    if hi <= lo:
+        return mpf(0), mpf(0)
+    value, error = mpmath.quad(function, [lo, hi], error=True)
+    if error <= mpf(10) ** (5 - WORKING_DIGITS) * (abs(value) + mpf(10) ** -WORKING_DIGITS) or depth >= 12:
+        return value, error
+    m = (lo + hi) / 2
+    v1, e1 = _integrate(function, lo, m, depth + 1)
+    v2, e2 = _integrate(function, m, hi, depth + 1)
+    return v1 + v2, e1 + e2
+
+
+def _quadrature_method() -> str:
+    return f"mpmath.quad (tanh-sinh) per span at {WORKING_DIGITS} digits, adaptive halving"
+
+
+# -- lengths and bending ---------------------------------------------------------------
+
+
+def polygon_length(curve: Curve) -> Real:
+    """L_polygon = Σ |Q_{i+1} − Q_i|, exact (a sum of square roots) with certified decimals."""
+    q = curve.points
+    total = sympy.Add(*[
+        sympy.sqrt(sum((b - a) ** 2 for a, b in zip(q[i], q[i + 1]))) for i in range(len(q) - 1)
+    ])
+    return Real.from_expr(total)
+
+
+def arc_length(curve) -> Estimate:
+    """L_curve = ∫_0^1 |C'(u)| du, span by span (tanh–sinh quadrature, error estimated)."""
+    data = _numeric(curve)
+    with mp.workdps(WORKING_DIGITS):
+        value, error = _sum(_integrate(p.speed, mpf(0), mpf(1)) for p in data.pieces)
+    return Estimate(value, error, _quadrature_method())
+
+
+def _sum(pairs) -> tuple[mpf, mpf]:
+    value, error = mpf(0), mpf(0)
+    for v, e in pairs:
+        value, error = value + v, error + e
+    return value, error
+
+
+def arc_length_excess(curve, length: Estimate | None = None) -> Estimate:
+    """L_curve / L_polygon − 1.  Never negative: a curve through Q_0, …, Q_n in that
+    order is at least as long as the polygon (triangle inequality)."""
+    data = _numeric(curve)
+    length = length or arc_length(data)
+    with mp.workdps(WORKING_DIGITS):
+        lp = data.polygon_length
+        return Estimate(length.value / lp - 1, length.error / lp, length.method + ", over the certified L_polygon")
+
+
+def bending_energy(curve) -> Estimate:
+    """E = ∫ κ² ds = ∫_0^1 κ(u)²|C'(u)| du (tanh–sinh quadrature, error estimated).
+
+    It scales as 1/length: compare curves through the same data only."""
+    data = _numeric(curve)
+    with mp.workdps(WORKING_DIGITS):
+        value, error = _sum(_integrate(p.curvature_squared_speed, mpf(0), mpf(1)) for p in data.pieces)
+    return Estimate(value, error, _quadrature_method())
+
+
+# -- distance from the data polygon -------------------------------------------------
+
+
+class _Polyline:
+    """Distance of a point to the data polygon Q_0 Q_1 … Q_n (a union of closed segments)."""
+
+    def __init__(self, points):
+        self.segments = []
+        for a, b in zip(points, points[1:]):
+            e = [y - x for x, y in zip(a, b)]
+            self.segments.append((a, e, _dot(e, e)))
+
+    def state(self, p) -> tuple[int, int, int]:
+        """(segment j, part, side) of the nearest segment: part 0/2 when the nearest
+        point is the start/end vertex, 1 inside, and the side of it (planar data).
+        The distance is smooth wherever the state stays the same."""
+        best, state = None, None
+        for j, (a, e, ee) in enumerate(self.segments):
+            r = [x - y for x, y in zip(p, a)]
+            t = _dot(r, e) / ee
+            part = 0 if t < 0 else (2 if t > 1 else 1)
+            t = min(max(t, mpf(0)), mpf(1))
+            d = [x - t * y for x, y in zip(r, e)]
+            d2 = _dot(d, d)
+            if best is None or d2 < best:
+                side = int(mpmath.sign(e[0] * r[1] - e[1] * r[0])) if len(p) == 2 and part == 1 else 0
+                best, state = d2, (j, part, side)
+        return state
+
+    def distance(self, p, state) -> mpf:
+        """The distance from p to the part ``state`` names (the nearest one when
+        ``state`` is p's own state)."""
+        j, part, _ = state
+        a, e, ee = self.segments[j]
+        r = [x - y for x, y in zip(p, a)]
+        if part == 0:
+            return mpmath.sqrt(_dot(r, r))
+        if part == 2:
+            s = [x - y for x, y in zip(r, e)]
+            return mpmath.sqrt(_dot(s, s))
+        t = _dot(r, e) / ee
+        d = [x - t * y for x, y in zip(r, e)]
+        return mpmath.sqrt(_dot(d, d))
+
+
+def polygon_distance(curve, length: Estimate | None = None) -> tuple[Estimate, Estimate]:
+    """(maximum, mean) distance of the curve from the data polygon.
+
+    d(u) = min over the segments [Q_j, Q_{j+1}] of the distance from C(u) to the
+    segment.  maximum = max_{u ∈ [0,1]} d(u); mean = (1/L_curve) ∫ d ds
+    = (1/L) ∫_0^1 d(u)|C'(u)| du, the mean with respect to arc length.
+
+    d is smooth except where the nearest segment, the part of it (an end or the
+    inside) or the side of it changes, and at the data points (d(h_i) = 0).  Those
+    kinks are located by :data:`SAMPLES_PER_SPAN` samples per span and bisection;
+    between them d is one smooth formula, integrated by quadrature and maximized by
+    golden-section search from the best of a few samples (kinks are candidates too).
+    """
+    data = _numeric(curve)
+    length = length or arc_length(data)
+    with mp.workdps(WORKING_DIGITS):
+        polyline = _Polyline(data.points)
+        total, error, best = mpf(0), mpf(0), mpf(0)
+        for piece in data.pieces:
+            for lo, hi, state in _smooth_pieces(piece, polyline, data.parameters):
+                d = lambda t, p=piece, s=state: polyline.distance(p.point(t), s)  # noqa: E731
+                v, e = _integrate(lambda t, p=piece, d=d: d(t) * p.speed(t), lo, hi)
+                total, error = total + v, error + e
+                best = max(best, _maximize(d, lo, hi))
+        mean = Estimate(
+            total / length.value, error / length.value,
+            f"{_quadrature_method()}, between kinks located by {SAMPLES_PER_SPAN} samples per span",
+        )
+        maximum = Estimate(best, None, f"{SAMPLES_PER_SPAN} samples per span, golden-section refinement")
+    return maximum, mean
+
+
+def _smooth_pieces(piece: _Piece, polyline: _Polyline, parameters) -> list:
+    """(t_lo, t_hi, state) pieces of one span, split at the data parameters inside
+    it and at the located changes of state."""
+    inside = sorted((h - piece.a) / piece.width for h in parameters if piece.a < h < piece.b)
+    cuts = [mpf(0)] + inside + [mpf(1)]
+    state = lambda t: polyline.state(piece.point(t))  # noqa: E731
+    per = max(2, SAMPLES_PER_SPAN // (len(cuts) - 1))
+    out = []
+    for lo, hi in zip(cuts, cuts[1:]):
+        nudge = (hi - lo) * mpf(10) ** -8  # at a data point itself the state is ambiguous (d = 0)
+        grid = [lo + nudge] + [lo + (hi - lo) * k / per for k in range(1, per)] + [hi - nudge]
+        states = [state(t) for t in grid]
+        edges = [lo]
+        for k in range(len(grid) - 1):
+            if states[k] != states[k + 1]:
+                edges.append(_bisect_state(state, grid[k], grid[k + 1], states[k]))
+        edges.append(hi)
+        kept = [states[0]] + [states[k + 1] for k in range(len(grid) - 1) if states[k] != states[k + 1]]
+        out += [(x, y, s) for x, y, s in zip(edges, edges[1:], kept)]
+    return out
+
+
+def _bisect_state(state, t0, t1, s0) -> mpf:
+    """Where the state changes between t0 and t1, to half the working digits (an
+    error δ in a kink's place changes the integral by O(δ²))."""
+    tolerance = (t1 - t0) * mpf(10) ** (-(WORKING_DIGITS // 2))
+    while t1 - t0 > tolerance:
+        m = (t0 + t1) / 2
+        if state(m) == s0:
+            t0 = m
+        else:
+            t1 = m
+    return (t0 + t1) / 2
+
+
+def _maximize(f, lo, hi) -> mpf:
+    """max of f on [lo, hi]: the best of a few samples (ends included), refined by
+    golden-section search between its neighbours."""
+    count = 6
+    grid = [lo + (hi - lo) * k / count for k in range(count + 1)]
+    values = [f(t) for t in grid]
+    k = max(range(len(grid)), key=lambda i: values[i])
+    best = values[k]
+    a, b = grid[max(k - 1, 0)], grid[min(k + 1, count)]
+    ratio = (mpmath.sqrt(5) - 1) / 2
+    x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
+    f1, f2 = f(x1), f(x2)
+    for _ in range(int(WORKING_DIGITS * 2.4)):  # 0.618^n below 10^-(digits/2)
+        if f1 > f2:
+            b, x2, f2 = x2, x1, f1
+            x1 = b - ratio * (b - a)
+            f1 = f(x1)
+        else:
+            a, x1, f1 = x1, x2, f2
+            x2 = a + ratio * (b - a)
+            f2 = f(x2)
+    return max(best, f1, f2)
+
+
+# -- parametric speed ----------------------------------------------------------------
+
+
+def speed_range(curve) -> SpeedRange:
+    """min and max over u of the parametric speed |C'(u)|.
+
+    On a span, |C'|² = A/W⁴ with A = Σ_d (N_d'W − N_dW')², so its extrema lie at the
+    span ends or at real roots of A'W − 4AW'.  Those roots are found by
+    ``mpmath.polyroots`` from the mpf coefficients (no error bound is claimed).
+    The ratio max/min is 1 exactly for a curve traversed at constant speed.
+    """
+    data = _numeric(curve)
+    values = []
+    with mp.workdps(WORKING_DIGITS):
+        for piece in data.pieces:
+            w, a = piece.denominator, piece.a_poly
+            critical = _psub(_pmul(_pder(a), w), _pmul(_pmul(a, _pder(w)), (mpf(4),)))
+            for t in [mpf(0), mpf(1)] + _real_roots_in_unit(critical):
+                values.append(_peval(a, t) / _peval(w, t) ** 4 / piece.width**2)
+        return SpeedRange(
+            mpmath.sqrt(min(values)), mpmath.sqrt(max(values)),
+            "span ends and real roots of A'W - 4AW' (mpmath.polyroots)",
+        )
+
+
+def _real_roots_in_unit(coefficients) -> list[mpf]:
+    scale = max(abs(c) for c in coefficients)
+    if scale == 0:
+        return []
+    cs = list(coefficients)
+    while cs and abs(cs[-1]) <= scale * mpf(10) ** (10 - WORKING_DIGITS):
+        cs.pop()  # a leading coefficient that is zero up to rounding
+    if len(cs) < 2:
+        return []
+    try:
+        roots = mpmath.polyroots(list(reversed(cs)), maxsteps=200, extraprec=2 * WORKING_DIGITS)
+    except mpmath.libmp.NoConvergence:
+        return _sampled_roots(cs)
+    tolerance = mpf(10) ** (-(WORKING_DIGITS // 2))
+    return [
+        mpmath.re(r) for r in roots
+        if abs(mpmath.im(r)) <= tolerance and 0 <= mpmath.re(r) <= 1
+    ]
+
+
+def _sampled_roots(cs) -> list[mpf]:
+    """Fallback: sign changes of the polynomial on a fine grid of [0, 1], bisected."""
+    grid = [mpf(k) / 256 for k in range(257)]
+    out = []
+    for t0, t1 in zip(grid, grid[1:]):
+        f0, f1 = _peval(cs, t0), _peval(cs, t1)
+        if f0 * f1 <= 0:
+            out.append(mpmath.findroot(lambda x: _peval(cs, x), (t0, t1), solver="anderson"))
+    return out
+
+
+# -- control points ------------------------------------------------------------------
+
+
+def max_control_deviation(curve: Curve) -> Deviation:
+    """max_i |P_i − Q_i|, the distance of each control point from its data point,
+    certified (every printed digit proven); exact on exact curves.
+
+    The index is that of a control point whose distance is certainly maximal (the
+    first of them where several are equal)."""
+    distances = [_distance_real(p, q) for p, q in zip(curve.control_points, curve.points)]
+    index = _certain_argmax(distances)
+    return Deviation(distances[index], index)
+
+
+def _distance_real(p, q) -> Real:
+    def enclose(prec):
+        total = Interval.enclose(0, prec)
+        for c, x in zip(p, q):
+            total = total + (c.enclosure(prec) - Fraction(int(x.p), int(x.q))) ** 2
+        if total.is_point_zero():
+            return total
+        return total.sqrt()
+
+    exact = None
+    if all(c.is_exact for c in p):
+        exact = lambda: sympy.sqrt(sympy.Add(*[(c.exact - x) ** 2 for c, x in zip(p, q)]))  # noqa: E731
+    zero = all(c.is_rational and c.fraction == Fraction(int(x.p), int(x.q)) for c, x in zip(p, q))
+    return Real(exact_fn=exact, enclose=enclose, zero=True if zero else None)
+
+
+def _certain_argmax(values: Sequence[Real]) -> int:
+    """The index of a maximum, decided by enclosures at rising precision; among
+    values that cannot be separated at the highest precision, the first."""
+    candidates = list(range(len(values)))
+    for prec in (64, 256, 1024, 4096):
+        boxes = [values[i].enclosure(prec) for i in candidates]
+        top = max(b.lo for b in boxes)
+        candidates = [i for i, b in zip(candidates, boxes) if b.hi >= top]
+        if len(candidates) == 1:
+            break
+    return candidates[0]
+
+
+# -- inflections ---------------------------------------------------------------------
+
+
+def polygon_turning_changes(points) -> int:
+    """The sign changes of the turning of the data polygon: the sign of
+    (Q_i − Q_{i−1}) × (Q_{i+1} − Q_i) at each interior vertex, zeros skipped.  Exact."""
+    signs = []
+    for a, b, c in zip(points, points[1:], points[2:]):
+        cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0])
+        if cross != 0:
+            signs.append(1 if cross > 0 else -1)
+    return sum(1 for s, t in zip(signs, signs[1:]) if s != t)
+
+
+def _determinant_polynomial(numerators, denominator):
+    """D = det(P, P', P'') for P = (N_x, N_y, W), whence x'y'' − y'x'' = D / W³
+    (generic in the coefficient type)."""
+    x, y, w = numerators[0], numerators[1], denominator
+    x1, y1, w1 = _pder(x), _pder(y), _pder(w)
+    x2, y2, w2 = _pder(x1), _pder(y1), _pder(w1)
+    terms = (
+        _pmul(x, _psub(_pmul(y1, w2), _pmul(w1, y2))),
+        _pmul(y, _psub(_pmul(x1, w2), _pmul(w1, x2))),
+        _pmul(w, _psub(_pmul(x1, y2), _pmul(y1, x2))),
+    )
+    return _padd(_psub(terms[0], terms[1]), terms[2])
+
+
+def curvature_numerators(curve: Curve) -> tuple[tuple[tuple, tuple], ...]:
+    """Per span, ``(span, D)``: the coefficients (ascending, exact SymPy) of
+    D(u) = det(P, P', P'') with P = (N_x, N_y, W) from eq. (20)–(21).  Since
+    x'y'' − y'x'' = D/W³ and W = Σ N_{i,p} w_i > 0, the signed curvature has the
+    sign of D.  Exact planar curves only."""
+    _check_planar_exact(curve)
+    out = []
+    for f in curve.coordinates():
+        nums = [tuple(c.exact for c in num) for num in f.numerators]
+        den = tuple(c.exact for c in f.denominator)
+        d = _determinant_polynomial(nums, den)
+        out.append((f.span, tuple(sympy.expand(c) for c in d)))
+    return tuple(out)
+
+
+def curvature_expressions(curve: Curve, u: sympy.Symbol = U) -> tuple[tuple[tuple, sympy.Expr], ...]:
+    """Per span, ``(span, κ(u))``: the exact signed curvature of a planar exact curve,
+
+        κ = (x'y'' − y'x'') / (x'² + y'²)^(3/2) = D·W³ / A^(3/2),
+
+    with D = det(P, P', P''), A = (N_x'W − N_xW')² + (N_y'W − N_yW')², all
+    polynomials in u with the exact coefficients of eq. (20)–(21)."""
+    _check_planar_exact(curve)
+    out = []
+    for (span, d), f in zip(curvature_numerators(curve), curve.coordinates()):
+        poly = lambda cs: sympy.Add(*[c * u**k for k, c in enumerate(cs)])  # noqa: E731
+        w = tuple(c.exact for c in f.denominator)
+        g = [_psub(_pmul(_pder(n), w), _pmul(n, _pder(w))) for n in ([c.exact for c in num] for num in f.numerators)]
+        a = sympy.expand(poly(_pmul(g[0], g[0])) + poly(_pmul(g[1], g[1])))
+        out.append((span, poly(d) * poly(w) ** 3 / a ** sympy.Rational(3, 2)))
+    return tuple(out)
+
+
+def _check_planar_exact(curve: Curve) -> None:
+    if curve.dimension != 2:
+        raise ValueError(f"signed curvature is defined for planar curves, this one has dimension {curve.dimension}")
+    if not curve.is_exact:
+        raise ValueError("this curve's coefficients are certified decimals, not exact (irrational H or U)")
+
+
+class _Undecided(ArithmeticError):
+    pass
+
+
+def inflections(curve: Curve) -> Inflections | None:
+    """The number of inflections of a planar curve: sign changes of its signed
+    curvature along u ∈ [0, 1] (spans where the curve is straight skipped), against
+    :func:`polygon_turning_changes` of the data.  ``None`` for non-planar curves.
+
+    Per span the sign of κ is that of the polynomial D (:func:`curvature_numerators`).
+    With rational coefficients its real roots are counted exactly by SymPy
+    (``Poly.sqf_list`` and ``count_roots`` over QQ); otherwise a Bernstein
+    subdivision in interval arithmetic proves each sign change, at rising precision.
+    """
+    if curve.dimension != 2:
+        return None
+    polygon = polygon_turning_changes([tuple(Fraction(int(c.p), int(c.q)) for c in q) for q in curve.points])
+    functions = curve.coordinates()
+    coefficients = [c for f in functions for c in f.denominator + tuple(x for n in f.numerators for x in n)]
+    if all(c.is_rational for c in coefficients):
+        spans = [_exact_signs(f) for f in functions]
+        return _combine(spans, polygon, "exact: SymPy real-root counting over QQ")
+    reason = None
+    for prec in _INFLECTION_BITS:
+        try:
+            spans = [_certified_signs(f, prec) for f in functions]
+        except (_Undecided, PrecisionTooLow) as error:
+            reason = str(error)
+            continue
+        return _combine(spans, polygon, f"certified: interval Bernstein subdivision at {prec} bits")
+    return Inflections(None, polygon, "undecided", reason=f"{reason} (up to {_INFLECTION_BITS[-1]} bits)")
+
+
+def _combine(spans, polygon: int, method: str) -> Inflections:
+    """Chain the per-span (first sign, last sign, changes, locations) along u; a
+    change of sign across a knot is an inflection at the knot."""
+    count, locations, last = 0, [], None
+    for result in spans:
+        if result is None:  # straight span
+            continue
+        first, end, changes, where, (a, _) = result
+        if last is not None and first != last:
+            count += 1
+            locations.append((a, a))
+        count += changes
+        locations += where
+        last = end
+    return Inflections(count, polygon, method, tuple(locations))
+
+
+def _exact_signs(f):
+    a, b = (Fraction(int(x.p), int(x.q)) for x in f.span)
+    nums = [tuple(c.fraction for c in num) for num in f.numerators]
+    d = _determinant_polynomial(nums, tuple(c.fraction for c in f.denominator))
+    poly = sympy.Poly([sympy.Rational(c.numerator, c.denominator) for c in reversed(d)], U, domain="QQ")
+    if poly.is_zero:
+        return None
+    qa, qb = sympy.Rational(a.numerator, a.denominator), sympy.Rational(b.numerator, b.denominator)
+    changes, where = 0, []
+    for factor, multiplicity in poly.sqf_list()[1]:
+        if multiplicity % 2 == 0:
+            continue  # an even root touches zero without a change of sign
+        inside = factor.count_roots(qa, qb) - int(factor.eval(qa) == 0) - int(factor.eval(qb) == 0)
+        changes += inside
+        where += [
+            (Fraction(int(lo.p), int(lo.q)), Fraction(int(hi.p), int(hi.q)))
+            for lo, hi in factor.intervals(inf=qa, sup=qb, sqf=True)
+            if not (lo == hi and lo in (qa, qb))
+        ]
+    return _side_sign(poly, qa, +1), _side_sign(poly, qb, -1), changes, sorted(where), (a, b)
+
+
+def _side_sign(poly: sympy.Poly, x, direction: int) -> int:
+    """The sign of poly just right (+1) or left (−1) of x: the first nonzero
+    derivative there, with (−1)^k on the left."""
+    k, p = 0, poly
+    while p.eval(x) == 0:
+        p, k = p.diff(), k + 1
+    sign = 1 if p.eval(x) > 0 else -1
+    return sign * (direction**k)
+
+
+def _certified_signs(f, prec: int):
+    nums = [tuple(c.enclosure(prec) for c in num) for num in f.numerators]
+    d = _determinant_polynomial(nums, tuple(c.enclosure(prec) for c in f.denominator))
+    if all(c.is_point_zero() for c in d):
+        return None
+    if all(c.contains_zero() for c in d):
+        raise _Undecided("the signed curvature cannot be separated from zero on a span (straight there?)")
+    a_iv, b_iv = (enclose_expr(sympy.sympify(x), prec) for x in f.span)
+    sa, sb = _peval(d, a_iv).sign(), _peval(d, b_iv).sign()
+    if not sa or not sb:
+        raise _Undecided("the signed curvature vanishes at a knot or too close to it to decide")
+    first, end, changes, where = _subdivide(d, a_iv.hi, b_iv.lo, prec, 0)
+    return first, end, changes, where, (a_iv.lo, b_iv.hi)
+
+
+def _bernstein(d, c: Fraction, e: Fraction):
+    """Bernstein coefficients of the polynomial d on [c, e] (interval arithmetic)."""
+    a = list(d)
+    n = len(a) - 1
+    for i in range(n):  # Taylor shift: a(u) -> a(c + s)
+        for j in range(n - 1, i - 1, -1):
+            a[j] = a[j] + a[j + 1] * c
+    h = e - c
+    q = [a[k] * h**k for k in range(n + 1)]
+    return [sum((q[k] * Fraction(math.comb(j, k), math.comb(n, k)) for k in range(1, j + 1)), q[0]) for j in range(n + 1)]
+
+
+def _subdivide(d, c: Fraction, e: Fraction, prec: int, depth: int):
+    """(sign at c, sign at e, sign changes in [c, e], isolating intervals), proven:
+    a constant sign of all Bernstein coefficients excludes roots; a constant sign of
+    the derivative's makes d monotone, so one change exactly when the ends differ."""
+    b = _bernstein(d, c, e)
+    signs = {x.sign() for x in b}
+    if signs in ({1}, {-1}):
+        s = signs.pop()
+        return s, s, 0, []
+    ends = b[0].sign(), b[-1].sign()
+    if None not in ends and 0 not in ends:
+        slope = {x.sign() for x in _bernstein(_pder(d), c, e)}
+        if slope in ({1}, {-1}):
+            change = int(ends[0] != ends[1])
+            return ends[0], ends[1], change, [(c, e)] if change else []
+    if depth >= _MAX_DEPTH:
+        raise _Undecided("a multiple root or a root too close to a subdivision point of the signed curvature")
+    m = c + (e - c) * Fraction(63, 122)  # off-centre, so split points rarely hit a root
+    left = _subdivide(d, c, m, prec, depth + 1)
+    right = _subdivide(d, m, e, prec, depth + 1)
+    return left[0], right[1], left[2] + right[2], left[3] + right[3]
+
+
+# -- everything at once --------------------------------------------------------------
+
+
+def measure(curve: Curve) -> Quality:
+    """Every metric of this module for one curve, sharing one numeric conversion."""
+    data = _Numeric(curve)
+    length = arc_length(data)
+    maximum, mean = polygon_distance(data, length)
+    return Quality(
+        polygon_length=polygon_length(curve),
+        arc_length=length,
+        arc_length_excess=arc_length_excess(data, length),
+        max_distance=maximum,
+        mean_distance=mean,
+        bending_energy=bending_energy(data),
+        inflections=inflections(curve),
+        max_control_deviation=max_control_deviation(curve),
+        speed=speed_range(data),
+    )
+
+
+# -- samples for figures --------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Sample:
+    """A point of the curve as floats, for plotting only: u, C(u), unit normal
+    (C' turned left by 90°, planar curves) and the signed curvature κ(u)."""
+
+    u: float
+    point: tuple[float, ...]
+    normal: tuple[float, float] | None
+    curvature: float | None
+
+
+def curve_samples(curve, per_span: int = 40) -> tuple[Sample, ...]:
+    """Evenly spaced samples of every span (floats: for figures, not for metrics)."""
+    data = _numeric(curve)
+    out = []
+    with mp.workdps(WORKING_DIGITS):
+        for s, piece in enumerate(data.pieces):
+            count = per_span + (1 if s == len(data.pieces) - 1 else 0)
+            for k in range(count):
+                t = mpf(k) / per_span
+                c0, c1, c2 = piece.jet(t)  # κ and the normal do not depend on the parametrization
+                normal = kappa = None
+                if len(c0) == 2:
+                    speed = mpmath.sqrt(_dot(c1, c1))
+                    if speed:
+                        normal = (float(-c1[1] / speed), float(c1[0] / speed))
+                        kappa = float((c1[0] * c2[1] - c1[1] * c2[0]) / speed**3)
+                out.append(Sample(float(piece.u(t)), tuple(float(x) for x in c0), normal, kappa))
+    return tuple(out)
