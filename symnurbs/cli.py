@@ -74,7 +74,7 @@ def _parser() -> argparse.ArgumentParser:
 #: Modules that add further subcommands: each has ``add_parser(commands)``, which
 #: adds one subparser with ``set_defaults(run=...)``; ``run(args)`` returns the exit
 #: status and raises :class:`SymnurbsError` on bad input.
-_COMMAND_MODULES: tuple[str, ...] = ("symnurbs._cli_check", "symnurbs._cli_latex")
+_COMMAND_MODULES: tuple[str, ...] = ("symnurbs._cli_check", "symnurbs._cli_latex", "symnurbs._cli_compare")
 
 
 def _run_interpolate(args) -> int:
