@@ -19,10 +19,9 @@ What is proven and what is estimated
 - **quadrature estimates** (mpmath tanh–sinh with its own error estimate, which
   is an estimate and not a bound): arc length and its excess, bending energy, the
   mean distance from the data polygon;
-- **numerical maxima** (no error bound): the maximum distance from the data
+- **numerical extrema** (no error bound): the maximum distance from the data
   polygon (dense sampling refined by golden-section search) and the parametric
-  speed ratio (the real roots of the critical-point polynomial, found by
-  ``mpmath.polyroots``).
+  speed ratio (sign changes of the critical-point polynomial on a grid, bisected).
 
 The numeric work runs on ``mpf`` midpoints of :data:`COEFFICIENT_BITS`-bit
 enclosures of the exact coefficients, at :data:`WORKING_DIGITS` decimal digits.
@@ -42,6 +41,7 @@ from mpmath import mp, mpf
 from ._interval import Interval, PrecisionTooLow
 from .basis import U
 from .curve import Curve
+from .compare import compare
 from .numbers import Real, enclose_expr
 
 __all__ = [
@@ -74,6 +74,8 @@ COEFFICIENT_BITS = 200
 WORKING_DIGITS = 20
 #: Samples per span for locating kinks and maxima of the distance from the polygon.
 SAMPLES_PER_SPAN = 32
+#: Grid points per span on which sign changes of the speed's critical polynomial are sought.
+_SPEED_GRID = 128
 #: Working precisions, in bits, that the certified inflection count tries in turn.
 _INFLECTION_BITS = (128, 256, 512, 1024)
 _MAX_DEPTH = 48
@@ -233,9 +235,45 @@ def _jet(coefficients: Sequence[mpf], t: mpf) -> tuple[mpf, mpf, mpf]:
     return f, df, 2 * half
 
 
+# The integrands run thousands of times per curve, and mpf arithmetic costs
+# microseconds per operation in pure Python.  They therefore evaluate the span
+# polynomials in fixed point: a value v is the Python integer round(v·2^_FIX), and
+# each operation errs by at most 2^-_FIX absolutely -- about 30 digits more than
+# WORKING_DIGITS on these well-scaled polynomials in t ∈ [0, 1].  Ten times faster.
+_FIX = int(WORKING_DIGITS * 3.33) + 100
+
+
+def _to_fixed(x: mpf) -> int:
+    return int(mpmath.ldexp(x, _FIX))
+
+
+def _from_fixed(n: int) -> mpf:
+    return mpf((n, -_FIX))
+
+
+def _fx_eval(cs, t: int) -> int:
+    result = cs[-1]
+    for c in reversed(cs[:-1]):
+        result = ((result * t) >> _FIX) + c
+    return result
+
+
+def _fx_mul(a: int, b: int) -> int:
+    return (a * b) >> _FIX
+
+
+def _fx_div(a: int, b: int) -> int:
+    return (a << _FIX) // b
+
+
+def _fx_sqrt(a: int) -> int:
+    return math.isqrt(a << _FIX) if a > 0 else 0
+
+
 class _Piece:
     """One span ⟨a, b) of eq. (20)–(21) in its local parameter t = (u − a)/(b − a):
-    x_d = N_d(t)/W(t), with the derived polynomials G_d, A and (planar curves) D."""
+    x_d = N_d(t)/W(t), with the derived polynomials A (|dC/dt|² = A/W⁴) and, on
+    planar curves, D (x_t y_tt − y_t x_tt = D/W³); mpf and fixed-point copies."""
 
     def __init__(self, a: mpf, b: mpf, numerators, denominator):
         self.a, self.b, self.width = a, b, b - a
@@ -245,23 +283,38 @@ class _Piece:
         self.d_poly = (
             _determinant_polynomial(self.numerators, self.denominator) if len(numerators) == 2 else None
         )
+        fixed = lambda cs: tuple(_to_fixed(c) for c in cs)  # noqa: E731
+        self._num, self._den, self._a = tuple(fixed(n) for n in self.numerators), fixed(self.denominator), fixed(self.a_poly)
+        self._d = None if self.d_poly is None else fixed(self.d_poly)
 
     def u(self, t: mpf) -> mpf:
         return self.a + self.width * t
 
+    def point_fixed(self, t: int) -> list[int]:
+        w = _fx_eval(self._den, t)
+        return [_fx_div(_fx_eval(n, t), w) for n in self._num]
+
     def point(self, t: mpf) -> list[mpf]:
-        w = _peval(self.denominator, t)
-        return [_peval(n, t) / w for n in self.numerators]
+        return [_from_fixed(x) for x in self.point_fixed(_to_fixed(t))]
+
+    def _speed_fixed(self, t: int) -> int:
+        w = _fx_eval(self._den, t)
+        return _fx_div(_fx_sqrt(_fx_eval(self._a, t)), _fx_mul(w, w))
 
     def speed(self, t: mpf) -> mpf:
         """|dC/dt| = sqrt(A)/W² (divide by the width for |dC/du|)."""
-        return mpmath.sqrt(max(_peval(self.a_poly, t), mpf(0))) / _peval(self.denominator, t) ** 2
+        return _from_fixed(self._speed_fixed(_to_fixed(t)))
 
     def curvature_squared_speed(self, t: mpf) -> mpf:
         """κ²·|dC/dt|: D²W⁴/A^(5/2) on planar curves, else (|C'|²|C''|² − (C'·C'')²)/|C'|⁵."""
-        if self.d_poly is not None:
-            a = _peval(self.a_poly, t)
-            return _peval(self.d_poly, t) ** 2 * _peval(self.denominator, t) ** 4 / (a * a * mpmath.sqrt(a))
+        if self._d is not None:
+            x = _to_fixed(t)
+            a, d, w = _fx_eval(self._a, x), _fx_eval(self._d, x), _fx_eval(self._den, x)
+            w2 = _fx_mul(w, w)
+            denominator = _fx_mul(_fx_mul(a, a), _fx_sqrt(a))
+            if denominator <= 0:
+                return mpmath.inf  # a cusp: the curve stops, κ is unbounded
+            return _from_fixed(_fx_div(_fx_mul(_fx_mul(d, d), _fx_mul(w2, w2)), denominator))
         _, d1, d2 = self.jet(t)
         s2 = _dot(d1, d1)
         return max(s2 * _dot(d2, d2) - _dot(d1, d2) ** 2, mpf(0)) / (s2 * s2 * mpmath.sqrt(s2))
@@ -376,45 +429,51 @@ def bending_energy(curve) -> Estimate:
 
 
 class _Polyline:
-    """Distance of a point to the data polygon Q_0 Q_1 … Q_n (a union of closed segments)."""
+    """Distance of a point to the data polygon Q_0 Q_1 … Q_n (a union of closed
+    segments), in fixed point like the integrands."""
 
     def __init__(self, points):
         self.segments = []
         for a, b in zip(points, points[1:]):
-            e = [y - x for x, y in zip(a, b)]
-            self.segments.append((a, e, _dot(e, e)))
+            a, e = [_to_fixed(x) for x in a], [_to_fixed(y - x) for x, y in zip(a, b)]
+            self.segments.append((a, e, _fx_dot(e, e)))
 
-    def state(self, p) -> tuple[int, int, int]:
+    def state(self, p: list[int]) -> tuple[int, int, int]:
         """(segment j, part, side) of the nearest segment: part 0/2 when the nearest
         point is the start/end vertex, 1 inside, and the side of it (planar data).
         The distance is smooth wherever the state stays the same."""
         best, state = None, None
         for j, (a, e, ee) in enumerate(self.segments):
             r = [x - y for x, y in zip(p, a)]
-            t = _dot(r, e) / ee
-            part = 0 if t < 0 else (2 if t > 1 else 1)
-            t = min(max(t, mpf(0)), mpf(1))
-            d = [x - t * y for x, y in zip(r, e)]
-            d2 = _dot(d, d)
+            t = _fx_div(_fx_dot(r, e), ee)
+            part = 0 if t < 0 else (2 if t > 1 << _FIX else 1)
+            t = min(max(t, 0), 1 << _FIX)
+            d = [x - _fx_mul(t, y) for x, y in zip(r, e)]
+            d2 = _fx_dot(d, d)
             if best is None or d2 < best:
-                side = int(mpmath.sign(e[0] * r[1] - e[1] * r[0])) if len(p) == 2 and part == 1 else 0
+                cross = e[0] * r[1] - e[1] * r[0]
+                side = (cross > 0) - (cross < 0) if len(p) == 2 and part == 1 else 0
                 best, state = d2, (j, part, side)
         return state
 
-    def distance(self, p, state) -> mpf:
+    def distance(self, p: list[int], state) -> int:
         """The distance from p to the part ``state`` names (the nearest one when
         ``state`` is p's own state)."""
         j, part, _ = state
         a, e, ee = self.segments[j]
         r = [x - y for x, y in zip(p, a)]
         if part == 0:
-            return mpmath.sqrt(_dot(r, r))
+            return _fx_sqrt(_fx_dot(r, r))
         if part == 2:
             s = [x - y for x, y in zip(r, e)]
-            return mpmath.sqrt(_dot(s, s))
-        t = _dot(r, e) / ee
-        d = [x - t * y for x, y in zip(r, e)]
-        return mpmath.sqrt(_dot(d, d))
+            return _fx_sqrt(_fx_dot(s, s))
+        t = _fx_div(_fx_dot(r, e), ee)
+        d = [x - _fx_mul(t, y) for x, y in zip(r, e)]
+        return _fx_sqrt(_fx_dot(d, d))
+
+
+def _fx_dot(a, b) -> int:
+    return sum(x * y for x, y in zip(a, b)) >> _FIX
 
 
 def polygon_distance(curve, length: Estimate | None = None) -> tuple[Estimate, Estimate]:
@@ -437,8 +496,8 @@ def polygon_distance(curve, length: Estimate | None = None) -> tuple[Estimate, E
         total, error, best = mpf(0), mpf(0), mpf(0)
         for piece in data.pieces:
             for lo, hi, state in _smooth_pieces(piece, polyline, data.parameters):
-                d = lambda t, p=piece, s=state: polyline.distance(p.point(t), s)  # noqa: E731
-                v, e = _integrate(lambda t, p=piece, d=d: d(t) * p.speed(t), lo, hi)
+                d = lambda t, p=piece, s=state: _from_fixed(polyline.distance(p.point_fixed(_to_fixed(t)), s))  # noqa: E731
+                v, e = _integrate(lambda t, p=piece, s=state: _distance_speed(p, polyline, s, t), lo, hi)
                 total, error = total + v, error + e
                 best = max(best, _maximize(d, lo, hi))
         mean = Estimate(
@@ -449,12 +508,17 @@ def polygon_distance(curve, length: Estimate | None = None) -> tuple[Estimate, E
     return maximum, mean
 
 
+def _distance_speed(piece: _Piece, polyline: _Polyline, state, t: mpf) -> mpf:
+    x = _to_fixed(t)
+    return _from_fixed(_fx_mul(polyline.distance(piece.point_fixed(x), state), piece._speed_fixed(x)))
+
+
 def _smooth_pieces(piece: _Piece, polyline: _Polyline, parameters) -> list:
     """(t_lo, t_hi, state) pieces of one span, split at the data parameters inside
     it and at the located changes of state."""
     inside = sorted((h - piece.a) / piece.width for h in parameters if piece.a < h < piece.b)
     cuts = [mpf(0)] + inside + [mpf(1)]
-    state = lambda t: polyline.state(piece.point(t))  # noqa: E731
+    state = lambda t: polyline.state(piece.point_fixed(_to_fixed(t)))  # noqa: E731
     per = max(2, SAMPLES_PER_SPAN // (len(cuts) - 1))
     out = []
     for lo, hi in zip(cuts, cuts[1:]):
@@ -515,8 +579,9 @@ def speed_range(curve) -> SpeedRange:
     """min and max over u of the parametric speed |C'(u)|.
 
     On a span, |C'|² = A/W⁴ with A = Σ_d (N_d'W − N_dW')², so its extrema lie at the
-    span ends or at real roots of A'W − 4AW'.  Those roots are found by
-    ``mpmath.polyroots`` from the mpf coefficients (no error bound is claimed).
+    span ends or where S = A'W − 4AW' changes sign.  Those are located on a grid of
+    :data:`_SPEED_GRID` points per span and bisected (a pair of sign changes closer
+    than the grid spacing could be missed; no error bound is claimed).
     The ratio max/min is 1 exactly for a curve traversed at constant speed.
     """
     data = _numeric(curve)
@@ -524,44 +589,32 @@ def speed_range(curve) -> SpeedRange:
     with mp.workdps(WORKING_DIGITS):
         for piece in data.pieces:
             w, a = piece.denominator, piece.a_poly
-            critical = _psub(_pmul(_pder(a), w), _pmul(_pmul(a, _pder(w)), (mpf(4),)))
-            for t in [mpf(0), mpf(1)] + _real_roots_in_unit(critical):
-                values.append(_peval(a, t) / _peval(w, t) ** 4 / piece.width**2)
+            critical = tuple(_to_fixed(c) for c in _psub(_pmul(_pder(a), w), _pmul(_pmul(a, _pder(w)), (mpf(4),))))
+            grid = [(1 << _FIX) * k // _SPEED_GRID for k in range(_SPEED_GRID + 1)]
+            signs = [_fx_eval(critical, t) for t in grid]
+            candidates = list(grid)
+            for k in range(_SPEED_GRID):
+                if (signs[k] < 0) != (signs[k + 1] < 0):
+                    candidates.append(_fx_bisect(critical, grid[k], grid[k + 1]))
+            # |dC/du| = |dC/dt| / width
+            values += [_from_fixed(piece._speed_fixed(t)) / piece.width for t in candidates]
         return SpeedRange(
-            mpmath.sqrt(min(values)), mpmath.sqrt(max(values)),
-            "span ends and real roots of A'W - 4AW' (mpmath.polyroots)",
+            min(values), max(values),
+            f"span ends and sign changes of A'W - 4AW' on {_SPEED_GRID} grid points per span, bisected",
         )
 
 
-def _real_roots_in_unit(coefficients) -> list[mpf]:
-    scale = max(abs(c) for c in coefficients)
-    if scale == 0:
-        return []
-    cs = list(coefficients)
-    while cs and abs(cs[-1]) <= scale * mpf(10) ** (10 - WORKING_DIGITS):
-        cs.pop()  # a leading coefficient that is zero up to rounding
-    if len(cs) < 2:
-        return []
-    try:
-        roots = mpmath.polyroots(list(reversed(cs)), maxsteps=200, extraprec=2 * WORKING_DIGITS)
-    except mpmath.libmp.NoConvergence:
-        return _sampled_roots(cs)
-    tolerance = mpf(10) ** (-(WORKING_DIGITS // 2))
-    return [
-        mpmath.re(r) for r in roots
-        if abs(mpmath.im(r)) <= tolerance and 0 <= mpmath.re(r) <= 1
-    ]
 
-
-def _sampled_roots(cs) -> list[mpf]:
-    """Fallback: sign changes of the polynomial on a fine grid of [0, 1], bisected."""
-    grid = [mpf(k) / 256 for k in range(257)]
-    out = []
-    for t0, t1 in zip(grid, grid[1:]):
-        f0, f1 = _peval(cs, t0), _peval(cs, t1)
-        if f0 * f1 <= 0:
-            out.append(mpmath.findroot(lambda x: _peval(cs, x), (t0, t1), solver="anderson"))
-    return out
+def _fx_bisect(poly, lo: int, hi: int) -> int:
+    """A sign change of the fixed-point polynomial between lo and hi, to the last bit."""
+    negative = _fx_eval(poly, lo) < 0
+    while hi - lo > 1:
+        m = (lo + hi) // 2
+        if (_fx_eval(poly, m) < 0) == negative:
+            lo = m
+        else:
+            hi = m
+    return lo
 
 
 # -- control points ------------------------------------------------------------------
@@ -688,41 +741,99 @@ def inflections(curve: Curve) -> Inflections | None:
     With rational coefficients its real roots are counted exactly by SymPy
     (``Poly.sqf_list`` and ``count_roots`` over QQ); otherwise a Bernstein
     subdivision in interval arithmetic proves each sign change, at rising precision.
+    Where D vanishes at a knot (symmetric data puts inflections there), the count
+    uses the monotony of D on both sides and, when κ is continuous there (degree
+    minus knot multiplicity ≥ 2), that D takes one value at the knot.
     """
     if curve.dimension != 2:
         return None
     polygon = polygon_turning_changes([tuple(Fraction(int(c.p), int(c.q)) for c in q) for q in curve.points])
     functions = curve.coordinates()
+    smooth = _curvature_continuity(curve)
     coefficients = [c for f in functions for c in f.denominator + tuple(x for n in f.numerators for x in n)]
     if all(c.is_rational for c in coefficients):
         spans = [_exact_signs(f) for f in functions]
-        return _combine(spans, polygon, "exact: SymPy real-root counting over QQ")
+        return _combine(spans, smooth, polygon, "exact: SymPy real-root counting over QQ")
     reason = None
     for prec in _INFLECTION_BITS:
         try:
             spans = [_certified_signs(f, prec) for f in functions]
+            return _combine(spans, smooth, polygon, f"certified: interval Bernstein subdivision at {prec} bits")
         except (_Undecided, PrecisionTooLow) as error:
             reason = str(error)
-            continue
-        return _combine(spans, polygon, f"certified: interval Bernstein subdivision at {prec} bits")
     return Inflections(None, polygon, "undecided", reason=f"{reason} (up to {_INFLECTION_BITS[-1]} bits)")
 
 
-def _combine(spans, polygon: int, method: str) -> Inflections:
-    """Chain the per-span (first sign, last sign, changes, locations) along u; a
-    change of sign across a knot is an inflection at the knot."""
+def _curvature_continuity(curve: Curve) -> list[bool]:
+    """For each knot between two nonempty spans: is κ continuous there (C², that is
+    degree − multiplicity ≥ 2)?"""
+    out = []
+    for _, b in curve.spans[:-1]:
+        multiplicity = sum(1 for u in curve.knots if compare(u, b) == 0)
+        out.append(curve.degree - multiplicity >= 2)
+    return out
+
+
+@dataclass(frozen=True)
+class _End:
+    """The sign of D at one end of a span: ``sign`` at the knot itself, or, where D
+    cannot be told from zero at the knot, ``sign`` at ``point`` with D monotone
+    (``slope``) between the knot and ``point``."""
+
+    sign: int
+    slope: int | None = None
+    point: Fraction | None = None
+
+
+@dataclass(frozen=True)
+class _SpanSigns:
+    start: _End
+    end: _End
+    changes: int
+    where: list
+    knots: tuple[Fraction, Fraction]
+
+
+def _combine(spans, smooth, polygon: int, method: str) -> Inflections:
+    """Chain the per-span results along u; a change of sign across a knot is an
+    inflection at the knot."""
     count, locations, last = 0, [], None
-    for result in spans:
+    for k, result in enumerate(spans):
         if result is None:  # straight span
             continue
-        first, end, changes, where, (a, _) = result
-        if last is not None and first != last:
-            count += 1
-            locations.append((a, a))
-        count += changes
-        locations += where
-        last = end
+        if last is not None:
+            changes = _across(last.end, result.start, smooth[k - 1])
+            if changes:
+                lo = last.end.point if last.end.point is not None else result.knots[0]
+                hi = result.start.point if result.start.point is not None else result.knots[0]
+                locations.append((lo, hi))
+            count += changes
+        count += result.changes
+        locations += result.where
+        last = result
     return Inflections(count, polygon, method, tuple(locations))
+
+
+def _across(left: _End, right: _End, continuous: bool) -> int:
+    """Sign changes of D across a knot, from the left span's end and the right span's start.
+
+    A monotone end runs from D(knot) to its certain sign.  If κ is continuous, D
+    has one value at the knot; a certain end fixes its sign.  Otherwise only an
+    odd/even argument is left, which settles just the cases below."""
+    if left.slope is None and right.slope is None:
+        return int(left.sign != right.sign)
+    one_sided = left.slope is None or right.slope is None
+    if one_sided and continuous:
+        return int(left.sign != right.sign)  # monotone from the certain sign at the knot
+    if one_sided and left.sign != right.sign:
+        return 1  # whatever D(knot) on the monotone side, exactly one change
+    if continuous and left.sign != right.sign:
+        return 1  # two monotone pieces through one value: one change
+    if continuous and left.slope == right.slope:
+        return 0  # monotone through the knot, equal signs at both ends
+    raise _Undecided(
+        "the signed curvature vanishes at a knot or too close to it, and the sides do not settle the count"
+    )
 
 
 def _exact_signs(f):
@@ -744,7 +855,7 @@ def _exact_signs(f):
             for lo, hi in factor.intervals(inf=qa, sup=qb, sqf=True)
             if not (lo == hi and lo in (qa, qb))
         ]
-    return _side_sign(poly, qa, +1), _side_sign(poly, qb, -1), changes, sorted(where), (a, b)
+    return _SpanSigns(_End(_side_sign(poly, qa, +1)), _End(_side_sign(poly, qb, -1)), changes, sorted(where), (a, b))
 
 
 def _side_sign(poly: sympy.Poly, x, direction: int) -> int:
@@ -765,11 +876,31 @@ def _certified_signs(f, prec: int):
     if all(c.contains_zero() for c in d):
         raise _Undecided("the signed curvature cannot be separated from zero on a span (straight there?)")
     a_iv, b_iv = (enclose_expr(sympy.sympify(x), prec) for x in f.span)
-    sa, sb = _peval(d, a_iv).sign(), _peval(d, b_iv).sign()
-    if not sa or not sb:
-        raise _Undecided("the signed curvature vanishes at a knot or too close to it to decide")
-    first, end, changes, where = _subdivide(d, a_iv.hi, b_iv.lo, prec, 0)
-    return first, end, changes, where, (a_iv.lo, b_iv.hi)
+    start, c = _end_sign(d, a_iv, b_iv, +1)
+    end, e = _end_sign(d, b_iv, a_iv, -1)
+    first, last, changes, where = _subdivide(d, c, e, prec, 0)
+    return _SpanSigns(start, end, changes, where, (a_iv.lo, b_iv.hi))
+
+
+def _end_sign(d, at: Interval, other: Interval, direction: int) -> tuple[_End, Fraction]:
+    """The sign of D at a span end and the rational point where the interior
+    subdivision starts.  If D(knot) cannot be told from zero, look for a short
+    stretch next to the knot on which D is monotone, with a certain sign at its
+    inner end."""
+    inner = at.hi if direction > 0 else at.lo
+    sign = _peval(d, at).sign()
+    if sign:
+        return _End(sign), inner
+    outer = at.lo if direction > 0 else at.hi
+    width = (other.lo - at.hi) if direction > 0 else (at.lo - other.hi)
+    for k in range(3, 40):
+        point = inner + direction * width / 2**k
+        lo, hi = (outer, point) if direction > 0 else (point, outer)
+        slope = {x.sign() for x in _bernstein(_pder(d), lo, hi)}
+        value = _peval(d, Interval.enclose(point, at.prec)).sign()
+        if slope in ({1}, {-1}) and value:
+            return _End(value, slope.pop(), point), point
+    raise _Undecided("the signed curvature vanishes at a knot and is not monotone next to it")
 
 
 def _bernstein(d, c: Fraction, e: Fraction):
