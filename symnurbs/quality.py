@@ -688,19 +688,36 @@ def _determinant_polynomial(numerators, denominator):
     return _padd(_psub(terms[0], terms[1]), terms[2])
 
 
+def _exact_pieces(curve: Curve):
+    """Per span: (span, numerators, denominator) with exact coefficients -- ``Fraction``s
+    when all are rational (fast exact arithmetic), else SymPy numbers."""
+    out = []
+    for f in curve.coordinates():
+        values = f.denominator + tuple(c for n in f.numerators for c in n)
+        convert = (lambda c: c.fraction) if all(c.is_rational for c in values) else (lambda c: c.exact)
+        out.append((f.span, [tuple(convert(c) for c in n) for n in f.numerators], tuple(convert(c) for c in f.denominator)))
+    return out
+
+
+def _to_sympy(c):
+    return sympy.Rational(c.numerator, c.denominator) if isinstance(c, Fraction) else c
+
+
 def curvature_numerators(curve: Curve) -> tuple[tuple[tuple, tuple], ...]:
     """Per span, ``(span, D)``: the coefficients (ascending, exact SymPy) of
     D(u) = det(P, P', P'') with P = (N_x, N_y, W) from eq. (20)–(21).  Since
     x'y'' − y'x'' = D/W³ and W = Σ N_{i,p} w_i > 0, the signed curvature has the
-    sign of D.  Exact planar curves only."""
+    sign of D.  Exact planar curves only.
+
+    With rational coefficients (unit weights) these are rationals; with centroid
+    weights they are left as unexpanded sums of products of fourth roots
+    (``sympy.expand`` makes them canonical, slowly: products of fourth roots of
+    different radicands multiply the terms)."""
     _check_planar_exact(curve)
-    out = []
-    for f in curve.coordinates():
-        nums = [tuple(c.exact for c in num) for num in f.numerators]
-        den = tuple(c.exact for c in f.denominator)
-        d = _determinant_polynomial(nums, den)
-        out.append((f.span, tuple(sympy.expand(c) for c in d)))
-    return tuple(out)
+    return tuple(
+        (span, tuple(_to_sympy(c) for c in _determinant_polynomial(nums, den)))
+        for span, nums, den in _exact_pieces(curve)
+    )
 
 
 def curvature_expressions(curve: Curve, u: sympy.Symbol = U) -> tuple[tuple[tuple, sympy.Expr], ...]:
@@ -709,15 +726,34 @@ def curvature_expressions(curve: Curve, u: sympy.Symbol = U) -> tuple[tuple[tupl
         κ = (x'y'' − y'x'') / (x'² + y'²)^(3/2) = D·W³ / A^(3/2),
 
     with D = det(P, P', P''), A = (N_x'W − N_xW')² + (N_y'W − N_yW')², all
-    polynomials in u with the exact coefficients of eq. (20)–(21)."""
+    polynomials in u with the exact coefficients of eq. (20)–(21) (see
+    :func:`curvature_numerators` on their form)."""
     _check_planar_exact(curve)
     out = []
-    for (span, d), f in zip(curvature_numerators(curve), curve.coordinates()):
-        poly = lambda cs: sympy.Add(*[c * u**k for k, c in enumerate(cs)])  # noqa: E731
-        w = tuple(c.exact for c in f.denominator)
-        g = [_psub(_pmul(_pder(n), w), _pmul(n, _pder(w))) for n in ([c.exact for c in num] for num in f.numerators)]
-        a = sympy.expand(poly(_pmul(g[0], g[0])) + poly(_pmul(g[1], g[1])))
-        out.append((span, poly(d) * poly(w) ** 3 / a ** sympy.Rational(3, 2)))
+    for span, nums, den in _exact_pieces(curve):
+        if all(isinstance(c, Fraction) for c in den):
+            poly = lambda cs: sympy.Add(*[_to_sympy(c) * u**k for k, c in enumerate(cs)])  # noqa: E731
+            _, a = _speed_numerators(nums, den)
+            d = _determinant_polynomial(nums, den)
+            kappa = poly(d) * poly(den) ** 3 / poly(a) ** sympy.Rational(3, 2)
+        else:
+            # fourth-root coefficients: keep N_x, N_y, W whole, products of their
+            # coefficients would multiply the radicals out
+            poly = lambda cs: sympy.Add(*[c * u**k for k, c in enumerate(cs)])  # noqa: E731
+            x, y, w = (poly(cs) for cs in (*nums, den))
+            dx, dy, dw = (poly(_pder(cs)) for cs in (*nums, den))
+            ddx, ddy, ddw = (poly(_pder(_pder(cs))) for cs in (*nums, den))
+            # unevaluated: SymPy's automatic simplification would query assumptions of
+            # the large coefficients at every step (seconds per span)
+            mul = lambda *f: sympy.Mul(*f, evaluate=False)  # noqa: E731
+            add = lambda *t: sympy.Add(*t, evaluate=False)  # noqa: E731
+            neg = lambda e: mul(-1, e)  # noqa: E731
+            minor = lambda a, b, c, e: add(mul(a, b), neg(mul(c, e)))  # noqa: E731
+            d = add(mul(x, minor(dy, ddw, dw, ddy)), neg(mul(y, minor(dx, ddw, dw, ddx))),
+                    mul(w, minor(dx, ddy, dy, ddx)))
+            a = add(sympy.Pow(minor(dx, w, x, dw), 2, evaluate=False), sympy.Pow(minor(dy, w, y, dw), 2, evaluate=False))
+            kappa = mul(d, sympy.Pow(w, 3, evaluate=False), sympy.Pow(a, sympy.Rational(-3, 2), evaluate=False))
+        out.append((span, kappa))
     return tuple(out)
 
 
@@ -747,7 +783,12 @@ def inflections(curve: Curve) -> Inflections | None:
     """
     if curve.dimension != 2:
         return None
-    polygon = polygon_turning_changes([tuple(Fraction(int(c.p), int(c.q)) for c in q) for q in curve.points])
+    data = [tuple(Fraction(int(c.p), int(c.q)) for c in q) for q in curve.points]
+    polygon = polygon_turning_changes(data)
+    if _collinear(data):
+        # the rows of R(H) sum to 1, so the unique solution P lies on the data's line,
+        # and so does C(u) = Σ R_i(u) P_i: κ ≡ 0
+        return Inflections(0, polygon, "exact: collinear data, so the curve is straight (affine invariance of (4))")
     functions = curve.coordinates()
     smooth = _curvature_continuity(curve)
     coefficients = [c for f in functions for c in f.denominator + tuple(x for n in f.numerators for x in n)]
@@ -762,6 +803,11 @@ def inflections(curve: Curve) -> Inflections | None:
         except (_Undecided, PrecisionTooLow) as error:
             reason = str(error)
     return Inflections(None, polygon, "undecided", reason=f"{reason} (up to {_INFLECTION_BITS[-1]} bits)")
+
+
+def _collinear(points) -> bool:
+    a, b = points[0], next((q for q in points if q != points[0]), points[0])
+    return all((b[0] - a[0]) * (q[1] - a[1]) == (b[1] - a[1]) * (q[0] - a[0]) for q in points)
 
 
 def _curvature_continuity(curve: Curve) -> list[bool]:
