@@ -30,6 +30,7 @@ enclosures of the exact coefficients, at :data:`WORKING_DIGITS` decimal digits.
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Callable, Sequence
@@ -227,7 +228,7 @@ def _midpoint(interval: Interval) -> mpf:
 
 def _jet(coefficients: Sequence[mpf], t: mpf) -> tuple[mpf, mpf, mpf]:
     """p(t), p'(t), p''(t) by Horner's rule."""
-    f = df = half = mpf(0)
+    f = df = half = coefficients[0] * 0
     for c in reversed(coefficients):
         half = half * t + df
         df = df * t + f
@@ -352,8 +353,16 @@ def _piece(f) -> _Piece:
     return _Piece(a, b, tuple(convert(num) for num in f.numerators), convert(f.denominator))
 
 
+#: The numeric form of each live curve, made once (a curve is immutable).
+_NUMERIC: "weakref.WeakKeyDictionary[Curve, _Numeric]" = weakref.WeakKeyDictionary()
+
+
 def _numeric(curve) -> _Numeric:
-    return curve if isinstance(curve, _Numeric) else _Numeric(curve)
+    if isinstance(curve, _Numeric):
+        return curve
+    if curve not in _NUMERIC:
+        _NUMERIC[curve] = _Numeric(curve)
+    return _NUMERIC[curve]
 
 
 def _dot(a, b) -> mpf:
@@ -989,7 +998,7 @@ def _subdivide(d, c: Fraction, e: Fraction, prec: int, depth: int):
 
 def measure(curve: Curve) -> Quality:
     """Every metric of this module for one curve, sharing one numeric conversion."""
-    data = _Numeric(curve)
+    data = _numeric(curve)
     length = arc_length(data)
     maximum, mean = polygon_distance(data, length)
     return Quality(
@@ -1020,20 +1029,35 @@ class Sample:
 
 
 def curve_samples(curve, per_span: int = 40) -> tuple[Sample, ...]:
-    """Evenly spaced samples of every span (floats: for figures, not for metrics)."""
-    data = _numeric(curve)
+    """Evenly spaced samples of every span, in floats: for figures only, never for
+    metrics (the local span polynomials are rounded to floats once)."""
     out = []
-    with mp.workdps(WORKING_DIGITS):
-        for s, piece in enumerate(data.pieces):
-            count = per_span + (1 if s == len(data.pieces) - 1 else 0)
-            for k in range(count):
-                t = mpf(k) / per_span
-                c0, c1, c2 = piece.jet(t)  # κ and the normal do not depend on the parametrization
-                normal = kappa = None
-                if len(c0) == 2:
-                    speed = mpmath.sqrt(_dot(c1, c1))
-                    if speed:
-                        normal = (float(-c1[1] / speed), float(c1[0] / speed))
-                        kappa = float((c1[0] * c2[1] - c1[1] * c2[0]) / speed**3)
-                out.append(Sample(float(piece.u(t)), tuple(float(x) for x in c0), normal, kappa))
+    pieces = _numeric(curve).pieces
+    for s, piece in enumerate(pieces):
+        nums = [[float(c) for c in n] for n in piece.numerators]
+        den = [float(c) for c in piece.denominator]
+        a, width = float(piece.a), float(piece.width)
+        for k in range(per_span + (1 if s == len(pieces) - 1 else 0)):
+            t = k / per_span
+            c0, c1, c2 = _float_jet(nums, den, t)  # κ and the normal do not depend on the parametrization
+            normal = kappa = None
+            if len(c0) == 2:
+                speed = math.hypot(*c1)
+                if speed:
+                    normal = (-c1[1] / speed, c1[0] / speed)
+                    kappa = (c1[0] * c2[1] - c1[1] * c2[0]) / speed**3
+            out.append(Sample(a + width * t, tuple(c0), normal, kappa))
     return tuple(out)
+
+
+def _float_jet(nums, den, t: float):
+    w, w1, w2 = _jet(den, t)
+    c0, c1, c2 = [], [], []
+    for num in nums:
+        n0, n1, n2 = _jet(num, t)
+        x = n0 / w
+        x1 = (n1 - w1 * x) / w
+        c0.append(x)
+        c1.append(x1)
+        c2.append((n2 - 2 * w1 * x1 - w2 * x) / w)
+    return c0, c1, c2

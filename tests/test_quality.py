@@ -328,7 +328,7 @@ def test_exact_curvature_of_the_thesis_curve_agrees_with_the_reference():
         ddy = (y2 - 2 * w1 * dy - w2 * y / w) / w
         expected = (dx * ddy - dy * ddx) / (dx**2 + dy**2) ** mpmath.mpf(1.5)
         assert abs(mpmath.mpf(str(value)) - expected) < mpmath.mpf(10) ** -35
-    samples = [s for s in quality.curve_samples(curve, 12) if s.u == 5 / 12]
+    samples = [s for s in quality.curve_samples(curve, 12) if abs(s.u - 5 / 12) < 1e-12]
     assert samples and samples[0].curvature == pytest.approx(float(expected), rel=1e-12)
 
 

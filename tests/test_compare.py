@@ -1,0 +1,164 @@
+"""Tests of the nine-method comparison (symnurbs.compare_methods) and of
+``symnurbs compare``."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+
+import mpmath
+import pytest
+import scipy.stats
+
+from symnurbs import thesis
+from symnurbs.cli import main
+from symnurbs.compare_methods import GROUP_ORDER, METRICS, THESIS_GROUPS, compare_methods, comparison_to_dict
+from symnurbs._cli_compare import render_markdown, render_text
+
+#: Degree 2, centroid knots: Schoenberg–Whitney fails for uniform and centripetal
+#: parameters (methods 7 and 9), as tests/test_reference.py shows for method 7.
+SINGULAR = [[12, 10], [13, 6], [8, 3], [8, 16], [6, 19], [13, 0], [7, 0]]
+SMALL = [(0, 0), (1, 2), (3, 3), (4, 1), (6, 2)]
+
+
+@pytest.fixture(scope="module")
+def table():
+    return compare_methods(thesis.POINTS)
+
+
+def run(argv):
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        status = main(argv)
+    return status, out.getvalue(), err.getvalue()
+
+
+@pytest.fixture(scope="module")
+def singular_json(tmp_path_factory):
+    path = tmp_path_factory.mktemp("data") / "singular.csv"
+    path.write_text("\n".join(f"{x}, {y}" for x, y in SINGULAR) + "\n")
+    status, out, err = run(["compare", str(path), "--degree", "2", "--format", "json"])
+    assert status == 0, err
+    return json.loads(out)
+
+
+# -- the thesis data ------------------------------------------------------------------
+
+
+def test_the_nine_methods_in_table_2_order(table):
+    assert [m.number for m in table.methods] == list(range(1, 10))
+    for m in table.methods:
+        assert (m.knots, m.parametrization) == thesis.METHODS[m.number]
+        assert m.quality is not None and m.error is None
+        assert (m.curve.knot_vector, m.curve.parametrization, m.curve.weighting) == (m.knots, m.parametrization, "centroid")
+
+
+@pytest.mark.parametrize("metric", [m.key for m in METRICS])
+def test_ranks_are_competition_ranks_of_the_values(table, metric):
+    values = {m.number: m.value(metric) for m in table.methods}
+    ranks = table.ranks[metric]
+    assert set(ranks) == set(values)
+    for n, v in values.items():
+        better = sum(1 for w in values.values() if w < v and not _same(w, v))
+        assert ranks[n] == better + 1
+
+
+def _same(a, b):
+    if isinstance(a, int):
+        return a == b
+    return abs(a - b) <= mpmath.mpf(10) ** -12 * max(abs(a), abs(b))
+
+
+@pytest.mark.parametrize("metric", [m.key for m in METRICS])
+def test_agreement_with_the_thesis_groups_matches_scipy(table, metric):
+    numbers = sorted(table.ranks[metric])
+    groups = [GROUP_ORDER.index(THESIS_GROUPS[n]) for n in numbers]
+    ranks = [table.ranks[metric][n] for n in numbers]
+    a = table.agreement[metric]
+    assert a.count == 9
+    assert float(a.kendall_tau_b) == pytest.approx(scipy.stats.kendalltau(groups, ranks).statistic, abs=1e-12)
+    assert float(a.spearman_rho) == pytest.approx(scipy.stats.spearmanr(groups, ranks).statistic, abs=1e-12)
+    assert a.group_ranks["very precise"] == tuple(sorted(table.ranks[metric][n] for n in (4, 6, 9)))
+    assert a.group_ranks["medium"] == (table.ranks[metric][1],)
+
+
+def test_thesis_polygon_and_inflection_counts(table):
+    # method 2 (uniform knots, chord parameters) is the only one with an extra inflection
+    counts = {m.number: m.quality.inflections.curve for m in table.methods}
+    assert all(m.quality.inflections.polygon == 3 for m in table.methods)
+    assert counts == {n: (4 if n == 2 else 3) for n in range(1, 10)}
+    assert table.ranks["inflection_excess"][2] == 9
+    assert all(table.ranks["inflection_excess"][n] == 1 for n in counts if n != 2)
+
+
+def test_json_form_of_the_thesis_comparison(table):
+    data = json.loads(json.dumps(comparison_to_dict(table, 6)))
+    assert [m["number"] for m in data["methods"]] == list(range(1, 10))
+    first = data["methods"][0]
+    assert (first["knots"], first["parametrization"], first["status"]) == ("uniform", "uniform", "ok")
+    assert set(first["metrics"]) >= {m.key for m in METRICS}
+    assert data["thesis_groups"] == {"very precise": [4, 6, 9], "medium": [1], "imprecise": [2, 3, 5, 7, 8]}
+    for key, order in data["rankings"].items():
+        assert sorted(order) == list(range(1, 10))
+        assert [table.ranks[key][n] for n in order] == sorted(table.ranks[key].values())
+    e = first["metrics"]["bending_energy"]
+    assert e["value"] == mpmath.nstr(table.method(1).quality.bending_energy.value, 6)
+    assert e["rank"] == table.ranks["bending_energy"][1]
+    assert first["metrics"]["max_control_deviation"]["value"] == table.method(1).quality.max_control_deviation.value.decimal(6)
+
+
+def test_text_and_markdown_show_every_method_and_every_agreement(table):
+    text = render_text(table, 6, "the thesis data")
+    markdown = render_markdown(table, 6, "the thesis data")
+    for metric in METRICS:
+        assert f"{metric.label}: best to worst" in text
+        assert f"- {metric.label}: best to worst" in markdown
+    assert markdown.count("\n| ") == 10  # header and nine methods
+    assert "| 6 | average | centripetal |" in markdown
+    assert "Kendall tau_b" in text and "Spearman rho" in text
+
+
+# -- a singular method ------------------------------------------------------------------
+
+
+def test_singular_methods_are_reported_not_dropped(singular_json):
+    methods = {m["number"]: m for m in singular_json["methods"]}
+    assert sorted(methods) == list(range(1, 10))
+    for n in (7, 9):
+        assert methods[n]["status"] == "singular" and methods[n]["metrics"] is None
+        assert "Schoenberg–Whitney" in methods[n]["error"] and "h_3" in methods[n]["error"]
+    assert all(methods[n]["status"] == "ok" for n in methods if n not in (7, 9))
+    for key, order in singular_json["rankings"].items():
+        assert sorted(order) == [1, 2, 3, 4, 5, 6, 8]
+        assert singular_json["agreement"][key]["methods_ranked"] == 7
+        assert singular_json["agreement"][key]["group_ranks"]["very precise"] == sorted(
+            methods[n]["metrics"][key]["rank"] for n in (4, 6))
+    assert singular_json["data"]["degree"] == 2 and singular_json["data"]["points"][0] == ["12", "10"]
+
+
+def test_cli_text_on_a_json_file(tmp_path):
+    path = tmp_path / "small.json"
+    path.write_text(json.dumps(SMALL))
+    status, out, err = run(["compare", str(path), "--degree", "2"])
+    assert status == 0 and err == ""
+    assert "5 points, degree 2, centroid weights" in out
+    assert "Agreement with the thesis's grouping" in out
+
+
+@pytest.mark.parametrize("argv,message", [
+    (["compare", "/nonexistent/points.csv"], "no such file"),
+    (["compare", "thesis", "--degree", "0"], "degree must be at least 1"),
+    (["compare", "thesis", "--degree", "9"], "needs at least 10 points"),
+])
+def test_cli_errors_exit_2_with_one_line(argv, message):
+    status, out, err = run(argv)
+    assert status == 2 and out == ""
+    assert message in err and err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_cli_plot_into_a_file_is_an_error(tmp_path):
+    target = tmp_path / "figures.png"
+    target.write_text("")
+    status, out, err = run(["compare", "thesis", "--plot", str(target)])
+    assert status == 2 and "is a file" in err
