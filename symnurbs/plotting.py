@@ -91,33 +91,39 @@ def _finish(ax, notes) -> None:
         ax.text(0.01, 0.01 + 0.04 * k, note, transform=ax.transAxes, fontsize=9, color="dimgray")
 
 
-def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.15):
+def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
     """Curvature combs of the three curves of one knot vector: at each sample the
-    tooth points away from the centre of curvature, of length proportional to |κ|.
-    One scale for the three panels: the 95th percentile of |κ| over them draws
-    ``length`` × the data's bounding-box diagonal; longer teeth are clipped at
-    twice that (the panel title says how many)."""
+    tooth points away from the centre of curvature, of length s·|κ|.  Each panel
+    has its own scale s (in its title), chosen so the 90th percentile of |κ| draws
+    ``length`` × the data's bounding-box diagonal; teeth longer than three times
+    that are clipped (the title says how many).  Compare magnitudes in the
+    bending-energy chart, shapes here."""
     figure = _figure()
-    methods = _methods_with(comparison, knots)
-    sampled = {m.number: curve_samples(m.curve, 60) for m in methods if m.curve is not None}
     xs, ys = _xy(comparison.points)
     diagonal = ((max(xs) - min(xs)) ** 2 + (max(ys) - min(ys)) ** 2) ** 0.5
-    kappas = sorted(abs(s.curvature) for samples in sampled.values() for s in samples if s.curvature is not None)
-    typical = kappas[int(0.95 * (len(kappas) - 1))] if kappas else 0.0
-    scale = length * diagonal / typical if typical else 0.0
+    methods = _methods_with(comparison, knots)
     for k, m in enumerate(methods):
-        ax = figure.add_subplot(len(methods), 1, k + 1)
+        ax = figure.add_subplot(2, 2, k + 1)
         ax.plot(xs, ys, linestyle=":", color="black", linewidth=1.0)
-        if m.curve is None:
-            ax.set_title(f"{m.number}: {m.parametrization} — singular system", fontsize=10)
-            ax.set_aspect("equal", adjustable="datalim")
-            continue
-        clipped = _comb(ax, sampled[m.number], scale, 2 * length * diagonal, COLORS[m.parametrization])
-        extra = f", {clipped} teeth clipped" if clipped else ""
-        ax.set_title(f"{m.number}: {m.parametrization} parameters{extra}", fontsize=10)
         ax.set_aspect("equal", adjustable="datalim")
         ax.grid(True, linewidth=0.3)
-    figure.suptitle(f"Curvature combs, {_KNOT_NAMES[knots]} knot vector (common scale)")
+        if m.curve is None:
+            ax.set_title(f"{m.number}: {m.parametrization} parameters: singular system, no curve", fontsize=10)
+            continue
+        samples = curve_samples(m.curve, 60)
+        kappas = sorted(abs(s.curvature) for s in samples if s.curvature is not None)
+        typical = kappas[int(0.9 * (len(kappas) - 1))] if kappas else 0.0
+        scale = length * diagonal / typical if typical else 0.0
+        clipped = _comb(ax, samples, scale, 3 * length * diagonal, COLORS[m.parametrization])
+        extra = f", {clipped} teeth clipped" if clipped else ""
+        ax.set_title(f"{m.number}: {m.parametrization} parameters (tooth = {scale:.3g}·|κ|{extra})", fontsize=10)
+    note = figure.add_subplot(2, 2, 4)
+    note.axis("off")
+    note.text(0.05, 0.5, "Teeth point away from the centre of curvature;\n"
+              "an inflection is where the comb changes side.\n"
+              "Each panel has its own scale.", fontsize=11, va="center")
+    figure.suptitle(f"Curvature combs, {_KNOT_NAMES[knots]} knot vector, degree {comparison.degree}")
+    figure.subplots_adjust(hspace=0.3, wspace=0.15, left=0.05, right=0.98)
     return figure
 
 
