@@ -139,9 +139,12 @@ def _agreement_lines(comparison: Comparison) -> list[str]:
         a = comparison.agreement[metric.key]
         order = " ".join(str(n) for n in sorted(ranks, key=lambda n: (ranks[n], n)))
         where = "; ".join(f"{g} at {', '.join(map(str, r)) or '-'}" for g, r in a.group_ranks.items())
-        tau = "n/a" if a.kendall_tau_b is None else Real.from_expr(a.kendall_tau_b).decimal(3)
-        rho = "n/a" if a.spearman_rho is None else Real.from_expr(a.spearman_rho).decimal(3)
-        lines.append(f"{metric.label}: best to worst {order or '-'}; {where}; Kendall tau_b = {tau}, Spearman rho = {rho}")
+        show = lambda v: "n/a" if v is None else Real.from_expr(v).decimal(3)  # noqa: E731
+        lines.append(
+            f"{metric.label}: best to worst {order or '-'}; {where}; Kendall tau_b = {show(a.kendall_tau_b)}, "
+            f"Spearman rho = {show(a.spearman_rho)} (a tie-free ranking in group order: {show(a.best_tau_b)}, "
+            f"{show(a.best_rho)})"
+        )
     return lines
 
 

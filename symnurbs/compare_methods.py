@@ -114,12 +114,16 @@ class Agreement:
     """How one metric's ranking agrees with the thesis's three groups, over the
     ``count`` methods that have a value.  τ_b and ρ are exact SymPy numbers
     (+1: the metric orders the methods as the groups do, 0: unrelated, −1: reversed);
-    ``group_ranks`` gives the ranks each group's methods take."""
+    ``group_ranks`` gives the ranks each group's methods take.  Because the groups
+    tie their members, a ranking without ties in exact group order reaches only
+    ``best_tau_b`` and ``best_rho`` (√23/6 ≈ 0.799 and 2√5/5 ≈ 0.894 for all nine)."""
 
     count: int
     kendall_tau_b: sympy.Expr | None
     spearman_rho: sympy.Expr | None
     group_ranks: dict[str, tuple[int, ...]]
+    best_tau_b: sympy.Expr | None = None
+    best_rho: sympy.Expr | None = None
 
 
 @dataclass(frozen=True)
@@ -188,7 +192,9 @@ def _agreement(ranks: dict[int, int]) -> Agreement:
         return Agreement(len(numbers), None, None, groups)
     x = [GROUP_ORDER.index(THESIS_GROUPS[n]) for n in numbers]
     y = [ranks[n] for n in numbers]
-    return Agreement(len(numbers), _kendall_tau_b(x, y), _spearman_rho(x, y), groups)
+    ideal = [sorted(x).index(g) + x[:k].count(g) + 1 for k, g in enumerate(x)]  # group order, no ties
+    return Agreement(len(numbers), _kendall_tau_b(x, y), _spearman_rho(x, y), groups,
+                     _kendall_tau_b(x, ideal), _spearman_rho(x, ideal))
 
 
 def _kendall_tau_b(x: Sequence[int], y: Sequence[int]) -> sympy.Expr | None:
@@ -314,5 +320,7 @@ def _agreement_dict(a: Agreement) -> dict:
         "kendall_tau_b_exact": None if a.kendall_tau_b is None else sympy.sstr(a.kendall_tau_b),
         "spearman_rho": show(a.spearman_rho),
         "spearman_rho_exact": None if a.spearman_rho is None else sympy.sstr(a.spearman_rho),
+        "best_possible_kendall_tau_b": show(a.best_tau_b),
+        "best_possible_spearman_rho": show(a.best_rho),
         "group_ranks": {g: list(r) for g, r in a.group_ranks.items()},
     }

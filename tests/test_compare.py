@@ -10,6 +10,7 @@ import json
 import mpmath
 import pytest
 import scipy.stats
+import sympy
 
 from symnurbs import thesis
 from symnurbs.cli import main
@@ -81,6 +82,10 @@ def test_agreement_with_the_thesis_groups_matches_scipy(table, metric):
     assert float(a.spearman_rho) == pytest.approx(scipy.stats.spearmanr(groups, ranks).statistic, abs=1e-12)
     assert a.group_ranks["very precise"] == tuple(sorted(table.ranks[metric][n] for n in (4, 6, 9)))
     assert a.group_ranks["medium"] == (table.ranks[metric][1],)
+    # groups of 3, 1 and 5 tie 3 + 0 + 10 of the 36 pairs, so a ranking in exact group
+    # order has n_c = 23, n_d = 0: τ_b = 23/sqrt(23·36) = √23/6
+    assert a.best_tau_b == sympy.sqrt(23) / 6
+    assert float(a.best_rho) == pytest.approx(scipy.stats.spearmanr([0, 0, 0, 1, 2, 2, 2, 2, 2], range(9)).statistic)
 
 
 def test_thesis_polygon_and_inflection_counts(table):
