@@ -11,11 +11,10 @@ import json
 import sys
 from pathlib import Path
 
-import mpmath
-
 from . import thesis
 from .compare_methods import (
     GROUP_ORDER, METRICS, THESIS_GROUPS, Comparison, MethodResult, compare_methods, comparison_to_dict,
+    show_estimate,
 )
 from .errors import InputError, SymnurbsError
 from .io import read_points
@@ -106,8 +105,8 @@ def _cell(m: MethodResult, key: str, digits: int) -> str:
         d = q.max_control_deviation
         return f"{d.value.decimal(digits)} @P{d.index}"
     if key == "speed_ratio":
-        return mpmath.nstr(q.speed.ratio, digits)
-    return mpmath.nstr(getattr(q, key).value, digits)
+        return show_estimate(q.speed.ratio, digits)
+    return show_estimate(getattr(q, key).value, digits)
 
 
 def _table(comparison: Comparison, digits: int):

@@ -21,6 +21,7 @@ from typing import Sequence
 
 import mpmath
 import sympy
+from mpmath.libmp import to_rational
 
 from . import thesis
 from .curve import Curve, interpolate
@@ -38,6 +39,7 @@ __all__ = [
     "Comparison",
     "compare_methods",
     "comparison_to_dict",
+    "show_estimate",
 ]
 
 #: The grouping of chapter 4, best group first.
@@ -101,6 +103,16 @@ class MethodResult:
         if key == "speed_ratio":
             return q.speed.ratio
         return getattr(q, key).value
+
+
+def show_estimate(x: mpmath.mpf, digits: int) -> str:
+    """An mpf estimate as a decimal string in the format of certified decimals
+    (correctly rounded from its exact binary value; the estimate's own error is
+    separate)."""
+    if mpmath.isinf(x) or mpmath.isnan(x):
+        return str(x)
+    p, q = to_rational(x._mpf_)
+    return decimal_of_fraction(Fraction(p, q), digits)
 
 
 def _mid(x: Real) -> mpmath.mpf:
@@ -272,8 +284,8 @@ def _method_dict(m: MethodResult, ranks, digits: int) -> dict:
         status = "singular" if m.error_type == "SingularSystemError" else "degenerate"
         return {**out, "status": status, "error": m.error, "metrics": None}
     q = m.quality
-    estimate = lambda e: {"value": mpmath.nstr(e.value, digits),  # noqa: E731
-                          "error_estimate": None if e.error is None else mpmath.nstr(e.error, 2),
+    estimate = lambda e: {"value": show_estimate(e.value, digits),  # noqa: E731
+                          "error_estimate": None if e.error is None else show_estimate(e.error, 2),
                           "method": e.method}
     metrics = {
         "arc_length_excess": estimate(q.arc_length_excess),
@@ -287,9 +299,9 @@ def _method_dict(m: MethodResult, ranks, digits: int) -> dict:
             "certified": True,
         },
         "speed_ratio": {
-            "value": mpmath.nstr(q.speed.ratio, digits),
-            "min_speed": mpmath.nstr(q.speed.minimum, digits),
-            "max_speed": mpmath.nstr(q.speed.maximum, digits),
+            "value": show_estimate(q.speed.ratio, digits),
+            "min_speed": show_estimate(q.speed.minimum, digits),
+            "max_speed": show_estimate(q.speed.maximum, digits),
             "method": q.speed.method,
         },
         "arc_length": estimate(q.arc_length),

@@ -6,16 +6,19 @@ from __future__ import annotations
 import contextlib
 import io
 import json
+from fractions import Fraction
 
 import mpmath
 import pytest
 import scipy.stats
 import sympy
+from mpmath.libmp import to_rational
 
 from symnurbs import thesis
 from symnurbs.cli import main
 from symnurbs.compare_methods import GROUP_ORDER, METRICS, THESIS_GROUPS, compare_methods, comparison_to_dict
 from symnurbs._cli_compare import render_markdown, render_text
+from symnurbs.numbers import decimal_of_fraction
 
 #: Degree 2, centroid knots: Schoenberg–Whitney fails for uniform and centripetal
 #: parameters (methods 7 and 9), as tests/test_reference.py shows for method 7.
@@ -108,7 +111,9 @@ def test_json_form_of_the_thesis_comparison(table):
         assert sorted(order) == list(range(1, 10))
         assert [table.ranks[key][n] for n in order] == sorted(table.ranks[key].values())
     e = first["metrics"]["bending_energy"]
-    assert e["value"] == mpmath.nstr(table.method(1).quality.bending_energy.value, 6)
+    value = table.method(1).quality.bending_energy.value
+    assert e["value"] == decimal_of_fraction(Fraction(*to_rational(value._mpf_)), 6)
+    assert float(e["value"]) == pytest.approx(float(value), rel=1e-5)
     assert e["rank"] == table.ranks["bending_energy"][1]
     assert first["metrics"]["max_control_deviation"]["value"] == table.method(1).quality.max_control_deviation.value.decimal(6)
 
