@@ -115,7 +115,7 @@ def _table(comparison: Comparison, digits: int):
     for m in comparison.methods:
         row = [str(m.number), m.knots, m.parametrization]
         if m.quality is None:
-            row += [f"{'singular' if m.error_type == 'SingularSystemError' else 'undefined'} (see below)"]
+            row += ["singular" if m.error_type == "SingularSystemError" else "undefined"]
             row += [""] * (len(METRICS) - 1)
         else:
             for metric in METRICS:

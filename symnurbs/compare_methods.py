@@ -21,13 +21,12 @@ from typing import Sequence
 
 import mpmath
 import sympy
-from mpmath.libmp import to_rational
 
 from . import thesis
 from .curve import Curve, interpolate
 from .errors import DegenerateDataError, SingularSystemError
 from .numbers import Real, decimal_of_fraction
-from .quality import COEFFICIENT_BITS, Quality, measure
+from .quality import COEFFICIENT_BITS, Quality, measure, mpf_decimal
 
 __all__ = [
     "Metric",
@@ -106,13 +105,8 @@ class MethodResult:
 
 
 def show_estimate(x: mpmath.mpf, digits: int) -> str:
-    """An mpf estimate as a decimal string in the format of certified decimals
-    (correctly rounded from its exact binary value; the estimate's own error is
-    separate)."""
-    if mpmath.isinf(x) or mpmath.isnan(x):
-        return str(x)
-    p, q = to_rational(x._mpf_)
-    return decimal_of_fraction(Fraction(p, q), digits)
+    """An mpf estimate as a decimal string, formatted like the certified decimals."""
+    return mpf_decimal(x, digits)
 
 
 def _mid(x: Real) -> mpmath.mpf:

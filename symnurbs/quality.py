@@ -3,9 +3,23 @@
 Chapter 4 of the thesis sorts its nine methods (Table 2) into "very precise",
 "medium" and "imprecise" by an "error" it never defines.  This module defines the
 measures instead; :mod:`symnurbs.compare_methods` applies them to the nine methods.
-Every metric below is *lower is better* except where noted, and every one is
-computed from the per-span polynomials of eq. (20)–(21) (``Curve.coordinates()``),
-never by evaluating SymPy expressions in a loop.
+Every metric is *lower is better*, and every one is computed from the per-span
+polynomials of eq. (20)–(21) (``Curve.coordinates()``), never by evaluating SymPy
+expressions in a loop.
+
+The metrics (each function's docstring gives the details)
+---------------------------------------------------------
+- arc-length excess (:func:`arc_length_excess`): L_curve / L_polygon − 1, with
+  L_curve = ∫_0^1 |C'(u)| du and L_polygon = Σ |Q_{i+1} − Q_i|;
+- maximum and mean distance from the data polygon (:func:`polygon_distance`):
+  d(u) = distance from C(u) to the union of the segments Q_i Q_{i+1};
+  max_u d(u), and (1/L_curve) ∫ d ds, the mean with respect to arc length;
+- bending energy (:func:`bending_energy`): ∫ κ² ds;
+- inflections (:func:`inflections`): sign changes of the signed curvature
+  x'y'' − y'x'' of a planar curve, against the turning-sign changes of the data
+  polygon (:func:`polygon_turning_changes`);
+- max |P_i − Q_i| (:func:`max_control_deviation`);
+- parametric speed ratio (:func:`speed_range`): max |C'| / min |C'|.
 
 What is proven and what is estimated
 ------------------------------------
@@ -38,12 +52,13 @@ from typing import Callable, Sequence
 import mpmath
 import sympy
 from mpmath import mp, mpf
+from mpmath.libmp import to_rational
 
 from ._interval import Interval, PrecisionTooLow
 from .basis import U
-from .curve import Curve
 from .compare import compare
-from .numbers import Real, enclose_expr
+from .curve import Curve
+from .numbers import Real, decimal_of_fraction, enclose_expr
 
 __all__ = [
     "Estimate",
@@ -64,6 +79,7 @@ __all__ = [
     "curvature_numerators",
     "curvature_expressions",
     "curve_samples",
+    "mpf_decimal",
     "COEFFICIENT_BITS",
     "WORKING_DIGITS",
     "SAMPLES_PER_SPAN",
@@ -82,6 +98,15 @@ _INFLECTION_BITS = (128, 256, 512, 1024)
 _MAX_DEPTH = 48
 
 
+def mpf_decimal(x: mpf, digits: int) -> str:
+    """An mpf as a decimal string in the format of certified decimals, correctly
+    rounded from its exact binary value ("inf" for an infinite value)."""
+    if mpmath.isinf(x) or mpmath.isnan(x):
+        return str(x)
+    p, q = to_rational(x._mpf_)
+    return decimal_of_fraction(Fraction(p, q), digits)
+
+
 # -- result types ------------------------------------------------------------------
 
 
@@ -95,7 +120,9 @@ class Estimate:
     method: str
 
     def decimal(self, digits: int = 6) -> str:
-        return mpmath.nstr(self.value, digits)
+        """The value correctly rounded to ``digits`` significant digits (the
+        rounding is exact; the value itself is an estimate, see ``error``)."""
+        return mpf_decimal(self.value, digits)
 
     def __float__(self) -> float:
         return float(self.value)
@@ -200,19 +227,19 @@ def _local(a, start, width):
     (better conditioned than the global powers of u on short spans)."""
     c = list(a)
     n = len(c) - 1
-    for i in range(n):  # Taylor shift, de Casteljau-free: c(u) -> c(start + s)
+    for i in range(n):  # Taylor shift: c(u) -> c(start + s)
         for j in range(n - 1, i - 1, -1):
             c[j] = c[j] + c[j + 1] * start
     return tuple(c[k] * width**k for k in range(n + 1))
 
 
-def _speed_numerators(numerators, denominator):
-    """G_d = N_d'W − N_dW' (so C' = G/W²) and A = Σ G_d² (so |C'|² = A/W⁴)."""
+def _speed_polynomial(numerators, denominator):
+    """A = Σ_d G_d² with G_d = N_d'W − N_dW', so that C' = G/W² and |C'|² = A/W⁴."""
     g = [_psub(_pmul(_pder(n), denominator), _pmul(n, _pder(denominator))) for n in numerators]
     a = _pmul(g[0], g[0])
     for gd in g[1:]:
         a = _padd(a, _pmul(gd, gd))
-    return g, a
+    return a
 
 
 # -- the numeric form of a curve -----------------------------------------------------
@@ -240,7 +267,8 @@ def _jet(coefficients: Sequence[mpf], t: mpf) -> tuple[mpf, mpf, mpf]:
 # microseconds per operation in pure Python.  They therefore evaluate the span
 # polynomials in fixed point: a value v is the Python integer round(v·2^_FIX), and
 # each operation errs by at most 2^-_FIX absolutely -- about 30 digits more than
-# WORKING_DIGITS on these well-scaled polynomials in t ∈ [0, 1].  Ten times faster.
+# WORKING_DIGITS on these well-scaled polynomials in t ∈ [0, 1].  Five to ten times
+# faster than mpf.
 _FIX = int(WORKING_DIGITS * 3.33) + 100
 
 
@@ -280,12 +308,13 @@ class _Piece:
         self.a, self.b, self.width = a, b, b - a
         self.numerators = tuple(_local(n, a, self.width) for n in numerators)
         self.denominator = _local(denominator, a, self.width)
-        _, self.a_poly = _speed_numerators(self.numerators, self.denominator)
+        self.a_poly = _speed_polynomial(self.numerators, self.denominator)
         self.d_poly = (
             _determinant_polynomial(self.numerators, self.denominator) if len(numerators) == 2 else None
         )
         fixed = lambda cs: tuple(_to_fixed(c) for c in cs)  # noqa: E731
-        self._num, self._den, self._a = tuple(fixed(n) for n in self.numerators), fixed(self.denominator), fixed(self.a_poly)
+        self._num = tuple(fixed(n) for n in self.numerators)
+        self._den, self._a = fixed(self.denominator), fixed(self.a_poly)
         self._d = None if self.d_poly is None else fixed(self.d_poly)
 
     def u(self, t: mpf) -> mpf:
@@ -445,7 +474,8 @@ class _Polyline:
         self.segments = []
         for a, b in zip(points, points[1:]):
             a, e = [_to_fixed(x) for x in a], [_to_fixed(y - x) for x, y in zip(a, b)]
-            self.segments.append((a, e, _fx_dot(e, e)))
+            if any(e):  # a repeated point adds no segment; its neighbours hold the vertex
+                self.segments.append((a, e, _fx_dot(e, e)))
 
     def state(self, p: list[int]) -> tuple[int, int, int]:
         """(segment j, part, side) of the nearest segment: part 0/2 when the nearest
@@ -742,7 +772,7 @@ def curvature_expressions(curve: Curve, u: sympy.Symbol = U) -> tuple[tuple[tupl
     for span, nums, den in _exact_pieces(curve):
         if all(isinstance(c, Fraction) for c in den):
             poly = lambda cs: sympy.Add(*[_to_sympy(c) * u**k for k, c in enumerate(cs)])  # noqa: E731
-            _, a = _speed_numerators(nums, den)
+            a = _speed_polynomial(nums, den)
             d = _determinant_polynomial(nums, den)
             kappa = poly(d) * poly(den) ** 3 / poly(a) ** sympy.Rational(3, 2)
         else:

@@ -172,3 +172,17 @@ def test_cli_plot_into_a_file_is_an_error(tmp_path):
     target.write_text("")
     status, out, err = run(["compare", "thesis", "--plot", str(target)])
     assert status == 2 and "is a file" in err
+
+
+def test_methods_undefined_on_repeated_points_are_reported(tmp_path):
+    # a repeated point: chord-length and centripetal parameters are undefined, the
+    # uniform-parameter methods 1, 4, 7 still build and are measured
+    path = tmp_path / "repeated.csv"
+    path.write_text("0 0\n1 1\n1 1\n3 0\n4 2\n6 1\n")
+    status, out, err = run(["compare", str(path), "--degree", "2", "--format", "json"])
+    assert status == 0, err
+    methods = {m["number"]: m for m in json.loads(out)["methods"]}
+    for n in (2, 3, 5, 6, 8, 9):
+        assert methods[n]["status"] == "degenerate" and "zero chord" in methods[n]["error"]
+    for n in (1, 4, 7):
+        assert methods[n]["status"] == "ok" and methods[n]["metrics"]["max_distance"]["rank"] is not None
