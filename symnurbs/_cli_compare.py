@@ -6,12 +6,12 @@
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 from pathlib import Path
 
 from . import thesis
+from ._cli_args import int_in_range
 from .compare_methods import (
     GROUP_ORDER, METRICS, THESIS_GROUPS, Comparison, MethodResult, compare_methods, comparison_to_dict,
     show_estimate,
@@ -22,6 +22,9 @@ from .numbers import Real
 from .weights import WEIGHTINGS
 
 __all__ = ["add_parser", "render_text", "render_markdown"]
+
+#: The estimates carry about 20 correct digits (quality.WORKING_DIGITS).
+_DIGITS = int_in_range("digits", 1, 20)
 
 
 def add_parser(commands) -> None:
@@ -38,19 +41,9 @@ def add_parser(commands) -> None:
     p.add_argument("--degree", type=int, default=thesis.DEGREE, help=f"degree p (default {thesis.DEGREE})")
     p.add_argument("--weights", choices=WEIGHTINGS, default="centroid", help="weights (default centroid)")
     p.add_argument("--format", choices=("text", "markdown", "json"), default="text", help="output format")
-    p.add_argument("--digits", type=_digits, default=6, help="significant digits shown (default 6)")
+    p.add_argument("--digits", type=_DIGITS, default=6, help="significant digits shown (default 6)")
     p.add_argument("--plot", metavar="DIR", help="also write PNG figures (1200x800 pixels) into DIR")
     p.set_defaults(run=run)
-
-
-def _digits(value: str) -> int:
-    try:
-        d = int(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"digits must be an integer, got {value!r}") from None
-    if not 1 <= d <= 30:
-        raise argparse.ArgumentTypeError(f"digits must be between 1 and 30, got {d}")
-    return d
 
 
 def run(args) -> int:
