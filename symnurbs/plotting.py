@@ -1,4 +1,5 @@
-"""Figures of the chapter-4 comparison (matplotlib, an optional dependency).
+"""Figures of the chapter-4 comparison (matplotlib, an optional dependency), and
+the float samples and Markdown tables the teaching notebooks draw and show.
 
 Imported only by the CLI and the notebooks, never by the math modules.  matplotlib
 is imported inside the functions, through its object-oriented API with the Agg
@@ -15,13 +16,18 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from .basis import BasisFunction
 from .compare_methods import GROUP_ORDER, METRICS, THESIS_GROUPS, Comparison
+from .curve import Curve
+from .errors import InputError
 from .knots import KNOT_METHODS
 from .quality import curve_samples
+from .rational import RationalBasisFunction
 
 __all__ = [
     "WIDTH", "HEIGHT", "DPI", "COLORS",
     "curves_figure", "combs_figure", "metrics_figure", "write_figures",
+    "span_samples", "markdown_table",
 ]
 
 DPI = 100
@@ -195,3 +201,79 @@ def write_figures(comparison: Comparison, directory) -> list[Path]:
         figure.savefig(path, dpi=DPI)
         paths.append(path)
     return paths
+
+
+# -- for the notebooks ---------------------------------------------------------------
+
+
+def span_samples(obj, per_span: int = 40) -> tuple[tuple[tuple[float, ...], tuple[tuple[float, ...], ...]], ...]:
+    """Float samples for drawing, one ``(u, columns)`` pair per nonempty knot span,
+    both ends of every span included (``per_span + 1`` samples each), so that a
+    span can be drawn as one line of its own (the knot spans of the thesis's
+    Figure 1, the pieces of N_{i,k} in Figures 2–6).
+
+    ``columns`` holds one tuple of floats per coordinate of a :class:`Curve` (its
+    points C(u), from :func:`symnurbs.quality.curve_samples`), or one tuple, the
+    values, of a :class:`~symnurbs.basis.BasisFunction` N_{i,k} or a
+    :class:`~symnurbs.rational.RationalBasisFunction` R_{i,p} (eq. (3)), whose
+    exact coefficients are rounded to floats once.  For figures only.
+
+    >>> from symnurbs import basis_functions
+    >>> [(u, v) for u, (v,) in span_samples(basis_functions([0, 0, 1, 2, 2], 1)[1], 2)]
+    [((0.0, 0.5, 1.0), (0.0, 0.5, 1.0)), ((1.0, 1.5, 2.0), (1.0, 0.5, 0.0))]
+    """
+    if not isinstance(per_span, int) or isinstance(per_span, bool) or per_span < 1:
+        raise InputError(f"per_span must be a positive integer, got {per_span!r}")
+    if isinstance(obj, Curve):
+        samples = curve_samples(obj, per_span)  # per_span per span, one more on the last
+        chunks = [samples[s * per_span:(s + 1) * per_span + 1] for s in range(len(obj.spans))]
+        return tuple((tuple(x.u for x in chunk), tuple(zip(*(x.point for x in chunk)))) for chunk in chunks)
+    if isinstance(obj, BasisFunction):
+        pieces = [(span, coefficients, (1,)) for span, coefficients in obj.pieces]
+    elif isinstance(obj, RationalBasisFunction):
+        pieces = obj.pieces
+    else:
+        raise InputError(f"expected a Curve, BasisFunction or RationalBasisFunction, got {type(obj).__name__}")
+    return tuple(_function_samples(span, numerator, denominator, per_span) for span, numerator, denominator in pieces)
+
+
+def _function_samples(span, numerator, denominator, per_span: int):
+    a, b = (float(x) for x in span)
+    us = tuple(a + (b - a) * k / per_span for k in range(per_span)) + (b,)
+    num, den = [float(c) for c in numerator], [float(c) for c in denominator]
+    return us, (tuple(_horner(num, u) / _horner(den, u) for u in us),)
+
+
+def _horner(coefficients, u: float) -> float:
+    value = 0.0
+    for c in reversed(coefficients):
+        value = value * u + c
+    return value
+
+
+class _Markdown(str):
+    """Markdown text that Jupyter renders (``_repr_markdown_``) and a terminal prints."""
+
+    def _repr_markdown_(self) -> str:
+        return str(self)
+
+
+def markdown_table(header, rows) -> str:
+    """A Markdown table of ``header`` and ``rows`` (sequences of cells, shown with
+    ``str``) that Jupyter renders as a table; LaTeX between ``$`` signs is left
+    as it is, and a ``|`` outside it is escaped.
+
+    >>> print(markdown_table(["$i$", "$|w_i|$"], [[0, "a|b"]]))
+    | $i$ | $|w_i|$ |
+    |---|---|
+    | 0 | a\\|b |
+    """
+    def line(cells):
+        return "| " + " | ".join(_cell(c) for c in cells) + " |"
+
+    return _Markdown("\n".join([line(header), "|" + "---|" * len(header), *(line(r) for r in rows)]))
+
+
+def _cell(cell) -> str:
+    parts = str(cell).replace("\n", "<br>").split("$")
+    return "$".join(part if k % 2 else part.replace("|", "\\|") for k, part in enumerate(parts))

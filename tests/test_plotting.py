@@ -73,3 +73,85 @@ def test_math_modules_never_import_matplotlib():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+
+
+# -- span_samples and markdown_table (the notebooks' drawing and tables) ---------------
+
+from fractions import Fraction  # noqa: E402
+
+import sympy  # noqa: E402
+
+import symnurbs  # noqa: E402
+from symnurbs import thesis  # noqa: E402
+from symnurbs.errors import InputError  # noqa: E402
+
+U = sympy.Symbol("u", real=True)
+
+
+def _close(a: float, b, scale: float = 1.0) -> bool:
+    return abs(a - float(b)) <= 1e-12 * max(scale, abs(float(b)))
+
+
+@pytest.mark.parametrize("curve", [
+    thesis.curve("uniform", "uniform"),                      # exact, 6 spans
+    thesis.curve("centripetal", "centroid"),                 # irrational knots: certified coefficients
+    symnurbs.interpolate([(0, 0, 0), (2, 1, 0), (3, 3, 1), (2, 5, 2), (0, 6, 4)], degree=2),  # 3-D
+], ids=["uniform", "centroid-centripetal", "3d"])
+def test_curve_samples_span_by_span_lie_on_the_curve(curve):
+    pieces = plotting.span_samples(curve, 8)
+    assert len(pieces) == len(curve.spans)
+    for (a, b), (us, columns) in zip(curve.spans, pieces):
+        assert len(us) == 9 and len(columns) == curve.dimension
+        assert all(len(column) == 9 for column in columns)
+        assert us[0] == float(a) and us[-1] == float(b)  # both ends of the span
+        for k in (0, 3, 8):  # C(u) evaluated independently, exactly, at the sample's own u
+            exact = curve(Fraction(us[k]))
+            assert all(_close(column[k], c, 10.0) for column, c in zip(columns, exact))
+
+
+def test_basis_function_samples_are_the_pieces_own_values():
+    N = symnurbs.basis_functions(thesis.curve().knots, 3, lower=True)
+    for k in (0, 3):
+        for f in N[k]:
+            for s, (us, (values,)) in enumerate(plotting.span_samples(f, 5)):
+                piece = f.polynomial(s)  # the span's own polynomial, also at its right end
+                assert all(_close(v, piece.subs(U, Fraction(u))) for u, v in zip(us, values))
+
+
+def test_basis_samples_sum_to_one_and_rational_ones_too():
+    curve = thesis.curve()
+    for functions in (symnurbs.basis_functions(curve.knots, 3), curve.rational_basis()):
+        sampled = [plotting.span_samples(f, 7) for f in functions]
+        for s in range(len(curve.spans)):
+            for k in range(8):
+                assert _close(sum(pieces[s][1][0][k] for pieces in sampled), 1)
+
+
+def test_rational_basis_samples_match_the_exact_quotient():
+    R = thesis.curve().rational_basis()[2]
+    for s, (us, (values,)) in enumerate(plotting.span_samples(R, 4)):
+        expression = R.expression(s)
+        for u, v in zip(us, values):
+            assert _close(v, expression.subs(U, Fraction(u)).evalf(30))
+
+
+@pytest.mark.parametrize("per_span", [0, -3, 2.5, True])
+def test_span_samples_refuse_a_bad_count(per_span):
+    with pytest.raises(InputError, match="per_span must be a positive integer"):
+        plotting.span_samples(thesis.curve(), per_span)
+
+
+def test_span_samples_refuse_other_objects():
+    with pytest.raises(InputError, match="got list"):
+        plotting.span_samples([(0, 0), (1, 1)])
+
+
+def test_markdown_table_escapes_bars_outside_math_only():
+    table = plotting.markdown_table(["$i$", "note"], [[0, "$|\\mathbf{Q}_0\\mathbf{T}|$ a|b"], [1, "two\nlines"]])
+    assert table.splitlines() == [
+        "| $i$ | note |",
+        "|---|---|",
+        "| 0 | $|\\mathbf{Q}_0\\mathbf{T}|$ a\\|b |",
+        "| 1 | two<br>lines |",
+    ]
+    assert table._repr_markdown_() == table  # what Jupyter renders
