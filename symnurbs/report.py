@@ -69,6 +69,13 @@ class Item:
     def section(self) -> str:
         return _section(self.place)
 
+    @property
+    def why(self) -> str:
+        """The reasons, in words, as the errata list gives them: each incorrect
+        printed number inside a formula (printed for exact, with its explanation),
+        then the item's own notes."""
+        return _why(self)
+
     def to_dict(self) -> dict:
         out = {
             "id": self.id, "place": self.place, "quantity": self.quantity, "printed": self.printed,
@@ -483,7 +490,7 @@ def _markdown(report: Report) -> str:
     ]
     for k, item in enumerate(errata, 1):
         out.append(f"| {k} | {_cell(item.place)} | `{_cell(item.id)}` | `{_cell(item.printed)}` | "
-                   f"{_cell(item.correction or item.computed)} | {item.verdict} | {_cell(_why(item))} |")
+                   f"{_cell(item.correction or item.computed)} | {item.verdict} | {_cell(item.why)} |")
     out += ["", "## All items", ""]
     current = None
     for item in report.items:

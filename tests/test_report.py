@@ -376,3 +376,16 @@ def test_markdown_report_lists_every_erratum(capsys, report):
 def test_the_committed_errata_are_current(report):
     committed = Path(__file__).resolve().parent.parent / "docs" / "errata.md"
     assert committed.read_text(encoding="utf-8") == report.to_markdown(), f"regenerate with: {COMMAND}"
+
+
+def test_why_names_every_incorrect_printed_number_and_the_notes(report):
+    for item in report.errata():
+        for c in item.coefficients:
+            if c["verdict"] in ("last-digit slip", "wrong"):
+                assert f"{c['where']}: {c['printed']} for {c['computed']}, {c['verdict']}" in item.why
+        for note in item.notes:
+            if not note.startswith("every incorrect printed number"):
+                assert note in item.why
+    # the incorrect printed numbers come first, then the notes
+    slip = report.item("R[0,3]@[0,1/6]")
+    assert slip.why.startswith("denominator u^3: 22.74 for ") and slip.why.endswith(slip.notes[-1])
