@@ -19,33 +19,22 @@
 # $p$, knots $u_0, \dots, u_m$ with $m = n + p + 1$, and $|\mathbf{AB}|$ the distance
 # of two points.
 
+#
+# Every vector is typeset by `symnurbs.latex`: exactly, and where it is irrational
+# also with six decimal places, correctly rounded and proven ($\doteq$).
+
 # %%
+# %matplotlib inline
 import matplotlib.pyplot as plt
-import sympy
-from IPython.display import Markdown, Math, display
+from IPython.display import Math, display
 
 import symnurbs
-from symnurbs import Real
+from symnurbs import latex
 from symnurbs.knots import centroids, knot_vector
 from symnurbs.parametrization import parameter_vector
+from symnurbs.plotting import markdown_table
+from symnurbs.report import thesis_report
 from symnurbs.weights import centroid
-
-sympy.init_printing(use_latex="mathjax")  # formulas render as LaTeX in the notebook
-
-# %% jupyter={"source_hidden": true}
-# Display helpers (Markdown tables, points of the curves for matplotlib): they
-# compute nothing about NURBS; every number comes from symnurbs.
-def table(header, rows):
-    """A Markdown table (display only)."""
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    return Markdown("\n".join(lines + ["| " + " | ".join(map(str, row)) + " |" for row in rows]))
-
-
-def show(name, values):
-    """A vector as an exact formula and, if irrational, as correctly rounded decimals."""
-    display(Math(name + " = " + sympy.latex(tuple(values))))
-    if not all(v.is_Rational for v in values):
-        display(Math(r"\approx (" + ";\\ ".join(Real.from_expr(v).decimal_places(6) for v in values) + ")"))
 
 
 # %% [markdown]
@@ -71,7 +60,7 @@ n, m = len(Q) - 1, len(Q) + p
 
 # %%
 H_uniform = parameter_vector(Q, "uniform")
-show("H_u", H_uniform)
+Math(latex.vector(H_uniform, name="H_u"))
 
 # %% [markdown]
 # ### Definition 11 — chord length (*tětivový*)
@@ -86,7 +75,7 @@ show("H_u", H_uniform)
 
 # %%
 H_chord = parameter_vector(Q, "chord")
-show("H_t", H_chord)
+Math(latex.vector(H_chord, name="H_t"))
 
 # %% [markdown]
 # ### Definition 12 — centripetal (*dostředivý*)
@@ -101,16 +90,17 @@ show("H_t", H_chord)
 
 # %%
 H_centripetal = parameter_vector(Q, "centripetal")
-show("H_d", H_centripetal)
+display(Math(latex.vector(H_centripetal, name="H_d")))
+Math(latex.vector(H_centripetal, name="H_d", digits=6))
 
 # %% [markdown]
 # The three side by side:
 
 # %%
 parameters = {"uniform": H_uniform, "chord": H_chord, "centripetal": H_centripetal}
-table(
+markdown_table(
     ["$i$"] + [f"{name} $h_i$" for name in parameters],
-    [[i] + [Real.from_expr(H[i]).decimal_places(4) for H in parameters.values()] for i in range(n + 1)],
+    [[i] + [f"${latex.number(H[i], digits=4)}$" for H in parameters.values()] for i in range(n + 1)],
 )
 
 # %% [markdown]
@@ -124,7 +114,7 @@ table(
 # $$u_i = \frac{i - p}{m - 2p}, \quad i = p + 1, \dots, m - p - 1. \tag{6}$$
 
 # %%
-show("U", knot_vector(Q, p, "uniform"))
+Math(latex.vector(knot_vector(Q, p, "uniform"), name="U"))
 
 # %% [markdown]
 # ### Definition 8 — averaging (*průměrový*)
@@ -136,7 +126,10 @@ show("U", knot_vector(Q, p, "uniform"))
 
 # %%
 for name, H in parameters.items():
-    show(rf"U_{{\text{{average}}}}(H_{{\text{{{name}}}}})", knot_vector(Q, p, "average", parameters=H))
+    U, symbol = knot_vector(Q, p, "average", parameters=H), rf"U_{{\text{{average}}}}(H_{{\text{{{name}}}}})"
+    display(Math(latex.vector(U, name=symbol)))
+    if not all(u.is_Rational for u in U):  # irrational: with six places too
+        display(Math(latex.vector(U, name=symbol, digits=6)))
 
 # %% [markdown]
 # ### Definition 9 — centroid (*těžišťový*)
@@ -153,28 +146,24 @@ for name, H in parameters.items():
 
 # %%
 T = centroids(Q, p)
-table(["$i$", "$\\mathbf{T}_i$"], [(i, f"[{t[0]}; {t[1]}]") for i, t in enumerate(T)])
+markdown_table(["$i$", "$\\mathbf{T}_i$"], [(i, f"${latex.point(t)}$") for i, t in enumerate(T)])
 
 # %%
-show("U_{\\text{centroid}}", knot_vector(Q, p, "centroid"))
+U_centroid = knot_vector(Q, p, "centroid")
+display(Math(latex.vector(U_centroid, name=r"U_{\text{centroid}}")))
+Math(latex.vector(U_centroid, name=r"U_{\text{centroid}}", digits=6))
 
 # %% [markdown]
 # Equation (8) defines $n - p + 2 = 4$ centroids, hence $n - p + 1 = 3$ distances
 # $l_1, l_2, l_3$, and $L$ is their sum; the thesis declares only
 # $l_1, \dots, l_{n-p}$. The library uses all of them: with $L = l_1 + \dots + l_{n-p}$
 # the last interior knot $u_{m-p-1}$ would equal 1, a knot of multiplicity $p + 2$.
-# The transcription of the thesis
-# (`symnurbs/data/thesis_printed.json`) records the point:
+# The reproduction report of the thesis (`symnurbs.report`, see notebook 3) checks the
+# index ranges the thesis prints against the construction and records the point:
 
 # %%
-import json
-from importlib import resources
-
-printed = {
-    item["id"]: item
-    for item in json.loads(resources.files("symnurbs").joinpath("data/thesis_printed.json").read_text())["items"]
-}
-printed["range[Def.9].l"]["note"]
+item = thesis_report().item("range[Def.9].l")
+markdown_table(["printed", "verdict", "correct", "why"], [(f"`{item.printed}`", item.verdict, item.correction, item.why)])
 
 # %% [markdown]
 # ### When the knots do not fit the parameters
@@ -205,12 +194,12 @@ except symnurbs.SymnurbsError as error:
 # weigh more.
 
 # %%
-T_all = centroid(Q)
-display(Math(rf"\mathbf{{T}} = [{sympy.latex(sympy.Rational(T_all[0]))};\ {sympy.latex(sympy.Rational(T_all[1]))}]"))
+Math(r"\mathbf{T} = " + latex.point(centroid(Q)))
 
 # %%
 curve = symnurbs.interpolate(Q, degree=p, weights="centroid")
-show("W", curve.weights)
+display(Math(latex.weights(curve)))
+Math(latex.weights(curve, digits=6))
 
 # %% [markdown]
 # ### Other weights
@@ -221,7 +210,7 @@ show("W", curve.weights)
 
 # %%
 for weights in ("unit", [1, 2, 3, 2, 1]):
-    print(weights, "->", symnurbs.interpolate(Q, degree=p, weights=weights).weights)
+    display(Math(latex.weights(symnurbs.interpolate(Q, degree=p, weights=weights)) + rf"\qquad \texttt{{weights={weights!r}}}"))
 
 # %% [markdown]
 # ## Where the values fall
@@ -256,16 +245,14 @@ plt.show()
 
 # %%
 curve = symnurbs.interpolate(Q, degree=p, parametrization="centripetal", knots="average")
-curve, curve.is_exact
+print("exact:", curve.is_exact)
+curve
 
 # %% [markdown]
 # Irrational parameters make every derived number irrational. The library then gives
 # **certified decimals**, computed in interval arithmetic with every digit proven
-# (`is_exact` is `False`); the control points of this curve to 12 digits:
+# (`is_exact` is `False`; the coordinate functions above carry two places). The
+# control points of this curve to 12 places, one row per point:
 
 # %%
-[[c.decimal(12) for c in P] for P in curve.control_points]
-
-# %% [markdown]
-# *Coming later:* with `symnurbs.latex`, the vectors above will render directly from
-# the library (`_repr_latex_`) rather than through `sympy.latex` in this notebook.
+Math(r"\mathbf{P} \doteq " + latex.matrix(curve.control_points, digits=12))
