@@ -155,6 +155,13 @@ def plot_functions(functions, name, title):
     plt.show()
 
 
+def degree(k):
+    """Figure k + 2 and the functions N_{i,k} typeset (display only)."""
+    plot_functions(N[k], "N", f"Figure {k + 2}: basis functions of degree {k}")
+    for f in N[k]:
+        display(f)
+
+
 # %% [markdown]
 # ### Degree 0 — Figure 2
 #
@@ -164,33 +171,25 @@ def plot_functions(functions, name, title):
 # vector) do not appear in the figure.
 
 # %%
-plot_functions(N[0], "N", "Figure 2: basis functions of degree 0")
-for f in N[0]:
-    display(f)
+degree(0)
 
 # %% [markdown]
 # ### Degree 1 — Figure 3
 
 # %%
-plot_functions(N[1], "N", "Figure 3: basis functions of degree 1")
-for f in N[1]:
-    display(f)
+degree(1)
 
 # %% [markdown]
 # ### Degree 2 — Figure 4
 
 # %%
-plot_functions(N[2], "N", "Figure 4: basis functions of degree 2")
-for f in N[2]:
-    display(f)
+degree(2)
 
 # %% [markdown]
 # ### Degree 3 — Figure 5
 
 # %%
-plot_functions(N[3], "N", "Figure 5: basis functions of degree 3")
-for f in N[3]:
-    display(f)
+degree(3)
 
 # %% [markdown]
 # ### The printed pieces
