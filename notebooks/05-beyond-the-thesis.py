@@ -20,40 +20,23 @@
 # 4. data in space.
 
 # %%
+# %matplotlib inline
 from fractions import Fraction
 
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy
-from IPython.display import Markdown, Math, display
+from IPython.display import Math, display
 
 import symnurbs
-from symnurbs import Real, thesis
+from symnurbs import Real, latex, thesis
+from symnurbs.plotting import COLORS, markdown_table, span_samples
 
-sympy.init_printing(use_latex="mathjax")  # formulas render as LaTeX in the notebook
-
-# %% jupyter={"source_hidden": true}
-# Display helpers (Markdown tables, points of the curves for matplotlib): they
-# compute nothing about NURBS; every number comes from symnurbs.
-def table(header, rows):
-    """A Markdown table (display only)."""
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    return Markdown("\n".join(lines + ["| " + " | ".join(map(str, row)) + " |" for row in rows]))
-
-
-def sample(curve, count=60):
-    """Points of C(u) for drawing, one array per knot span: the library's exact
-    coefficients of the coordinate functions, evaluated in floating point."""
-    pieces = []
-    for piece in curve.coordinates():
-        u = np.linspace(float(piece.span[0]), float(piece.span[1]), count)
-        den = np.polynomial.polynomial.polyval(u, [float(c) for c in piece.denominator])
-        pieces.append([np.polynomial.polynomial.polyval(u, [float(c) for c in num]) / den for num in piece.numerators])
-    return pieces
+sympy.init_printing(use_latex="mathjax")  # exact SymPy results render as LaTeX
 
 
 def exact_point(values):
-    """A point of exact Reals as SymPy numbers."""
+    """A point of exact Reals as SymPy numbers (display only)."""
     return tuple(v.exact for v in values)
 
 
@@ -83,8 +66,8 @@ def distance(a, b):
     return Real.from_expr(sympy.sqrt(sum((x - sympy.Rational(y)) ** 2 for x, y in zip(a, b)))).decimal_places(2)
 
 
-table(
-    ["$k$"] + [f"$w_k = {w}$" for w in steps],
+markdown_table(
+    ["$k$"] + [f"$w_k = {latex.number(w)}$" for w in steps],
     [[k] + [distance(exact_point(with_weight(k, w).control_points[k]), Q[k]) for w in steps] for k in (2, 4, 6)],
 )
 
@@ -94,9 +77,9 @@ table(
 # For $k = 4$, the distance $|\mathbf{P}_i\mathbf{Q}_i|$ of every control point:
 
 # %%
-table(
+markdown_table(
     ["$w_4$"] + [f"$i = {i}$" for i in range(len(Q))],
-    [[w] + [distance(exact_point(P), q) for P, q in zip(with_weight(4, w).control_points, Q)] for w in steps],
+    [[f"${latex.number(w)}$"] + [distance(exact_point(P), q) for P, q in zip(with_weight(4, w).control_points, Q)] for w in steps],
 )
 
 # %% [markdown]
@@ -131,8 +114,8 @@ fig, ax = plt.subplots(figsize=(9, 5))
 shown = [Fraction(1, 4), 1, 4]
 for shade, w in zip(np.linspace(0.35, 1.0, len(shown)), shown):
     c = with_weight(4, w)
-    for s, (x, y) in enumerate(sample(c)):
-        ax.plot(x, y, color=plt.cm.Greens(shade), linewidth=1.5, label=f"$w_4 = {w}$" if s == 0 else None)
+    for s, (_, (x, y)) in enumerate(span_samples(c)):
+        ax.plot(x, y, color=plt.cm.Greens(shade), linewidth=1.5, label=f"$w_4 = {latex.number(w)}$" if s == 0 else None)
     ax.plot(*[float(v) for v in c.control_points[4]], "s", color=plt.cm.Greens(shade))
 qx, qy = zip(*[[float(v) for v in q] for q in Q])
 ax.plot(qx, qy, ":", color="black", marker="o", markersize=4, label="data polygon")
@@ -164,7 +147,7 @@ arc_points = [(1, 0), (F(4, 5), F(3, 5)), (F(7, 25), F(24, 25)), (F(-44, 125), F
 # %%
 arc_knots = [0, 0, 0, F(1, 2), F(1, 2), 1, 1, 1]
 arc = symnurbs.interpolate(arc_points, degree=2, knots=arc_knots, weights=[1, F(4, 5), 1, F(4, 5), 1])
-[exact_point(P) for P in arc.control_points]
+Math(r",\ ".join(rf"\mathbf{{P}}_{{{i}}} = {latex.point(P)}" for i, P in enumerate(arc.control_points)))
 
 # %% [markdown]
 # The control points are the expected ones: $\mathbf{P}_1 = (1, \tfrac34)$ is where
@@ -175,8 +158,7 @@ arc = symnurbs.interpolate(arc_points, degree=2, knots=arc_knots, weights=[1, F(
 # %%
 for piece in arc.coordinates():
     x, y = piece.expressions()
-    display(Math(rf"u \in \langle {piece.span[0]}, {piece.span[1]}\rangle:\quad x(u) = {sympy.latex(x)},\quad "
-                 rf"y(u) = {sympy.latex(y)},\quad x^2 + y^2 - 1 = {sympy.latex(sympy.cancel(x**2 + y**2 - 1))}"))
+    display(Math(latex.span_function(piece) + rf",\qquad x^2 + y^2 - 1 = {sympy.latex(sympy.cancel(x**2 + y**2 - 1))}"))
 
 # %% [markdown]
 # The same at rational parameter values, point by point, with the library's exact
@@ -198,7 +180,7 @@ fig, ax = plt.subplots(figsize=(6, 5))
 t = np.linspace(0, np.pi, 200)
 ax.plot(np.cos(t), np.sin(t), color="0.8", linewidth=6, label="unit circle")
 for curve, colour, label in ((arc, "red", "rational quadratic (NURBS)"), (bspline_arc, "blue", "unit weights (B-spline)")):
-    for s, (x, y) in enumerate(sample(curve)):
+    for s, (_, (x, y)) in enumerate(span_samples(curve)):
         ax.plot(x, y, color=colour, linewidth=1.3, label=label if s == 0 else None)
 px, py = zip(*[[float(v) for v in P] for P in arc.control_points])
 ax.plot(px, py, "--", color="red", linewidth=0.8, marker="s", markerfacecolor="white", label="control polygon (NURBS)")
@@ -287,10 +269,10 @@ all(
 fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4))
 for ax, c, points, title in ((left, curve, data, "data and its NURBS interpolant"),
                              (right, mapped, [project(M, q)[0] for q in data], "the mapped data and its interpolant")):
-    for x, y in sample(c):
-        ax.plot(x, y, color="green", linewidth=1.6)
+    for _, (x, y) in span_samples(c):
+        ax.plot(x, y, color=COLORS["uniform"], linewidth=1.6)
     ax.plot(*zip(*[[float(v) for v in q] for q in points]), ":", color="black", marker="o", markersize=4)
-    ax.plot(*zip(*[[float(v) for v in p] for p in c.control_points]), "--", color="green", linewidth=0.8, alpha=0.6)
+    ax.plot(*zip(*[[float(v) for v in p] for p in c.control_points]), "--", color=COLORS["uniform"], linewidth=0.8, alpha=0.6)
     ax.set_title(title)
     ax.set_aspect("equal")
 plt.show()
@@ -305,24 +287,27 @@ plt.show()
 space = [(0, 0, 0), (2, 1, 0), (3, 3, 1), (2, 5, 2), (0, 6, 4), (-1, 5, 6), (0, 3, 7)]
 helix = symnurbs.interpolate(space, degree=3)
 helix_chord = symnurbs.interpolate(space, degree=3, parametrization="chord")
-helix, all(c == q for h, point in zip(helix.parameters, helix.points) for c, q in zip(helix(h), point))
+display(helix)
+all(c == q for h, point in zip(helix.parameters, helix.points) for c, q in zip(helix(h), point))
 
 # %% [markdown]
-# The uniform curve is exact and passes through all seven points exactly. Its control
+# The uniform curve, its coordinate functions $x(u)$, $y(u)$, $z(u)$ shown with two
+# places, is exact and passes through all seven points exactly. Its control
 # points, and those of the chord-length curve (certified decimals), to four places:
 
 # %%
-table(
+markdown_table(
     ["$i$", "$\\mathbf{Q}_i$", "$\\mathbf{P}_i$ uniform", "$\\mathbf{P}_i$ chord-length"],
-    [(i, q, *("[" + "; ".join(v.decimal_places(4) for v in c.control_points[i]) + "]" for c in (helix, helix_chord)))
+    [(i, f"${latex.point(q)}$", *(f"${latex.point(c.control_points[i], digits=4)}$" for c in (helix, helix_chord)))
      for i, q in enumerate(space)],
 )
 
 # %%
 fig = plt.figure(figsize=(7, 6))
 ax = fig.add_subplot(projection="3d")
-for c, colour, label in ((helix, "green", "uniform parametrization"), (helix_chord, "blue", "chord-length parametrization")):
-    for s, (x, y, z) in enumerate(sample(c)):
+for c, name in ((helix, "uniform"), (helix_chord, "chord")):
+    colour, label = COLORS[name], f"{name} parametrization"
+    for s, (_, (x, y, z)) in enumerate(span_samples(c)):
         ax.plot(x, y, z, color=colour, linewidth=1.6, label=label if s == 0 else None)
     ax.plot(*zip(*[[float(v) for v in p] for p in c.control_points]), "--", color=colour, linewidth=0.8, alpha=0.6)
 ax.plot(*zip(*[[float(v) for v in q] for q in space]), ":", color="black", marker="o", markersize=4, label="data polygon")
