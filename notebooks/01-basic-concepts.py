@@ -35,7 +35,6 @@ import symnurbs
 from symnurbs import latex
 from symnurbs.plotting import markdown_table, span_samples
 
-
 # %% [markdown]
 # ## The example
 #
@@ -51,8 +50,9 @@ curve
 # %% [markdown]
 # A curve shows itself as its coordinate functions $x(u)$, $y(u)$, one quotient of
 # polynomials per knot span (coefficients rounded to two places, $\doteq$; the
-# sections below build them up). `interpolate` chose the thesis's defaults: uniform parameters (Def. 10), a uniform
-# knot vector (Def. 7) and centroid weights (Def. 13). Notebook 2 shows every choice.
+# sections below build them up). `interpolate` chose the thesis's defaults: uniform
+# parameters (Def. 10), a uniform knot vector (Def. 7) and centroid weights
+# (Def. 13). Notebook 2 shows every choice.
 #
 # ## Definition 1 — parameter vector (*vektor parametrizace*)
 #

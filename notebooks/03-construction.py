@@ -53,14 +53,13 @@ errata = {item.id for item in report.errata()}
 def verdicts(items, *, errata_only=False):
     """Printed items of the thesis with their verdicts; an erratum also with its
     correction and the reasons the report gives (display only)."""
-    rows = [
-        (item.place, f"`{item.id}`", f"`{item.printed}`", item.computed, f"**{item.verdict}**",
-         item.correction or "", item.why)
-        if item.id in errata else
-        (item.place, f"`{item.id}`", f"`{item.printed}`", item.computed, item.verdict, "", "")
-        for item in items
-        if item.id in errata or not errata_only
-    ]
+    rows = []
+    for item in items:
+        erratum = item.id in errata
+        if erratum or not errata_only:
+            rows.append((item.place, f"`{item.id}`", f"`{item.printed}`", item.computed,
+                         f"**{item.verdict}**" if erratum else item.verdict,
+                         (item.correction or "") if erratum else "", item.why if erratum else ""))
     if not rows:
         return Markdown("*No erratum here: every printed value is exact or correctly rounded.*")
     return markdown_table(["place", "id", "printed", "computed", "verdict", "correct", "why"], rows)
@@ -80,13 +79,12 @@ def counts(name):
 # %% [markdown]
 # ## The data
 #
-# The nine data points (*definiční body*) as the thesis prints them in the
-# introduction of chapter 3, with decimal commas and the coordinates separated by
-# semicolons; the library holds them exactly.
+# The nine data points (*definiční body*) of the introduction of chapter 3. The
+# thesis writes decimal commas and separates the coordinates by semicolons,
+# $\mathbf{Q}_2 = [5; 3{,}5]$; the library holds them exactly, as fractions.
 
 # %%
-display(Math(r",\ ".join(rf"\mathbf{{Q}}_{{{i}}} = {latex.point(q, decimal_comma=True)}"
-                        for i, q in enumerate(thesis.POINTS))))
+display(Math(r",\ ".join(rf"\mathbf{{Q}}_{{{i}}} = {latex.point(q)}" for i, q in enumerate(thesis.POINTS))))
 counts("3")
 
 # %% [markdown]
@@ -97,7 +95,6 @@ counts("3")
 # %%
 curves = thesis.curves()
 uniform = curves["uniform"]
-list(curves)
 
 # %% [markdown]
 # ## 3.1 Parameter vectors (*vektory parametrizace*) — equations (15)–(17)
