@@ -1,12 +1,13 @@
 # symnurbs: `make thesis` runs the main job, `make test` the whole test suite,
-# `make notebooks` opens the teaching notebooks in JupyterLab.
-# Both create a local virtual environment in .venv and install the project into it.
+# `make notebooks` opens the teaching notebooks in JupyterLab, `make bench` runs
+# the side-by-side benchmarks against SymPy, SciPy and geomdl.
+# All create a local virtual environment in .venv and install the project into it.
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 EXTRAS ?= test
 
-.PHONY: thesis test venv notebooks clean
+.PHONY: thesis test bench venv notebooks clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -29,6 +30,10 @@ notebooks: LAB_FLAGS ?= $(if $(filter 0,$(shell id -u)),--allow-root)
 notebooks: venv
 	$(BIN)/jupytext --sync notebooks/[0-9][0-9]-*.py
 	$(BIN)/jupyter lab $(LAB_FLAGS) notebooks/
+
+bench: EXTRAS = test,bench
+bench: venv
+	$(BIN)/python -m benchmarks
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis notebooks/*.ipynb notebooks/.ipynb_checkpoints

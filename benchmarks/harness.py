@@ -1,0 +1,99 @@
+"""Timing side by side: alternating runs, medians, and the table."""
+
+from __future__ import annotations
+
+import gc
+import os
+import platform
+import statistics
+import time
+from dataclasses import dataclass, field
+from typing import Callable
+
+
+@dataclass(frozen=True)
+class Result:
+    """One row of the table: the median times and how they compare with the target."""
+
+    case: str
+    ours: float
+    peer: float
+    ratio: str
+    target: str
+    met: bool | None  # None: reported for information, no target
+    notes: tuple[str, ...] = field(default=())
+
+
+def _clear_caches() -> None:
+    """SymPy memoises expressions; a warm cache would favour whichever side ran
+    second, so every run starts from an empty one."""
+    from sympy.core.cache import clear_cache
+
+    clear_cache()
+    gc.collect()
+
+
+def timed(fn: Callable[[], object]) -> tuple[float, object]:
+    _clear_caches()
+    start = time.perf_counter()
+    value = fn()
+    return time.perf_counter() - start, value
+
+
+def alternate(contenders: dict[str, Callable[[], object]], repeat: int) -> dict[str, float]:
+    """Median time of each contender over ``repeat`` rounds.  Every round runs
+    each contender once, in an order rotated from round to round, so that none
+    of them always runs first (on a cold machine) or last."""
+    names = list(contenders)
+    times: dict[str, list[float]] = {name: [] for name in names}
+    for r in range(repeat):
+        shift = r % len(names)
+        for name in names[shift:] + names[:shift]:
+            times[name].append(timed(contenders[name])[0])
+    return {name: statistics.median(ts) for name, ts in times.items()}
+
+
+def machine() -> dict[str, str]:
+    """What the numbers were measured on."""
+    import sympy
+    from sympy.external.gmpy import GROUND_TYPES
+
+    cpu = "unknown"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return {
+        "machine": platform.machine(),
+        "cpu": cpu,
+        "cores": str(os.cpu_count()),
+        "python": platform.python_version(),
+        "sympy": f"{sympy.__version__} (ground types: {GROUND_TYPES})",
+    }
+
+
+def seconds(t: float) -> str:
+    if t >= 1:
+        return f"{t:.2f} s"
+    if t >= 1e-3:
+        return f"{t * 1e3:.1f} ms"
+    return f"{t * 1e6:.0f} µs"
+
+
+def table(results: list[Result]) -> str:
+    head = ("case", "symnurbs", "peer", "ratio", "target", "met")
+    rows = [
+        (r.case, seconds(r.ours), seconds(r.peer), r.ratio, r.target,
+         "—" if r.met is None else ("yes" if r.met else "NO"))
+        for r in results
+    ]
+    widths = [max(len(str(x[i])) for x in [head, *rows]) for i in range(len(head))]
+    line = lambda cells: "| " + " | ".join(str(c).ljust(w) for c, w in zip(cells, widths)) + " |"  # noqa: E731
+    out = [line(head), "|" + "|".join("-" * (w + 2) for w in widths) + "|"]
+    out += [line(row) for row in rows]
+    notes = [f"- {r.case}: {n}" for r in results for n in r.notes]
+    return "\n".join(out + ([""] + notes if notes else []))
