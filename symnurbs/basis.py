@@ -16,6 +16,7 @@ import sympy
 
 from . import _poly
 from .errors import DegreeError, KnotVectorError
+from ._qq import MPQ, rational
 from .numbers import to_fraction
 
 __all__ = ["BasisFunction", "basis_functions", "nonempty_spans", "span_polynomials", "basis_values"]
@@ -167,29 +168,46 @@ def basis_functions(knots: Sequence, degree: int, *, lower: bool = False):
     us = _exact_knots(knots)
     if len(us) < degree + 2:
         raise KnotVectorError(f"{len(us)} knots are too few for degree {degree}")
-    spans = nonempty_spans(us)
+    # Rational knots run through SymPy's ground-type rationals, far cheaper than
+    # SymPy numbers; the coefficients become SymPy numbers once, at the end.
+    rational = all(u.is_Rational for u in us)
+    work = tuple(MPQ(int(u.p), int(u.q)) for u in us) if rational else us
+    convert = _converter() if rational else (lambda c: c)
+    spans = nonempty_spans(work)
     if not spans:
         raise KnotVectorError("the knot vector has no nonempty span")
     m = len(us) - 1
-    table = {k: {} for k in range(degree + 1)}  # k -> i -> list of pieces by span
+    wanted = range(degree + 1) if lower else (degree,)
+    table = {k: {} for k in wanted}  # k -> i -> {span: piece}
     for j in spans:
-        levels = span_polynomials(us, j, degree)
-        for k, level in enumerate(levels):
-            for offset, poly in enumerate(level):
-                table[k].setdefault(j - k + offset, {})[j] = poly
+        levels = span_polynomials(work, j, degree)
+        for k in wanted:
+            for offset, poly in enumerate(levels[k]):
+                table[k].setdefault(j - k + offset, {})[j] = tuple(convert(c) for c in poly)
+    pairs = [(us[j], us[j + 1]) for j in spans]
     result = {}
-    zero = (sympy.S.Zero,)
-    for k in range(degree + 1):
+    for k in wanted:
+        zeros = (sympy.S.Zero,) * (k + 1)
         functions = []
         for i in range(m - k):
             by_span = table[k].get(i, {})
-            pieces = tuple(
-                ((us[j], us[j + 1]), tuple(by_span.get(j, zero * (k + 1))))
-                for j in spans
-            )
+            pieces = tuple((pair, by_span.get(j, zeros)) for pair, j in zip(pairs, spans))
             functions.append(BasisFunction(i, k, us, pieces))
         result[k] = tuple(functions)
     return result if lower else result[degree]
+
+
+def _converter():
+    """MPQ -> SymPy Rational, each distinct value converted once."""
+    cache: dict = {}
+
+    def convert(c) -> sympy.Rational:
+        value = cache.get(c)
+        if value is None:
+            value = cache[c] = rational(c)
+        return value
+
+    return convert
 
 
 def _exact_knots(knots: Sequence) -> tuple[sympy.Expr, ...]:

@@ -1,0 +1,44 @@
+"""The fastest exact rational type at hand, for the inner loops of the rational
+paths.
+
+It is SymPy's ground type for the domain QQ: ``gmpy2.mpq`` or python-flint's
+``fmpq`` when one of them is installed (``pip install symnurbs[fast]``), else
+SymPy's pure-Python ``PythonMPQ``, which is leaner than ``fractions.Fraction``.
+Values cross back to ``Fraction`` and SymPy numbers only at the edges, without a
+second normalisation (every type here keeps its values in lowest terms).
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import sympy
+from sympy.polys.domains import QQ as _QQ
+
+__all__ = ["MPQ", "mpq", "fraction", "rational"]
+
+MPQ = _QQ.dtype
+
+
+def mpq(value: Fraction | int) -> MPQ:
+    if isinstance(value, int):
+        return MPQ(value, 1)
+    return MPQ(value.numerator, value.denominator)
+
+
+if hasattr(Fraction, "_from_coprime_ints"):  # Python >= 3.12
+    def _coprime(n: int, d: int) -> Fraction:
+        return Fraction._from_coprime_ints(n, d)
+else:
+    def _coprime(n: int, d: int) -> Fraction:
+        return Fraction(n, d, _normalize=False)
+
+
+def fraction(value) -> Fraction:
+    """The ``Fraction`` of an MPQ (already in lowest terms, positive denominator)."""
+    return _coprime(int(value.numerator), int(value.denominator))
+
+
+def rational(value) -> sympy.Rational:
+    """The SymPy ``Rational`` of an MPQ."""
+    return sympy.Rational(int(value.numerator), int(value.denominator))
