@@ -21,10 +21,12 @@ from . import _poly
 from ._arith import interval_arithmetic
 from ._interval import Interval
 from ._radicals import RootBasis
-from .basis import U, basis_functions, nonempty_spans
+from .basis import U, basis_functions, nonempty_spans, span_polynomials
 from .compare import compare
 from .errors import DegreeError, DegenerateDataError, MethodError
-from .interpolation import Construction, Row, check_schoenberg_whitney, construct, locate_parameters
+from .interpolation import (
+    Construction, Row, check_schoenberg_whitney, collocation, construct, locate_parameters, solve_and_combine,
+)
 from .knots import KNOT_METHODS, check_knots, knot_vector
 from .numbers import Real, enclose_expr, to_fraction, to_sympy
 from .parametrization import PARAMETRIZATIONS, check_parameters, parameter_vector
@@ -305,6 +307,93 @@ class _ExactNumbers(_Numbers):
         )
 
 
+class _DeferredNumbers(_ExactNumbers):
+    """Rational H and U with irrational weights.
+
+    Every value is exact, but the canonical form of a homogeneous control point
+    or a numerator coefficient is a Q-combination of all n+1 fourth-root weights
+    (N⁻¹ is dense), Θ(n²) numbers of Θ(n) bits for a curve.  So those values are
+    :meth:`Real.deferred`: the exact construction runs once, on the first use
+    that needs an exact form, and decimals are certified from one banded
+    interval solve per precision (O(n) work) without it.
+    """
+
+    def __init__(self, *args, build, collocation, weights, certified: _CertifiedNumbers):
+        _Numbers.__init__(self, *args, exact=True)
+        self.w = weights
+        self._build = build
+        self._band, self._at_h, _ = collocation
+        self._certified = certified
+
+    @cached_property
+    def c(self) -> Construction:
+        return self._build()
+
+    def _value(self, r, c):
+        lo, values = self._band[r]
+        return values[c - lo]
+
+    def _rational_entry(self, r, c):
+        return Real.quotient(self.w[c] * self._value(r, c), self._at_h[r])
+
+    def homogeneous(self, i, d):
+        return Real.deferred(lambda: _ExactNumbers.homogeneous(self, i, d), self._certified.homogeneous(i, d).enclosure)
+
+    def _control_point(self, i, d):
+        return Real.deferred(
+            lambda: _ExactNumbers._control_point(self, i, d), self._certified._control_point(i, d).enclosure
+        )
+
+    def coordinates(self, spans):
+        def deferred(s, d, e, box: Real) -> Real:
+            def make():
+                nums, den = self.c.pieces[s]
+                return Real.from_root_sum(den[e] if d is None else nums[d][e])
+
+            return Real.deferred(make, box.enclosure)
+
+        return tuple(
+            SpanFunction(
+                piece.span,
+                tuple(tuple(deferred(s, d, e, box) for e, box in enumerate(num)) for d, num in enumerate(piece.numerators)),
+                tuple(deferred(s, None, e, box) for e, box in enumerate(piece.denominator)),
+            )
+            for s, piece in enumerate(self._certified.coordinates(spans))
+        )
+
+    def derivative_at(self, s, d, x, order):
+        return Real.deferred(
+            lambda: _ExactNumbers.derivative_at(self, s, d, x, order),
+            self._certified.derivative_at(s, d, x, order).enclosure,
+        )
+
+
+def _rational_enclosures(hq, uq, radicands, qs, p, rows, spans):
+    """The construction in interval arithmetic for rational H and U: the
+    collocation band and the basis polynomials are rational, computed exactly
+    once and only enclosed at each precision; the weights and the solve are
+    intervals."""
+    ones = [Fraction(1)] * len(qs)
+    band_q, _, _ = collocation(hq, uq, ones, qs, p, rows)
+    polys_q = [span_polynomials(uq, j, p)[p] for j in spans]
+
+    def compute(prec):
+        def enclose(values):
+            return tuple(Interval.enclose(v, prec) for v in values)
+
+        w_iv = [Interval.enclose(r, prec).sqrt().sqrt() for r in radicands]
+        band = [(lo, enclose(values)) for lo, values in band_q]
+        at_h, rhs = [], []
+        for (lo, values), q in zip(band, qs):
+            w_h = sum((w_iv[lo + k] * v for k, v in enumerate(values[1:], 1)), w_iv[lo] * values[0])
+            at_h.append(w_h)
+            rhs.append([w_h * x for x in q])
+        polys = [[enclose(poly) for poly in local] for local in polys_q]
+        return solve_and_combine(band, at_h, rhs, polys, w_iv, p, spans), w_iv
+
+    return compute
+
+
 class _CertifiedNumbers(_Numbers):
     def __init__(self, *args, compute):
         super().__init__(*args, exact=False)
@@ -430,7 +519,16 @@ def interpolate(
     if rational:
         space = RootBasis()
         ws = [space.root(r) for r in radicands]
-        data = _ExactNumbers(*common, construction=construct(hq, uq, ws, qs, p, rows, spans), weights=ws)
+        if all(w.rational_value() is not None for w in ws):
+            data = _ExactNumbers(*common, construction=construct(hq, uq, ws, qs, p, rows, spans), weights=ws)
+        else:
+            data = _DeferredNumbers(
+                *common,
+                build=lambda: construct(hq, uq, ws, qs, p, rows, spans),
+                collocation=collocation(hq, uq, ws, qs, p, rows),
+                weights=ws,
+                certified=_CertifiedNumbers(*common, compute=_rational_enclosures(hq, uq, radicands, qs, p, rows, spans)),
+            )
     else:
         def compute(prec):
             h_iv, u_iv = _enclosures(qs, p, parametrization, knots, hs, us, prec)

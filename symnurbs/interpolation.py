@@ -25,7 +25,7 @@ from . import _poly
 from .basis import basis_values, span_polynomials
 from .errors import SingularSystemError
 
-__all__ = ["Row", "locate_parameters", "check_schoenberg_whitney", "solve_banded", "construct"]
+__all__ = ["Row", "locate_parameters", "check_schoenberg_whitney", "solve_banded", "collocation", "construct", "solve_and_combine"]
 
 
 @dataclass(frozen=True)
@@ -136,8 +136,9 @@ class Construction:
     pieces: tuple[tuple[tuple[tuple, ...], tuple], ...]  # per span: (numerators, denominator)
 
 
-def construct(hs, us, ws, points, degree: int, rows: Sequence[Row], spans: Sequence[int]) -> Construction:
-    """Collocation matrix, solution and coordinate functions for one number type."""
+def collocation(hs, us, ws, points, degree: int, rows: Sequence[Row]) -> tuple[list, list, list]:
+    """The band of N(H) (first column, values) per row, W(h_r) = Σ_k N_k(h_r) w_k,
+    and the right-hand sides W(h_r)·Q_r of N·(D·P) = diag(W(h))·Q."""
     p = degree
     zero = ws[0] * 0
     band, at_h, rhs = [], [], []
@@ -150,15 +151,29 @@ def construct(hs, us, ws, points, degree: int, rows: Sequence[Row], spans: Seque
             w_h = w_h + ws[lo + k] * v
         at_h.append(w_h)
         rhs.append([w_h * q for q in points[r]])
+    return band, at_h, rhs
+
+
+def construct(hs, us, ws, points, degree: int, rows: Sequence[Row], spans: Sequence[int]) -> Construction:
+    """Collocation matrix, solution and coordinate functions for one number type."""
+    band, at_h, rhs = collocation(hs, us, ws, points, degree, rows)
+    polys = [span_polynomials(us, j, degree)[degree] for j in spans]
+    return solve_and_combine(band, at_h, rhs, polys, ws, degree, spans)
+
+
+def solve_and_combine(band, at_h, rhs, polys, ws, degree: int, spans: Sequence[int]) -> Construction:
+    """Solve N·(D·P) = diag(W(h))·Q and form the coordinate functions (20)–(21)
+    on each span from its basis polynomials ``polys`` (N_{j-p,p}..N_{j,p})."""
+    p = degree
+    zero = ws[0] * 0
     homogeneous = solve_banded(band, rhs)
-    dimension = len(points[0])
+    dimension = len(rhs[0])
     pieces = []
-    for j in spans:
-        polys = span_polynomials(us, j, p)[p]
+    for j, local_polys in zip(spans, polys):
         local = range(j - p, j + 1)
-        denominator = _poly.linear_combination(polys, [ws[i] for i in local], zero)
+        denominator = _poly.linear_combination(local_polys, [ws[i] for i in local], zero)
         numerators = tuple(
-            _poly.linear_combination(polys, [homogeneous[i][d] for i in local], zero)
+            _poly.linear_combination(local_polys, [homogeneous[i][d] for i in local], zero)
             for d in range(dimension)
         )
         pieces.append((numerators, denominator))

@@ -303,6 +303,16 @@ class Real:
         )
 
     @classmethod
+    def deferred(cls, make: Callable[[], Real], enclose: Callable[[int], Interval]) -> Real:
+        """An exact value whose exact form is built only when first needed.
+
+        ``make()`` returns the exact :class:`Real`; ``enclose(prec)`` gives
+        rigorous enclosures of the same number, from which decimals are
+        certified without building the exact form.
+        """
+        return _Deferred(make, enclose)
+
+    @classmethod
     def certified(cls, enclose: Callable[[int], Interval], *, zero: bool | None = None) -> Real:
         """A value delivered only through its enclosures."""
         return cls(enclose=enclose, zero=zero)
@@ -447,3 +457,93 @@ class Real:
         from .latex import display
 
         return display(self)
+
+#: Precisions tried on a deferred value's enclosures before its exact form is
+#: built (an exact zero or a rounding tie is never certified by intervals alone).
+_DEFERRED_TRIES = 2
+
+
+class _Deferred(Real):
+    """A :class:`Real` known exactly but built lazily (see :meth:`Real.deferred`).
+
+    Everything that needs the exact form (``exact``, ``exact_text``, equality,
+    ``is_rational``) builds it once; decimals and zero tests try the enclosures first and fall
+    back to the exact form only when those cannot decide.
+    """
+
+    __slots__ = ("_make", "_made")
+
+    def __init__(self, make: Callable[[], Real], enclose: Callable[[int], Interval]):
+        super().__init__(enclose=enclose)
+        self._make = make
+        self._made: Real | None = None
+
+    def _value(self) -> Real:
+        if self._made is None:
+            self._made = self._make()
+        return self._made
+
+    @property
+    def exact(self) -> sympy.Expr | None:
+        return self._value().exact
+
+    @property
+    def is_exact(self) -> bool:
+        return True
+
+    @property
+    def is_rational(self) -> bool:
+        return self._value().is_rational
+
+    @property
+    def fraction(self) -> Fraction | None:
+        return self._value().fraction
+
+    def is_zero(self) -> bool | None:
+        if self._made is None:
+            try:
+                if not self._enclose(64).contains_zero():
+                    return False
+            except PrecisionTooLow:
+                pass
+        return self._value().is_zero()
+
+    def enclosure(self, prec: int) -> Interval:
+        return self._enclose(prec) if self._made is None else self._made.enclosure(prec)
+
+    def _from_enclosures(self, certify: Callable[[Interval], str | None], digits: int) -> str | None:
+        if self._made is not None:
+            return None
+        for prec in list(precisions(digits))[:_DEFERRED_TRIES]:
+            try:
+                text = certify(self._enclose(prec))
+            except PrecisionTooLow:
+                continue
+            if text is not None:
+                return text
+        return None
+
+    def decimal(self, digits: int = 15) -> str:
+        text = self._from_enclosures(lambda box: certified_decimal(box, digits), digits)
+        return text if text is not None else self._value().decimal(digits)
+
+    def decimal_places(self, places: int) -> str:
+        text = self._from_enclosures(lambda box: certified_places(box, places), places + 20)
+        return text if text is not None else self._value().decimal_places(places)
+
+    def exact_text(self) -> str | None:
+        return self._value().exact_text()
+
+    def __float__(self) -> float:
+        return float(self.decimal(17))
+
+    def __eq__(self, other) -> bool:
+        return self._value() == (other._value() if isinstance(other, _Deferred) else other)
+
+    def __hash__(self):
+        return id(self)
+
+    def __repr__(self) -> str:
+        if self._made is not None:
+            return repr(self._made)
+        return f"Real(≈{self.decimal(15)})"
