@@ -26,6 +26,9 @@ from ._interval import Interval
 __all__ = ["RootBasis", "RootSum"]
 
 _SMALL_PRIMES = (2, 3, 5, 7, 11, 13, 17, 19, 23, 29)
+#: Primes l = 1 (mod 4): the quartic residue symbol mod l of a radicand's l-free
+#: part is the same for all members of a class, and splits the others 4 ways.
+_QUARTIC_PRIMES = (1009, 1013, 1021, 1033, 1049, 1061, 1069, 1093)
 
 
 def _fourth_root(n: int) -> int | None:
@@ -33,16 +36,33 @@ def _fourth_root(n: int) -> int | None:
     return int(root) if exact else None
 
 
+def _valuation(n: int, p: int) -> tuple[int, int]:
+    """(e, n / p^e) with p^e the largest power of p dividing n."""
+    e = 0
+    while n % p == 0:
+        n //= p
+        e += 1
+    return e, n
+
+
 def _signature(r: Fraction) -> tuple[int, ...]:
-    """Exponents mod 4 of small primes: equal for radicands of one class."""
+    """Equal for radicands of one class (r1 = t^4 r2): the exponents mod 4 of
+    small primes, and for a few primes l = 1 (mod 4) the exponent of l mod 4 and
+    the quartic residue symbol of the l-free part (t^4 contributes 4·v_l(t) and
+    a fourth power, which the symbol ignores).  Different classes mostly get
+    different signatures, so :meth:`RootBasis.classify` compares with few
+    representatives instead of all of them."""
     sig = []
     for p in _SMALL_PRIMES:
-        e = 0
-        for part, s in ((r.numerator, 1), (r.denominator, -1)):
-            while part % p == 0:
-                part //= p
-                e += s
-        sig.append(e % 4)
+        e_num, _ = _valuation(r.numerator, p)
+        e_den, _ = _valuation(r.denominator, p)
+        sig.append((e_num - e_den) % 4)
+    for p in _QUARTIC_PRIMES:
+        e_num, num = _valuation(r.numerator, p)
+        e_den, den = _valuation(r.denominator, p)
+        unit = num * pow(den, -1, p) % p
+        sig.append((e_num - e_den) % 4)
+        sig.append(pow(unit, (p - 1) // 4, p))
     return tuple(sig)
 
 
