@@ -95,8 +95,14 @@ class Curve:
     weighting: str
     parameters: tuple[sympy.Expr, ...]
     knots: tuple[sympy.Expr, ...]
-    weights: tuple[sympy.Expr, ...]
     _data: "_Numbers" = field(repr=False)
+
+    @cached_property
+    def weights(self) -> tuple[sympy.Expr, ...]:
+        """w_i as exact SymPy numbers, r_i^(1/4) (built on first use: SymPy
+        factors each radicand to simplify the root, which the construction
+        itself never needs)."""
+        return tuple(exact_weight(r) for r in self._data.radicands)
 
     # -- shape -------------------------------------------------------------
     @property
@@ -546,7 +552,6 @@ def interpolate(
         weighting=weight_name,
         parameters=hs,
         knots=us,
-        weights=tuple(exact_weight(r) for r in radicands),
         _data=data,
     )
 
