@@ -25,11 +25,15 @@ class Result:
 
 
 def _clear_caches() -> None:
-    """SymPy memoises expressions; a warm cache would favour whichever side ran
-    second, so every run starts from an empty one."""
+    """SymPy memoises expressions (its cache, and an ``lru_cache`` on
+    ``bspline_basis`` that ``interpolating_spline`` goes through too); a warm
+    cache would turn every run after the first into a look-up, so every run
+    starts from empty ones."""
     from sympy.core.cache import clear_cache
+    from sympy.functions.special import bsplines
 
     clear_cache()
+    bsplines.bspline_basis.cache_clear()
     gc.collect()
 
 
