@@ -20,7 +20,8 @@ import sympy
 from . import _poly
 from ._arith import interval_arithmetic
 from ._interval import Interval
-from ._radicals import RootBasis
+from ._radicals import RootBasis, RootSum
+from ._rational import rational_construction
 from .basis import U, basis_functions, nonempty_spans, span_polynomials
 from .compare import compare
 from .errors import DegreeError, DegenerateDataError, MethodError
@@ -374,6 +375,24 @@ class _DeferredNumbers(_ExactNumbers):
         )
 
 
+def _over_rationals(c: Construction, space: RootBasis) -> Construction:
+    """A construction in ``Fraction`` values with its derived numbers as RootSums of
+    the class of 1 (class 0 of ``space``), as :class:`_ExactNumbers` reads them."""
+
+    def root_sum(x: Fraction) -> RootSum:
+        return RootSum(space, {0: x} if x else {})
+
+    def poly(coefficients):
+        return tuple(root_sum(x) for x in coefficients)
+
+    return Construction(
+        c.band,
+        tuple(root_sum(x) for x in c.denominators_at_h),
+        tuple(poly(row) for row in c.homogeneous),
+        tuple((tuple(poly(num) for num in nums), poly(den)) for nums, den in c.pieces),
+    )
+
+
 def _rational_enclosures(hq, uq, radicands, qs, p, rows, spans):
     """The construction in interval arithmetic for rational H and U: the
     collocation band and the basis polynomials are rational, computed exactly
@@ -524,9 +543,12 @@ def interpolate(
     common = (qs, p, rows, spans, radicands)
     if rational:
         space = RootBasis()
+        space.classify(Fraction(1))  # class 0 is the rationals, with representative 1
         ws = [space.root(r) for r in radicands]
-        if all(w.rational_value() is not None for w in ws):
-            data = _ExactNumbers(*common, construction=construct(hq, uq, ws, qs, p, rows, spans), weights=ws)
+        wq = [w.rational_value() for w in ws]
+        if all(x is not None for x in wq):
+            construction = _over_rationals(rational_construction(hq, uq, wq, qs, p, rows, spans), space)
+            data = _ExactNumbers(*common, construction=construction, weights=ws)
         else:
             data = _DeferredNumbers(
                 *common,
