@@ -1,0 +1,108 @@
+"""The fast paths give the same numbers as the generic construction.
+
+- fully rational curves (unit or rational weights) run in ground-type
+  rationals with common denominators (symnurbs._rational);
+- curves on rational H and U with irrational weights defer their exact values
+  and certify decimals from interval solves (Real.deferred).
+"""
+
+from fractions import Fraction
+
+import pytest
+from hypothesis import given, settings, strategies as st
+
+import symnurbs
+from symnurbs._interval import Interval
+from symnurbs._radicals import RootBasis
+from symnurbs.interpolation import construct
+from symnurbs.numbers import Real
+
+from strategies import curves_data
+
+
+def build(points, degree, knots, weights):
+    try:
+        return symnurbs.interpolate(points, degree, knots=knots, weights=weights)
+    except symnurbs.SymnurbsError:
+        return None
+
+
+def generic(curve):
+    """The construction by the generic routine, over RootSums (the reference)."""
+    d = curve._data
+    hq = [Fraction(int(v.p), int(v.q)) for v in curve.parameters]
+    uq = [Fraction(int(v.p), int(v.q)) for v in curve.knots]
+    space = RootBasis()
+    ws = [space.root(r) for r in d.radicands]
+    return construct(hq, uq, ws, d.points, curve.degree, d.rows, d.spans)
+
+
+def exact(values):
+    return [v.to_sympy() for v in values]
+
+
+@settings(max_examples=25, deadline=None)
+@given(curves_data(max_degree=4), st.sampled_from(["uniform", "average"]), st.integers(0, 1))
+def test_rational_construction_equals_the_generic_one(data, knots, explicit):
+    points, degree = data
+    weights = [1 + (i % 3) for i in range(len(points))] if explicit else "unit"
+    curve = build(points, degree, knots, weights)
+    if curve is None:
+        return
+    ours, reference = curve._data.c, generic(curve)
+    assert [exact(row) for row in ours.homogeneous] == [exact(row) for row in reference.homogeneous]
+    for (nums, den), (ref_nums, ref_den) in zip(ours.pieces, reference.pieces):
+        assert exact(den) == exact(ref_den)
+        assert [exact(n) for n in nums] == [exact(n) for n in ref_nums]
+
+
+def test_deferred_decimals_agree_with_the_exact_values():
+    points = [(0, 0), (1, 2), (3, 2), (4, 0), (6, 1), (7, 3), (9, 2)]
+    curve = symnurbs.interpolate(points, 3)  # centroid weights: deferred values
+    fresh = symnurbs.interpolate(points, 3)
+    values = [c for p in curve.control_points for c in p]
+    values += [c for piece in curve.coordinates() for num in piece.numerators for c in num]
+    again = [c for p in fresh.control_points for c in p]
+    again += [c for piece in fresh.coordinates() for num in piece.numerators for c in num]
+    decimals = [v.decimal(30) for v in values]  # from enclosures only
+    for value, text in zip(again, decimals):
+        materialized = Real.from_expr(value.exact)  # the exact form, enclosed on its own
+        assert materialized.decimal(30) == text
+
+
+def test_deferred_zero_and_tie_fall_back_to_the_exact_value():
+    """Enclosures never certify an exact zero or a rounding tie; the deferred
+    value then decides from its exact form."""
+
+    def around(x):
+        """[x - 2^-prec, x + 2^-prec] (rounded outward): x inside, never a point."""
+
+        def enclose(prec):
+            eps = Fraction(1, 2**prec)
+            lo, hi = Interval.enclose(x - eps, prec), Interval.enclose(x + eps, prec)
+            return Interval((lo._mpi[0], hi._mpi[1]), prec)
+
+        return enclose
+
+    zero = Real.deferred(lambda: Real.rational(0), around(Fraction(0)))
+    assert zero.decimal(10) == "0"
+    tie = Real.deferred(lambda: Real.rational(Fraction(1, 8)), around(Fraction(1, 8)))
+    assert tie.decimal(2) == "0.12"  # ties to even
+    assert tie.is_rational and tie.fraction == Fraction(1, 8)
+
+
+def test_deferred_values_compare_exactly():
+    points = [(0, 0), (1, 2), (3, 2), (4, 0), (6, 1)]
+    curve = symnurbs.interpolate(points, 3)
+    for h, q in zip(curve.parameters, points):
+        assert list(curve(h)) == [Fraction(x) for x in q]
+
+
+@pytest.mark.parametrize("weights", ["unit", "centroid"])
+def test_fast_paths_keep_the_thesis_numbers(weights):
+    """Control points of the thesis curve against the generic construction."""
+    curve = symnurbs.interpolate(symnurbs.thesis.POINTS, 3, weights=weights)
+    reference = generic(curve)
+    for i, row in enumerate(reference.homogeneous):
+        for d, value in enumerate(row):
+            assert curve.homogeneous_control_points[i][d].exact == value.to_sympy()
