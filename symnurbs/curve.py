@@ -21,6 +21,7 @@ from . import _poly
 from ._arith import interval_arithmetic
 from ._interval import Interval
 from ._radicals import RootBasis, RootSum
+from ._qq import MPQ, fraction, mpq
 from ._rational import rational_construction
 from .basis import U, basis_functions, nonempty_spans, span_polynomials
 from .compare import compare
@@ -325,12 +326,18 @@ class _DeferredNumbers(_ExactNumbers):
     interval solve per precision (O(n) work) without it.
     """
 
-    def __init__(self, *args, build, collocation, weights, certified: _CertifiedNumbers):
+    def __init__(self, *args, build, band, weights, certified: _CertifiedNumbers):
         _Numbers.__init__(self, *args, exact=True)
         self.w = weights
         self._build = build
-        self._band, self._at_h, _ = collocation
+        self._band = band
         self._certified = certified
+
+    @cached_property
+    def _at_h(self) -> list:
+        """W(h_r) = Σ_k N_k(h_r) w_k, RootSums of p+1 terms."""
+        zero = self.w[0] * 0
+        return [sum((self.w[lo + k] * v for k, v in enumerate(values)), zero) for lo, values in self._band]
 
     @cached_property
     def c(self) -> Construction:
@@ -393,19 +400,26 @@ def _over_rationals(c: Construction, space: RootBasis) -> Construction:
     )
 
 
-def _rational_enclosures(hq, uq, radicands, qs, p, rows, spans):
+def _rational_band(hq, uq, count: int, p: int, rows) -> list[tuple[int, tuple[Fraction, ...]]]:
+    """N(H) exactly, row by row as (first column, values), for rational H and U."""
+    band, _, _ = collocation([mpq(h) for h in hq], [mpq(u) for u in uq], [MPQ(1)] * count, [()] * count, p, rows)
+    return [(lo, tuple(fraction(v) for v in values)) for lo, values in band]
+
+
+def _rational_enclosures(band_q, uq, radicands, qs, p, spans):
     """The construction in interval arithmetic for rational H and U: the
     collocation band and the basis polynomials are rational, computed exactly
-    once and only enclosed at each precision; the weights and the solve are
-    intervals."""
-    ones = [Fraction(1)] * len(qs)
-    band_q, _, _ = collocation(hq, uq, ones, qs, p, rows)
-    polys_q = [span_polynomials(uq, j, p)[p] for j in spans]
+    once (the polynomials on first use) and only enclosed at each precision;
+    the weights and the solve are intervals."""
+    polys_q: list = []
 
     def compute(prec):
         def enclose(values):
             return tuple(Interval.enclose(v, prec) for v in values)
 
+        if not polys_q:
+            u = [mpq(x) for x in uq]
+            polys_q.extend([tuple(fraction(c) for c in poly) for poly in span_polynomials(u, j, p)[p]] for j in spans)
         w_iv = [Interval.enclose(r, prec).sqrt().sqrt() for r in radicands]
         band = [(lo, enclose(values)) for lo, values in band_q]
         at_h, rhs = [], []
@@ -550,12 +564,13 @@ def interpolate(
             construction = _over_rationals(rational_construction(hq, uq, wq, qs, p, rows, spans), space)
             data = _ExactNumbers(*common, construction=construction, weights=ws)
         else:
+            band = _rational_band(hq, uq, n + 1, p, rows)
             data = _DeferredNumbers(
                 *common,
                 build=lambda: construct(hq, uq, ws, qs, p, rows, spans),
-                collocation=collocation(hq, uq, ws, qs, p, rows),
+                band=band,
                 weights=ws,
-                certified=_CertifiedNumbers(*common, compute=_rational_enclosures(hq, uq, radicands, qs, p, rows, spans)),
+                certified=_CertifiedNumbers(*common, compute=_rational_enclosures(band, uq, radicands, qs, p, spans)),
             )
     else:
         def compute(prec):
