@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
-from functools import cached_property
+from functools import cached_property, partial
 from typing import Any, Literal, Sequence
 
 import sympy
@@ -350,29 +350,34 @@ class _DeferredNumbers(_ExactNumbers):
     def _rational_entry(self, r, c):
         return Real.quotient(self.w[c] * self._value(r, c), self._at_h[r])
 
+    # Deferred values hold functools.partial objects of the module-level
+    # functions below rather than closures: a curve has O(n) of them, and
+    # closures cost several garbage-collected objects each.
     def homogeneous(self, i, d):
-        return Real.deferred(lambda: _ExactNumbers.homogeneous(self, i, d), self._certified.homogeneous(i, d).enclosure)
+        return Real.deferred(partial(_exact_homogeneous, self, i, d), partial(_interval_homogeneous, self._certified, i, d))
 
     def _control_point(self, i, d):
-        return Real.deferred(
-            lambda: _ExactNumbers._control_point(self, i, d), self._certified._control_point(i, d).enclosure
-        )
+        return Real.deferred(partial(_exact_control_point, self, i, d), partial(_interval_control_point, self._certified, i, d))
 
     def coordinates(self, spans):
-        def deferred(s, d, e, box: Real) -> Real:
-            def make():
-                nums, den = self.c.pieces[s]
-                return Real.from_root_sum(den[e] if d is None else nums[d][e])
-
-            return Real.deferred(make, box.enclosure)
-
+        order, dimension = self.degree + 1, len(self.points[0])
+        certified = self._certified
         return tuple(
             SpanFunction(
-                piece.span,
-                tuple(tuple(deferred(s, d, e, box) for e, box in enumerate(num)) for d, num in enumerate(piece.numerators)),
-                tuple(deferred(s, None, e, box) for e, box in enumerate(piece.denominator)),
+                span,
+                tuple(
+                    tuple(
+                        Real.deferred(partial(_exact_piece, self, s, d, e), partial(_interval_piece, certified, s, d, e))
+                        for e in range(order)
+                    )
+                    for d in range(dimension)
+                ),
+                tuple(
+                    Real.deferred(partial(_exact_piece, self, s, None, e), partial(_interval_piece, certified, s, None, e))
+                    for e in range(order)
+                ),
             )
-            for s, piece in enumerate(self._certified.coordinates(spans))
+            for s, span in enumerate(spans)
         )
 
     def derivative_at(self, s, d, x, order):
@@ -380,6 +385,35 @@ class _DeferredNumbers(_ExactNumbers):
             lambda: _ExactNumbers.derivative_at(self, s, d, x, order),
             self._certified.derivative_at(s, d, x, order).enclosure,
         )
+
+
+def _exact_homogeneous(numbers: _DeferredNumbers, i: int, d: int) -> Real:
+    return _ExactNumbers.homogeneous(numbers, i, d)
+
+
+def _interval_homogeneous(certified: _CertifiedNumbers, i: int, d: int, prec: int) -> Interval:
+    k, _ = certified.at(prec)
+    return k.homogeneous[i][d]
+
+
+def _exact_control_point(numbers: _DeferredNumbers, i: int, d: int) -> Real:
+    return _ExactNumbers._control_point(numbers, i, d)
+
+
+def _interval_control_point(certified: _CertifiedNumbers, i: int, d: int, prec: int) -> Interval:
+    k, w = certified.at(prec)
+    return k.homogeneous[i][d] / w[i]
+
+
+def _exact_piece(numbers: _DeferredNumbers, s: int, d: int | None, e: int) -> Real:
+    nums, den = numbers.c.pieces[s]
+    return Real.from_root_sum(den[e] if d is None else nums[d][e])
+
+
+def _interval_piece(certified: _CertifiedNumbers, s: int, d: int | None, e: int, prec: int) -> Interval:
+    k, _ = certified.at(prec)
+    nums, den = k.pieces[s]
+    return den[e] if d is None else nums[d][e]
 
 
 def _over_rationals(c: Construction, space: RootBasis) -> Construction:
