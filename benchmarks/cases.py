@@ -130,8 +130,8 @@ def basis_case(name: str, knots: list, repeat: int) -> Result:
 
 def case_1(sizes: Sizes, repeat: int) -> list[Result]:
     return [
-        basis_case("1a basis p=3, thesis U | bspline_basis_set", thesis_knots(), repeat),
-        basis_case(f"1b basis p=3, {sizes.interior_knots} interior knots | bspline_basis_set",
+        basis_case("1a basis p=3, thesis U vs bspline_basis_set", thesis_knots(), repeat),
+        basis_case(f"1b basis p=3, {sizes.interior_knots} interior knots vs bspline_basis_set",
                    clamped_uniform(sizes.interior_knots), repeat),
     ]
 
@@ -151,9 +151,9 @@ def case_2(sizes: Sizes, repeat: int) -> list[Result]:
             "peer": lambda: sympy.interpolating_spline(3, U, xs, ys),
         }, repeat)
         target = 40 if n == sizes.spline_points[1] else None
-        results.append(_result(f"2 interpolate {n} pts, exact objects | interpolating_spline",
+        results.append(_result(f"2 interpolate {n} pts, exact objects vs interpolating_spline",
                                times["ours"], times["peer"], target))
-        results.append(_result(f"2 interpolate {n} pts, all values materialized | interpolating_spline",
+        results.append(_result(f"2 interpolate {n} pts, all values materialized vs interpolating_spline",
                                times["materialized"], times["peer"], target))
     return results
 
@@ -175,7 +175,7 @@ def case_3(sizes: Sizes, repeat: int) -> list[Result]:
         "peer": lambda: sympy.bspline_basis_set(3, knots, U),
     }, repeat)
     count = nine_curves()
-    return [_result("3 nine thesis curves, 30 certified digits | bspline_basis_set, thesis U",
+    return [_result("3 nine thesis curves, 30 certified digits vs bspline_basis_set, thesis U",
                     times["ours"], times["peer"], 1, [f"{count} numbers certified"])]
 
 
@@ -196,7 +196,7 @@ def case_4(sizes: Sizes, repeat: int) -> list[Result]:
         }, repeat)
         growth = times[large] / times[small]
         results.append(Result(
-            f"4 growth {large}/{small} pts, {label} | itself at {small}",
+            f"4 growth {large}/{small} pts, {label} vs itself at {small}",
             times[large], times[small], f"t({large})/t({small}) = {growth:.3g}", "≤ 5", growth <= 5,
         ))
     curve = symnurbs.interpolate(points(small), 3, weights="unit")
@@ -234,7 +234,7 @@ def case_5(sizes: Sizes, repeat: int) -> list[Result]:
         times = alternate({"ours": lambda: f(u), "peer": lambda: peer(u)}, repeat)
         a, b = f(u), peer(u)
         error = float(np.max(np.max(np.abs(a - b), axis=1) / np.max(np.abs(b), axis=1)))
-        r = _result(f"5 numeric.evaluator, {sizes.samples:.0e} {label} u | scipy BSpline",
+        r = _result(f"5 numeric.evaluator, {sizes.samples:.0e} {label} u vs scipy BSpline",
                     times["ours"], times["peer"], 1 / 3,
                     [f"max relative difference {error:.1e} (target 1e-12); one-off float conversion {setup * 1e3:.0f} ms"])
         results.append(Result(**{**r.__dict__, "met": r.met and error <= 1e-12}))
@@ -259,7 +259,7 @@ def case_6(sizes: Sizes, repeat: int) -> list[Result]:
         "ours": lambda: run(_command()),
         "peer": lambda: run([sys.executable, "-c", "import sympy"]),
     }, repeat)
-    return [_result("6 `symnurbs thesis` cold | `python -c 'import sympy'`",
+    return [_result("6 `symnurbs thesis` cold vs `python -c 'import sympy'`",
                     times["ours"], times["peer"], 1 / 5)]
 
 
@@ -278,9 +278,9 @@ def case_7(sizes: Sizes, repeat: int) -> list[Result]:
         "peer": lambda: fitting.interpolate_curve(floats, 3),
     }, repeat)
     return [
-        _result(f"7 interpolate {n} pts, exact objects | geomdl interpolate_curve",
+        _result(f"7 interpolate {n} pts, exact objects vs geomdl interpolate_curve",
                 times["ours"], times["peer"], 1),
-        _result(f"7 interpolate {n} pts, unit w | geomdl interpolate_curve",
+        _result(f"7 interpolate {n} pts, unit w vs geomdl interpolate_curve",
                 times["unit"], times["peer"], 1),
     ]
 
