@@ -22,7 +22,7 @@ from ._qq import MPQ, fraction, mpq
 from .basis import span_polynomials
 from .interpolation import Construction, Row, collocation, solve_banded
 
-__all__ = ["rational_construction"]
+__all__ = ["rational_construction", "root_sum_construction"]
 
 
 def _over_common_denominator(values: Sequence) -> tuple[int, list[int]]:
@@ -66,3 +66,81 @@ def rational_construction(
         tuple(tuple(fraction(x) for x in row) for row in homogeneous),
         tuple(pieces),
     )
+
+
+def root_sum_construction(
+    hs: Sequence[Fraction], us: Sequence[Fraction], weights: Sequence, space,
+    points: Sequence[Sequence[Fraction]], degree: int, rows: Sequence[Row], spans: Sequence[int],
+) -> Construction:
+    """:func:`~symnurbs.interpolation.construct` for rational H and U with
+    weights in the Q-span of fourth roots (``weights`` are RootSums of one term
+    each, over ``space``).
+
+    By linearity the system is solved once per coordinate and weight class,
+    with rational right-hand sides: column (d, c) holds the coefficient of the
+    class representative s_c^(1/4) in W(h_r)·Q_r,d.  The coordinate functions
+    are then formed per column over a common denominator, as in
+    :func:`rational_construction`.
+    """
+    from ._radicals import RootSum
+
+    p = degree
+    classes = sorted({k for w in weights for k in w.terms})
+    column = {k: index for index, k in enumerate(classes)}
+    factor = [mpq(next(iter(w.terms.values()))) for w in weights]  # w_i = t_i · s_{c_i}^(1/4)
+    cls = [column[next(iter(w.terms))] for w in weights]
+    h, u = [mpq(x) for x in hs], [mpq(x) for x in us]
+    count, width, dimension = len(points), len(classes), len(points[0])
+    band, _, _ = collocation(h, u, [MPQ(1)] * count, [()] * count, p, rows)
+    zero = MPQ(0)
+    rhs = []
+    for (lo, values), point in zip(band, points):
+        at = [zero] * width
+        for k, v in enumerate(values):
+            at[cls[lo + k]] += v * factor[lo + k]
+        rhs.append([a * mpq(x) for x in point for a in at])
+    solution = solve_banded(band, rhs)
+
+    def root_sum(coefficients) -> RootSum:
+        return RootSum(space, {classes[c]: fraction(x) for c, x in enumerate(coefficients) if x})
+
+    homogeneous = tuple(
+        tuple(root_sum(row[d * width:(d + 1) * width]) for d in range(dimension)) for row in solution
+    )
+    at_h = tuple(
+        root_sum(_class_sums(values, lo, cls, factor, width, zero)) for lo, values in band
+    )
+    columns = [_over_common_denominator([row[c] for row in solution]) for c in range(dimension * width)]
+    pieces = []
+    for j in spans:
+        polys = span_polynomials(u, j, p)[p]
+        local = range(j - p, j + 1)
+        scale = math.lcm(*(int(c.denominator) for poly in polys for c in poly))
+        integral = [[int(c.numerator) * (scale // int(c.denominator)) for c in poly] for poly in polys]
+        numerators = tuple(
+            tuple(
+                root_sum([
+                    MPQ(sum(poly[e] * ys[i] for poly, i in zip(integral, local)), scale * common)
+                    for common, ys in columns[d * width:(d + 1) * width]
+                ])
+                for e in range(p + 1)
+            )
+            for d in range(dimension)
+        )
+        denominator = tuple(
+            root_sum(_class_sums([poly[e] for poly in polys], j - p, cls, factor, width, zero))
+            for e in range(p + 1)
+        )
+        pieces.append((numerators, denominator))
+    return Construction(
+        tuple((lo, tuple(fraction(v) for v in values)) for lo, values in band),
+        at_h, homogeneous, tuple(pieces),
+    )
+
+
+def _class_sums(values, lo: int, cls, factor, width: int, zero) -> list:
+    """Σ_k values[k]·w_{lo+k} as coefficients per weight class."""
+    sums = [zero] * width
+    for k, v in enumerate(values):
+        sums[cls[lo + k]] += v * factor[lo + k]
+    return sums

@@ -22,7 +22,7 @@ from ._arith import interval_arithmetic
 from ._interval import Interval
 from ._radicals import RootBasis, RootSum
 from ._qq import MPQ, fraction, mpq
-from ._rational import rational_construction
+from ._rational import rational_construction, root_sum_construction
 from .basis import U, basis_functions, nonempty_spans, span_polynomials
 from .compare import compare
 from .errors import DegreeError, DegenerateDataError, MethodError
@@ -601,7 +601,7 @@ def interpolate(
             band = _rational_band(hq, uq, n + 1, p, rows)
             data = _DeferredNumbers(
                 *common,
-                build=lambda: construct(hq, uq, ws, qs, p, rows, spans),
+                build=lambda: root_sum_construction(hq, uq, ws, space, qs, p, rows, spans),
                 band=band,
                 weights=ws,
                 certified=_CertifiedNumbers(*common, compute=_rational_enclosures(band, uq, radicands, qs, p, spans)),

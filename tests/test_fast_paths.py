@@ -56,6 +56,32 @@ def test_rational_construction_equals_the_generic_one(data, knots, explicit):
         assert [exact(n) for n in nums] == [exact(n) for n in ref_nums]
 
 
+def assert_same_construction(curve):
+    ours, reference = curve._data.c, generic(curve)
+    assert [exact(row) for row in ours.homogeneous] == [exact(row) for row in reference.homogeneous]
+    assert exact(ours.denominators_at_h) == exact(reference.denominators_at_h)
+    for (nums, den), (ref_nums, ref_den) in zip(ours.pieces, reference.pieces):
+        assert exact(den) == exact(ref_den)
+        assert [exact(n) for n in nums] == [exact(n) for n in ref_nums]
+
+
+@settings(max_examples=20, deadline=None)
+@given(curves_data(max_degree=4), st.sampled_from(["uniform", "average"]))
+def test_root_sum_construction_equals_the_generic_one(data, knots):
+    """Centroid weights: the exact form of deferred values, solved per weight class."""
+    points, degree = data
+    curve = build(points, degree, knots, "centroid")
+    if curve is not None:
+        assert_same_construction(curve)
+
+
+def test_root_sum_construction_with_shared_and_rational_classes():
+    """T = (0, 0): four weights are 2 (rational), two share the class of 2^(1/4)."""
+    curve = symnurbs.interpolate([(-4, 0), (-1, -1), (0, -4), (4, 0), (1, 1), (0, 4)], 3)
+    assert [w**4 for w in curve.weights] == [16, 2, 16, 16, 2, 16]
+    assert_same_construction(curve)
+
+
 def test_deferred_decimals_agree_with_the_exact_values():
     points = [(0, 0), (1, 2), (3, 2), (4, 0), (6, 1), (7, 3), (9, 2)]
     curve = symnurbs.interpolate(points, 3)  # centroid weights: deferred values
