@@ -1,6 +1,8 @@
-"""The construction on a fully rational path: rational parameters, knots and
-weights (uniform or averaging knots on uniform parameters, unit or rational
-weights), where every number of the thesis's section 3.5–3.6 is rational.
+"""The construction on rational parameters and knots (uniform or averaging knots
+on uniform parameters): :func:`rational_construction` when the weights are
+rational too (unit or rational weights), so that every number of the thesis's
+sections 3.5–3.6 is rational, and :func:`root_sum_construction` for fourth-root
+weights (the exact form of a curve's deferred values).
 
 The numbers are the same as :func:`symnurbs.interpolation.construct` gives; only
 the arithmetic differs.  The exact solution of the banded system (5) has
@@ -8,7 +10,8 @@ the arithmetic differs.  The exact solution of the banded system (5) has
 every addition of two of them costs greatest common divisors of that size.  So
 the work runs in SymPy's ground-type rationals (:mod:`symnurbs._qq`), and the
 coordinate functions Σ N_{i,p}(u)·w_i·P_i (eq. (20)–(21)) are formed over one
-common denominator per coordinate, with a single normalisation per coefficient.
+common denominator per column (a coordinate, or a coordinate and a weight class),
+with a single normalisation per coefficient.
 """
 
 from __future__ import annotations
