@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
-from functools import cached_property, partial
+from functools import cached_property
 from typing import Any, Literal, Sequence
 
 import sympy
@@ -30,7 +30,7 @@ from .interpolation import (
     Construction, Row, check_schoenberg_whitney, collocation, construct, locate_parameters, solve_and_combine,
 )
 from .knots import KNOT_METHODS, check_knots, knot_vector
-from .numbers import Real, enclose_expr, to_fraction, to_sympy
+from .numbers import Real, _Deferred, enclose_expr, to_fraction, to_sympy
 from .parametrization import PARAMETRIZATIONS, check_parameters, parameter_vector
 from .points import Point, as_points
 from .weights import centroid, exact_weight, weight_radicands
@@ -350,32 +350,19 @@ class _DeferredNumbers(_ExactNumbers):
     def _rational_entry(self, r, c):
         return Real.quotient(self.w[c] * self._value(r, c), self._at_h[r])
 
-    # Deferred values hold functools.partial objects of the module-level
-    # functions below rather than closures: a curve has O(n) of them, and
-    # closures cost several garbage-collected objects each.
     def homogeneous(self, i, d):
-        return Real.deferred(partial(_exact_homogeneous, self, i, d), partial(_interval_homogeneous, self._certified, i, d))
+        return _DeferredValue(self, "homogeneous", i, d)
 
     def _control_point(self, i, d):
-        return Real.deferred(partial(_exact_control_point, self, i, d), partial(_interval_control_point, self._certified, i, d))
+        return _DeferredValue(self, "control point", i, d)
 
     def coordinates(self, spans):
         order, dimension = self.degree + 1, len(self.points[0])
-        certified = self._certified
         return tuple(
             SpanFunction(
                 span,
-                tuple(
-                    tuple(
-                        Real.deferred(partial(_exact_piece, self, s, d, e), partial(_interval_piece, certified, s, d, e))
-                        for e in range(order)
-                    )
-                    for d in range(dimension)
-                ),
-                tuple(
-                    Real.deferred(partial(_exact_piece, self, s, None, e), partial(_interval_piece, certified, s, None, e))
-                    for e in range(order)
-                ),
+                tuple(tuple(_DeferredValue(self, "numerator", s, d, e) for e in range(order)) for d in range(dimension)),
+                tuple(_DeferredValue(self, "denominator", s, None, e) for e in range(order)),
             )
             for s, span in enumerate(spans)
         )
@@ -387,33 +374,39 @@ class _DeferredNumbers(_ExactNumbers):
         )
 
 
-def _exact_homogeneous(numbers: _DeferredNumbers, i: int, d: int) -> Real:
-    return _ExactNumbers.homogeneous(numbers, i, d)
+class _DeferredValue(_Deferred):
+    """One deferred value of a :class:`_DeferredNumbers` curve, known by where
+    it sits: a homogeneous control point or control point (i, d), or a
+    coefficient e of span s's numerator d or denominator (d None).  It holds no
+    callables, so a curve's thousands of values stay single objects."""
 
+    __slots__ = ("_numbers", "_kind", "_where")
 
-def _interval_homogeneous(certified: _CertifiedNumbers, i: int, d: int, prec: int) -> Interval:
-    k, _ = certified.at(prec)
-    return k.homogeneous[i][d]
+    def __init__(self, numbers: _DeferredNumbers, kind: str, *where):
+        super().__init__(None, None)
+        self._numbers, self._kind, self._where = numbers, kind, where
 
+    def _build(self) -> Real:
+        numbers, where = self._numbers, self._where
+        if self._kind == "homogeneous":
+            return _ExactNumbers.homogeneous(numbers, *where)
+        if self._kind == "control point":
+            return _ExactNumbers._control_point(numbers, *where)
+        s, d, e = where
+        nums, den = numbers.c.pieces[s]
+        return Real.from_root_sum(den[e] if d is None else nums[d][e])
 
-def _exact_control_point(numbers: _DeferredNumbers, i: int, d: int) -> Real:
-    return _ExactNumbers._control_point(numbers, i, d)
-
-
-def _interval_control_point(certified: _CertifiedNumbers, i: int, d: int, prec: int) -> Interval:
-    k, w = certified.at(prec)
-    return k.homogeneous[i][d] / w[i]
-
-
-def _exact_piece(numbers: _DeferredNumbers, s: int, d: int | None, e: int) -> Real:
-    nums, den = numbers.c.pieces[s]
-    return Real.from_root_sum(den[e] if d is None else nums[d][e])
-
-
-def _interval_piece(certified: _CertifiedNumbers, s: int, d: int | None, e: int, prec: int) -> Interval:
-    k, _ = certified.at(prec)
-    nums, den = k.pieces[s]
-    return den[e] if d is None else nums[d][e]
+    def _enclose_at(self, prec: int) -> Interval:
+        k, w = self._numbers._certified.at(prec)
+        if self._kind == "homogeneous":
+            i, d = self._where
+            return k.homogeneous[i][d]
+        if self._kind == "control point":
+            i, d = self._where
+            return k.homogeneous[i][d] / w[i]
+        s, d, e = self._where
+        nums, den = k.pieces[s]
+        return den[e] if d is None else nums[d][e]
 
 
 def _over_rationals(c: Construction, space: RootBasis) -> Construction:

@@ -473,14 +473,22 @@ class _Deferred(Real):
 
     __slots__ = ("_make", "_made")
 
-    def __init__(self, make: Callable[[], Real], enclose: Callable[[int], Interval]):
+    def __init__(self, make: Callable[[], Real] | None, enclose: Callable[[int], Interval] | None):
         super().__init__(enclose=enclose)
         self._make = make
         self._made: Real | None = None
 
+    # Two hooks, so that a subclass can hold the location of its value instead
+    # of two callables (fewer objects when a curve has thousands of values).
+    def _build(self) -> Real:
+        return self._make()
+
+    def _enclose_at(self, prec: int) -> Interval:
+        return self._enclose(prec)
+
     def _value(self) -> Real:
         if self._made is None:
-            self._made = self._make()
+            self._made = self._build()
         return self._made
 
     @property
@@ -502,21 +510,21 @@ class _Deferred(Real):
     def is_zero(self) -> bool | None:
         if self._made is None:
             try:
-                if not self._enclose(64).contains_zero():
+                if not self._enclose_at(64).contains_zero():
                     return False
             except PrecisionTooLow:
                 pass
         return self._value().is_zero()
 
     def enclosure(self, prec: int) -> Interval:
-        return self._enclose(prec) if self._made is None else self._made.enclosure(prec)
+        return self._enclose_at(prec) if self._made is None else self._made.enclosure(prec)
 
     def _from_enclosures(self, certify: Callable[[Interval], str | None], digits: int) -> str | None:
         if self._made is not None:
             return None
         for prec in list(precisions(digits))[:_DEFERRED_TRIES]:
             try:
-                text = certify(self._enclose(prec))
+                text = certify(self._enclose_at(prec))
             except PrecisionTooLow:
                 continue
             if text is not None:
