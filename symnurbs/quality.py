@@ -351,16 +351,7 @@ class _Piece:
 
     def jet(self, t: mpf) -> tuple[list[mpf], list[mpf], list[mpf]]:
         """C, dC/dt, d²C/dt² from N = W·x: x' = (N' − W'x)/W, x'' = (N'' − 2W'x' − W''x)/W."""
-        w, w1, w2 = _jet(self.denominator, t)
-        c0, c1, c2 = [], [], []
-        for num in self.numerators:
-            n0, n1, n2 = _jet(num, t)
-            x = n0 / w
-            x1 = (n1 - w1 * x) / w
-            c0.append(x)
-            c1.append(x1)
-            c2.append((n2 - 2 * w1 * x1 - w2 * x) / w)
-        return c0, c1, c2
+        return _float_jet(self.numerators, self.denominator, t)
 
 
 class _Numeric:
@@ -1080,7 +1071,8 @@ def curve_samples(curve, per_span: int = 40) -> tuple[Sample, ...]:
     return tuple(out)
 
 
-def _float_jet(nums, den, t: float):
+def _float_jet(nums, den, t):
+    """C, C', C'' at t from the numerator and denominator jets (any number type)."""
     w, w1, w2 = _jet(den, t)
     c0, c1, c2 = [], [], []
     for num in nums:
