@@ -32,7 +32,10 @@ def number(value, digits: int) -> dict:
         if not hasattr(error, "bound"):
             raise
         return {"exact": None, "decimal": "0", "abs_bound": decimal_of_fraction(error.bound, 3)}
-    return {"exact": real.exact_text(), "decimal": decimal}
+    exact = real.exact_text()
+    if exact is None and decimal == "0":
+        exact = "0"  # a certified "0" comes only from a proven zero (a point interval)
+    return {"exact": exact, "decimal": decimal}
 
 
 def curve_to_dict(curve: Curve, digits: int = 15) -> dict:

@@ -30,7 +30,7 @@ def ref_decimal(value) -> str:
 
 
 def agree(ours: dict, theirs) -> bool:
-    if ours["exact"] == "0" or ours.get("abs_bound"):
+    if ours["exact"] == "0" or ours["decimal"] == "0" or ours.get("abs_bound"):
         return abs(theirs) < mpmath.mpf("1e-40")
     if ours["exact"] is not None:
         exact = sympy.sympify(ours["exact"])  # our own output, not user input
@@ -91,3 +91,20 @@ def test_singular_centroid_case_agrees_with_reference(tmp_path):
         reference.reference_curve(points, 3, "uniform", "centroid")
     status, out, err = run_cli(points, 3, "uniform", "centroid", tmp_path)
     assert status == 2 and "Schoenberg–Whitney" in err
+
+
+def test_proven_zero_on_a_certified_path(tmp_path):
+    """Q_0.z = 0 makes the constant numerator coefficient of z on the first span
+    w_0·0 exactly: on the certified (chord) path it is a point interval, written
+    as exact "0", and the reference agrees to its 50 digits."""
+    points = [(112, -135, 0), (-62, Fraction(2, 3), Fraction(57, 4)), (Fraction(-37, 2), Fraction(2, 3), 25),
+              (Fraction(-107, 4), Fraction(-129, 5), Fraction(42, 5)), (Fraction(25, 2), -110, Fraction(101, 2)),
+              (Fraction(21, 2), Fraction(39, 2), Fraction(47, 10))]
+    status, out, err = run_cli(points, 2, "chord", "uniform", tmp_path)
+    assert status == 0, err
+    data = json.loads(out)
+    assert data["coordinates"][0]["numerators"][2][0] == {"exact": "0", "decimal": "0"}
+    ref = reference.reference_curve(points, 2, "chord", "uniform", dps=50)
+    with mpmath.workdps(60):
+        assert abs(ref["coordinates"][0]["numerators"][2][0]) < mpmath.mpf("1e-40")
+        compare_all(data, ref)
