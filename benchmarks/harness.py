@@ -44,15 +44,26 @@ def timed(fn: Callable[[], object]) -> tuple[float, object]:
     return time.perf_counter() - start, value
 
 
+#: Fast contenders get more rounds, until each has run for this many seconds in
+#: all (or ``MAX_ROUNDS`` rounds), so that their medians are not one noisy sample.
+MIN_SECONDS = 1.0
+MAX_ROUNDS = 25
+
+
 def alternate(contenders: dict[str, Callable[[], object]], repeat: int) -> dict[str, float]:
-    """Median time of each contender over ``repeat`` rounds.  Every round runs
-    each contender once, in an order rotated from round to round, so that none
-    of them always runs first (on a cold machine) or last."""
+    """Median time of each contender over at least ``repeat`` rounds.  Every
+    round runs each contender once, in an order rotated from round to round, so
+    that none of them always runs first (on a cold machine) or last.  After
+    ``repeat`` rounds, the contenders that have run for less than
+    ``MIN_SECONDS`` in all go on alone, still alternating, up to ``MAX_ROUNDS``."""
     names = list(contenders)
     times: dict[str, list[float]] = {name: [] for name in names}
-    for r in range(repeat):
-        shift = r % len(names)
-        for name in names[shift:] + names[:shift]:
+    for r in range(MAX_ROUNDS):
+        active = names if r < repeat else [n for n in names if sum(times[n]) < MIN_SECONDS]
+        if not active:
+            break
+        shift = r % len(active)
+        for name in active[shift:] + active[:shift]:
             times[name].append(timed(contenders[name])[0])
     return {name: statistics.median(ts) for name, ts in times.items()}
 
