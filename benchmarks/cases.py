@@ -199,13 +199,27 @@ def case_4(sizes: Sizes, repeat: int) -> list[Result]:
             f"4 growth {large}/{small} pts, {label} vs itself at {small}",
             times[large], times[small], f"t({large})/t({small}) = {growth:.3g}", "≤ 5", growth <= 5,
         ))
+    bits = {n: answer_bits(symnurbs.interpolate(points(n), 3, weights="unit")) for n in (small, large)}
     curve = symnurbs.interpolate(points(small), 3, weights="unit")
     values = list(every_value(curve))
     t, _ = timed(lambda: [sympy.sstr(v.exact) for v in values])
     results[0] = Result(**{**results[0].__dict__, "notes": (
+        f"the exact answer (unit w) has {bits[small]:,} bits at {small} points and {bits[large]:,} at "
+        f"{large}: it grows {bits[large] / bits[small]:.3g}×, so no exact method that writes it down "
+        "reaches ≤ 5",
         f"output, not included above: sympy.sstr of all {len(values)} exact values at {small} points "
         f"(unit w) takes {t:.2f} s",)})
     return results
+
+
+def answer_bits(curve) -> int:
+    """The size of a fully rational curve's exact answer: the bits of every
+    numerator and denominator of its control points and coordinate functions."""
+    total = 0
+    for value in every_value(curve):
+        q = value.exact
+        total += abs(int(q.p)).bit_length() + int(q.q).bit_length()
+    return total
 
 
 # -- 5. compiled numeric evaluation vs scipy ------------------------------------------------

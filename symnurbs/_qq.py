@@ -15,7 +15,7 @@ from fractions import Fraction
 import sympy
 from sympy.polys.domains import QQ as _QQ
 
-__all__ = ["MPQ", "mpq", "fraction", "rational"]
+__all__ = ["MPQ", "mpq", "coprime", "fraction", "rational"]
 
 MPQ = _QQ.dtype
 
@@ -27,16 +27,18 @@ def mpq(value: Fraction | int) -> MPQ:
 
 
 if hasattr(Fraction, "_from_coprime_ints"):  # Python >= 3.12
-    def _coprime(n: int, d: int) -> Fraction:
+    def coprime(n: int, d: int) -> Fraction:
+        """n/d as a Fraction, for coprime n and d > 0 (no normalisation)."""
         return Fraction._from_coprime_ints(n, d)
 else:
-    def _coprime(n: int, d: int) -> Fraction:
+    def coprime(n: int, d: int) -> Fraction:
+        """n/d as a Fraction, for coprime n and d > 0 (no normalisation)."""
         return Fraction(n, d, _normalize=False)
 
 
 def fraction(value) -> Fraction:
     """The ``Fraction`` of an MPQ (already in lowest terms, positive denominator)."""
-    return _coprime(int(value.numerator), int(value.denominator))
+    return coprime(int(value.numerator), int(value.denominator))
 
 
 def rational(value) -> sympy.Rational:

@@ -16,12 +16,14 @@ zero, so equality and zero tests are exact.
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 
 import sympy
 from sympy import integer_nthroot
 
 from ._interval import Interval
+from ._qq import coprime
 
 __all__ = ["RootBasis", "RootSum"]
 
@@ -108,28 +110,76 @@ class RootBasis:
 
 
 class RootSum:
-    """Σ_k c_k · s_k^(1/4), rational c_k, over a :class:`RootBasis`."""
+    """Σ_k n_k · s_k^(1/4) / d over a :class:`RootBasis`, integers n_k and d.
 
-    __slots__ = ("basis", "terms")
+    Canonical form: d > 0, no n_k is zero, and gcd(d, n_1, n_2, ...) = 1, so d is
+    the least common denominator of the rational coefficients c_k = n_k / d (zero
+    is {} over 1).  Equal values have equal forms (Besicovitch), and bringing a
+    combination to this form costs one greatest common divisor of full size per
+    value rather than one per coefficient.  ``terms`` gives the coefficients c_k
+    as ``Fraction``s in lowest terms.
+    """
 
-    def __init__(self, basis: RootBasis, terms: dict[int, Fraction]):
+    __slots__ = ("basis", "numerators", "denominator", "_terms")
+
+    def __init__(self, basis: RootBasis, terms: dict[int, Fraction | int]):
+        """The combination Σ terms[k] · s_k^(1/4) of rational coefficients."""
+        terms = {k: c for k, c in terms.items() if c}
+        d = math.lcm(*(c.denominator for c in terms.values())) if terms else 1
+        # with every c_k in lowest terms, gcd(d, n_1, ...) = 1 already
         self.basis = basis
-        self.terms = terms  # never mutated after construction; no zero values
+        self.numerators = {k: c.numerator * (d // c.denominator) for k, c in terms.items()}
+        self.denominator = d
+        self._terms = None
+
+    @classmethod
+    def over(cls, basis: RootBasis, numerators: dict[int, int], denominator: int) -> RootSum:
+        """Σ numerators[k] · s_k^(1/4) / denominator (integers, denominator != 0),
+        brought to canonical form."""
+        nums = {k: n for k, n in numerators.items() if n}
+        if not nums:
+            return cls._canonical(basis, {}, 1)
+        if denominator < 0:
+            nums, denominator = {k: -n for k, n in nums.items()}, -denominator
+        g = math.gcd(denominator, *nums.values())
+        if g != 1:
+            nums, denominator = {k: n // g for k, n in nums.items()}, denominator // g
+        return cls._canonical(basis, nums, denominator)
+
+    @classmethod
+    def _canonical(cls, basis: RootBasis, numerators: dict[int, int], denominator: int) -> RootSum:
+        value = object.__new__(cls)
+        value.basis, value.numerators, value.denominator, value._terms = basis, numerators, denominator, None
+        return value
+
+    @property
+    def terms(self) -> dict[int, Fraction]:
+        """{k: c_k}, the rational coefficient of each class present."""
+        if self._terms is None:
+            d = self.denominator
+            if len(self.numerators) == 1:  # canonical: gcd(n, d) = 1
+                self._terms = {k: coprime(n, d) for k, n in self.numerators.items()}
+            else:
+                self._terms = {k: Fraction(n, d) for k, n in self.numerators.items()}
+        return self._terms
 
     def __add__(self, other: RootSum) -> RootSum:
         if not isinstance(other, RootSum):
             return NotImplemented
-        terms = dict(self.terms)
-        for k, c in other.terms.items():
-            v = terms.get(k, 0) + c
-            if v:
-                terms[k] = v
-            else:
-                terms.pop(k, None)
-        return RootSum(self.basis, terms)
+        if not other.numerators:
+            return self
+        if not self.numerators:
+            return other
+        d1, d2 = self.denominator, other.denominator
+        g = math.gcd(d1, d2)
+        a, b = d2 // g, d1 // g  # d = d1·a = d2·b
+        nums = {k: n * a for k, n in self.numerators.items()}
+        for k, n in other.numerators.items():
+            nums[k] = nums.get(k, 0) + n * b
+        return RootSum.over(self.basis, nums, d1 * a)
 
     def __neg__(self) -> RootSum:
-        return RootSum(self.basis, {k: -c for k, c in self.terms.items()})
+        return RootSum._canonical(self.basis, {k: -n for k, n in self.numerators.items()}, self.denominator)
 
     def __sub__(self, other: RootSum) -> RootSum:
         if not isinstance(other, RootSum):
@@ -139,36 +189,51 @@ class RootSum:
     def __mul__(self, q) -> RootSum:
         if not isinstance(q, (int, Fraction)):
             return NotImplemented
-        if not q:
-            return RootSum(self.basis, {})
-        return RootSum(self.basis, {k: c * q for k, c in self.terms.items()})
+        num, den = q.numerator, q.denominator
+        return RootSum.over(self.basis, {k: n * num for k, n in self.numerators.items()}, self.denominator * den)
 
     __rmul__ = __mul__
 
     def __truediv__(self, q) -> RootSum:
         if not isinstance(q, (int, Fraction)):
             return NotImplemented
-        return RootSum(self.basis, {k: c / q for k, c in self.terms.items()})
+        if not q:
+            raise ZeroDivisionError("RootSum divided by zero")
+        num, den = q.numerator, q.denominator
+        return RootSum.over(self.basis, {k: n * den for k, n in self.numerators.items()}, self.denominator * num)
 
     def is_zero(self) -> bool:
-        return not self.terms
+        return not self.numerators
 
     def __eq__(self, other) -> bool:
         if isinstance(other, RootSum):
-            return self.basis is other.basis and self.terms == other.terms
+            return (self.basis is other.basis and self.denominator == other.denominator
+                    and self.numerators == other.numerators)
         return NotImplemented
 
     __hash__ = None
 
     def rational_value(self) -> Fraction | None:
         """The value if it is rational (only the class of 1 present), else None."""
-        if not self.terms:
+        if not self.numerators:
             return Fraction(0)
-        if len(self.terms) == 1:
-            (k, c), = self.terms.items()
+        if len(self.numerators) == 1:
+            (k, n), = self.numerators.items()
             if self.basis.representatives[k] == 1:
-                return c
+                return coprime(n, self.denominator)  # canonical: gcd(n, d) = 1
         return None
+
+    def ratio_to(self, other: RootSum) -> Fraction | None:
+        """q if self = q · other (other nonzero), else None: over independent
+        radicals the two coefficient vectors must be proportional."""
+        a, b = self.numerators, other.numerators
+        if a.keys() != b.keys() or not a:
+            return None
+        k0 = next(iter(a))
+        a0, b0 = a[k0], b[k0]
+        if any(a[k] * b0 != a0 * b[k] for k in a):
+            return None
+        return Fraction(a0 * other.denominator, b0 * self.denominator)
 
     def to_sympy(self) -> sympy.Expr:
         reps = self.basis.representatives
@@ -193,9 +258,9 @@ class RootSum:
 
     def enclose(self, prec: int) -> Interval:
         total = Interval.enclose(0, prec)
-        for k, c in self.terms.items():
-            total = total + self.basis.enclose_root(k, prec) * c
-        return total
+        for k, n in self.numerators.items():
+            total = total + self.basis.enclose_root(k, prec) * n
+        return total / self.denominator if self.denominator != 1 else total
 
     def __repr__(self) -> str:
         return f"RootSum({self.to_sympy()})"

@@ -6,12 +6,24 @@ weights (the exact form of a curve's deferred values).
 
 The numbers are the same as :func:`symnurbs.interpolation.construct` gives; only
 the arithmetic differs.  The exact solution of the banded system (5) has
-Θ(n)-bit entries (the denominators grow with det N), and with ``Fraction`` values
-every addition of two of them costs greatest common divisors of that size.  So
-the work runs in SymPy's ground-type rationals (:mod:`symnurbs._qq`), and the
-coordinate functions Σ N_{i,p}(u)·w_i·P_i (eq. (20)–(21)) are formed over one
-common denominator per column (a coordinate, or a coordinate and a weight class),
-with a single normalisation per coefficient.
+Θ(n)-bit entries (the denominators grow with det N), so the cost is in the size
+of the numbers, and each path keeps the greatest common divisors few:
+
+- rational weights: two or three right-hand sides, solved in SymPy's ground-type
+  rationals (:mod:`symnurbs._qq`); the coordinate functions are formed over one
+  common denominator per coordinate, with a single normalisation per
+  coefficient;
+- fourth-root weights: one right-hand side per coordinate and weight class
+  (about 2n of them), solved fraction-free (:mod:`symnurbs._fraction_free`) over
+  the one denominator |det N|; each value, a Q-combination of the weights, is
+  brought to the canonical form of a :class:`~symnurbs._radicals.RootSum` (one
+  common denominator for all its radical terms) with one full-size gcd.
+
+Measured on the benchmark data (points (i, (7i² mod 13)/3), degree 3, uniform
+H and U): fraction-free elimination solves the 96 right-hand sides of 50 points
+4.7× faster than ground-type rationals; on the two of unit weights it gains
+little (1.4× at 200 points, nothing at 800), and normalising over |det N| then
+costs more than the per-coordinate denominators of the rational path.
 """
 
 from __future__ import annotations
@@ -21,6 +33,7 @@ from fractions import Fraction
 from typing import Sequence
 
 from . import _poly
+from ._fraction_free import integral_rows, solve_banded_integral
 from ._qq import MPQ, fraction, mpq
 from .basis import span_polynomials
 from .interpolation import Construction, Row, collocation, solve_banded
@@ -33,6 +46,28 @@ def _over_common_denominator(values: Sequence) -> tuple[int, list[int]]:
     denominators = [int(v.denominator) for v in values]
     common = math.lcm(*denominators)
     return common, [int(v.numerator) * (common // d) for v, d in zip(values, denominators)]
+
+
+def _integral_polynomials(polys) -> tuple[int, list[list[int]]]:
+    """(s, [s·N_i coefficients]) for a span's basis polynomials, s the lcm of
+    their denominators."""
+    scale = math.lcm(*(int(c.denominator) for poly in polys for c in poly))
+    return scale, [[int(c.numerator) * (scale // int(c.denominator)) for c in poly] for poly in polys]
+
+
+def _combinations(integral, solution, local, degree: int) -> list[list[int]]:
+    """For each power e: Σ_i s·N_i[e] · Y_i per solution column, over span rows ``local``."""
+    out = []
+    for e in range(degree + 1):
+        acc = None
+        for poly, i in zip(integral, local):
+            c = poly[e]
+            if not c:
+                continue
+            row = solution[i]
+            acc = [c * x for x in row] if acc is None else [a + c * x for a, x in zip(acc, row)]
+        out.append(acc if acc is not None else [0] * len(solution[local[0]]))
+    return out
 
 
 def rational_construction(
@@ -79,11 +114,11 @@ def root_sum_construction(
     weights in the Q-span of fourth roots (``weights`` are RootSums of one term
     each, over ``space``).
 
-    By linearity the system is solved once per coordinate and weight class,
-    with rational right-hand sides: column (d, c) holds the coefficient of the
-    class representative s_c^(1/4) in W(h_r)·Q_r,d.  The coordinate functions
-    are then formed per column over a common denominator, as in
-    :func:`rational_construction`.
+    By linearity the system is solved for every coordinate and weight class at
+    once, with rational right-hand sides: column (d, c) holds the coefficient of
+    the class representative s_c^(1/4) in W(h_r)·Q_r,d.  The coordinate
+    functions are formed in integers over the common denominator, for all
+    columns at once.
     """
     from ._radicals import RootSum
 
@@ -96,38 +131,32 @@ def root_sum_construction(
     count, width, dimension = len(points), len(classes), len(points[0])
     band, _, _ = collocation(h, u, [MPQ(1)] * count, [()] * count, p, rows)
     zero = MPQ(0)
-    rhs = []
+    at_h, rhs = [], []
     for (lo, values), point in zip(band, points):
-        at = [zero] * width
-        for k, v in enumerate(values):
-            at[cls[lo + k]] += v * factor[lo + k]
-        rhs.append([a * mpq(x) for x in point for a in at])
-    solution = solve_banded(band, rhs)
+        at = _class_sums(values, lo, cls, factor, width, zero)
+        at_h.append(at)
+        rhs.append([a * x for x in map(mpq, point) for a in at])
+    det, solution = solve_banded_integral(*integral_rows(band, rhs))
+
+    def over(values, denominator: int) -> RootSum:
+        return RootSum.over(space, {classes[c]: y for c, y in enumerate(values) if y}, denominator)
 
     def root_sum(coefficients) -> RootSum:
         return RootSum(space, {classes[c]: fraction(x) for c, x in enumerate(coefficients) if x})
 
     homogeneous = tuple(
-        tuple(root_sum(row[d * width:(d + 1) * width]) for d in range(dimension)) for row in solution
+        tuple(over(row[d * width:(d + 1) * width], det) for d in range(dimension)) for row in solution
     )
-    at_h = tuple(
-        root_sum(_class_sums(values, lo, cls, factor, width, zero)) for lo, values in band
-    )
-    columns = [_over_common_denominator([row[c] for row in solution]) for c in range(dimension * width)]
+    at_h = tuple(root_sum(at) for at in at_h)
     pieces = []
     for j in spans:
         polys = span_polynomials(u, j, p)[p]
         local = range(j - p, j + 1)
-        scale = math.lcm(*(int(c.denominator) for poly in polys for c in poly))
-        integral = [[int(c.numerator) * (scale // int(c.denominator)) for c in poly] for poly in polys]
+        scale, integral = _integral_polynomials(polys)
+        common = scale * det
+        by_power = _combinations(integral, solution, local, p)
         numerators = tuple(
-            tuple(
-                root_sum([
-                    MPQ(sum(poly[e] * ys[i] for poly, i in zip(integral, local)), scale * common)
-                    for common, ys in columns[d * width:(d + 1) * width]
-                ])
-                for e in range(p + 1)
-            )
+            tuple(over(by_power[e][d * width:(d + 1) * width], common) for e in range(p + 1))
             for d in range(dimension)
         )
         denominator = tuple(

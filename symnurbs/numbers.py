@@ -222,14 +222,6 @@ def enclose_expr(expr: sympy.Expr, prec: int) -> Interval:
     raise NotImplementedError(f"cannot enclose {expr!r}")
 
 
-def _proportion(a: dict, b: dict) -> Fraction | None:
-    """q if the combinations a = q·b over independent radicals, else None."""
-    if a.keys() != b.keys():
-        return None
-    ratios = {a[k] / b[k] for k in a}
-    return ratios.pop() if len(ratios) == 1 else None
-
-
 # -- the value type --------------------------------------------------------------
 
 
@@ -291,7 +283,7 @@ class Real:
             return cls(rational=a / b)
         if num.is_zero():
             return cls(rational=Fraction(0))
-        proportional = _proportion(num.terms, den.terms)
+        proportional = num.ratio_to(den)
         if proportional is not None:
             return cls(rational=proportional)
         return cls(
