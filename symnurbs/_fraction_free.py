@@ -28,7 +28,7 @@ from typing import Sequence
 
 from .errors import SingularSystemError
 
-__all__ = ["integral_rows", "solve_banded_integral"]
+__all__ = ["integral_rows", "solve_banded_integral", "without_content"]
 
 
 def integral_rows(band: Sequence[tuple[int, Sequence]], rhs: Sequence[Sequence]) -> tuple[list, list]:
@@ -100,3 +100,15 @@ def solve_banded_integral(
         return -det, [[-v for v in row] for row in y]
     return det, y
 
+
+def without_content(det: int, y: list[list[int]]) -> tuple[int, list[list[int]]]:
+    """(det/g, Y/g) with g = gcd(det, every entry of Y): the same solution over
+    the least common denominator of all its entries.  The content g divides
+    every later combination of the Y_i too, so removing it once here spares
+    each value's normalisation a division of every term by it."""
+    from math import gcd
+
+    g = gcd(det, *(v for row in y for v in row))
+    if g == 1:
+        return det, y
+    return det // g, [[v // g for v in row] for row in y]

@@ -33,7 +33,7 @@ from fractions import Fraction
 from typing import Sequence
 
 from . import _poly
-from ._fraction_free import integral_rows, solve_banded_integral
+from ._fraction_free import integral_rows, solve_banded_integral, without_content
 from ._qq import MPQ, fraction, mpq
 from .basis import span_polynomials
 from .interpolation import Construction, Row, collocation, solve_banded
@@ -135,8 +135,8 @@ def root_sum_construction(
     for (lo, values), point in zip(band, points):
         at = _class_sums(values, lo, cls, factor, width, zero)
         at_h.append(at)
-        rhs.append([a * x for x in map(mpq, point) for a in at])
-    det, solution = solve_banded_integral(*integral_rows(band, rhs))
+        rhs.append([a * x if a else zero for x in map(mpq, point) for a in at])
+    det, solution = without_content(*solve_banded_integral(*integral_rows(band, rhs)))
 
     def over(values, denominator: int) -> RootSum:
         return RootSum.over(space, {classes[c]: y for c, y in enumerate(values) if y}, denominator)

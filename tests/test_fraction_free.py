@@ -8,7 +8,7 @@ import pytest
 import sympy
 from hypothesis import given, settings, strategies as st
 
-from symnurbs._fraction_free import integral_rows, solve_banded_integral
+from symnurbs._fraction_free import integral_rows, solve_banded_integral, without_content
 from symnurbs._radicals import RootBasis, RootSum
 from symnurbs.errors import SingularSystemError
 
@@ -54,6 +54,19 @@ def test_solution_equals_sympy_dense_solve(system):
     det, y = solve_banded_integral(rows, rhs)
     assert det == abs(minors[-1])
     assert sympy.Matrix(y) / det == a.LUsolve(b)
+
+
+@settings(max_examples=100, deadline=None)
+@given(banded_systems())
+def test_without_content_keeps_the_solution(system):
+    rows, rhs = system
+    try:
+        det, y = solve_banded_integral(rows, rhs)
+    except SingularSystemError:
+        return
+    d, z = without_content(det, y)
+    assert math.gcd(d, *(v for row in z for v in row)) == 1
+    assert [[Fraction(v, d) for v in row] for row in z] == [[Fraction(v, det) for v in row] for row in y]
 
 
 def test_entries_stay_minors_not_powers():
