@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import cached_property
-from typing import Any, Literal, Sequence
+from typing import Any, Callable, Literal, Sequence
 
 import sympy
 
@@ -27,7 +27,8 @@ from .basis import U, basis_functions, nonempty_spans, span_polynomials
 from .compare import compare
 from .errors import DegreeError, DegenerateDataError, MethodError
 from .interpolation import (
-    Construction, Row, check_schoenberg_whitney, collocation, construct, locate_parameters, solve_and_combine,
+    Construction, Row, check_schoenberg_whitney, collocation, construct, forecast_loss, locate_parameters,
+    solve_and_combine,
 )
 from .knots import KNOT_METHODS, check_knots, knot_vector
 from .numbers import Real, _Deferred, enclose_expr, to_fraction, to_sympy
@@ -461,15 +462,27 @@ def _rational_enclosures(band_q, uq, radicands, qs, p, spans):
 
 
 class _CertifiedNumbers(_Numbers):
-    def __init__(self, *args, compute):
+    """Values delivered through enclosures: ``compute(prec)`` runs the
+    construction in interval arithmetic.  ``guard()``, if given, forecasts the
+    bits the interval solve loses; a request for ``prec`` bits then computes
+    at prec + guard, so that the first precision a decimal tries usually
+    suffices (the enclosures are rigorous at any precision; the guard only
+    saves retries)."""
+
+    def __init__(self, *args, compute, guard: Callable[[], int] | None = None):
         super().__init__(*args, exact=False)
         self._compute = compute
+        self._guard_fn = guard
         self._cache: dict[int, Any] = {}
+
+    @cached_property
+    def _guard(self) -> int:
+        return self._guard_fn() if self._guard_fn is not None else 0
 
     def at(self, prec: int) -> tuple[Construction, list[Interval]]:
         if prec not in self._cache:
             try:
-                self._cache[prec] = self._compute(prec)
+                self._cache[prec] = self._compute(prec + self._guard)
             except ArithmeticError as error:
                 self._cache[prec] = error
         result = self._cache[prec]
@@ -597,7 +610,10 @@ def interpolate(
                 build=lambda: root_sum_construction(hq, uq, ws, space, qs, p, rows, spans),
                 band=band,
                 weights=ws,
-                certified=_CertifiedNumbers(*common, compute=_rational_enclosures(band, uq, radicands, qs, p, spans)),
+                certified=_CertifiedNumbers(
+                    *common, compute=_rational_enclosures(band, uq, radicands, qs, p, spans),
+                    guard=lambda: forecast_loss(band, qs),
+                ),
             )
     else:
         def compute(prec):

@@ -132,3 +132,29 @@ def test_fast_paths_keep_the_thesis_numbers(weights):
     for i, row in enumerate(reference.homogeneous):
         for d, value in enumerate(row):
             assert curve.homogeneous_control_points[i][d].exact == value.to_sympy()
+
+
+def test_forecast_loss_chooses_one_working_precision():
+    """On a long curve the interval solve loses tens of bits; the forecast adds
+    them to the first precision tried, so 15 certified digits come from one
+    interval construction instead of two, and they are the same digits."""
+    from symnurbs.interpolation import forecast_loss
+
+    points = [(Fraction(i), Fraction((7 * i * i) % 13, 3)) for i in range(300)]
+    curve = symnurbs.interpolate(points, 3)
+    data = curve._data
+    assert forecast_loss(data._band, points) > 20
+    sample = [(i, d) for i in (0, 1, 150, 298, 299) for d in (0, 1)]
+    digits = [curve.control_points[i][d].decimal(15) for i, d in sample]
+    assert len(data._certified._cache) == 1
+    unguarded = symnurbs.interpolate(points, 3)
+    unguarded._data._certified._guard_fn = None  # plain doubling from 89 bits
+    assert digits == [unguarded.control_points[i][d].decimal(15) for i, d in sample]
+    assert len(unguarded._data._certified._cache) == 2
+
+
+def test_forecast_loss_is_zero_without_coupling():
+    from symnurbs.interpolation import forecast_loss
+
+    rows = [(r, [Fraction(1, 2)]) for r in range(5)]
+    assert forecast_loss(rows, [[Fraction(r + 1)] for r in range(5)]) <= 1  # one rounding per division
