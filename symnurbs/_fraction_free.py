@@ -18,7 +18,7 @@ stays in integers too: Y = d_n · X = adj(A)·B (Cramer), and
 
     Y_k = (d_n · b_k − Σ_(j>k) a_kj · Y_j) / a_kk
 
-divides exactly.  The result is (d_n, Y) with X = Y / d_n: one common
+divides exactly.  The result is (|d_n|, ±Y) with X = Y / d_n: one common
 denominator, and one normalisation per value when a caller needs lowest terms.
 """
 
@@ -58,6 +58,12 @@ def solve_banded_integral(
     (not reduced).  Raises :class:`SingularSystemError` when a leading principal
     minor vanishes (elimination without pivoting cannot go on)."""
     size = len(rows)
+    last = -1
+    for r, (lo, values) in enumerate(rows):
+        end = lo + len(values) - 1
+        if not (0 <= lo <= r and end >= last and (r == 0 or lo >= rows[r - 1][0])):
+            raise ValueError(f"row {r} (first column {lo}, last {end}) breaks the band's shape")
+        last = end
     minors = [1]  # minors[k]: the leading principal minor of order k
     final: list[tuple[list[int], list[int]]] = []  # row k after elimination: columns k.., rhs
     for r in range(size):
@@ -80,7 +86,7 @@ def solve_banded_integral(
                 b = [(pivot * x) // previous for x in b]
         if not a or not a[0]:
             raise SingularSystemError(
-                f"the leading principal minor of order {r + 1} of the collocation matrix is zero "
+                f"the leading principal minor of order {r + 1} of the matrix is zero "
                 f"(elimination without pivoting stops at row {r})"
             )
         minors.append(a[0])

@@ -15,15 +15,18 @@ of the numbers, and each path keeps the greatest common divisors few:
   coefficient;
 - fourth-root weights: one right-hand side per coordinate and weight class
   (about 2n of them), solved fraction-free (:mod:`symnurbs._fraction_free`) over
-  the one denominator |det N|; each value, a Q-combination of the weights, is
+  one common denominator (the determinant of N with its rows scaled to
+  integers, less the content of the solution); each value, a Q-combination of
+  the weights, is
   brought to the canonical form of a :class:`~symnurbs._radicals.RootSum` (one
   common denominator for all its radical terms) with one full-size gcd.
 
 Measured on the benchmark data (points (i, (7i² mod 13)/3), degree 3, uniform
 H and U): fraction-free elimination solves the 96 right-hand sides of 50 points
 4.7× faster than ground-type rationals; on the two of unit weights it gains
-little (1.4× at 200 points, nothing at 800), and normalising over |det N| then
-costs more than the per-coordinate denominators of the rational path.
+little (1.4× at 200 points, nothing at 800), and normalising over that one
+denominator then costs more than the per-coordinate denominators of the
+rational path.
 """
 
 from __future__ import annotations

@@ -434,6 +434,18 @@ def _rational_band(hq, uq, count: int, p: int, rows) -> list[tuple[int, tuple[Fr
     return [(lo, tuple(fraction(v) for v in values)) for lo, values in band]
 
 
+def _forecast(band_q, radicands, qs) -> int:
+    """:func:`forecast_loss` for the system N·(D·P) = diag(W(h))·Q that
+    :func:`_rational_enclosures` solves, with floating weights."""
+    try:
+        w = [float(r) ** 0.25 for r in radicands]
+        rhs = [[sum(float(v) * w[lo + k] for k, v in enumerate(values)) * float(x) for x in q]
+               for (lo, values), q in zip(band_q, qs)]
+    except (ArithmeticError, ValueError):
+        return 0
+    return forecast_loss(band_q, rhs)
+
+
 def _rational_enclosures(band_q, uq, radicands, qs, p, spans):
     """The construction in interval arithmetic for rational H and U: the
     collocation band and the basis polynomials are rational, computed exactly
@@ -612,7 +624,7 @@ def interpolate(
                 weights=ws,
                 certified=_CertifiedNumbers(
                     *common, compute=_rational_enclosures(band, uq, radicands, qs, p, spans),
-                    guard=lambda: forecast_loss(band, qs),
+                    guard=lambda: _forecast(band, radicands, qs),
                 ),
             )
     else:

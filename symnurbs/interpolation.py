@@ -124,6 +124,12 @@ def solve_banded(rows: list[tuple[int, list]], rhs: list[list]) -> list[list]:
     return x
 
 
+#: The forecast ignores solution entries this much smaller than their
+#: column's largest (floating point cannot tell them from an exact zero), and
+#: never asks for more than this many extra bits.
+_NEGLIGIBLE, MAX_GUARD = 1e-9, 1024
+
+
 def forecast_loss(rows: Sequence[tuple[int, Sequence]], rhs: Sequence[Sequence]) -> int:
     """A floating-point forecast of how many bits :func:`solve_banded` loses in
     interval arithmetic, for choosing its working precision (never for a result).
@@ -131,53 +137,56 @@ def forecast_loss(rows: Sequence[tuple[int, Sequence]], rhs: Sequence[Sequence])
     Interval elimination cannot cancel: every update b_r − f·b_k adds |f| times
     the width of b_k, and on the long collocation systems of unevenly placed
     knots those widths grow along the band.  This runs the same elimination on
-    floating midpoints and radii (a radius of one unit in the last place per
-    operation, relative to each column's largest magnitude) and returns
-    log2(radius / |value|) at the worst nonzero solution entry, rounded up; 0
-    when floating point cannot tell (overflow, a zero pivot).
+    floating midpoints and radii, counting one unit in the last place of each
+    computed value (the matrix entries are taken as exact), and returns
+    log2(radius / |value|) at the worst solution entry, rounded up.  Entries
+    below ``_NEGLIGIBLE`` times their column's largest are left out (an exact
+    zero comes out of floating point as rounding noise, and one tiny entry
+    should not raise the precision of all the others; its decimals simply try
+    the next precision), and the result is at most ``MAX_GUARD``; 0 when
+    floating point cannot tell (overflow, a zero pivot).
     """
     import math
 
     try:
         a = [(lo, [float(v) for v in values]) for lo, values in rows]
-        scales = [max((abs(float(r[d])) for r in rhs), default=0.0) or 1.0 for d in range(len(rhs[0]))]
-        b = [[float(x) / s for x, s in zip(r, scales)] for r in rhs]
-    except (OverflowError, ValueError, IndexError):
+        b = [[float(x) for x in r] for r in rhs]
+        rb = [[abs(x) for x in r] for r in b]
+        size = len(a)
+        for k in range(size):
+            lo_k, row_k = a[k]
+            pivot = row_k[k - lo_k]
+            r = k + 1
+            while r < size and a[r][0] <= k:
+                lo_r, row_r = a[r]
+                f = row_r[k - lo_r] / pivot
+                if f:
+                    for c in range(k + 1, lo_k + len(row_k)):
+                        row_r[c - lo_r] -= f * row_k[c - lo_k]
+                    b[r] = [x - f * y for x, y in zip(b[r], b[k])]
+                    rb[r] = [e + abs(f) * g + abs(x) for e, g, x in zip(rb[r], rb[k], b[r])]
+                r += 1
+        x: list = [None] * size
+        rx: list = [None] * size
+        for k in range(size - 1, -1, -1):
+            lo_k, row_k = a[k]
+            acc, radius = list(b[k]), list(rb[k])
+            for c in range(k + 1, lo_k + len(row_k)):
+                coefficient = row_k[c - lo_k]
+                if coefficient:
+                    acc = [s - coefficient * t for s, t in zip(acc, x[c])]
+                    radius = [e + abs(coefficient) * g + abs(s) for e, g, s in zip(radius, rx[c], acc)]
+            pivot = row_k[k - lo_k]
+            x[k] = [s / pivot for s in acc]
+            rx[k] = [e / abs(pivot) + abs(v) for e, v in zip(radius, x[k])]
+        scales = [max(abs(xs[d]) for xs in x) for d in range(len(b[0]) if b else 0)]
+        worst = max((e / abs(v) for xs, es in zip(x, rx) for v, e, s in zip(xs, es, scales)
+                     if abs(v) > _NEGLIGIBLE * s), default=1.0)
+    except (ArithmeticError, ValueError, IndexError):
         return 0
-    rb = [[abs(x) for x in r] for r in b]
-    size = len(a)
-    for k in range(size):
-        lo_k, row_k = a[k]
-        pivot = row_k[k - lo_k]
-        if pivot == 0:
-            return 0
-        r = k + 1
-        while r < size and a[r][0] <= k:
-            lo_r, row_r = a[r]
-            f = row_r[k - lo_r] / pivot
-            if f:
-                for c in range(k + 1, lo_k + len(row_k)):
-                    row_r[c - lo_r] -= f * row_k[c - lo_k]
-                b[r] = [x - f * y for x, y in zip(b[r], b[k])]
-                rb[r] = [e + abs(f) * g + abs(x) for e, g, x in zip(rb[r], rb[k], b[r])]
-            r += 1
-    x: list = [None] * size
-    rx: list = [None] * size
-    for k in range(size - 1, -1, -1):
-        lo_k, row_k = a[k]
-        acc, radius = list(b[k]), list(rb[k])
-        for c in range(k + 1, lo_k + len(row_k)):
-            coefficient = row_k[c - lo_k]
-            if coefficient:
-                acc = [s - coefficient * t for s, t in zip(acc, x[c])]
-                radius = [e + abs(coefficient) * g + abs(s) for e, g, s in zip(radius, rx[c], acc)]
-        pivot = row_k[k - lo_k]
-        x[k] = [s / pivot for s in acc]
-        rx[k] = [e / abs(pivot) + abs(v) for e, v in zip(radius, x[k])]
-    worst = max((e / abs(v) for xs, es in zip(x, rx) for v, e in zip(xs, es) if v), default=1.0)
     if not math.isfinite(worst) or worst <= 1:
         return 0
-    return math.ceil(math.log2(worst))
+    return min(math.ceil(math.log2(worst)), MAX_GUARD)
 
 
 def _is_zero(value: Any) -> bool:

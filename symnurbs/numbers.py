@@ -370,7 +370,7 @@ class Real:
                 bound = max(abs(box.lo), abs(box.hi))
                 error = CertificationError(
                     f"cannot separate the value from zero: |x| <= {decimal_of_fraction(bound, 3)} "
-                    f"at {prec} bits (it may be exactly zero)"
+                    f"at {box.prec} bits (it may be exactly zero)"
                 )
                 error.bound = bound
                 raise error

@@ -158,3 +158,13 @@ def test_forecast_loss_is_zero_without_coupling():
 
     rows = [(r, [Fraction(1, 2)]) for r in range(5)]
     assert forecast_loss(rows, [[Fraction(r + 1)] for r in range(5)]) <= 1  # one rounding per division
+
+
+def test_forecast_ignores_exact_zeros():
+    """Symmetric data: the middle control point has x = 0 exactly, which floating
+    point sees as rounding noise; the forecast must not take it for a loss of
+    all precision."""
+    points = [(i - 10, (i - 10) ** 2) for i in range(21)]
+    curve = symnurbs.interpolate(points, 3)
+    assert curve._data._certified._guard < 20
+    assert curve.control_points[10][0] == 0

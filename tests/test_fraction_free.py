@@ -150,3 +150,10 @@ def test_over_reduces_by_the_content():
     assert (value.numerators, value.denominator) == ({0: -3, k: 5}, 2)
     assert value.terms == {0: Fraction(-3, 2), k: Fraction(5, 2)}
     assert RootSum.over(space, {0: 0}, 7) == space.zero()
+
+
+def test_shape_preconditions_are_checked():
+    """A last column that moves left would let elimination write outside the
+    stored band; the solver refuses such input instead of answering wrongly."""
+    with pytest.raises(ValueError, match="band's shape"):
+        solve_banded_integral([(0, [1, 1, 1]), (0, [1, 2]), (0, [1, 3, 7])], [[1], [2], [4]])
