@@ -343,7 +343,7 @@ class _Parser:
         if token.kind == "op" and token.text == "^":
             self.take()
             self.nested()
-            exponent = self.exponent()
+            exponent = self.unary()  # the exponent may carry a sign: 2^-3
             self.depth -= 1
             return Power(base, exponent, token.position)
         if token.kind == "op" and token.text in "²³":
@@ -351,16 +351,6 @@ class _Parser:
             two_or_three = Number(token.text, Fraction(2 if token.text == "²" else 3), 0, token.position)
             return Power(base, two_or_three, token.position)
         return base
-
-    def exponent(self) -> Node:
-        token = self.token
-        if token.kind == "op" and token.text in "+-":
-            self.take()
-            self.nested()
-            operand = self.exponent()
-            self.depth -= 1
-            return operand if token.text == "+" else Neg(operand, token.position)
-        return self.power()
 
     def atom(self) -> Node:
         token = self.take()
