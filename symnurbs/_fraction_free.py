@@ -24,6 +24,7 @@ denominator, and one normalisation per value when a caller needs lowest terms.
 
 from __future__ import annotations
 
+import math
 from typing import Sequence
 
 from .errors import SingularSystemError
@@ -36,11 +37,9 @@ def integral_rows(band: Sequence[tuple[int, Sequence]], rhs: Sequence[Sequence])
     ``numerator``/``denominator``) to integers: row r of A and of B times the
     least common multiple of all denominators in that row.  The solution is
     unchanged."""
-    from math import lcm
-
     rows, right = [], []
     for (lo, values), b in zip(band, rhs):
-        scale = lcm(*(int(v.denominator) for v in values), *(int(x.denominator) for x in b))
+        scale = math.lcm(*(int(v.denominator) for v in values), *(int(x.denominator) for x in b))
         rows.append((lo, [int(v.numerator) * (scale // int(v.denominator)) for v in values]))
         right.append([int(x.numerator) * (scale // int(x.denominator)) for x in b])
     return rows, right
@@ -112,9 +111,7 @@ def without_content(det: int, y: list[list[int]]) -> tuple[int, list[list[int]]]
     the least common denominator of all its entries.  The content g divides
     every later combination of the Y_i too, so removing it once here spares
     each value's normalisation a division of every term by it."""
-    from math import gcd
-
-    g = gcd(det, *(v for row in y for v in row))
+    g = math.gcd(det, *(v for row in y for v in row))
     if g == 1:
         return det, y
     return det // g, [[v // g for v in row] for row in y]

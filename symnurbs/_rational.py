@@ -92,8 +92,7 @@ def rational_construction(
         polys = span_polynomials(u, j, p)[p]
         local = range(j - p, j + 1)
         denominator = _poly.linear_combination(polys, [w[i] for i in local], zero)
-        scale = math.lcm(*(int(c.denominator) for poly in polys for c in poly))
-        integral = [[int(c.numerator) * (scale // int(c.denominator)) for c in poly] for poly in polys]
+        scale, integral = _integral_polynomials(polys)
         numerators = []
         for common, ys in columns:
             numerators.append(tuple(

@@ -18,6 +18,7 @@ vectors, :class:`~symnurbs._interval.Interval` everywhere for certified decimals
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
@@ -130,58 +131,59 @@ def solve_banded(rows: list[tuple[int, list]], rhs: list[list]) -> list[list]:
 _NEGLIGIBLE, MAX_GUARD = 1e-9, 1024
 
 
+class _Forecast:
+    """A floating midpoint with a radius in units of the last place, for
+    :func:`forecast_loss`: values with radius 0 are exact (the matrix, the
+    multipliers); a sum, difference or quotient involving an inexact value
+    adds one unit of its result, a product only carries the operands' radii."""
+
+    __slots__ = ("m", "r")
+
+    def __init__(self, m: float, r: float = 0.0):
+        self.m, self.r = m, r
+
+    def _rounded(self, m: float, r: float, *operands: _Forecast) -> _Forecast:
+        return _Forecast(m, r + abs(m) if any(o.r for o in operands) else 0.0)
+
+    def __add__(self, other: _Forecast) -> _Forecast:
+        return self._rounded(self.m + other.m, self.r + other.r, self, other)
+
+    def __sub__(self, other: _Forecast) -> _Forecast:
+        return self._rounded(self.m - other.m, self.r + other.r, self, other)
+
+    def __mul__(self, other: _Forecast) -> _Forecast:
+        return _Forecast(self.m * other.m, abs(self.m) * other.r + abs(other.m) * self.r)
+
+    def __truediv__(self, other: _Forecast) -> _Forecast:
+        m = self.m / other.m
+        return self._rounded(m, self.r / abs(other.m) + abs(m) * other.r / abs(other.m), self, other)
+
+    def is_point_zero(self) -> bool:
+        return self.m == 0 and self.r == 0
+
+
 def forecast_loss(rows: Sequence[tuple[int, Sequence]], rhs: Sequence[Sequence]) -> int:
     """A floating-point forecast of how many bits :func:`solve_banded` loses in
     interval arithmetic, for choosing its working precision (never for a result).
 
     Interval elimination cannot cancel: every update b_r − f·b_k adds |f| times
     the width of b_k, and on the long collocation systems of unevenly placed
-    knots those widths grow along the band.  This runs the same elimination on
-    floating midpoints and radii, counting one unit in the last place of each
-    computed value (the matrix entries are taken as exact), and returns
-    log2(radius / |value|) at the worst solution entry, rounded up.  Entries
-    below ``_NEGLIGIBLE`` times their column's largest are left out (an exact
-    zero comes out of floating point as rounding noise, and one tiny entry
-    should not raise the precision of all the others; its decimals simply try
-    the next precision), and the result is at most ``MAX_GUARD``; 0 when
-    floating point cannot tell (overflow, a zero pivot).
+    knots those widths grow along the band.  This runs :func:`solve_banded`
+    itself on :class:`_Forecast` values (the right-hand sides one unit in the
+    last place wide) and returns log2(radius / |value|) at the worst solution
+    entry, rounded up.  Entries below ``_NEGLIGIBLE`` times their column's
+    largest are left out (an exact zero comes out of floating point as rounding
+    noise, and one tiny entry should not raise the precision of all the others;
+    its decimals simply try the next precision), and the result is at most
+    ``MAX_GUARD``; 0 when floating point cannot tell (overflow, a zero pivot).
     """
-    import math
-
     try:
-        a = [(lo, [float(v) for v in values]) for lo, values in rows]
-        b = [[float(x) for x in r] for r in rhs]
-        rb = [[abs(x) for x in r] for r in b]
-        size = len(a)
-        for k in range(size):
-            lo_k, row_k = a[k]
-            pivot = row_k[k - lo_k]
-            r = k + 1
-            while r < size and a[r][0] <= k:
-                lo_r, row_r = a[r]
-                f = row_r[k - lo_r] / pivot
-                if f:
-                    for c in range(k + 1, lo_k + len(row_k)):
-                        row_r[c - lo_r] -= f * row_k[c - lo_k]
-                    b[r] = [x - f * y for x, y in zip(b[r], b[k])]
-                    rb[r] = [e + abs(f) * g + abs(x) for e, g, x in zip(rb[r], rb[k], b[r])]
-                r += 1
-        x: list = [None] * size
-        rx: list = [None] * size
-        for k in range(size - 1, -1, -1):
-            lo_k, row_k = a[k]
-            acc, radius = list(b[k]), list(rb[k])
-            for c in range(k + 1, lo_k + len(row_k)):
-                coefficient = row_k[c - lo_k]
-                if coefficient:
-                    acc = [s - coefficient * t for s, t in zip(acc, x[c])]
-                    radius = [e + abs(coefficient) * g + abs(s) for e, g, s in zip(radius, rx[c], acc)]
-            pivot = row_k[k - lo_k]
-            x[k] = [s / pivot for s in acc]
-            rx[k] = [e / abs(pivot) + abs(v) for e, v in zip(radius, x[k])]
-        scales = [max(abs(xs[d]) for xs in x) for d in range(len(b[0]) if b else 0)]
-        worst = max((e / abs(v) for xs, es in zip(x, rx) for v, e, s in zip(xs, es, scales)
-                     if abs(v) > _NEGLIGIBLE * s), default=1.0)
+        band = [(lo, [_Forecast(float(v)) for v in values]) for lo, values in rows]
+        right = [[_Forecast(float(x), abs(float(x))) for x in r] for r in rhs]
+        x = solve_banded(band, right)
+        scales = [max(abs(row[d].m) for row in x) for d in range(len(x[0]) if x else 0)]
+        worst = max((v.r / abs(v.m) for row in x for v, s in zip(row, scales)
+                     if abs(v.m) > _NEGLIGIBLE * s), default=1.0)
     except (ArithmeticError, ValueError, IndexError):
         return 0
     if not math.isfinite(worst) or worst <= 1:
