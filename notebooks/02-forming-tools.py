@@ -18,7 +18,7 @@
 # Notation as in the thesis: data points $\mathbf{Q}_0, \dots, \mathbf{Q}_n$, degree
 # $p$, knots $u_0, \dots, u_m$ with $m = n + p + 1$, and $|\mathbf{AB}|$ the distance
 # of two points.
-
+#
 #
 # Every vector is typeset by `symnurbs.latex`: exactly, and where it is irrational
 # also with six decimal places, correctly rounded and proven ($\doteq$).
