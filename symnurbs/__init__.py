@@ -4,17 +4,35 @@
 >>> curve = symnurbs.interpolate(symnurbs.thesis.POINTS, degree=3)
 >>> curve.knots
 (0, 0, 0, 0, 1/6, 1/3, 1/2, 2/3, 5/6, 1, 1, 1, 1)
+
+The package is layered; each layer imports only the ones before it:
+
+1. :mod:`symnurbs.kernel` -- exact rationals, radicals, intervals, polynomials,
+   banded solvers and :class:`Real`;
+2. :mod:`symnurbs.construction` -- chapters 1–3, from points to x(u), y(u);
+3. :mod:`symnurbs.checking` (hand derivations, the errata report) and
+   :mod:`symnurbs.quality` (chapter 4);
+4. :mod:`symnurbs.io` -- data files, text, JSON, LaTeX, figures, the numeric evaluator;
+5. :mod:`symnurbs.cli` -- the command line.
+
+:mod:`symnurbs.errors` sits beneath them all.  ``docs/design.md`` describes the
+layers, the data flow and the number policy.
 """
 
-from . import errors
-from .basis import BasisFunction, basis_functions
-from .curve import Curve, SpanFunction, interpolate
+from . import _former_paths, errors
+from .construction import thesis
+from .construction.basis import BasisFunction, basis_functions
+from .construction.build import interpolate
+from .construction.curve import Curve, SpanFunction
+from .construction.knots import knot_vector
+from .construction.parameters import parameter_vector
+from .construction.rational_basis import RationalBasisFunction, rational_basis_functions
 from .errors import SymnurbsError
-from .knots import knot_vector
-from .numbers import Real
-from .parametrization import parameter_vector
-from .rational import RationalBasisFunction, rational_basis_functions
-from . import thesis
+from .io import latex as _latex_writer  # noqa: F401  (registers the LaTeX display hooks)
+from .kernel.real import Real
+from .version import __version__
+
+_former_paths.install()
 
 __all__ = [
     "interpolate",
@@ -32,4 +50,13 @@ __all__ = [
     "thesis",
 ]
 
-__version__ = "0.1.0"
+
+def __getattr__(name: str):
+    """``symnurbs.latex`` and the other former module paths as attributes, imported
+    on first use (see :mod:`symnurbs._former_paths`)."""
+    import importlib
+
+    if f"{__name__}.{name}" in _former_paths.MOVED or name in ("kernel", "construction", "checking", "quality", "io",
+                                                               "cli"):
+        return importlib.import_module(f"{__name__}.{name}")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -17,7 +17,7 @@ from mpmath.libmp import to_rational
 from symnurbs import thesis
 from symnurbs.cli import main
 from symnurbs.compare_methods import GROUP_ORDER, METRICS, THESIS_GROUPS, compare_methods, comparison_to_dict
-from symnurbs._cli_compare import render_markdown, render_text
+from symnurbs.cli.compare import render_markdown, render_text
 from symnurbs.numbers import decimal_of_fraction
 
 #: Degree 2, centroid knots: Schoenberg–Whitney fails for uniform and centripetal

@@ -1,7 +1,7 @@
 """The fast paths give the same numbers as the generic construction.
 
 - fully rational curves (unit or rational weights) run in ground-type
-  rationals with common denominators (symnurbs._rational);
+  rationals with common denominators (symnurbs.construction.exact_solve);
 - curves on rational H and U with irrational weights defer their exact values
   and certify decimals from interval solves (Real.deferred).
 """
@@ -12,8 +12,8 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 import symnurbs
-from symnurbs._interval import Interval
-from symnurbs._radicals import RootBasis
+from symnurbs.kernel.interval import Interval
+from symnurbs.kernel.radicals import RootBasis
 from symnurbs.interpolation import construct
 from symnurbs.numbers import Real
 

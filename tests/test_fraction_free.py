@@ -8,8 +8,8 @@ import pytest
 import sympy
 from hypothesis import given, settings, strategies as st
 
-from symnurbs._fraction_free import integral_rows, solve_banded_integral, without_content
-from symnurbs._radicals import RootBasis, RootSum
+from symnurbs.kernel.fraction_free import integral_rows, solve_banded_integral, without_content
+from symnurbs.kernel.radicals import RootBasis, RootSum
 from symnurbs.errors import SingularSystemError
 
 

@@ -7,7 +7,7 @@ import pytest
 import sympy
 from hypothesis import given, strategies as st
 
-from symnurbs._interval import Interval
+from symnurbs.kernel.interval import Interval
 from symnurbs.errors import InputError
 from symnurbs.numbers import Real, certified_decimal, decimal_of_fraction, enclose_expr, to_fraction
 

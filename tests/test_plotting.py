@@ -68,7 +68,7 @@ def test_parametrization_colours_are_drawn(figures):
 def test_math_modules_never_import_matplotlib():
     code = (
         "import sys, symnurbs, symnurbs.quality, symnurbs.compare_methods, symnurbs.plotting, symnurbs.cli;"
-        "symnurbs.cli._parser();"
+        "symnurbs.cli.program._parser();"
         "print(sorted(m for m in sys.modules if m.split('.')[0] == 'matplotlib'))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout

@@ -12,7 +12,7 @@ import pytest
 import sympy
 
 from symnurbs import cli
-from symnurbs._interval import Interval
+from symnurbs.kernel.interval import Interval
 from symnurbs.errors import FormulaSyntaxError, QuantityError
 from symnurbs.numbers import Real
 from symnurbs.verify import (Alternative, Construction, check, judge_number, quantity, quantity_ids,

@@ -1,0 +1,18 @@
+"""Checking hand derivations and reproducing the thesis (the errata report).
+
+* :mod:`~symnurbs.checking.formula` -- the restricted grammar for claims (no ``eval``);
+* :mod:`~symnurbs.checking.quantities` -- the quantities of a construction, named by id;
+* :mod:`~symnurbs.checking.verdicts` -- exact comparisons behind the verdicts;
+* :mod:`~symnurbs.checking.claims` -- reading a claimed formula coefficient by coefficient;
+* :mod:`~symnurbs.checking.verify` -- :func:`check`, a claim against the exact value;
+* :mod:`~symnurbs.checking.report` -- the thesis line by line, with its errata.
+
+It builds on :mod:`symnurbs.construction` and :mod:`symnurbs.kernel`.
+"""
+
+from .formula import parse
+from .report import Report, thesis_report
+from .verify import VERDICTS, Check, Construction, check, quantity, quantity_ids
+
+__all__ = ["parse", "check", "Check", "Construction", "quantity", "quantity_ids", "VERDICTS", "Report",
+           "thesis_report"]

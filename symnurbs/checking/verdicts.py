@@ -1,0 +1,204 @@
+"""Exact comparisons behind the verdicts of :mod:`symnurbs.verify`.
+
+The verdict of a printed number is decided from its exact value (a Fraction) or
+from rigorous interval enclosures at rising precision, never from floats; the
+helpers here combine exact values (Fractions, SymPy numbers and
+:class:`~symnurbs.numbers.Real`) without leaving exact arithmetic.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from typing import Iterable, Sequence
+
+import sympy
+
+from ..kernel.interval import Interval, PrecisionTooLow
+from ..errors import CertificationError
+from ..kernel.real import Real, enclose_expr, round_places, to_sympy
+
+EXACT, ROUNDED, SLIP, WRONG, UNDEFINED = "exact", "correctly rounded", "last-digit slip", "wrong", "undefined"
+
+
+#: The verdicts, from best to worst (``undefined``: the thesis never defines the quantity).
+VERDICTS = (EXACT, ROUNDED, SLIP, WRONG, UNDEFINED)
+
+
+_RANK = {v: i for i, v in enumerate(VERDICTS)}
+
+
+def _worst(verdicts: Iterable[str]) -> str:
+    return max(verdicts, key=_RANK.__getitem__, default=EXACT)
+
+
+# -- exact values ----------------------------------------------------------------------
+
+
+def _as_real(value) -> Real:
+    if isinstance(value, Real):
+        return value
+    if isinstance(value, (int, Fraction)):
+        return Real.rational(value)
+    return Real.from_expr(sympy.sympify(value))
+
+
+#: Working precisions, in bits, for every enclosure: one fixed sequence, so that a
+#: certified curve computes its construction once per precision for all checks.
+_PRECISIONS = tuple(128 << k for k in range(8))
+
+
+def _enclosures(x: Real):
+    for prec in _PRECISIONS:
+        try:
+            yield x.enclosure(prec)
+        except PrecisionTooLow:
+            continue
+
+
+def _sign(x: Real) -> int:
+    """-1, 0 or +1, decided rigorously (intervals, then the exact value)."""
+    if x.fraction is not None:
+        return (x.fraction > 0) - (x.fraction < 0)
+    if x.is_zero():
+        return 0
+    for i, interval in enumerate(_enclosures(x)):
+        sign = interval.sign()
+        if sign is not None:
+            return sign
+        if i == 2 and x.is_exact:
+            break
+    exact = x.exact
+    if exact is not None and (sympy.expand(exact) == 0 or exact.equals(0)):
+        return 0
+    raise CertificationError(f"cannot decide the sign of {x!r}")
+
+
+def _is_rational(c) -> bool:
+    return isinstance(c, (int, Fraction)) or getattr(c, "is_Rational", False)
+
+
+def _as_fraction(c) -> Fraction:
+    return Fraction(c) if isinstance(c, (int, Fraction)) else Fraction(int(c.p), int(c.q))
+
+
+def _enclose_constant(c, prec: int) -> Interval:
+    if _is_rational(c):
+        return Interval.enclose(_as_fraction(c), prec)
+    return enclose_expr(c, prec)
+
+
+def _sympy_constant(c) -> sympy.Expr:
+    return to_sympy(c) if isinstance(c, (int, Fraction)) else c
+
+
+def _affine(e: Real, a, b) -> Real:
+    """(e - b) / a for exact constants a != 0 and b (Fractions or SymPy numbers)."""
+    if e.fraction is not None and _is_rational(a) and _is_rational(b):
+        return Real.rational((e.fraction - _as_fraction(b)) / _as_fraction(a))
+    exact = (lambda: (e.exact - _sympy_constant(b)) / _sympy_constant(a)) if e.is_exact else None
+
+    def enclose(prec):
+        return (e.enclosure(prec) - _enclose_constant(b, prec)) / _enclose_constant(a, prec)
+
+    return Real(exact_fn=exact, enclose=enclose)
+
+
+def _combination(terms: Sequence[tuple]) -> Real:
+    """Σ c·x for exact constants c (Fractions or SymPy numbers) and Reals x."""
+    if all(_is_rational(c) and x.fraction is not None for c, x in terms):
+        return Real.rational(sum((_as_fraction(c) * x.fraction for c, x in terms), Fraction(0)))
+    exact = None
+    if all(x.is_exact for _, x in terms):
+        exact = lambda: sympy.Add(*[_sympy_constant(c) * x.exact for c, x in terms])  # noqa: E731
+
+    def enclose(prec):
+        total = Interval.enclose(0, prec)
+        for c, x in terms:
+            if c:
+                total = total + _enclose_constant(c, prec) * x.enclosure(prec)
+        return total
+
+    return Real(exact_fn=exact, enclose=enclose)
+
+
+def _difference(a: Real, b) -> Real:
+    return _combination([(1, a), (-1, _as_real(b))])
+
+
+def _quotient(x: Real, c: Real) -> Real:
+    """x / c for a nonzero c."""
+    if x.fraction is not None and c.fraction is not None:
+        return Real.rational(x.fraction / c.fraction)
+    exact = (lambda: x.exact / c.exact) if x.is_exact and c.is_exact else None
+    return Real(exact_fn=exact, enclose=lambda prec: x.enclosure(prec) / c.enclosure(prec))
+
+
+# -- rounding and verdicts -------------------------------------------------------------
+
+
+def _round_fraction(x: Fraction, k: int) -> Fraction:
+    return Fraction(round(x * 10**k), 10**k)  # half to even, exactly
+
+
+def round_decimals(value, decimals: int) -> str:
+    """``value`` correctly rounded to ``decimals`` decimals (half to even), every
+    digit proven.
+
+    >>> round_decimals(sympy.sqrt(2), 3), round_decimals(Fraction(1, 8), 2)
+    ('1.414', '0.12')
+    """
+    return _as_real(value).decimal_places(decimals)
+
+
+def _truncate(x: Real, k: int) -> Fraction | None:
+    """x cut (towards zero) to k decimals, or None if that cannot be decided."""
+    scale = 10**k
+    cut = lambda q: Fraction(int(q * scale), scale)  # noqa: E731  int() truncates towards zero
+    if x.fraction is not None:
+        return cut(x.fraction)
+    for interval in _enclosures(x):
+        if cut(interval.lo) == cut(interval.hi):
+            return cut(interval.lo)
+    return None
+
+
+def _classify(x: Real, printed: Fraction, k: int) -> str:
+    """The verdict of ``printed`` (k decimals) for the exact value x."""
+    step = Fraction(1, 10**k)
+    half = step / 2
+    if x.fraction is not None:
+        diff = abs(x.fraction - printed)
+        return EXACT if diff == 0 else ROUNDED if diff <= half else SLIP if diff <= step else WRONG
+    for interval in _enclosures(x):
+        lo, hi = interval.lo - printed, interval.hi - printed
+        low = lo if lo > 0 else -hi if hi < 0 else Fraction(0)
+        high = max(abs(lo), abs(hi))
+        if high <= half:
+            return ROUNDED
+        if low > half and high <= step:
+            return SLIP
+        if low > step:
+            return WRONG
+    raise CertificationError(f"cannot decide how {printed} compares with {x!r}: it is too close to a boundary")
+
+
+def _exact_text(x: Real, show: bool = True) -> str | None:
+    """The exact value as SymPy prints it (rationals always; irrational values
+    only where ``show``: a control point's exact form runs to a page)."""
+    if x.fraction is not None:
+        return str(x.fraction)
+    if not show or not x.is_exact:
+        return None
+    return sympy.sstr(x.exact)
+
+
+def _decimal_text(x: Real, k: int) -> str:
+    if x.fraction is not None and (x.fraction * 10**k).denominator == 1:
+        text = round_places(x.fraction, k)
+        return text.rstrip("0").rstrip(".") if "." in text else text
+    return round_decimals(x, k)
+
+
+def _styled(text: str, like: str) -> str:
+    """Write ``text`` with a decimal comma if the claim used one."""
+    return text.replace(".", ",") if "," in like and "." not in like else text

@@ -1,0 +1,103 @@
+"""``symnurbs check``: compare a claimed number or formula with the exact one.
+
+    symnurbs check ID [CLAIM] [--decimals K] [--data FILE] [--degree P] [--param M]
+                   [--knots M] [--weights M] [--format text|json] [--no-explain]
+    symnurbs check --list [--data FILE ...]
+
+Without CLAIM it shows the exact quantity.  The construction is the thesis
+example unless ``--data`` gives a CSV or JSON file of points.  A claim that starts
+with a minus sign goes after ``--`` or as ``--claim=-36u^2+30u-11/2``.  Exit
+status: 0 when the claim is exact or correctly rounded, 1 when it is a
+last-digit slip or wrong, 2 on bad input.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+
+from .args import int_in_range
+from ..errors import InputError
+from ..io.data_files import read_points
+from ..construction.knots import KNOT_METHODS
+from ..construction.parameters import PARAMETRIZATIONS
+from ..checking.verify import EXACT, ROUNDED, Construction, check, quantity, quantity_ids
+from ..construction.weights import WEIGHTINGS
+
+__all__ = ["add_parser"]
+
+
+_DECIMALS = int_in_range("decimals", 0, 100)
+
+
+def add_parser(commands) -> None:
+    p = commands.add_parser(
+        "check",
+        help="check a claimed number or formula (N_{i,k}, R_{i,p}, h_i, u_i, w_i, T, a matrix entry, ...)",
+        description="Compare a claimed number or formula with the exact value of a named quantity. "
+        "Ids: Q[i].x H[param][i] U[i] T.x w[i] w[i].formula N[i,k]@[a,b] R[i,p]@[a,b] "
+        "matrix[param][row][column] P[param][i].x x(u)@[a,b] x(u)@[a,b].u^k (see symnurbs.verify).",
+    )
+    p.add_argument("id", nargs="?", help="quantity id, e.g. 'N[4,2]@[1/3,1/2]' or 'w[8]'")
+    p.add_argument("claim", nargs="?", help="claimed value or formula, e.g. '2(3u-1)^2' or '2,21'")
+    p.add_argument("--claim", dest="claim_option", metavar="TEXT", help="the claim, for one starting with '-'")
+    p.add_argument("--decimals", type=_DECIMALS, default=None,
+                   help="decimals of the context when trailing zeros were dropped (1,3 printed for 1,30)")
+    p.add_argument("--data", metavar="FILE", help="CSV or JSON file of points (default: the thesis example)")
+    p.add_argument("--degree", type=int, default=3, help="degree p (default 3)")
+    p.add_argument("--param", choices=PARAMETRIZATIONS, default="uniform", help="parametrization (default uniform)")
+    p.add_argument("--knots", choices=KNOT_METHODS, default="uniform", help="knot vector (default uniform)")
+    p.add_argument("--weights", choices=WEIGHTINGS, default="centroid", help="weights (default centroid)")
+    p.add_argument("--format", choices=("text", "json"), default="text", help="output format (default text)")
+    p.add_argument("--no-explain", action="store_true",
+                   help="do not recompute with rounded intermediates when a printed number is wrong")
+    p.add_argument("--list", action="store_true", help="list the quantity ids of the construction")
+    p.set_defaults(run=_run)
+
+
+def _construction(args) -> Construction:
+    if args.data is None:
+        if (args.degree, args.param, args.knots, args.weights) != (3, "uniform", "uniform", "centroid"):
+            return Construction.thesis().evolve(degree=args.degree, parametrization=args.param,
+                                                knots=args.knots, weights=args.weights)
+        return Construction.thesis()
+    points = read_points(args.data, stdin=sys.stdin)
+    return Construction.of(points, args.degree, args.param, args.knots, args.weights)
+
+
+def _run(args) -> int:
+    construction = _construction(args)
+    if args.list:
+        sys.stdout.write("\n".join(quantity_ids(construction)) + "\n")
+        return 0
+    if args.id is None:
+        raise InputError("give a quantity id such as 'N[4,2]@[1/3,1/2]', or --list to see them all")
+    claim = args.claim_option if args.claim_option is not None else args.claim
+    if args.claim_option is not None and args.claim is not None:
+        raise InputError(f"two claims given: {args.claim!r} and --claim={args.claim_option!r}")
+    if claim is None:
+        return _show(args, construction)
+    result = check(args.id, claim, construction=construction, decimals=args.decimals,
+                   alternatives=() if args.no_explain else None)
+    if args.format == "json":
+        json.dump(result.to_dict(), sys.stdout, indent=1, ensure_ascii=False)
+        sys.stdout.write("\n")
+    else:
+        sys.stdout.write(str(result) + "\n")
+    return 0 if result.verdict in (EXACT, ROUNDED) else 1
+
+
+def _show(args, construction: Construction) -> int:
+    """The exact quantity, for an id without a claim."""
+    q = quantity(args.id, construction)
+    exact, value = q.exact_text(), q.text()
+    if args.format == "json":
+        json.dump({"id": q.id, "quantity": q.description, "exact": exact, "value": value}, sys.stdout,
+                  indent=1, ensure_ascii=False)
+        sys.stdout.write("\n")
+    else:
+        lines = [f"{q.id}: {q.description}", f"  {value}"]
+        if exact is not None and exact != value:
+            lines.append(f"  = {exact}")
+        sys.stdout.write("\n".join(lines) + "\n")
+    return 0

@@ -1,0 +1,187 @@
+"""The ``symnurbs`` command line.
+
+    symnurbs thesis [--digits D]
+    symnurbs interpolate FILE|- [--degree P] [--param M] [--knots M] [--weights M]
+                                [--format text|json] [--digits D]
+
+Errors in the input print one line on stderr and exit with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import sys
+from typing import Sequence
+
+from ..io import text
+
+from ..construction import thesis
+from ..construction.basis import basis_functions
+from ..construction.build import interpolate
+from ..construction.curve import Curve
+from ..errors import SymnurbsError
+from .args import int_in_range
+from ..io.data_files import read_points
+from ..construction.knots import KNOT_METHODS
+from ..construction.parameters import PARAMETRIZATIONS
+from ..io.json_contract import curve_to_dict
+from ..construction.weights import WEIGHTINGS
+
+__all__ = ["main"]
+
+_DIGITS = int_in_range("digits", 1, 1000)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = _parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.run(args)
+    except SymnurbsError as error:
+        print(f"symnurbs: error: {error}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        return 0
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="symnurbs", description="Exact interpolating NURBS curves (simple, clamped)."
+    )
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = commands.add_parser("thesis", help="the chapter-3 construction of the thesis, step by step")
+    p.add_argument("--digits", type=_DIGITS, default=6, help="significant digits of decimals (default 6)")
+    p.add_argument("--report", action="store_true",
+                   help="instead, the reproduction report: every printed item with its verdict, and the errata")
+    p.add_argument("--format", choices=("markdown", "json"), default=None, help="format of --report (default markdown)")
+    p.set_defaults(run=_run_thesis)
+
+    p = commands.add_parser("interpolate", help="interpolate the points of a CSV or JSON file")
+    p.add_argument("file", help="CSV or JSON file of points, or - for standard input")
+    p.add_argument("--degree", type=int, default=3, help="degree p (default 3)")
+    p.add_argument("--param", choices=PARAMETRIZATIONS, default="uniform", help="parametrization (default uniform)")
+    p.add_argument("--knots", choices=KNOT_METHODS, default="uniform", help="knot vector (default uniform)")
+    p.add_argument("--weights", choices=WEIGHTINGS, default="centroid", help="weights (default centroid)")
+    p.add_argument("--format", choices=("text", "json"), default="text", help="output format (default text)")
+    p.add_argument("--digits", type=_DIGITS, default=15, help="significant digits of certified decimals (default 15)")
+    p.set_defaults(run=_run_interpolate)
+
+    for name in _COMMAND_MODULES:
+        importlib.import_module(name).add_parser(commands)
+    return parser
+
+
+#: Modules that add further subcommands: each has ``add_parser(commands)``, which
+#: adds one subparser with ``set_defaults(run=...)``; ``run(args)`` returns the exit
+#: status and raises :class:`SymnurbsError` on bad input.
+_COMMAND_MODULES: tuple[str, ...] = ("symnurbs.cli.check", "symnurbs.cli.latex", "symnurbs.cli.compare")
+
+
+def _run_interpolate(args) -> int:
+    rows = read_points(args.file, stdin=sys.stdin)
+    curve = interpolate(rows, args.degree, parametrization=args.param, knots=args.knots, weights=args.weights)
+    if args.format == "json":
+        json.dump(curve_to_dict(curve, args.digits), sys.stdout, indent=1)
+        sys.stdout.write("\n")
+    else:
+        sys.stdout.write(describe(curve, args.digits))
+    return 0
+
+
+def describe(curve: Curve, digits: int) -> str:
+    """A readable account of one construction."""
+    d = digits
+    out = [
+        f"{curve!r}",
+        "",
+        "data points Q_i:",
+        *[f"  Q_{i} = {text.point(q, d)}" for i, q in enumerate(curve.points)],
+        f"parameter vector H ({curve.parametrization}) = {text.vector(curve.parameters, d)}",
+        f"knot vector U ({curve.knot_vector}) = {text.vector(curve.knots, d)}",
+        f"weights w ({curve.weighting}) = {text.vector(curve.weights, d)}",
+        "control points P_i:",
+        *[f"  P_{i} = {text.point(p, d)}" for i, p in enumerate(curve.control_points)],
+        "coordinate functions on each span:",
+        *_coordinate_lines(curve, d),
+        "",
+    ]
+    return "\n".join(out)
+
+
+_AXES = "xyzw"
+
+
+def _coordinate_lines(curve: Curve, digits: int) -> list[str]:
+    lines = []
+    spans = curve.coordinates()
+    for s, piece in enumerate(spans):
+        a, b = piece.span
+        where = text.interval(a, b, closed=s == len(spans) - 1)
+        den = text.polynomial(piece.denominator, digits)
+        for axis, num in zip(_AXES if curve.dimension <= 4 else [f"x{k}" for k in range(curve.dimension)], piece.numerators):
+            lines.append(f"  {axis}(u) = ({text.polynomial(num, digits)}) / ({den}),  u ∈ {where}")
+    return lines
+
+
+def _run_thesis(args) -> int:
+    if args.report or args.format:
+        from ..checking.report import run
+
+        return run(args)
+    d = args.digits
+    curves = thesis.curves()
+    uniform = curves["uniform"]
+    out = [
+        "The thesis example (chapter 3): a simple clamped interpolating NURBS curve of degree 3",
+        "through 9 points, uniform knot vector, centroid weights; exact values where rational,",
+        f"otherwise certified decimals correctly rounded to {d} significant digits.",
+        "",
+        "Data points:",
+        "  " + ", ".join(f"Q_{i} = {text.point(q, d)}" for i, q in enumerate(uniform.points)),
+        "",
+        "3.1 Parameter vectors (eq. (15)–(17))",
+    ]
+    labels = {"uniform": "H_u", "chord": "H_t", "centripetal": "H_d"}
+    for name, curve in curves.items():
+        out.append(f"  {labels[name]} ({name}) = {text.vector(curve.parameters, d)}")
+    out += ["", "3.2 Uniform knot vector (eq. (18))", f"  U = {text.vector(uniform.knots, d)}", ""]
+    out.append("3.3 B-spline basis functions N_{i,k} (eq. (1)–(2)), per nonempty span")
+    levels = basis_functions(uniform.knots, uniform.degree, lower=True)
+    for k, functions in levels.items():
+        for f in functions:
+            pieces = [
+                f"{text.polynomial(coefficients, d)} on {text.interval(a, b, closed=s == len(f.pieces) - 1)}"
+                for s, ((a, b), coefficients) in enumerate(f.pieces)
+                if any(c != 0 for c in coefficients)
+            ]
+            out.append(f"  N_{f.index},{k}(u) = " + ("; ".join(pieces) if pieces else "0 on ⟨0, 1⟩"))
+    out += [
+        "",
+        "3.4 Centroid and centroid weights (eq. (13)–(14))",
+        f"  T = {text.point(uniform.centroid, d)}",
+    ]
+    for i, w in enumerate(uniform.weights):
+        out.append(f"  w_{i} = {w} ≈ {text.show(w, d)}")
+    out += ["", "3.5 Collocation matrices R_{j,3}(h_i) (row i = parameter, column j = basis function)"]
+    for name, curve in curves.items():
+        out += [f"  {name} parametrization:", _indent(text.matrix(curve.rational_matrix, min(d, 3)), 4)]
+    out += ["", "Table 1: control points P_i", f"  {'':4} " + "".join(f"{n:>28}" for n in curves)]
+    for i in range(len(uniform.points)):
+        cells = "".join(f"{text.point(c.control_points[i], min(d, 4)):>28}" for c in curves.values())
+        out.append(f"  P_{i}  {cells}")
+    out += ["", "3.6 Coordinate functions x(u), y(u) of the uniform-parameter curve (eq. (20)–(21))"]
+    out += _coordinate_lines(uniform, d)
+    out.append("")
+    sys.stdout.write("\n".join(out))
+    return 0
+
+
+def _indent(block: str, spaces: int) -> str:
+    return "\n".join(" " * spaces + line for line in block.splitlines())
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

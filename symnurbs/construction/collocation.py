@@ -1,0 +1,250 @@
+"""The collocation system (5) and its solution (thesis Def. 6, section 3.5).
+
+With N = [N_{j,p}(h_i)], D = diag(w) and W(h) = N·w, the rational collocation matrix
+is R = diag(W(h))⁻¹·N·D, so R·P = Q is equivalent to
+
+    N · (D·P) = diag(W(h)) · Q,
+
+a banded system with the B-spline matrix N.  The homogeneous control points w_i·P_i
+come out linear in the weights, and the weights never enter an inversion
+(DESIGN.md, number policy).  N is totally positive, so Gaussian elimination without
+pivoting is stable and, once the Schoenberg–Whitney condition holds, never meets a
+zero pivot (de Boor, A Practical Guide to Splines, XIII).
+
+The construction below is generic in its number type: ``Fraction`` with
+:class:`~symnurbs._radicals.RootSum` weights on rational parameter and knot
+vectors, :class:`~symnurbs._interval.Interval` everywhere for certified decimals.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable, Sequence
+
+from ..kernel import polynomials as _poly
+from .basis import basis_values, span_polynomials
+from ..errors import SingularSystemError
+
+__all__ = [
+    "Row", "locate_parameters", "check_schoenberg_whitney", "solve_banded", "forecast_loss", "collocation",
+    "construct", "solve_and_combine",
+]
+
+
+@dataclass(frozen=True)
+class Row:
+    """Where a parameter value h_r falls: its nonempty span j (u_j <= h_r < u_{j+1},
+    the last span closed), how many of u_j, u_{j-1}, ... equal h_r, and whether h_r
+    is the last knot."""
+
+    span: int
+    at_knots: int
+    at_end: bool = False
+
+    def nonzero(self, degree: int) -> range:
+        """Indices of the basis functions that are nonzero at h_r: N_{j-p}..N_{j-mu},
+        or only N_j at the last knot."""
+        if self.at_end:
+            return range(self.span, self.span + 1)
+        return range(self.span - degree, self.span - self.at_knots + 1)
+
+
+def locate_parameters(
+    count: int, knots_count: int, degree: int, spans: Sequence[int], cmp: Callable[[int, int], int]
+) -> tuple[Row, ...]:
+    """Locate every parameter by bisection; ``cmp(r, j)`` compares h_r with u_j exactly."""
+    rows = []
+    for r in range(count):
+        if cmp(r, knots_count - 1) >= 0:
+            rows.append(Row(spans[-1], 0, at_end=True))
+            continue
+        lo, hi = 0, len(spans) - 1  # the largest span s with u_s <= h_r
+        while lo < hi:
+            mid = (lo + hi + 1) // 2
+            if cmp(r, spans[mid]) >= 0:
+                lo = mid
+            else:
+                hi = mid - 1
+        j = spans[lo]
+        mu = 0
+        while mu < degree and cmp(r, j - mu) == 0:
+            mu += 1
+        rows.append(Row(j, mu))
+    return tuple(rows)
+
+
+def check_schoenberg_whitney(
+    rows: Sequence[Row], degree: int, describe: Callable[[int], tuple[str, str, str]]
+) -> None:
+    """Raise :class:`SingularSystemError` unless N_{i,p}(h_i) != 0 for every i,
+    which (Schoenberg–Whitney) is exactly when the system (5) is regular."""
+    p = degree
+    for i, row in enumerate(rows):
+        if i not in row.nonzero(p):
+            h, left, right = describe(i)
+            raise SingularSystemError(
+                f"the collocation system is singular: the Schoenberg–Whitney condition "
+                f"u_{i} < h_{i} < u_{i + p + 1} fails for i = {i}: h_{i} = {h} is not inside "
+                f"(u_{i}, u_{i + p + 1}) = ({left}, {right}); choose other parameters or knots "
+                "(centroid knots ignore the parameters and do this on unevenly spaced data)"
+            )
+
+
+def solve_banded(rows: list[tuple[int, list]], rhs: list[list]) -> list[list]:
+    """Solve A·X = B for a banded A given row by row as (first column, values),
+    rows sorted by first column, each row's last column non-decreasing, by
+    Gaussian elimination without pivoting.  ``rhs`` holds one list per row."""
+    a = [(lo, list(values)) for lo, values in rows]
+    b = [list(r) for r in rhs]
+    size = len(a)
+    for k in range(size):
+        lo_k, row_k = a[k]
+        pivot = row_k[k - lo_k]
+        if _is_zero(pivot):
+            raise SingularSystemError(f"zero pivot in row {k} of the collocation system")
+        r = k + 1
+        while r < size and a[r][0] <= k:
+            lo_r, row_r = a[r]
+            factor = row_r[k - lo_r] / pivot
+            if not _is_zero(factor):
+                for c in range(k + 1, lo_k + len(row_k)):
+                    row_r[c - lo_r] = row_r[c - lo_r] - factor * row_k[c - lo_k]
+                b[r] = [x - y * factor for x, y in zip(b[r], b[k])]
+            r += 1
+    x: list[list] = [None] * size  # type: ignore[list-item]
+    for k in range(size - 1, -1, -1):
+        lo_k, row_k = a[k]
+        acc = b[k]
+        for c in range(k + 1, lo_k + len(row_k)):
+            coefficient = row_k[c - lo_k]
+            if not _is_zero(coefficient):
+                acc = [s - t * coefficient for s, t in zip(acc, x[c])]
+        pivot = row_k[k - lo_k]
+        x[k] = [s / pivot for s in acc]
+    return x
+
+
+#: The forecast ignores solution entries this much smaller than their
+#: column's largest (floating point cannot tell them from an exact zero), and
+#: never asks for more than this many extra bits.
+_NEGLIGIBLE, MAX_GUARD = 1e-9, 1024
+
+
+class _Forecast:
+    """A floating midpoint with a radius in units of the last place, for
+    :func:`forecast_loss`: values with radius 0 are exact (the matrix, the
+    multipliers); a sum, difference or quotient involving an inexact value
+    adds one unit of its result, a product only carries the operands' radii."""
+
+    __slots__ = ("m", "r")
+
+    def __init__(self, m: float, r: float = 0.0):
+        self.m, self.r = m, r
+
+    def _rounded(self, m: float, r: float, *operands: _Forecast) -> _Forecast:
+        return _Forecast(m, r + abs(m) if any(o.r for o in operands) else 0.0)
+
+    def __add__(self, other: _Forecast) -> _Forecast:
+        return self._rounded(self.m + other.m, self.r + other.r, self, other)
+
+    def __sub__(self, other: _Forecast) -> _Forecast:
+        return self._rounded(self.m - other.m, self.r + other.r, self, other)
+
+    def __mul__(self, other: _Forecast) -> _Forecast:
+        return _Forecast(self.m * other.m, abs(self.m) * other.r + abs(other.m) * self.r)
+
+    def __truediv__(self, other: _Forecast) -> _Forecast:
+        m = self.m / other.m
+        return self._rounded(m, self.r / abs(other.m) + abs(m) * other.r / abs(other.m), self, other)
+
+    def is_point_zero(self) -> bool:
+        return self.m == 0 and self.r == 0
+
+
+def forecast_loss(rows: Sequence[tuple[int, Sequence]], rhs: Sequence[Sequence]) -> int:
+    """A floating-point forecast of how many bits :func:`solve_banded` loses in
+    interval arithmetic, for choosing its working precision (never for a result).
+
+    Interval elimination cannot cancel: every update b_r − f·b_k adds |f| times
+    the width of b_k, and on the long collocation systems of unevenly placed
+    knots those widths grow along the band.  This runs :func:`solve_banded`
+    itself on :class:`_Forecast` values (the right-hand sides one unit in the
+    last place wide) and returns log2(radius / |value|) at the worst solution
+    entry, rounded up.  Entries below ``_NEGLIGIBLE`` times their column's
+    largest are left out (an exact zero comes out of floating point as rounding
+    noise, and one tiny entry should not raise the precision of all the others;
+    its decimals simply try the next precision), and the result is at most
+    ``MAX_GUARD``; 0 when floating point cannot tell (overflow, a zero pivot).
+    """
+    try:
+        band = [(lo, [_Forecast(float(v)) for v in values]) for lo, values in rows]
+        right = [[_Forecast(float(x), abs(float(x))) for x in r] for r in rhs]
+        x = solve_banded(band, right)
+        scales = [max(abs(row[d].m) for row in x) for d in range(len(x[0]) if x else 0)]
+        worst = max((v.r / abs(v.m) for row in x for v, s in zip(row, scales)
+                     if abs(v.m) > _NEGLIGIBLE * s), default=1.0)
+    except (ArithmeticError, ValueError, IndexError):
+        return 0
+    if not math.isfinite(worst) or worst <= 1:
+        return 0
+    return min(math.ceil(math.log2(worst)), MAX_GUARD)
+
+
+def _is_zero(value: Any) -> bool:
+    check = getattr(value, "is_point_zero", None)
+    return check() if check is not None else value == 0
+
+
+@dataclass(frozen=True)
+class Construction:
+    """The raw results of one run of the construction in one number type."""
+
+    band: tuple[tuple[int, tuple], ...]  # N(H): (first column, values) per row
+    denominators_at_h: tuple  # W(h_r) = Σ_k N_k(h_r) w_k
+    homogeneous: tuple[tuple, ...]  # w_i · P_i
+    pieces: tuple[tuple[tuple[tuple, ...], tuple], ...]  # per span: (numerators, denominator)
+
+
+def collocation(hs, us, ws, points, degree: int, rows: Sequence[Row]) -> tuple[list, list, list]:
+    """The band of N(H) (first column, values) per row, W(h_r) = Σ_k N_k(h_r) w_k,
+    and the right-hand sides W(h_r)·Q_r of N·(D·P) = diag(W(h))·Q."""
+    p = degree
+    zero = ws[0] * 0
+    band, at_h, rhs = [], [], []
+    for r, row in enumerate(rows):
+        values = basis_values(us, row.span, p, hs[r], at_knots=row.at_knots)
+        lo = row.span - p
+        band.append((lo, tuple(values)))
+        w_h = zero
+        for k, v in enumerate(values):
+            w_h = w_h + ws[lo + k] * v
+        at_h.append(w_h)
+        rhs.append([w_h * q for q in points[r]])
+    return band, at_h, rhs
+
+
+def construct(hs, us, ws, points, degree: int, rows: Sequence[Row], spans: Sequence[int]) -> Construction:
+    """Collocation matrix, solution and coordinate functions for one number type."""
+    band, at_h, rhs = collocation(hs, us, ws, points, degree, rows)
+    polys = [span_polynomials(us, j, degree)[degree] for j in spans]
+    return solve_and_combine(band, at_h, rhs, polys, ws, degree, spans)
+
+
+def solve_and_combine(band, at_h, rhs, polys, ws, degree: int, spans: Sequence[int]) -> Construction:
+    """Solve N·(D·P) = diag(W(h))·Q and form the coordinate functions (20)–(21)
+    on each span from its basis polynomials ``polys`` (N_{j-p,p}..N_{j,p})."""
+    p = degree
+    zero = ws[0] * 0
+    homogeneous = solve_banded(band, rhs)
+    dimension = len(rhs[0])
+    pieces = []
+    for j, local_polys in zip(spans, polys):
+        local = range(j - p, j + 1)
+        denominator = _poly.linear_combination(local_polys, [ws[i] for i in local], zero)
+        numerators = tuple(
+            _poly.linear_combination(local_polys, [homogeneous[i][d] for i in local], zero)
+            for d in range(dimension)
+        )
+        pieces.append((numerators, denominator))
+    return Construction(tuple(band), tuple(at_h), tuple(tuple(x) for x in homogeneous), tuple(pieces))

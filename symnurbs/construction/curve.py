@@ -1,0 +1,204 @@
+"""The interpolating curve C(u) = Σ R_{i,p}(u) P_i (thesis Def. 6, eq. (4)) and its
+exact coordinate functions (section 3.6, eq. (20)–(21)).
+
+A :class:`Curve` is immutable and holds the construction's inputs as exact SymPy
+numbers; its derived numbers come from one of the back-ends of
+:mod:`symnurbs.construction.values`.  :func:`symnurbs.interpolate`
+(:mod:`symnurbs.construction.build`) makes one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import TYPE_CHECKING, Sequence
+
+import sympy
+
+from ..kernel.display import LatexDisplay
+from ..kernel.order import compare
+from ..kernel.real import Real, to_fraction, to_sympy
+from .basis import U, basis_functions
+from .collocation import construct
+from .weights import centroid, exact_weight
+
+if TYPE_CHECKING:
+    from .values import Numbers
+
+__all__ = ["Curve", "SpanFunction"]
+
+
+@dataclass(frozen=True)
+class SpanFunction(LatexDisplay):
+    """The coordinate functions on one nonempty span, in the thesis's form (3)–(4):
+    x_d(u) = numerators[d](u) / denominator(u), with denominator Σ N_{i,p}(u)·w_i
+    and numerators Σ N_{i,p}(u)·w_i·P_i; coefficients in ascending powers of u."""
+
+    span: tuple[sympy.Expr, sympy.Expr]
+    numerators: tuple[tuple[Real, ...], ...]
+    denominator: tuple[Real, ...]
+
+    @property
+    def is_exact(self) -> bool:
+        return all(c.is_exact for c in self.denominator)
+
+    def expressions(self, u: sympy.Symbol = U) -> tuple[sympy.Expr, ...]:
+        """The exact rational functions x(u), y(u)(, z(u)) on this span."""
+        if not self.is_exact:
+            raise ValueError("this span's coefficients are certified decimals, not exact")
+        den = _as_polynomial(self.denominator, u)
+        return tuple(_as_polynomial(num, u) / den for num in self.numerators)
+
+    def __repr__(self) -> str:
+        a, b = self.span
+        return f"SpanFunction(span=({a}, {b}), dimension={len(self.numerators)}, degree={len(self.denominator) - 1})"
+
+
+
+def _as_polynomial(coefficients: Sequence[Real], u: sympy.Symbol) -> sympy.Expr:
+    return sympy.Add(*[c.exact * u**k for k, c in enumerate(coefficients)])
+
+
+@dataclass(frozen=True, eq=False)
+class Curve(LatexDisplay):
+    """A simple clamped interpolating NURBS curve through ``points`` (immutable).
+
+    Build it with :func:`interpolate`.  ``parameters``, ``knots`` and ``weights``
+    are exact SymPy numbers; derived values (``control_points``, the collocation
+    matrices, the coefficients of :meth:`coordinates`) are :class:`Real`\\ s, exact
+    where the path is rational and certified decimals otherwise.
+    """
+
+    points: tuple[tuple[sympy.Rational, ...], ...]
+    degree: int
+    parametrization: str
+    knot_vector: str
+    weighting: str
+    parameters: tuple[sympy.Expr, ...]
+    knots: tuple[sympy.Expr, ...]
+    _data: "Numbers" = field(repr=False)
+
+    @cached_property
+    def weights(self) -> tuple[sympy.Expr, ...]:
+        """w_i as exact SymPy numbers, r_i^(1/4) (built on first use: SymPy
+        factors each radicand to simplify the root, which the construction
+        itself never needs)."""
+        return tuple(exact_weight(r) for r in self._data.radicands)
+
+    # -- shape -------------------------------------------------------------
+    @property
+    def dimension(self) -> int:
+        return len(self.points[0])
+
+    @property
+    def is_exact(self) -> bool:
+        """True when every derived number is exact (rational H and U)."""
+        return self._data.exact
+
+    @property
+    def spans(self) -> tuple[tuple[sympy.Expr, sympy.Expr], ...]:
+        return tuple((self.knots[j], self.knots[j + 1]) for j in self._data.spans)
+
+    @property
+    def centroid(self) -> tuple[sympy.Rational, ...]:
+        """T of eq. (13)."""
+        return tuple(to_sympy(c) for c in centroid(self._data.points))
+
+    # -- control points and matrices ---------------------------------------
+    @cached_property
+    def control_points(self) -> tuple[tuple[Real, ...], ...]:
+        n = len(self.points) - 1
+        return tuple(
+            tuple(self._data.control_point(i, d) for d in range(self.dimension)) for i in range(n + 1)
+        )
+
+    @cached_property
+    def homogeneous_control_points(self) -> tuple[tuple[Real, ...], ...]:
+        """w_i·P_i, linear in the weights."""
+        n = len(self.points) - 1
+        return tuple(
+            tuple(self._data.homogeneous(i, d) for d in range(self.dimension)) for i in range(n + 1)
+        )
+
+    @cached_property
+    def basis_matrix(self) -> tuple[tuple[Real, ...], ...]:
+        """N(H) = [N_{j,p}(h_i)], row i = parameter, column j = basis function."""
+        size = len(self.points)
+        return tuple(tuple(self._data.basis_entry(r, c) for c in range(size)) for r in range(size))
+
+    @cached_property
+    def rational_matrix(self) -> tuple[tuple[Real, ...], ...]:
+        """R(H) = [R_{j,p}(h_i)], the matrix of the system (5) as in section 3.5."""
+        size = len(self.points)
+        return tuple(tuple(self._data.rational_entry(r, c) for c in range(size)) for r in range(size))
+
+    # -- functions ---------------------------------------------------------
+    def coordinates(self) -> tuple[SpanFunction, ...]:
+        """Per nonempty span, the coordinate functions as numerator and denominator
+        polynomials (eq. (20)–(21))."""
+        return self._data.coordinates(self.spans)
+
+    def basis(self, degree: int | None = None):
+        """The B-spline basis N_{i,k} on this curve's knots (k = the curve's degree
+        unless given)."""
+        return basis_functions(self.knots, self.degree if degree is None else degree)
+
+    def rational_basis(self):
+        """The rational basis functions R_{i,p} (Def. 5, eq. (3))."""
+        from .rational_basis import rational_basis_functions
+
+        return rational_basis_functions(self.knots, self.degree, self.weights)
+
+    def __call__(self, u) -> tuple[Real, ...]:
+        """C(u) at an exact u in [0, 1]."""
+        return self.derivative(u, 0)
+
+    def derivative(self, u, order: int = 1) -> tuple[Real, ...]:
+        """The ``order``-th derivative C^(order)(u) at an exact u (one-sided from the
+        right at interior knots, from the left at u = 1)."""
+        if not isinstance(order, int) or order < 0:
+            raise ValueError(f"derivative order must be a non-negative integer, got {order!r}")
+        x = u if isinstance(u, sympy.Expr) else to_sympy(to_fraction(u, what="u"))
+        if compare(x, 0) < 0 or compare(x, 1) > 0:
+            raise ValueError(f"u must lie in [0, 1], got {u}")
+        s = self._locate(x)
+        return tuple(self._data.derivative_at(s, d, x, order) for d in range(self.dimension))
+
+    def _locate(self, x) -> int:
+        spans = self._data.spans
+        for s, j in enumerate(spans):
+            if compare(x, self.knots[j + 1]) < 0:
+                return s
+        return len(spans) - 1
+
+    def exact_control_points(self) -> tuple[tuple[sympy.Expr, ...], ...]:
+        """The control points as exact SymPy expressions on any path.
+
+        On rational H and U this is ``control_points``' exact values.  Otherwise
+        the same banded construction runs on SymPy's radical expressions: exact,
+        but the expressions grow quickly with the number of points and are slow to
+        simplify -- the certified decimals of ``control_points`` are the fast way.
+        """
+        if self.is_exact:
+            return tuple(tuple(c.exact for c in p) for p in self.control_points)
+        data = self._data
+        construction = construct(
+            self.parameters, self.knots, list(self.weights), data.points, self.degree, data.rows, data.spans
+        )
+        n = len(self.points) - 1
+        return tuple(
+            self.points[i] if i in (0, n) else tuple(x / self.weights[i] for x in construction.homogeneous[i])
+            for i in range(n + 1)
+        )
+
+    def __repr__(self) -> str:
+        kind = "exact" if self.is_exact else "certified"
+        return (
+            f"Curve(degree={self.degree}, points={len(self.points)}, dimension={self.dimension}, "
+            f"parametrization={self.parametrization!r}, knot_vector={self.knot_vector!r}, "
+            f"weighting={self.weighting!r}, {kind})"
+        )
+
+
+
+# -- the numbers behind a curve ---------------------------------------------

@@ -1,0 +1,180 @@
+"""The construction on rational parameters and knots (uniform or averaging knots
+on uniform parameters): :func:`rational_construction` when the weights are
+rational too (unit or rational weights), so that every number of the thesis's
+sections 3.5–3.6 is rational, and :func:`root_sum_construction` for fourth-root
+weights (the exact form of a curve's deferred values).
+
+The numbers are the same as :func:`symnurbs.interpolation.construct` gives; only
+the arithmetic differs.  The exact solution of the banded system (5) has
+Θ(n)-bit entries (the denominators grow with det N), so the cost is in the size
+of the numbers, and each path keeps the greatest common divisors few:
+
+- rational weights: two or three right-hand sides, solved in SymPy's ground-type
+  rationals (:mod:`symnurbs._qq`); the coordinate functions are formed over one
+  common denominator per coordinate, with a single normalisation per
+  coefficient;
+- fourth-root weights: one right-hand side per coordinate and weight class
+  (about 2n of them), solved fraction-free (:mod:`symnurbs._fraction_free`) over
+  one common denominator (the determinant of N with its rows scaled to
+  integers, less the content of the solution); each value, a Q-combination of
+  the weights, is
+  brought to the canonical form of a :class:`~symnurbs._radicals.RootSum` (one
+  common denominator for all its radical terms) with one full-size gcd.
+
+Measured on the benchmark data (points (i, (7i² mod 13)/3), degree 3, uniform
+H and U): fraction-free elimination solves the 96 right-hand sides of 50 points
+4.7× faster than ground-type rationals; on the two of unit weights it gains
+little (1.4× at 200 points, nothing at 800), and normalising over that one
+denominator then costs more than the per-coordinate denominators of the
+rational path.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from typing import Sequence
+
+from ..kernel import polynomials as _poly
+from ..kernel.fraction_free import integral_rows, solve_banded_integral, without_content
+from ..kernel.rationals import MPQ, fraction, mpq
+from .basis import span_polynomials
+from .collocation import Construction, Row, collocation, solve_banded
+
+__all__ = ["rational_construction", "root_sum_construction"]
+
+
+def _over_common_denominator(values: Sequence) -> tuple[int, list[int]]:
+    """(D, [y_i]) with values[i] = y_i / D, D the lcm of the denominators."""
+    denominators = [int(v.denominator) for v in values]
+    common = math.lcm(*denominators)
+    return common, [int(v.numerator) * (common // d) for v, d in zip(values, denominators)]
+
+
+def _integral_polynomials(polys) -> tuple[int, list[list[int]]]:
+    """(s, [s·N_i coefficients]) for a span's basis polynomials, s the lcm of
+    their denominators."""
+    scale = math.lcm(*(int(c.denominator) for poly in polys for c in poly))
+    return scale, [[int(c.numerator) * (scale // int(c.denominator)) for c in poly] for poly in polys]
+
+
+def _combinations(integral, solution, local, degree: int) -> list[list[int]]:
+    """For each power e: Σ_i s·N_i[e] · Y_i per solution column, over span rows ``local``."""
+    out = []
+    for e in range(degree + 1):
+        acc = None
+        for poly, i in zip(integral, local):
+            c = poly[e]
+            if not c:
+                continue
+            row = solution[i]
+            acc = [c * x for x in row] if acc is None else [a + c * x for a, x in zip(acc, row)]
+        out.append(acc if acc is not None else [0] * len(solution[local[0]]))
+    return out
+
+
+def rational_construction(
+    hs: Sequence[Fraction], us: Sequence[Fraction], ws: Sequence[Fraction],
+    points: Sequence[Sequence[Fraction]], degree: int, rows: Sequence[Row], spans: Sequence[int],
+) -> Construction:
+    """:func:`~symnurbs.interpolation.construct` for rational H, U and w; every
+    number of the result is a ``Fraction``."""
+    p = degree
+    h, u, w = [mpq(x) for x in hs], [mpq(x) for x in us], [mpq(x) for x in ws]
+    q = [tuple(mpq(c) for c in point) for point in points]
+    band, at_h, rhs = collocation(h, u, w, q, p, rows)
+    homogeneous = solve_banded(band, rhs)
+    dimension = len(points[0])
+    columns = [_over_common_denominator([x[d] for x in homogeneous]) for d in range(dimension)]
+    zero = MPQ(0)
+    pieces = []
+    for j in spans:
+        polys = span_polynomials(u, j, p)[p]
+        local = range(j - p, j + 1)
+        denominator = _poly.linear_combination(polys, [w[i] for i in local], zero)
+        scale, integral = _integral_polynomials(polys)
+        numerators = []
+        for common, ys in columns:
+            numerators.append(tuple(
+                fraction(MPQ(sum(poly[e] * ys[i] for poly, i in zip(integral, local)), scale * common))
+                for e in range(p + 1)
+            ))
+        pieces.append((tuple(numerators), tuple(fraction(c) for c in denominator)))
+    return Construction(
+        tuple((lo, tuple(fraction(v) for v in values)) for lo, values in band),
+        tuple(fraction(x) for x in at_h),
+        tuple(tuple(fraction(x) for x in row) for row in homogeneous),
+        tuple(pieces),
+    )
+
+
+def root_sum_construction(
+    hs: Sequence[Fraction], us: Sequence[Fraction], weights: Sequence, space,
+    points: Sequence[Sequence[Fraction]], degree: int, rows: Sequence[Row], spans: Sequence[int],
+) -> Construction:
+    """:func:`~symnurbs.interpolation.construct` for rational H and U with
+    weights in the Q-span of fourth roots (``weights`` are RootSums of one term
+    each, over ``space``).
+
+    By linearity the system is solved for every coordinate and weight class at
+    once, with rational right-hand sides: column (d, c) holds the coefficient of
+    the class representative s_c^(1/4) in W(h_r)·Q_r,d.  The coordinate
+    functions are formed in integers over the common denominator, for all
+    columns at once.
+    """
+    from ..kernel.radicals import RootSum
+
+    p = degree
+    classes = sorted({k for w in weights for k in w.terms})
+    column = {k: index for index, k in enumerate(classes)}
+    factor = [mpq(next(iter(w.terms.values()))) for w in weights]  # w_i = t_i · s_{c_i}^(1/4)
+    cls = [column[next(iter(w.terms))] for w in weights]
+    h, u = [mpq(x) for x in hs], [mpq(x) for x in us]
+    count, width, dimension = len(points), len(classes), len(points[0])
+    band, _, _ = collocation(h, u, [MPQ(1)] * count, [()] * count, p, rows)
+    zero = MPQ(0)
+    at_h, rhs = [], []
+    for (lo, values), point in zip(band, points):
+        at = _class_sums(values, lo, cls, factor, width, zero)
+        at_h.append(at)
+        rhs.append([a * x if a else zero for x in map(mpq, point) for a in at])
+    det, solution = without_content(*solve_banded_integral(*integral_rows(band, rhs)))
+
+    def over(values, denominator: int) -> RootSum:
+        return RootSum.over(space, {classes[c]: y for c, y in enumerate(values) if y}, denominator)
+
+    def root_sum(coefficients) -> RootSum:
+        return RootSum(space, {classes[c]: fraction(x) for c, x in enumerate(coefficients) if x})
+
+    homogeneous = tuple(
+        tuple(over(row[d * width:(d + 1) * width], det) for d in range(dimension)) for row in solution
+    )
+    at_h = tuple(root_sum(at) for at in at_h)
+    pieces = []
+    for j in spans:
+        polys = span_polynomials(u, j, p)[p]
+        local = range(j - p, j + 1)
+        scale, integral = _integral_polynomials(polys)
+        common = scale * det
+        by_power = _combinations(integral, solution, local, p)
+        numerators = tuple(
+            tuple(over(by_power[e][d * width:(d + 1) * width], common) for e in range(p + 1))
+            for d in range(dimension)
+        )
+        denominator = tuple(
+            root_sum(_class_sums([poly[e] for poly in polys], j - p, cls, factor, width, zero))
+            for e in range(p + 1)
+        )
+        pieces.append((numerators, denominator))
+    return Construction(
+        tuple((lo, tuple(fraction(v) for v in values)) for lo, values in band),
+        at_h, homogeneous, tuple(pieces),
+    )
+
+
+def _class_sums(values, lo: int, cls, factor, width: int, zero) -> list:
+    """Σ_k values[k]·w_{lo+k} as coefficients per weight class."""
+    sums = [zero] * width
+    for k, v in enumerate(values):
+        sums[cls[lo + k]] += v * factor[lo + k]
+    return sums

@@ -1,0 +1,357 @@
+"""The derived numbers of a curve, held in one of three ways (the number policy):
+
+* :class:`ExactNumbers` -- rational parameters, knots and weights: every value an
+  exact rational, from :func:`~symnurbs.construction.exact_solve.rational_construction`;
+* :class:`DeferredNumbers` -- rational parameters and knots with fourth-root
+  weights: exact values built on first use (Q-combinations of the roots), and
+  certified decimals from one interval solve of the rational band meanwhile;
+* :class:`CertifiedNumbers` -- irrational parameters or knots: certified decimals
+  from the interval construction, at a precision raised until the digits asked for
+  are proven.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from functools import cached_property
+from typing import Any, Callable
+
+import sympy
+
+from ..kernel import polynomials as _poly
+from ..kernel.interval import Interval
+from ..kernel.radicals import RootBasis, RootSum
+from ..kernel.rationals import MPQ, fraction, mpq
+from ..kernel.real import DeferredReal, Real, enclose_expr
+from .basis import U, span_polynomials
+from .collocation import Construction, Row, collocation, forecast_loss, solve_and_combine
+from .curve import SpanFunction
+from .points import Point
+
+__all__ = ["Numbers", "ExactNumbers", "DeferredNumbers", "CertifiedNumbers", "DeferredValue",
+           "over_rationals", "rational_band", "forecast_guard", "rational_enclosures", "derivative_enclosure"]
+
+
+class Numbers:
+    """Derived numbers of a curve as :class:`Real` values."""
+
+    def __init__(self, points, degree, rows, spans, radicands, exact: bool):
+        self.points: tuple[Point, ...] = points
+        self.degree = degree
+        self.rows: tuple[Row, ...] = rows
+        self.spans: tuple[int, ...] = spans
+        self.radicands = radicands
+        self.exact = exact
+
+    def basis_entry(self, r: int, c: int) -> Real:
+        if c not in self.rows[r].nonzero(self.degree):
+            return Real.rational(0)
+        return self._basis_entry(r, c)
+
+    def rational_entry(self, r: int, c: int) -> Real:
+        if c not in self.rows[r].nonzero(self.degree):
+            return Real.rational(0)
+        return self._rational_entry(r, c)
+
+    def control_point(self, i: int, d: int) -> Real:
+        if i in (0, len(self.points) - 1):  # clamped: P_0 = Q_0, P_n = Q_n
+            return Real.rational(self.points[i][d])
+        return self._control_point(i, d)
+
+
+class ExactNumbers(Numbers):
+    def __init__(self, *args, construction: Construction, weights):
+        super().__init__(*args, exact=True)
+        self.c = construction
+        self.w = weights  # RootSum per weight
+
+    def _value(self, r, c):
+        lo, values = self.c.band[r]
+        return values[c - lo]
+
+    def _basis_entry(self, r, c):
+        return Real.rational(self._value(r, c))
+
+    def _rational_entry(self, r, c):
+        return Real.quotient(self.w[c] * self._value(r, c), self.c.denominators_at_h[r])
+
+    def homogeneous(self, i, d):
+        return Real.from_root_sum(self.c.homogeneous[i][d])
+
+    def _control_point(self, i, d):
+        return Real.quotient(self.c.homogeneous[i][d], self.w[i])
+
+    def coordinates(self, spans):
+        return tuple(
+            SpanFunction(
+                span,
+                tuple(tuple(Real.from_root_sum(x) for x in num) for num in nums),
+                tuple(Real.from_root_sum(x) for x in den),
+            )
+            for span, (nums, den) in zip(spans, self.c.pieces)
+        )
+
+    def derivative_at(self, s, d, x, order):
+        nums, den = self.c.pieces[s]
+        if order == 0 and x.is_Rational:
+            q = Fraction(int(x.p), int(x.q))
+            return Real.quotient(_poly.evaluate(nums[d], q), _poly.evaluate(den, q))
+        u = U
+        numerator = sympy.Add(*[c.to_sympy() * u**k for k, c in enumerate(nums[d])])
+        denominator = sympy.Add(*[c.to_sympy() * u**k for k, c in enumerate(den)])
+
+        def exact():
+            return sympy.diff(numerator / denominator, u, order).subs(u, x)
+
+        return Real(
+            exact_fn=exact,
+            enclose=lambda prec: derivative_enclosure(
+                [c.enclose(prec) for c in nums[d]], [c.enclose(prec) for c in den], enclose_expr(x, prec), order
+            ),
+        )
+
+
+class DeferredNumbers(ExactNumbers):
+    """Rational H and U with irrational weights.
+
+    Every value is exact, but the canonical form of a homogeneous control point
+    or a numerator coefficient is a Q-combination of all n+1 fourth-root weights
+    (N⁻¹ is dense), Θ(n²) numbers of Θ(n) bits for a curve.  So those values are
+    :meth:`Real.deferred`: the exact construction runs once, on the first use
+    that needs an exact form, and decimals are certified from one banded
+    interval solve per precision (O(n) work) without it.
+    """
+
+    def __init__(self, *args, build, band, weights, certified: CertifiedNumbers):
+        Numbers.__init__(self, *args, exact=True)
+        self.w = weights
+        self._build = build
+        self._band = band
+        self._certified = certified
+
+    @cached_property
+    def _at_h(self) -> list:
+        """W(h_r) = Σ_k N_k(h_r) w_k, RootSums of p+1 terms."""
+        zero = self.w[0] * 0
+        return [sum((self.w[lo + k] * v for k, v in enumerate(values)), zero) for lo, values in self._band]
+
+    @cached_property
+    def c(self) -> Construction:
+        return self._build()
+
+    def _value(self, r, c):
+        lo, values = self._band[r]
+        return values[c - lo]
+
+    def _rational_entry(self, r, c):
+        return Real.quotient(self.w[c] * self._value(r, c), self._at_h[r])
+
+    def homogeneous(self, i, d):
+        return DeferredValue(self, "homogeneous", i, d)
+
+    def _control_point(self, i, d):
+        return DeferredValue(self, "control point", i, d)
+
+    def coordinates(self, spans):
+        order, dimension = self.degree + 1, len(self.points[0])
+        return tuple(
+            SpanFunction(
+                span,
+                tuple(tuple(DeferredValue(self, "numerator", s, d, e) for e in range(order)) for d in range(dimension)),
+                tuple(DeferredValue(self, "denominator", s, None, e) for e in range(order)),
+            )
+            for s, span in enumerate(spans)
+        )
+
+    def derivative_at(self, s, d, x, order):
+        return Real.deferred(
+            lambda: ExactNumbers.derivative_at(self, s, d, x, order),
+            self._certified.derivative_at(s, d, x, order).enclosure,
+        )
+
+
+class DeferredValue(DeferredReal):
+    """One deferred value of a :class:`DeferredNumbers` curve, known by where
+    it sits: a homogeneous control point or control point (i, d), or a
+    coefficient e of span s's numerator d or denominator (d None).  It holds no
+    callables, so a curve's thousands of values stay single objects."""
+
+    __slots__ = ("_numbers", "_kind", "_where")
+
+    def __init__(self, numbers: DeferredNumbers, kind: str, *where):
+        super().__init__(None, None)
+        self._numbers, self._kind, self._where = numbers, kind, where
+
+    def _build(self) -> Real:
+        numbers, where = self._numbers, self._where
+        if self._kind == "homogeneous":
+            return ExactNumbers.homogeneous(numbers, *where)
+        if self._kind == "control point":
+            return ExactNumbers._control_point(numbers, *where)
+        s, d, e = where
+        nums, den = numbers.c.pieces[s]
+        return Real.from_root_sum(den[e] if d is None else nums[d][e])
+
+    def _enclose_at(self, prec: int) -> Interval:
+        k, w = self._numbers._certified.at(prec)
+        if self._kind == "homogeneous":
+            i, d = self._where
+            return k.homogeneous[i][d]
+        if self._kind == "control point":
+            i, d = self._where
+            return k.homogeneous[i][d] / w[i]
+        s, d, e = self._where
+        nums, den = k.pieces[s]
+        return den[e] if d is None else nums[d][e]
+
+
+def over_rationals(c: Construction, space: RootBasis) -> Construction:
+    """A construction in ``Fraction`` values with its derived numbers as RootSums of
+    the class of 1 (class 0 of ``space``), as :class:`ExactNumbers` reads them."""
+
+    def root_sum(x: Fraction) -> RootSum:
+        return RootSum(space, {0: x} if x else {})
+
+    def poly(coefficients):
+        return tuple(root_sum(x) for x in coefficients)
+
+    return Construction(
+        c.band,
+        tuple(root_sum(x) for x in c.denominators_at_h),
+        tuple(poly(row) for row in c.homogeneous),
+        tuple((tuple(poly(num) for num in nums), poly(den)) for nums, den in c.pieces),
+    )
+
+
+def rational_band(hq, uq, count: int, p: int, rows) -> list[tuple[int, tuple[Fraction, ...]]]:
+    """N(H) exactly, row by row as (first column, values), for rational H and U."""
+    band, _, _ = collocation([mpq(h) for h in hq], [mpq(u) for u in uq], [MPQ(1)] * count, [()] * count, p, rows)
+    return [(lo, tuple(fraction(v) for v in values)) for lo, values in band]
+
+
+def forecast_guard(band_q, radicands, qs) -> int:
+    """:func:`forecast_loss` for the system N·(D·P) = diag(W(h))·Q that
+    :func:`rational_enclosures` solves, with floating weights."""
+    try:
+        w = [float(r) ** 0.25 for r in radicands]
+        rhs = [[sum(float(v) * w[lo + k] for k, v in enumerate(values)) * float(x) for x in q]
+               for (lo, values), q in zip(band_q, qs)]
+    except (ArithmeticError, ValueError):
+        return 0
+    return forecast_loss(band_q, rhs)
+
+
+def rational_enclosures(band_q, uq, radicands, qs, p, spans):
+    """The construction in interval arithmetic for rational H and U: the
+    collocation band and the basis polynomials are rational, computed exactly
+    once (the polynomials on first use) and only enclosed at each precision;
+    the weights and the solve are intervals."""
+    polys_q: list = []
+
+    def compute(prec):
+        def enclose(values):
+            return tuple(Interval.enclose(v, prec) for v in values)
+
+        if not polys_q:
+            u = [mpq(x) for x in uq]
+            polys_q.extend([tuple(fraction(c) for c in poly) for poly in span_polynomials(u, j, p)[p]] for j in spans)
+        w_iv = [Interval.enclose(r, prec).sqrt().sqrt() for r in radicands]
+        band = [(lo, enclose(values)) for lo, values in band_q]
+        at_h, rhs = [], []
+        for (lo, values), q in zip(band, qs):
+            w_h = sum((w_iv[lo + k] * v for k, v in enumerate(values[1:], 1)), w_iv[lo] * values[0])
+            at_h.append(w_h)
+            rhs.append([w_h * x for x in q])
+        polys = [[enclose(poly) for poly in local] for local in polys_q]
+        return solve_and_combine(band, at_h, rhs, polys, w_iv, p, spans), w_iv
+
+    return compute
+
+
+class CertifiedNumbers(Numbers):
+    """Values delivered through enclosures: ``compute(prec)`` runs the
+    construction in interval arithmetic.  ``guard()``, if given, forecasts the
+    bits the interval solve loses; a request for ``prec`` bits then computes
+    at prec + guard, so that the first precision a decimal tries usually
+    suffices (the enclosures are rigorous at any precision; the guard only
+    saves retries)."""
+
+    def __init__(self, *args, compute, guard: Callable[[], int] | None = None):
+        super().__init__(*args, exact=False)
+        self._compute = compute
+        self._guard_fn = guard
+        self._cache: dict[int, Any] = {}
+
+    @cached_property
+    def _guard(self) -> int:
+        return self._guard_fn() if self._guard_fn is not None else 0
+
+    def at(self, prec: int) -> tuple[Construction, list[Interval]]:
+        if prec not in self._cache:
+            try:
+                self._cache[prec] = self._compute(prec + self._guard)
+            except ArithmeticError as error:
+                self._cache[prec] = error
+        result = self._cache[prec]
+        if isinstance(result, ArithmeticError):
+            raise result
+        return result
+
+    def _real(self, extract) -> Real:
+        return Real.certified(lambda prec: extract(prec, *self.at(prec)))
+
+    def _basis_entry(self, r, c):
+        if r in (0, len(self.points) - 1):
+            return Real.rational(1)  # the only nonzero entry of the first and last rows
+        return self._real(lambda prec, k, w: k.band[r][1][c - k.band[r][0]])
+
+    def _rational_entry(self, r, c):
+        if r in (0, len(self.points) - 1):
+            return Real.rational(1)
+        return self._real(lambda prec, k, w: k.band[r][1][c - k.band[r][0]] * w[c] / k.denominators_at_h[r])
+
+    def homogeneous(self, i, d):
+        return self._real(lambda prec, k, w: k.homogeneous[i][d])
+
+    def _control_point(self, i, d):
+        return self._real(lambda prec, k, w: k.homogeneous[i][d] / w[i])
+
+    def coordinates(self, spans):
+        p = self.degree
+
+        def coefficient(s, d, e):
+            if d is None:
+                return self._real(lambda prec, k, w: k.pieces[s][1][e])
+            return self._real(lambda prec, k, w: k.pieces[s][0][d][e])
+
+        return tuple(
+            SpanFunction(
+                span,
+                tuple(tuple(coefficient(s, d, e) for e in range(p + 1)) for d in range(len(self.points[0]))),
+                tuple(coefficient(s, None, e) for e in range(p + 1)),
+            )
+            for s, span in enumerate(spans)
+        )
+
+    def derivative_at(self, s, d, x, order):
+        return self._real(
+            lambda prec, k, w: derivative_enclosure(k.pieces[s][0][d], k.pieces[s][1], enclose_expr(x, prec), order)
+        )
+
+
+def derivative_enclosure(num, den, x, order):
+    """x^(k) from num = den·x by Leibniz: x^(k) = (num^(k) - Σ_{j=1}^{k} C(k,j) den^(j) x^(k-j)) / den."""
+    nums, dens = [tuple(num)], [tuple(den)]
+    for _ in range(order):
+        nums.append(_poly.derivative(nums[-1]))
+        dens.append(_poly.derivative(dens[-1]))
+    n_at = [_poly.evaluate(a, x) for a in nums]
+    d_at = [_poly.evaluate(a, x) for a in dens]
+    values = []
+    for k in range(order + 1):
+        acc = n_at[k]
+        for j in range(1, k + 1):
+            acc = acc - d_at[j] * values[k - j] * math.comb(k, j)
+        values.append(acc / d_at[0])
+    return values[order]

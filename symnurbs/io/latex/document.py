@@ -1,0 +1,247 @@
+"""The standalone LaTeX document of a construction, its sections mirroring the thesis's
+chapter 3."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping
+
+
+from ...construction.basis import basis_functions
+from ...construction.curve import Curve
+from ...errors import LatexError
+from ...kernel.real import Real
+from .formulas import (basis_function, certified_rational_bases, collocation_system, control_point_table,
+                       coordinate_function, escape, knot_vector, parameter_vector, rational_basis_function)
+from .typeset import FALLBACK_DIGITS, Form, Intervals, Writer, as_real
+
+__all__ = ["document", "thesis_document"]
+
+
+# -- the standalone document ---------------------------------------------------
+
+_PREAMBLE = r"""\documentclass[a4paper,11pt]{article}
+\usepackage{amsmath}
+\setlength{\textwidth}{16cm}
+\setlength{\oddsidemargin}{0cm}
+\setlength{\evensidemargin}{0cm}
+\setlength{\textheight}{24cm}
+\setlength{\topmargin}{-1.5cm}
+\setcounter{MaxMatrixCols}{%d}
+\allowdisplaybreaks
+"""
+
+#: The thesis's subscripts of H for its three parametrizations (eq. (15)–(17)).
+_THESIS_LABELS = {"uniform": "u", "chord": "t", "centripetal": "d"}
+
+
+def document(curves: Curve | Mapping[str, Curve], *, title: str = "Simple clamped interpolating NURBS curve",
+             digits: int | None = 2, matrix_digits: int | None = None, decimal_comma: bool = False,
+             intervals: Intervals = "half-open", form: Form = "factored") -> str:
+    r"""A standalone LaTeX document of the whole construction, its sections
+    mirroring the thesis's chapter 3: parameter vectors (3.1), knot vector (3.2),
+    basis functions (3.3), weights and rational basis (3.4), collocation matrices
+    (3.5), control points (Table 1), analytic expression (3.6).  It needs only
+    amsmath and compiles with pdflatex.
+
+    ``curves`` is one curve or a mapping from names to curves of one degree
+    through the same points (the thesis's three parametrizations).  Unlike the
+    formula functions, ``digits`` defaults to the thesis's 2 decimal places;
+    ``matrix_digits`` (default: ``digits``) are the places in the collocation
+    matrices, where the thesis uses 3.
+    """
+    named = {"": curves} if isinstance(curves, Curve) else dict(curves)
+    if not named:
+        raise LatexError("a document needs at least one curve")
+    first = next(iter(named.values()))
+    for name, c in named.items():
+        if c.points != first.points or c.degree != first.degree:
+            raise LatexError(f"the curves of one document must share points and degree; {name!r} does not")
+    doc = _Document(named, _by_knots(named), dict(digits=digits, decimal_comma=decimal_comma),
+                    intervals, form, digits if matrix_digits is None else matrix_digits)
+    parts = [
+        _PREAMBLE % max(10, len(first.points)),
+        r"\begin{document}",
+        rf"\section*{{{escape(title)}}}",
+        *doc.introduction(),
+        *doc.parameters(),
+        *doc.knots(),
+        *doc.bases(),
+        *doc.weights(),
+        *doc.collocation(),
+        *doc.control_points(),
+        *doc.analytic(),
+        r"\end{document}",
+        "",
+    ]
+    return "\n".join(parts)
+
+
+@dataclass
+class _Document:
+    """The sections of :func:`document`, one method each."""
+
+    named: dict
+    groups: list  # (names, curve) per distinct knot vector and weights
+    opts: dict
+    intervals: str
+    form: str
+    matrix_digits: int | None
+
+    @property
+    def first(self) -> Curve:
+        return next(iter(self.named.values()))
+
+    @property
+    def fopts(self) -> dict:
+        return dict(self.opts, intervals=self.intervals, form=self.form)
+
+    def _writer(self) -> Writer:
+        return Writer(self.opts["digits"], self.opts["decimal_comma"])
+
+    def _group_heading(self, names) -> list[str]:
+        if len(self.groups) == 1:
+            return []
+        return [rf"\subsection*{{{escape(', '.join(names))}}}"]
+
+    def _heading(self, name) -> list[str]:
+        return [rf"\subsection*{{{escape(name)}}}"] if name and len(self.named) > 1 else []
+
+    def introduction(self) -> list[str]:
+        c, w = self.first, self._writer()
+        points = ", ".join(rf"$\mathbf{{Q}}_{{{i}}} = {w.point(q)}$" for i, q in enumerate(c.points))
+        return [
+            f"A simple clamped interpolating NURBS curve of degree ${c.degree}$ through the "
+            f"${len(c.points)}$ data points {points}.",
+            "",
+            _numbers_note(self.opts["digits"], self.matrix_digits),
+        ]
+
+    def parameters(self) -> list[str]:
+        out = [r"\section{Parameter vectors}" if len(self.named) > 1 else r"\section{Parameter vector}",
+               "Thesis section 3.1, Def.~10--12."]
+        for name, c in self.named.items():
+            label = _THESIS_LABELS.get(name) or (r"\text{" + escape(name) + "}" if name else "")
+            symbol = f"H_{{{label}}}" if label else "H"
+            out.append(rf"\[ {parameter_vector(c, name=symbol, **self.opts)} \qquad \text{{({escape(c.parametrization)})}} \]")
+        return out
+
+    def knots(self) -> list[str]:
+        out = [r"\section{Knot vector}", "Thesis section 3.2, Def.~7--9."]
+        for names, c in self.groups:
+            out += self._group_heading(names)
+            out.append(rf"\[ {knot_vector(c, **self.opts)} \qquad \text{{({escape(c.knot_vector)})}} \]")
+        return out
+
+    def bases(self) -> list[str]:
+        out = [r"\section{Basis functions}",
+               r"B-spline basis functions $N_{i,k}$ by the Cox--de Boor formulas (1)--(2), thesis section 3.3, "
+               "on each nonempty knot span."]
+        for names, c in self.groups:
+            out += self._group_heading(names)
+            for k, functions in basis_functions(c.knots, c.degree, lower=True).items():
+                out.append(rf"\subsubsection*{{Degree {k}}}" if len(self.groups) > 1 else rf"\subsection*{{Degree {k}}}")
+                out += [rf"\[ {basis_function(f, **self.fopts)} \]" for f in functions]
+        return out
+
+    def weights(self) -> list[str]:
+        c, w = self.first, self._writer()
+        size = len(c.points)
+        digits, comma = self.opts["digits"], self.opts["decimal_comma"]
+        out = [r"\section{Weights and rational basis functions}", "Thesis section 3.4, Def.~5 and 13, eq. (13)--(14).",
+               rf"\[ \mathbf{{T}} = \frac{{1}}{{{size}}} \sum_{{i=0}}^{{{size - 1}}} \mathbf{{Q}}_i = "
+               rf"{w.point(c.centroid)}{_approx(c.centroid, digits, comma)} \]"]
+        for names, g in self.groups:
+            out += self._group_heading(names)
+            lines = [_weight_line(i, x, g.weighting, digits, comma) for i, x in enumerate(g.weights)]
+            out += [r"\begin{align*}", r" \\ ".join(lines), r"\end{align*}"]
+            if all(u.is_Rational for u in g.knots):
+                bases = [rational_basis_function(r, **self.fopts) for r in g.rational_basis()]
+            else:
+                bases = certified_rational_bases(g, **self.fopts)
+            out += [rf"\[ {text} \]" for text in bases]
+        return out
+
+    def collocation(self) -> list[str]:
+        p = self.first.degree
+        out = [r"\section{Collocation matrices}",
+               rf"The system (5), $\sum_{{j}} R_{{j,{p}}}(h_i)\,\mathbf{{P}}_j = \mathbf{{Q}}_i$, thesis section 3.5."]
+        opts = dict(self.opts, digits=self.matrix_digits)
+        for name, c in self.named.items():
+            out += self._heading(name) + [rf"\[ {collocation_system(c, **opts)} \]"]
+        return out
+
+    def control_points(self) -> list[str]:
+        return [r"\section{Control points}", "As Table 1 of the thesis.", r"\begin{center}",
+                control_point_table(self.named, **self.opts), r"\end{center}"]
+
+    def analytic(self) -> list[str]:
+        c = self.first
+        out = [r"\section{Analytic expression}",
+               rf"Thesis section 3.6, eq. (19)--(21): $\mathbf{{C}}(u) = \sum_{{i=0}}^{{{len(c.points) - 1}}} "
+               rf"R_{{i,{c.degree}}}(u)\,\mathbf{{P}}_i$."]
+        for name, curve in self.named.items():
+            out += self._heading(name)
+            out += [rf"\[ {coordinate_function(curve, d, intervals=self.intervals, **self.opts)} \]"
+                    for d in range(curve.dimension)]
+        return out
+
+
+def _by_knots(named: Mapping[str, Curve]) -> list[tuple[list[str], Curve]]:
+    """Curves grouped by equal knot vectors and weights, so that bases they share
+    are written once."""
+    groups: list[tuple[list[str], Curve]] = []
+    for name, c in named.items():
+        for names, other in groups:
+            if other.knots == c.knots and other.weights == c.weights:
+                names.append(name)
+                break
+        else:
+            groups.append(([name], c))
+    return groups
+
+
+def _approx(values, digits, decimal_comma) -> str:
+    """`` \\doteq [7.28; 3.33]`` for values that are not all integers."""
+    if all(as_real(v).fraction is not None and as_real(v).fraction.denominator == 1 for v in values):
+        return ""
+    places = FALLBACK_DIGITS if digits is None else digits
+    return r" \doteq " + Writer(places, decimal_comma).point([Real.certified(as_real(v).enclosure) for v in values])
+
+
+def _weight_line(i: int, weight, weighting: str, digits, decimal_comma) -> str:
+    exact = Writer(None, decimal_comma).number(weight)
+    rhs = rf"\sqrt{{|\mathbf{{Q}}_{{{i}}}\mathbf{{T}}|}} = {exact}" if weighting == "centroid" else exact
+    real = as_real(weight)
+    if not real.is_rational:
+        places = FALLBACK_DIGITS if digits is None else digits
+        rhs += r" \doteq " + Writer(places, decimal_comma).number(Real.certified(real.enclosure))
+    return rf"w_{{{i}}} &= {rhs}"
+
+
+def _numbers_note(digits, matrix_digits) -> str:
+    if digits is None:
+        text = (r"Every number is exact where it has an exact value; a number known only as a certified "
+                rf"decimal is rounded to {FALLBACK_DIGITS} decimal places (marked $\doteq$).")
+    else:
+        text = (r"Rational numbers are exact; every other number is rounded correctly to "
+                rf"{digits} decimal places, each digit certified by interval arithmetic (marked $\doteq$).")
+    if matrix_digits != digits:
+        text += f" The collocation matrices show {_places_text(matrix_digits)}."
+    return text
+
+
+def _places_text(digits) -> str:
+    return "exact values where they exist" if digits is None else f"{digits} decimal places"
+
+
+def thesis_document(*, digits: int | None = 2, matrix_digits: int | None = 3, decimal_comma: bool = False,
+                    intervals: Intervals = "half-open", form: Form = "factored") -> str:
+    """The thesis's chapter 3 as a standalone document: nine points, degree 3,
+    uniform knots, centroid weights, the uniform, chord-length and centripetal
+    parametrizations; 2 decimal places, 3 in the matrices, as the thesis prints."""
+    from ...construction import thesis
+
+    return document(thesis.curves(), title="Construction of a simple interpolating NURBS curve (thesis, chapter 3)",
+                    digits=digits, matrix_digits=matrix_digits, decimal_comma=decimal_comma,
+                    intervals=intervals, form=form)

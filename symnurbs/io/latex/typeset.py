@@ -1,0 +1,357 @@
+"""The LaTeX of single numbers and polynomials: exact values as fractions and reduced
+radicals, certified decimals to k places with every digit proven."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Literal, Sequence
+
+import sympy
+
+from ...kernel.interval import PrecisionTooLow
+from ...construction.basis import U
+from ...errors import CertificationError, LatexError
+from ...kernel.real import MAX_PRECISION, Real, enclose_expr, precisions
+
+#: (the thesis's precision).
+FALLBACK_DIGITS = 2
+INTERVALS = ("half-open", "thesis", "iso")
+FORMS = ("factored", "expanded")
+Intervals = Literal["half-open", "thesis", "iso"]
+Form = Literal["factored", "expanded"]
+
+AXES = ("x", "y", "z")
+
+
+# -- numbers ------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Num:
+    """A typeset number: its sign apart from its magnitude ``body``, and how the
+    magnitude multiplies a following factor (juxtaposed, or with ``\\cdot`` after a
+    radical so that no reader -- SymPy's LaTeX parser included -- takes the factor
+    for a function argument)."""
+
+    negative: bool
+    body: str
+    times: str = ""
+    grouped: bool = False  # body is a sum
+    one: bool = False  # magnitude exactly 1
+    zero: bool = False  # exactly zero, or rounded to zero
+
+    def text(self) -> str:
+        if self.negative:
+            return "-" + (rf"\left({self.body}\right)" if self.grouped else self.body)
+        return self.body
+
+    def times_factor(self, factor: str) -> str:
+        """The magnitude times ``factor``."""
+        if self.one:
+            return factor
+        body = rf"\left({self.body}\right)" if self.grouped else self.body
+        return body + self.times + factor
+
+
+def as_real(value) -> Real:
+    if isinstance(value, Real):
+        return value
+    if isinstance(value, bool):
+        raise TypeError(f"expected a number, got the boolean {value!r}")
+    if isinstance(value, (int, Fraction)):
+        return Real.rational(value)
+    if isinstance(value, sympy.Basic):
+        if value.is_Rational:
+            return Real.rational(Fraction(int(value.p), int(value.q)))
+        # Not Real.from_expr: its SymPy zero test of a long expression (a basis
+        # coefficient on irrational knots) can take seconds; rounding needs none.
+        return Real(exact=value, enclose=lambda prec: enclose_expr(value, prec))
+    raise TypeError(f"expected a number (Real, int, Fraction or SymPy number), got {type(value).__name__}")
+
+
+def _rational_num(q: Fraction) -> _Num:
+    a = abs(q)
+    body = str(a.numerator) if a.denominator == 1 else rf"\frac{{{a.numerator}}}{{{a.denominator}}}"
+    return _Num(q < 0, body, one=a == 1, zero=q == 0)
+
+
+def _root(index: int, radicand: int) -> str:
+    return rf"\sqrt{{{radicand}}}" if index == 2 else rf"\sqrt[{index}]{{{radicand}}}"
+
+
+def _reduce_root(radicand: int, index: int) -> tuple[int, int, int]:
+    """(c, r, k) with radicand^(1/index) = c·r^(1/k), r free of k-th powers."""
+    outside, factors = 1, sympy.factorint(radicand)
+    while True:
+        g = math.gcd(index, *factors.values()) if factors else index
+        index //= g
+        factors = {p: e // g for p, e in factors.items()}
+        if index == 1:
+            return outside * math.prod(p**e for p, e in factors.items()), 1, 1
+        for p, e in list(factors.items()):
+            outside *= p ** (e // index)
+            factors[p] = e % index
+        factors = {p: e for p, e in factors.items() if e}
+        if not factors:
+            return outside, 1, 1
+        if math.gcd(index, *factors.values()) == 1:
+            return outside, math.prod(p**e for p, e in factors.items()), index
+
+
+def _radical_terms(expr: sympy.Expr) -> list[tuple[Fraction, int, int]] | None:
+    """``expr`` as Σ c_j·r_j^(1/k_j) (rational c_j, integers r_j), or ``None``
+    when it is not such a combination (a quotient of sums, say)."""
+    terms: dict[tuple[int, int], Fraction] = {}
+    for term in sympy.Add.make_args(expr):
+        c, rest = term.as_coeff_Mul()
+        if not c.is_Rational:
+            return None
+        powers = []
+        for f in sympy.Mul.make_args(rest):
+            if f == 1:
+                continue
+            if not (f.is_Pow and f.base.is_Integer and f.base > 0 and f.exp.is_Rational and f.exp > 0):
+                return None
+            powers.append((int(f.base), Fraction(int(f.exp.p), int(f.exp.q))))
+        index = math.lcm(*(e.denominator for _, e in powers)) if powers else 1
+        radicand = math.prod(b ** int(e * index) for b, e in powers)
+        outside, r, k = _reduce_root(radicand, index)
+        key = (k, r)
+        terms[key] = terms.get(key, Fraction(0)) + Fraction(int(c.p), int(c.q)) * outside
+    result = [(c, k, r) for (k, r), c in terms.items() if c]
+    result.sort(key=lambda t: (t[1] == 1, t[1], t[2]))  # radicals first, the rational part last
+    return result
+
+
+def _radical_num(terms: list[tuple[Fraction, int, int]]) -> _Num:
+    q = math.lcm(*(c.denominator for c, _, _ in terms))
+    numerators = [(int(c * q), k, r) for c, k, r in terms]
+    negative = numerators[0][0] < 0
+    parts = []
+    for a, k, r in numerators:
+        a = -a if negative else a
+        text = str(abs(a)) if r == 1 else (_root(k, r) if abs(a) == 1 else f"{abs(a)}{_root(k, r)}")
+        parts.append(("-" if a < 0 else "+", text))
+    body = parts[0][1] + "".join(f" {s} {t}" for s, t in parts[1:])
+    if q > 1:
+        return _Num(negative, rf"\frac{{{body}}}{{{q}}}")
+    return _Num(negative, body, times=r" \cdot ", grouped=len(parts) > 1)
+
+
+def _exact_num(expr: sympy.Expr) -> _Num:
+    if expr.is_Rational:
+        return _rational_num(Fraction(int(expr.p), int(expr.q)))
+    terms = _radical_terms(expr)
+    if terms is not None:
+        if not terms:
+            return _rational_num(Fraction(0))
+        if len(terms) == 1 and terms[0][2] == 1:
+            return _rational_num(terms[0][0])
+        return _radical_num(terms)
+    negative = expr.could_extract_minus_sign()
+    magnitude = -expr if negative else expr
+    return _Num(negative, sympy.latex(magnitude), times=r" \cdot ", grouped=magnitude.is_Add)
+
+
+def _round_places(real: Real, places: int) -> int:
+    """round(x·10^places), to nearest with ties to even, certified from the
+    enclosures of x: both ends of the interval must round alike."""
+    scale = 10**places
+    if real.is_rational:
+        return round(real.fraction * scale)
+    if real.is_zero():
+        return 0
+    for prec in precisions(places + 10):
+        try:
+            enclosure = real.enclosure(prec)
+        except PrecisionTooLow:
+            continue
+        lo, hi = round(enclosure.lo * scale), round(enclosure.hi * scale)
+        if lo == hi:
+            return lo
+    raise CertificationError(
+        f"could not certify {places} decimal places within {MAX_PRECISION} bits: "
+        "the value cannot be separated from a rounding tie"
+    )
+
+
+def _decimal_num(real: Real, places: int, decimal_comma: bool) -> _Num:
+    m = _round_places(real, places)
+    digits = str(abs(m)).rjust(places + 1, "0")
+    body = digits if places == 0 else digits[:-places] + ("{,}" if decimal_comma else ".") + digits[-places:]
+    return _Num(m < 0, body, zero=m == 0)
+
+
+class Writer:
+    """The options of one export, and whether it has rounded any number."""
+
+    def __init__(self, digits, decimal_comma, intervals="half-open", form="factored"):
+        if digits is not None and (not isinstance(digits, int) or isinstance(digits, bool) or not 0 <= digits <= 1000):
+            raise LatexError(f"digits must be None or a number of decimal places from 0 to 1000, got {digits!r}")
+        if intervals not in INTERVALS:
+            raise LatexError(f"unknown interval notation {intervals!r}; expected one of {', '.join(INTERVALS)}")
+        if form not in FORMS:
+            raise LatexError(f"unknown form {form!r}; expected one of {', '.join(FORMS)}")
+        self.digits = digits
+        self.decimal_comma = bool(decimal_comma)
+        self.intervals = intervals
+        self.factored = form == "factored"
+        self.rounded = False
+
+    @property
+    def relation(self) -> str:
+        return r"\doteq" if self.rounded else "="
+
+    def num(self, value) -> _Num:
+        real = as_real(value)
+        if real.is_rational:
+            return _rational_num(real.fraction)
+        if self.digits is None and real.is_exact:
+            return _exact_num(real.exact)
+        self.rounded = True
+        places = FALLBACK_DIGITS if self.digits is None else self.digits
+        return _decimal_num(real, places, self.decimal_comma)
+
+    def number(self, value) -> str:
+        return self.num(value).text()
+
+    def point(self, values) -> str:
+        return r"\left[" + "; ".join(self.number(v) for v in values) + r"\right]"
+
+    def vector(self, values) -> str:
+        return r"\left(" + "; ".join(self.number(v) for v in values) + r"\right)"
+
+    def interval(self, a, b, closed: bool) -> str:
+        sep = "; " if self.decimal_comma else ", "
+        left, right = self.number(a), self.number(b)
+        if self.intervals == "iso":
+            return f"[{left}{sep}{right}{']' if closed else ')'}"
+        end = r" \rangle" if closed or self.intervals == "thesis" else ")"
+        return rf"\langle {left}{sep}{right}{end}"
+
+    # -- polynomials ------------------------------------------------------
+    def polynomial(self, coefficients: Sequence, *, factored: bool | None = None) -> str:
+        """Descending powers of u; in the thesis's form a power of one linear
+        factor is written factored."""
+        factored = self.factored if factored is None else factored
+        reals = [as_real(c) for c in coefficients]
+        if factored:
+            power = _linear_power(reals)
+            if power is not None:
+                c, linear, k = power
+                return self._times(_rational_num(c), f"({self.polynomial(linear, factored=False)})^{_exponent(k)}")
+        terms = []
+        for k in range(len(reals) - 1, -1, -1):
+            if reals[k].is_zero():
+                continue
+            num = self.num(reals[k])
+            if num.zero:
+                continue  # rounded to zero: the formula already says \doteq
+            if k == 0:
+                terms.append((num.negative, rf"\left({num.body}\right)" if num.grouped and num.negative else num.body))
+            else:
+                terms.append((num.negative, num.times_factor(_power(k))))
+        if not terms:
+            return "0"
+        if factored and len(terms) == 2 and terms[0][0] and not terms[1][0] and len(reals) >= 2 and _degree(reals) == 1:
+            terms.reverse()  # the thesis writes 2 - 6u, not -6u + 2
+        out = ("-" if terms[0][0] else "") + terms[0][1]
+        return out + "".join(f" {'-' if neg else '+'} {body}" for neg, body in terms[1:])
+
+    def _times(self, num: _Num, factor: str) -> str:
+        return ("-" if num.negative else "") + num.times_factor(factor)
+
+    def weighted(self, weight, coefficients: Sequence) -> str:
+        """w·N as the thesis writes the numerators of R_{i,p} in 3.4: the weight
+        merged into the constant of a factored or one-term N, else w(N)."""
+        w = as_real(weight)
+        if w.is_rational and w.fraction == 1:
+            return self.polynomial(coefficients)
+        reals = [as_real(c) for c in coefficients]
+        if self.factored and all(c.is_rational for c in reals):
+            power = _linear_power(reals)
+            if power is not None:
+                c, linear, k = power
+                factor = f"({self.polynomial(linear, factored=False)})^{_exponent(k)}"
+                return self._times(self.num(_product(c, w)), factor)
+            nonzero = [k for k, c in enumerate(reals) if not c.is_zero()]
+            if len(nonzero) == 1:
+                k = nonzero[0]
+                return self._times(self.num(_product(reals[k].fraction, w)), _power(k))
+        if not self.factored:
+            return self.polynomial([_product_real(c, w) for c in reals])
+        return self._times(self.num(w), f"({self.polynomial(reals)})")
+
+    def quotient(self, numerator: str, denominator: Sequence) -> str:
+        den = [as_real(c) for c in denominator]
+        if den[0].is_rational and den[0].fraction == 1 and all(c.is_zero() for c in den[1:]):
+            return numerator
+        # \dfrac: in the rows of `cases` a plain \frac is set in the small text style
+        return rf"\dfrac{{{numerator}}}{{{self.polynomial(den, factored=False)}}}"
+
+    # -- piecewise functions ------------------------------------------------
+    def cases(self, name: str, rows: list[tuple[object, str, object, object]]) -> str:
+        """``rows`` of (key, text, a, b) per span, in order; consecutive rows with an
+        equal, non-None key are merged into one interval, as the thesis merges zeros.
+        The interval holding the last span is the closed one."""
+        merged: list[list] = []
+        for key, text, a, b in rows:
+            if merged and key is not None and merged[-1][0] == key:
+                merged[-1][3] = b
+            else:
+                merged.append([key, text, a, b])
+        lines = [(text, self.interval(a, b, closed=i == len(merged) - 1)) for i, (_, text, a, b) in enumerate(merged)]
+        if len(lines) == 1:
+            text, where = lines[0]
+            return rf"{name} {self.relation} {text}, \quad u \in {where}"
+        body = r" \\ ".join(rf"{text}, & u \in {where}" for text, where in lines)
+        return rf"{name} {self.relation} \begin{{cases}} {body} \end{{cases}}"
+
+
+def _product(c: Fraction, w: Real) -> Real:
+    if w.is_rational:
+        return Real.rational(c * w.fraction)
+    if w.is_exact:
+        return as_real(sympy.Rational(c.numerator, c.denominator) * w.exact)
+    return Real.certified(lambda prec: w.enclosure(prec) * c)
+
+
+def _product_real(c: Real, w: Real) -> Real:
+    if c.is_rational:
+        return _product(c.fraction, w)
+    if c.is_exact and w.is_exact:
+        return as_real(sympy.expand(c.exact * w.exact))
+    return Real.certified(lambda prec: c.enclosure(prec) * w.enclosure(prec))
+
+
+def _degree(reals: Sequence[Real]) -> int:
+    return max((k for k, c in enumerate(reals) if not c.is_zero()), default=-1)
+
+
+def _power(k: int) -> str:
+    return "" if k == 0 else ("u" if k == 1 else f"u^{_exponent(k)}")
+
+
+def _exponent(k: int) -> str:
+    return str(k) if k < 10 else f"{{{k}}}"
+
+
+def _linear_power(reals: Sequence[Real]) -> tuple[Fraction, tuple[int, int], int] | None:
+    """(c, (b, a), k) when the rational polynomial is c·(a·u + b)^k with k ≥ 2 and
+    b ≠ 0 (``sympy.factor_list``: integer, primitive a·u + b with a > 0)."""
+    if not all(c.is_rational for c in reals):
+        return None
+    expr = sympy.Add(*[sympy.Rational(c.fraction.numerator, c.fraction.denominator) * U**k for k, c in enumerate(reals)])
+    if expr == 0:
+        return None
+    c, factors = sympy.factor_list(expr, U)
+    if len(factors) != 1:
+        return None
+    base, k = factors[0]
+    poly = sympy.Poly(base, U)
+    if poly.degree() != 1 or k < 2 or poly.eval(0) == 0:
+        return None
+    a, b = (int(x) for x in poly.all_coeffs())
+    return Fraction(int(c.p), int(c.q)), (b, a), k

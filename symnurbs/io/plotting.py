@@ -1,0 +1,279 @@
+"""Figures of the chapter-4 comparison (matplotlib, an optional dependency), and
+the float samples and Markdown tables the teaching notebooks draw and show.
+
+Imported only by the CLI and the notebooks, never by the math modules.  matplotlib
+is imported inside the functions, through its object-oriented API with the Agg
+canvas, so importing this module needs no matplotlib and never changes the
+caller's pyplot backend.
+
+Every figure is :data:`WIDTH` × :data:`HEIGHT` pixels (``FIGSIZE`` inches at
+``DPI``).  Colours follow the thesis's Figures 7–10: uniform parameters green,
+chord-length blue, centripetal red; the data polygon is dotted and the control
+polygons dashed, as in its Figure 1.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..construction.basis import BasisFunction
+from ..quality.methods import GROUP_ORDER, METRICS, THESIS_GROUPS, Comparison
+from ..construction.curve import Curve
+from ..errors import InputError
+from ..construction.knots import KNOT_METHODS
+from ..quality.metrics import curve_samples
+from ..construction.rational_basis import RationalBasisFunction
+
+__all__ = [
+    "WIDTH", "HEIGHT", "DPI", "COLORS",
+    "curves_figure", "combs_figure", "metrics_figure", "write_figures",
+    "span_samples", "markdown_table",
+]
+
+DPI = 100
+FIGSIZE = (12.0, 8.0)
+WIDTH, HEIGHT = int(FIGSIZE[0] * DPI), int(FIGSIZE[1] * DPI)  # 1200 × 800 pixels
+
+#: Parametrization -> colour, as in the thesis's Figures 7–10.
+COLORS = {"uniform": "green", "chord": "blue", "centripetal": "red"}
+_GROUP_COLORS = {"very precise": "#1b7837", "medium": "#dfc27d", "imprecise": "#b2182b"}
+#: Metrics whose values span orders of magnitude (all positive): drawn on a log scale.
+_LOG_SCALE = {"bending_energy", "speed_ratio"}
+_KNOT_NAMES = {"uniform": "uniform", "average": "averaging", "centroid": "centroid"}
+
+
+def _figure():
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    figure = Figure(figsize=FIGSIZE, dpi=DPI)
+    FigureCanvasAgg(figure)
+    return figure
+
+
+def _methods_with(comparison: Comparison, knots: str):
+    return [m for m in comparison.methods if m.knots == knots]
+
+
+def _xy(points):
+    return [float(p[0]) for p in points], [float(p[1]) for p in points]
+
+
+def _data_polygon(ax, comparison: Comparison) -> None:
+    xs, ys = _xy(comparison.points)
+    ax.plot(xs, ys, linestyle=":", color="black", linewidth=1.2, label="data polygon Q_i")
+    ax.plot(xs, ys, "o", color="black", markersize=4)
+
+
+def curves_figure(comparison: Comparison, knots: str):
+    """The three curves of one knot vector (uniform parameters green, chord blue,
+    centripetal red) with the data polygon (dotted) and the control polygons
+    (dashed), as the thesis's Figures 7–10.  Planar data; 3-D data is drawn in x–y."""
+    figure = _figure()
+    ax = figure.add_subplot()
+    _data_polygon(ax, comparison)
+    notes = []
+    for m in _methods_with(comparison, knots):
+        color = COLORS[m.parametrization]
+        if m.curve is None:
+            notes.append(f"method {m.number} ({m.parametrization}): no curve, the system is singular")
+            continue
+        samples = curve_samples(m.curve)
+        ax.plot([s.point[0] for s in samples], [s.point[1] for s in samples], color=color, linewidth=1.8,
+                label=f"{m.number}: {m.parametrization} parameters")
+        ax.plot(*_xy([[float(c) for c in p[:2]] for p in m.curve.control_points]), linestyle="--",
+                color=color, linewidth=0.8, alpha=0.7, marker="s", markersize=3)
+    ax.set_title(f"Degree {comparison.degree} interpolating NURBS curves, {_KNOT_NAMES[knots]} knot vector "
+                 "(control polygons dashed)")
+    _finish(ax, notes)
+    return figure
+
+
+def _finish(ax, notes) -> None:
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, linewidth=0.3)
+    ax.legend(loc="best", fontsize=9)
+    for k, note in enumerate(notes):
+        ax.text(0.01, 0.01 + 0.04 * k, note, transform=ax.transAxes, fontsize=9, color="dimgray")
+
+
+def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
+    """Curvature combs of the three curves of one knot vector: at each sample the
+    tooth points away from the centre of curvature, of length s·|κ|.  Each panel
+    has its own scale s (in its title), chosen so the 90th percentile of |κ| draws
+    ``length`` × the data's bounding-box diagonal; teeth longer than three times
+    that are clipped (the title says how many).  Compare magnitudes in the
+    bending-energy chart, shapes here."""
+    figure = _figure()
+    xs, ys = _xy(comparison.points)
+    diagonal = ((max(xs) - min(xs)) ** 2 + (max(ys) - min(ys)) ** 2) ** 0.5
+    methods = _methods_with(comparison, knots)
+    for k, m in enumerate(methods):
+        ax = figure.add_subplot(2, 2, k + 1)
+        ax.plot(xs, ys, linestyle=":", color="black", linewidth=1.0)
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(True, linewidth=0.3)
+        if m.curve is None:
+            ax.set_title(f"{m.number}: {m.parametrization} parameters: singular system, no curve", fontsize=10)
+            continue
+        samples = curve_samples(m.curve, 60)
+        kappas = sorted(abs(s.curvature) for s in samples if s.curvature is not None)
+        typical = kappas[int(0.9 * (len(kappas) - 1))] if kappas else 0.0
+        scale = length * diagonal / typical if typical else 0.0
+        clipped = _comb(ax, samples, scale, 3 * length * diagonal, COLORS[m.parametrization])
+        extra = f", {clipped} teeth clipped" if clipped else ""
+        ax.set_title(f"{m.number}: {m.parametrization} parameters (tooth = {scale:.3g}·|κ|{extra})", fontsize=10)
+    note = figure.add_subplot(2, 2, 4)
+    note.axis("off")
+    note.text(0.05, 0.5, "Teeth point away from the centre of curvature;\n"
+              "an inflection is where the comb changes side.\n"
+              "Each panel has its own scale.", fontsize=11, va="center")
+    figure.suptitle(f"Curvature combs, {_KNOT_NAMES[knots]} knot vector, degree {comparison.degree}")
+    figure.subplots_adjust(hspace=0.3, wspace=0.15, left=0.05, right=0.98)
+    return figure
+
+
+def _comb(ax, samples, scale: float, limit: float, color: str) -> int:
+    from matplotlib.collections import LineCollection
+
+    teeth, tips, clipped = [], [], 0
+    for s in samples:
+        if s.curvature is None:
+            continue
+        size = -scale * s.curvature  # away from the centre of curvature
+        if abs(size) > limit:
+            size, clipped = limit if size > 0 else -limit, clipped + 1
+        tip = (s.point[0] + size * s.normal[0], s.point[1] + size * s.normal[1])
+        teeth.append([s.point[:2], tip])
+        tips.append(tip)
+    ax.add_collection(LineCollection(teeth, colors="gray", linewidths=0.5))
+    ax.plot([t[0] for t in tips], [t[1] for t in tips], color="gray", linewidth=0.8)
+    ax.plot([s.point[0] for s in samples], [s.point[1] for s in samples], color=color, linewidth=1.6)
+    return clipped
+
+
+def metrics_figure(comparison: Comparison):
+    """One bar chart per metric, methods 1–9 coloured by the thesis's group, the
+    rank printed on each bar; a method without a curve is marked instead."""
+    figure = _figure()
+    columns = 4
+    rows = -(-len(METRICS) // columns)
+    for k, metric in enumerate(METRICS):
+        ax = figure.add_subplot(rows, columns, k + 1)
+        ranks = comparison.ranks[metric.key]
+        for m in comparison.methods:
+            value = m.value(metric.key)
+            color = _GROUP_COLORS[THESIS_GROUPS[m.number]]
+            if value is None:
+                ax.text(m.number, 0, "×", ha="center", va="bottom", color="black")
+                continue
+            ax.bar(m.number, float(value), color=color)
+            ax.text(m.number, float(value), str(ranks[m.number]), ha="center", va="bottom", fontsize=8)
+        if metric.key in _LOG_SCALE:
+            ax.set_yscale("log")
+        ax.set_title(metric.label + (" (log scale)" if metric.key in _LOG_SCALE else ""), fontsize=10)
+        ax.set_xticks(range(1, 10))
+        ax.tick_params(labelsize=8)
+    legend = figure.add_subplot(rows, columns, rows * columns)
+    legend.axis("off")
+    for g in GROUP_ORDER:
+        legend.bar(0, 0, color=_GROUP_COLORS[g], label=f"thesis: {g}")
+    legend.legend(loc="center", fontsize=10, title="method number (bar colour)")
+    figure.suptitle("Metrics of the nine methods of Table 2 (lower is better; number on a bar: rank; × no curve)")
+    figure.subplots_adjust(hspace=0.35, wspace=0.3)
+    return figure
+
+
+def write_figures(comparison: Comparison, directory) -> list[Path]:
+    """Write ``curves-<knots>.png`` and ``combs-<knots>.png`` for each knot vector and
+    ``metrics.png`` into ``directory`` (created if needed); every file is
+    :data:`WIDTH` × :data:`HEIGHT` pixels.  Returns the paths written."""
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    figures = []
+    for knots in KNOT_METHODS:
+        figures.append((f"curves-{knots}.png", curves_figure(comparison, knots)))
+        figures.append((f"combs-{knots}.png", combs_figure(comparison, knots)))
+    figures.append(("metrics.png", metrics_figure(comparison)))
+    paths = []
+    for name, figure in figures:
+        path = directory / name
+        figure.savefig(path, dpi=DPI)
+        paths.append(path)
+    return paths
+
+
+# -- for the notebooks ---------------------------------------------------------------
+
+
+def span_samples(obj, per_span: int = 40) -> tuple[tuple[tuple[float, ...], tuple[tuple[float, ...], ...]], ...]:
+    """Float samples for drawing, one ``(u, columns)`` pair per nonempty knot span,
+    both ends of every span included (``per_span + 1`` samples each), so that a
+    span can be drawn as one line of its own (the knot spans of the thesis's
+    Figure 1, the pieces of N_{i,k} in Figures 2–6).
+
+    ``columns`` holds one tuple of floats per coordinate of a :class:`Curve` (its
+    points C(u), from :func:`symnurbs.quality.curve_samples`), or one tuple, the
+    values, of a :class:`~symnurbs.basis.BasisFunction` N_{i,k} or a
+    :class:`~symnurbs.rational.RationalBasisFunction` R_{i,p} (eq. (3)), whose
+    exact coefficients are rounded to floats once.  For figures only.
+
+    >>> from symnurbs import basis_functions
+    >>> [(u, v) for u, (v,) in span_samples(basis_functions([0, 0, 1, 2, 2], 1)[1], 2)]
+    [((0.0, 0.5, 1.0), (0.0, 0.5, 1.0)), ((1.0, 1.5, 2.0), (1.0, 0.5, 0.0))]
+    """
+    if not isinstance(per_span, int) or isinstance(per_span, bool) or per_span < 1:
+        raise InputError(f"per_span must be a positive integer, got {per_span!r}")
+    if isinstance(obj, Curve):
+        samples = curve_samples(obj, per_span)  # per_span per span, one more on the last
+        chunks = [samples[s * per_span:(s + 1) * per_span + 1] for s in range(len(obj.spans))]
+        return tuple((tuple(x.u for x in chunk), tuple(zip(*(x.point for x in chunk)))) for chunk in chunks)
+    if isinstance(obj, BasisFunction):
+        pieces = [(span, coefficients, (1,)) for span, coefficients in obj.pieces]
+    elif isinstance(obj, RationalBasisFunction):
+        pieces = obj.pieces
+    else:
+        raise InputError(f"expected a Curve, BasisFunction or RationalBasisFunction, got {type(obj).__name__}")
+    return tuple(_function_samples(span, numerator, denominator, per_span) for span, numerator, denominator in pieces)
+
+
+def _function_samples(span, numerator, denominator, per_span: int):
+    a, b = (float(x) for x in span)
+    us = tuple(a + (b - a) * k / per_span for k in range(per_span)) + (b,)
+    num, den = [float(c) for c in numerator], [float(c) for c in denominator]
+    return us, (tuple(_horner(num, u) / _horner(den, u) for u in us),)
+
+
+def _horner(coefficients, u: float) -> float:
+    value = 0.0
+    for c in reversed(coefficients):
+        value = value * u + c
+    return value
+
+
+class _Markdown(str):
+    """Markdown text that Jupyter renders (``_repr_markdown_``) and a terminal prints."""
+
+    def _repr_markdown_(self) -> str:
+        return str(self)
+
+
+def markdown_table(header, rows) -> str:
+    """A Markdown table of ``header`` and ``rows`` (sequences of cells, shown with
+    ``str``) that Jupyter renders as a table; LaTeX between ``$`` signs is left
+    as it is, and a ``|`` outside it is escaped.
+
+    >>> print(markdown_table(["$i$", "$|w_i|$"], [[0, "a|b"]]))
+    | $i$ | $|w_i|$ |
+    |---|---|
+    | 0 | a\\|b |
+    """
+    def line(cells):
+        return "| " + " | ".join(_cell(c) for c in cells) + " |"
+
+    return _Markdown("\n".join([line(header), "|" + "---|" * len(header), *(line(r) for r in rows)]))
+
+
+def _cell(cell) -> str:
+    parts = str(cell).replace("\n", "<br>").split("$")
+    return "$".join(part if k % 2 else part.replace("|", "\\|") for k, part in enumerate(parts))

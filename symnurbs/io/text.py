@@ -1,0 +1,64 @@
+"""Plain-text rendering of numbers, vectors, polynomials and matrices, in the
+thesis's notation (points as [x; y], intervals ⟨a, b)), for terminals."""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import sympy
+
+from ..kernel.real import Real
+
+__all__ = ["show", "vector", "point", "polynomial", "matrix"]
+
+
+def show(value, digits: int) -> str:
+    """Exact where the value is rational, else its certified decimal."""
+    real = value if isinstance(value, Real) else Real.from_expr(value)
+    if real.is_rational:
+        return str(real.exact)
+    return real.decimal(digits)
+
+
+def vector(values: Sequence, digits: int) -> str:
+    return "(" + "; ".join(show(v, digits) for v in values) + ")"
+
+
+def point(values: Sequence, digits: int) -> str:
+    return "[" + "; ".join(show(v, digits) for v in values) + "]"
+
+
+def polynomial(coefficients: Sequence, digits: int, variable: str = "u") -> str:
+    """Descending powers, as the thesis prints them: 36u^3 - 12u + 2/3."""
+    terms = []
+    for k in range(len(coefficients) - 1, -1, -1):
+        c = coefficients[k]
+        real = c if isinstance(c, Real) else Real.from_expr(sympy.sympify(c))
+        if real.is_zero():
+            continue
+        text = show(real, digits)
+        negative = text.startswith("-")
+        body = text[1:] if negative else text
+        if k > 0 and body == "1":
+            body = ""
+        if k > 0 and "/" in body:
+            body = f"({body})"
+        power = "" if k == 0 else (variable if k == 1 else f"{variable}^{k}")
+        terms.append(("-" if negative else "+", body + power or "1"))
+    if not terms:
+        return "0"
+    first_sign, first = terms[0]
+    out = ("-" if first_sign == "-" else "") + first
+    for sign, body in terms[1:]:
+        out += f" {sign} {body}"
+    return out
+
+
+def interval(a, b, *, closed: bool) -> str:
+    return f"⟨{show(a, 6)}, {show(b, 6)}{'⟩' if closed else ')'}"
+
+
+def matrix(rows: Sequence[Sequence], digits: int) -> str:
+    cells = [[show(v, digits) for v in row] for row in rows]
+    width = max(len(c) for row in cells for c in row)
+    return "\n".join("  ".join(c.rjust(width) for c in row) for row in cells)

@@ -1,0 +1,27 @@
+"""The number kernel: exact and certified arithmetic, with no knowledge of curves.
+
+* :mod:`~symnurbs.kernel.interval` -- rigorous intervals at explicit precision
+  (:class:`Interval`, over mpmath's outward-rounded kernels);
+* :mod:`~symnurbs.kernel.rationals` -- the fastest exact rational type at hand
+  (SymPy's ground type: gmpy2, python-flint or pure Python);
+* :mod:`~symnurbs.kernel.radicals` -- exact Q-combinations of fourth roots
+  (:class:`RootBasis`, :class:`RootSum`), the field of the centroid weights;
+* :mod:`~symnurbs.kernel.polynomials` -- dense univariate polynomials over any ring;
+* :mod:`~symnurbs.kernel.fraction_free` -- Bareiss elimination of banded integer systems;
+* :mod:`~symnurbs.kernel.arithmetic` -- the operations that differ between number types;
+* :mod:`~symnurbs.kernel.real` -- exact input numbers, certified decimals and
+  :class:`Real`, the value type of every derived number;
+* :mod:`~symnurbs.kernel.order` -- the exact sign of a − b for radical expressions;
+* :mod:`~symnurbs.kernel.display` -- the LaTeX display protocol the output layer fills.
+
+Nothing here imports from the other subpackages of symnurbs except
+:mod:`symnurbs.errors`.
+"""
+
+from .interval import Interval, PrecisionTooLow
+from .order import compare
+from .radicals import RootBasis, RootSum
+from .real import Real, certified_decimal, enclose_expr, round_places, to_fraction, to_sympy
+
+__all__ = ["Interval", "PrecisionTooLow", "RootBasis", "RootSum", "Real", "certified_decimal", "enclose_expr",
+           "round_places", "to_fraction", "to_sympy", "compare"]

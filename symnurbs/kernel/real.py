@@ -1,0 +1,539 @@
+"""Exact input numbers, certified decimals, and the :class:`Real` value type.
+
+Number policy (DESIGN.md): input becomes exact (ints and fractions as they are,
+decimal strings by their decimal meaning, floats by their shortest repr); an
+irrational result is either an exact SymPy expression or a *certified decimal*,
+computed in interval arithmetic at a precision raised until every printed digit is
+proven.  Decimals are correctly rounded (to nearest, ties to even).
+"""
+
+from __future__ import annotations
+
+import math
+from decimal import Decimal
+from fractions import Fraction
+from typing import Callable
+
+import sympy
+
+from .display import LatexDisplay
+from .interval import Interval, PrecisionTooLow
+from ..errors import CertificationError, InputError
+
+__all__ = [
+    "to_fraction",
+    "to_sympy",
+    "round_significant",
+    "format_decimal",
+    "round_places",
+    "certified_decimal",
+    "enclose_expr",
+    "Real",
+    "MAX_PRECISION",
+]
+
+#: The highest working precision, in bits, that certification tries.
+MAX_PRECISION = 1 << 14
+#: Doublings of the precision after which a value whose enclosure still contains
+#: zero is reported as indistinguishable from zero, with its proven bound.
+_ZERO_PATIENCE = 3
+
+
+def to_fraction(value, *, what: str = "coordinate") -> Fraction:
+    """Convert one input number to an exact ``Fraction``.
+
+    >>> to_fraction("3.5"), to_fraction("7/2"), to_fraction(0.1), to_fraction(3)
+    (Fraction(7, 2), Fraction(7, 2), Fraction(1, 10), Fraction(3, 1))
+    """
+    if isinstance(value, bool):
+        raise InputError(f"{what} must be a number, got the boolean {value!r}")
+    if isinstance(value, Fraction):
+        return value
+    if isinstance(value, int):
+        return Fraction(value)
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            raise InputError(f"{what} must be finite, got {value!r}")
+        return Fraction(repr(value))
+    if isinstance(value, Decimal):
+        if not value.is_finite():
+            raise InputError(f"{what} must be finite, got {value}")
+        return Fraction(value)
+    if isinstance(value, sympy.Rational):
+        return Fraction(int(value.p), int(value.q))
+    if isinstance(value, str):
+        text = value.strip()
+        if text.lower().lstrip("+-") in {"nan", "inf", "infinity"}:
+            raise InputError(f"{what} must be finite, got {value!r}")
+        try:
+            return Fraction(text)
+        except (ValueError, ZeroDivisionError):
+            raise InputError(
+                f"{what} must be a decimal or a fraction such as 7/2, got {value!r}"
+            ) from None
+    raise InputError(f"{what} must be a number, got {value!r} of type {type(value).__name__}")
+
+
+def to_sympy(value: Fraction | int) -> sympy.Rational:
+    """The SymPy rational of an exact rational."""
+    if isinstance(value, int):
+        return sympy.Integer(value)
+    return sympy.Rational(value.numerator, value.denominator)
+
+
+# -- correct rounding ------------------------------------------------------------
+
+
+def _floor_log10(x: Fraction) -> int:
+    """floor(log10(x)) for x > 0, exactly."""
+    e = len(str(x.numerator)) - len(str(x.denominator))
+    if x < Fraction(10) ** e:
+        e -= 1
+    elif x >= Fraction(10) ** (e + 1):
+        e += 1
+    return e
+
+
+def round_significant(x: Fraction, digits: int) -> tuple[int, int, int]:
+    """Round ``x`` to ``digits`` significant digits, to nearest, ties to even.
+
+    Returns ``(sign, mantissa, exponent)`` with ``x ≈ sign·mantissa·10^exponent``
+    and ``10^(digits-1) <= mantissa < 10^digits`` (mantissa 0 for x = 0).
+    """
+    if digits < 1:
+        raise ValueError(f"digits must be at least 1, got {digits}")
+    if x == 0:
+        return (1, 0, 0)
+    sign = -1 if x < 0 else 1
+    a = abs(x)
+    e = _floor_log10(a) - digits + 1
+    mantissa = round(a / Fraction(10) ** e)  # Fraction.__round__ is exact, half-even
+    if mantissa == 10**digits:
+        mantissa //= 10
+        e += 1
+    return (sign, mantissa, e)
+
+
+def format_decimal(rounded: tuple[int, int, int], digits: int) -> str:
+    """Format ``round_significant``'s result: positional for moderate exponents,
+    scientific (``1.25e-9``) otherwise; trailing zeros kept, they are significant."""
+    sign, mantissa, e = rounded
+    if mantissa == 0:
+        return "0"
+    text = str(mantissa)
+    point = len(text) + e  # position of the decimal point from the left
+    lead = "-" if sign < 0 else ""
+    if -6 < point <= digits:
+        if point <= 0:
+            return f"{lead}0.{'0' * -point}{text}"
+        if point >= len(text):
+            return f"{lead}{text}{'0' * (point - len(text))}"
+        return f"{lead}{text[:point]}.{text[point:]}"
+    body = text[0] + ("." + text[1:] if len(text) > 1 else "")
+    return f"{lead}{body}e{point - 1}"
+
+
+def decimal_of_fraction(x: Fraction, digits: int) -> str:
+    """The correctly rounded decimal of an exact rational."""
+    return format_decimal(round_significant(x, digits), digits)
+
+
+def round_places(x: Fraction, places: int) -> str:
+    """``x`` correctly rounded to ``places`` digits after the decimal point (to
+    nearest, ties to even), as a positional decimal keeping trailing zeros; a
+    value that rounds to zero is ``"0"`` followed by its places, without sign.
+
+    This is how the thesis prints its numbers ("0,125", "2,53"), so a printed
+    value can be compared with the same rounding of the computed one.
+
+    >>> round_places(Fraction(1, 8), 2), round_places(Fraction(-7, 3), 3), round_places(Fraction(-1, 1000), 2)
+    ('0.12', '-2.333', '0.00')
+    >>> round_places(Fraction(5, 2), 0)
+    '2'
+    """
+    if places < 0:
+        raise ValueError(f"places must be at least 0, got {places}")
+    scaled = round(x * 10**places)  # Fraction.__round__ is exact, half-even
+    sign = "-" if scaled < 0 else ""
+    text = str(abs(scaled)).rjust(places + 1, "0")
+    if places == 0:
+        return sign + text
+    return f"{sign}{text[:-places]}.{text[-places:]}"
+
+
+def certified_places(interval: Interval, places: int) -> str | None:
+    """The ``places``-decimal rounding shared by every point of ``interval``, or
+    ``None`` if the interval is too wide to tell."""
+    lo, hi = round_places(interval.lo, places), round_places(interval.hi, places)
+    if lo != hi:
+        return None
+    return lo
+
+
+def certified_decimal(interval: Interval, digits: int) -> str | None:
+    """The decimal every point of ``interval`` rounds to, or ``None`` if the
+    interval is too wide to tell (rounding to nearest is monotone, so agreement
+    of the endpoints proves every digit)."""
+    if interval.is_point_zero():
+        return "0"
+    if interval.contains_zero():
+        return None
+    lo = round_significant(interval.lo, digits)
+    hi = round_significant(interval.hi, digits)
+    if lo != hi:
+        return None
+    return format_decimal(lo, digits)
+
+
+def precisions(digits: int):
+    """The working precisions, in bits, that certification tries in turn."""
+    prec = int(digits * 3.33) + 40
+    while prec <= MAX_PRECISION:
+        yield prec
+        prec *= 2
+
+
+# -- enclosing exact SymPy expressions -------------------------------------------
+
+
+def enclose_expr(expr: sympy.Expr, prec: int) -> Interval:
+    """A rigorous enclosure of a real radical expression (rationals, sums,
+    products, integer powers and roots of index 2^k) at ``prec`` bits."""
+    if expr.is_Rational:
+        return Interval.enclose(Fraction(int(expr.p), int(expr.q)), prec)
+    if expr.is_Add:
+        total = Interval.enclose(0, prec)
+        for term in expr.args:
+            total = total + enclose_expr(term, prec)
+        return total
+    if expr.is_Mul:
+        product = Interval.enclose(1, prec)
+        for factor in expr.args:
+            product = product * enclose_expr(factor, prec)
+        return product
+    if expr.is_Pow and expr.exp.is_Rational:
+        base = enclose_expr(expr.base, prec)
+        p, q = int(expr.exp.p), int(expr.exp.q)
+        while q % 2 == 0:
+            base = base.sqrt()
+            q //= 2
+        if q != 1:
+            raise NotImplementedError(f"cannot enclose a root of index {expr.exp.q}: {expr}")
+        return base**p
+    raise NotImplementedError(f"cannot enclose {expr!r}")
+
+
+# -- the value type --------------------------------------------------------------
+
+
+class Real(LatexDisplay):
+    """A real number known exactly, or as a certified limit of intervals.
+
+    ``exact`` is the SymPy value, or ``None`` where the value is delivered only as
+    a certified decimal.  ``decimal(digits)`` is correctly rounded and every digit
+    is proven; ``enclosure(prec)`` is a rigorous interval.
+    """
+
+    __slots__ = ("_rational", "_exact", "_exact_fn", "_enclose", "_zero", "_ratio", "_text_fn")
+
+    def __init__(
+        self,
+        *,
+        rational: Fraction | None = None,
+        exact: sympy.Expr | None = None,
+        exact_fn: Callable[[], sympy.Expr] | None = None,
+        enclose: Callable[[int], Interval] | None = None,
+        zero: bool | None = None,
+        ratio: tuple | None = None,
+        text_fn: Callable[[], str] | None = None,
+    ):
+        self._ratio = ratio
+        self._text_fn = text_fn
+        self._rational = rational
+        self._exact = exact
+        self._exact_fn = exact_fn
+        self._enclose = enclose
+        self._zero = True if rational == 0 and rational is not None else zero
+
+    # constructors
+    @classmethod
+    def rational(cls, value: Fraction | int) -> Real:
+        return cls(rational=Fraction(value))
+
+    @classmethod
+    def from_expr(cls, expr: sympy.Expr) -> Real:
+        expr = sympy.sympify(expr)
+        if expr.is_Rational:
+            return cls(rational=Fraction(int(expr.p), int(expr.q)))
+        return cls(exact=expr, enclose=lambda prec: enclose_expr(expr, prec))
+
+    @classmethod
+    def from_root_sum(cls, value) -> Real:
+        """The exact value of a :class:`~symnurbs._radicals.RootSum`."""
+        q = value.rational_value()
+        if q is not None:
+            return cls(rational=q)
+        return cls(exact_fn=value.to_sympy, enclose=value.enclose, zero=False, ratio=(value, None),
+                   text_fn=value.to_text)
+
+    @classmethod
+    def quotient(cls, num, den) -> Real:
+        """The exact value num/den of two :class:`~symnurbs._radicals.RootSum`s (den != 0)."""
+        a, b = num.rational_value(), den.rational_value()
+        if a is not None and b is not None:
+            return cls(rational=a / b)
+        if num.is_zero():
+            return cls(rational=Fraction(0))
+        proportional = num.ratio_to(den)
+        if proportional is not None:
+            return cls(rational=proportional)
+        return cls(
+            exact_fn=lambda: num.to_sympy() / den.to_sympy(),
+            enclose=lambda prec: num.enclose(prec) / den.enclose(prec),
+            zero=False,
+            ratio=(num, den),
+            text_fn=lambda: f"({num.to_text()})/({den.to_text()})",
+        )
+
+    @classmethod
+    def deferred(cls, make: Callable[[], Real], enclose: Callable[[int], Interval]) -> Real:
+        """An exact value whose exact form is built only when first needed.
+
+        ``make()`` returns the exact :class:`Real`; ``enclose(prec)`` gives
+        rigorous enclosures of the same number, from which decimals are
+        certified without building the exact form.
+        """
+        return DeferredReal(make, enclose)
+
+    @classmethod
+    def certified(cls, enclose: Callable[[int], Interval], *, zero: bool | None = None) -> Real:
+        """A value delivered only through its enclosures."""
+        return cls(enclose=enclose, zero=zero)
+
+    # views
+    @property
+    def exact(self) -> sympy.Expr | None:
+        if self._rational is not None:
+            return to_sympy(self._rational)
+        if self._exact is None and self._exact_fn is not None:
+            self._exact = self._exact_fn()
+        return self._exact
+
+    def exact_text(self) -> str | None:
+        """The exact value as a string that ``sympy.sympify`` parses back, or None."""
+        if self._rational is not None:
+            return str(self._rational)
+        if self._text_fn is not None:
+            return self._text_fn()
+        exact = self.exact
+        return None if exact is None else sympy.sstr(exact, order="none")
+
+    @property
+    def is_exact(self) -> bool:
+        return self._rational is not None or self._exact is not None or self._exact_fn is not None
+
+    @property
+    def is_rational(self) -> bool:
+        return self._rational is not None
+
+    @property
+    def fraction(self) -> Fraction | None:
+        return self._rational
+
+    def is_zero(self) -> bool | None:
+        return self._zero
+
+    def enclosure(self, prec: int) -> Interval:
+        if self._rational is not None:
+            return Interval.enclose(self._rational, prec)
+        return self._enclose(prec)
+
+    def decimal(self, digits: int = 15) -> str:
+        """Correctly rounded to ``digits`` significant digits, every digit proven.
+
+        Raises :class:`CertificationError` when the value cannot be separated from
+        zero (its ``bound`` attribute is then a proven bound on the absolute value).
+        """
+        if self._rational is not None:
+            return decimal_of_fraction(self._rational, digits)
+        if self._zero:
+            return "0"
+        tried = list(precisions(digits))
+        for count, prec in enumerate(tried):
+            try:
+                box = self._enclose(prec)
+            except PrecisionTooLow:
+                continue
+            text = certified_decimal(box, digits)
+            if text is not None:
+                return text
+            if box.contains_zero() and count >= _ZERO_PATIENCE:
+                bound = max(abs(box.lo), abs(box.hi))
+                error = CertificationError(
+                    f"cannot separate the value from zero: |x| <= {decimal_of_fraction(bound, 3)} "
+                    f"at {box.prec} bits (it may be exactly zero)"
+                )
+                error.bound = bound
+                raise error
+        raise CertificationError(
+            f"could not certify {digits} significant digits within {MAX_PRECISION} bits: "
+            "the value cannot be separated from a rounding tie"
+        )
+
+    def decimal_places(self, places: int) -> str:
+        """Correctly rounded to ``places`` digits after the decimal point, every
+        digit proven (see :func:`round_places`): the endpoints of an enclosure
+        round alike, and rounding is monotone, so every point between does too.
+
+        >>> Real.from_expr(sympy.sqrt(2)).decimal_places(3), Real.rational(Fraction(1, 8)).decimal_places(2)
+        ('1.414', '0.12')
+        """
+        if self._rational is not None:
+            return round_places(self._rational, places)
+        if self._zero:
+            return round_places(Fraction(0), places)
+        for prec in precisions(places + 20):
+            try:
+                text = certified_places(self._enclose(prec), places)
+            except PrecisionTooLow:
+                continue
+            if text is not None:
+                return text
+        raise CertificationError(
+            f"could not certify {places} decimal places within {MAX_PRECISION} bits: "
+            "the value cannot be separated from a rounding tie"
+        )
+
+    def __float__(self) -> float:
+        if self._rational is not None:
+            return float(self._rational)
+        return float(self.decimal(17))
+
+    def __eq__(self, other) -> bool:
+        if isinstance(other, Real):
+            if self._rational is not None and other._rational is not None:
+                return self._rational == other._rational
+            a, b = self.exact, other.exact
+            if a is None or b is None:
+                return NotImplemented
+            return sympy.simplify(a - b) == 0
+        if isinstance(other, (int, Fraction)) and self._rational is not None:
+            return self._rational == other
+        if isinstance(other, (int, Fraction)) and self._ratio is not None:
+            num, den = self._ratio
+            return num == (num.basis.constant(Fraction(other)) if den is None else den * Fraction(other))
+        if isinstance(other, (int, Fraction, sympy.Expr)) and self.exact is not None:
+            return sympy.simplify(self.exact - sympy.sympify(other)) == 0
+        return NotImplemented
+
+    def __hash__(self):
+        return hash(self._rational) if self._rational is not None else id(self)
+
+    def __repr__(self) -> str:
+        if self._rational is not None:
+            return f"Real({self._rational})"
+        if self._exact is not None:
+            return f"Real({self._exact})"
+        try:
+            return f"Real(≈{self.decimal(15)})"
+        except CertificationError:
+            return "Real(<uncertified>)"
+
+
+#: Precisions tried on a deferred value's enclosures before its exact form is
+#: built (an exact zero or a rounding tie is never certified by intervals alone).
+_DEFERRED_TRIES = 2
+
+
+class DeferredReal(Real):
+    """A :class:`Real` known exactly but built lazily (see :meth:`Real.deferred`).
+
+    Everything that needs the exact form (``exact``, ``exact_text``, equality,
+    ``is_rational``) builds it once; decimals and zero tests try the enclosures first and fall
+    back to the exact form only when those cannot decide.
+    """
+
+    __slots__ = ("_make", "_made")
+
+    def __init__(self, make: Callable[[], Real] | None, enclose: Callable[[int], Interval] | None):
+        super().__init__(enclose=enclose)
+        self._make = make
+        self._made: Real | None = None
+
+    # Two hooks, so that a subclass can hold the location of its value instead
+    # of two callables (fewer objects when a curve has thousands of values).
+    def _build(self) -> Real:
+        return self._make()
+
+    def _enclose_at(self, prec: int) -> Interval:
+        return self._enclose(prec)
+
+    def _value(self) -> Real:
+        if self._made is None:
+            self._made = self._build()
+        return self._made
+
+    @property
+    def exact(self) -> sympy.Expr | None:
+        return self._value().exact
+
+    @property
+    def is_exact(self) -> bool:
+        return True
+
+    @property
+    def is_rational(self) -> bool:
+        return self._value().is_rational
+
+    @property
+    def fraction(self) -> Fraction | None:
+        return self._value().fraction
+
+    def is_zero(self) -> bool | None:
+        if self._made is None:
+            try:
+                if not self._enclose_at(64).contains_zero():
+                    return False
+            except PrecisionTooLow:
+                pass
+        return self._value().is_zero()
+
+    def enclosure(self, prec: int) -> Interval:
+        return self._enclose_at(prec) if self._made is None else self._made.enclosure(prec)
+
+    def _from_enclosures(self, certify: Callable[[Interval], str | None], digits: int) -> str | None:
+        if self._made is not None:
+            return None
+        for prec in list(precisions(digits))[:_DEFERRED_TRIES]:
+            try:
+                text = certify(self._enclose_at(prec))
+            except PrecisionTooLow:
+                continue
+            if text is not None:
+                return text
+        return None
+
+    def decimal(self, digits: int = 15) -> str:
+        text = self._from_enclosures(lambda box: certified_decimal(box, digits), digits)
+        return text if text is not None else self._value().decimal(digits)
+
+    def decimal_places(self, places: int) -> str:
+        text = self._from_enclosures(lambda box: certified_places(box, places), places + 20)
+        return text if text is not None else self._value().decimal_places(places)
+
+    def exact_text(self) -> str | None:
+        return self._value().exact_text()
+
+    def __float__(self) -> float:
+        return float(self.decimal(17))
+
+    def __eq__(self, other) -> bool:
+        return self._value() == (other._value() if isinstance(other, DeferredReal) else other)
+
+    def __hash__(self):
+        return id(self)
+
+    def __repr__(self) -> str:
+        if self._made is not None:
+            return repr(self._made)
+        return f"Real(≈{self.decimal(15)})"

@@ -1,0 +1,367 @@
+"""Inflections of a planar curve, counted with certainty (a metric of chapter 4).
+
+An inflection is a sign change of the curvature numerator D = x'y'' − y'x'' (per
+span, D/W³ with W the denominator).  Signs are decided exactly where the path is
+rational and otherwise on certified enclosures, by Bernstein subdivision at rising
+precision; across knots the one-sided signs are combined, respecting curvature
+continuity.  The data polygon's own turning changes are the reference.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+
+import sympy
+
+from ..construction.basis import U
+from ..construction.curve import Curve
+from ..kernel.interval import Interval, PrecisionTooLow
+from ..kernel.order import compare
+from ..kernel.real import enclose_expr
+from ..kernel import polynomials
+from .numeric_form import determinant_polynomial, speed_polynomial
+
+__all__ = ["Inflections", "inflections", "polygon_turning_changes", "curvature_numerators", "curvature_expressions"]
+
+
+
+#: Working precisions, in bits, that the certified inflection count tries in turn.
+_INFLECTION_BITS = (128, 256, 512, 1024)
+
+
+_MAX_DEPTH = 48
+
+
+@dataclass(frozen=True)
+class Inflections:
+    """Sign changes of the signed curvature of a planar curve, against the
+    turning-sign changes of its data polygon.
+
+    ``curve`` is ``None`` when the count could not be proven (``reason`` says
+    why).  ``locations`` are isolating intervals ``(lo, hi)`` of the parameter u,
+    one per sign change (a sign change across a knot is the point interval there).
+    """
+
+    curve: int | None
+    polygon: int
+    method: str
+    locations: tuple[tuple[Fraction, Fraction], ...] = ()
+    reason: str | None = None
+
+    @property
+    def excess(self) -> int | None:
+        """|curve − polygon|: how far the curve's count is from the polygon's."""
+        return None if self.curve is None else abs(self.curve - self.polygon)
+
+    @property
+    def certified(self) -> bool:
+        return self.curve is not None
+
+
+def polygon_turning_changes(points) -> int:
+    """The sign changes of the turning of the data polygon: the sign of
+    (Q_i − Q_{i−1}) × (Q_{i+1} − Q_i) at each interior vertex, zeros skipped.  Exact."""
+    signs = []
+    for a, b, c in zip(points, points[1:], points[2:]):
+        cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0])
+        if cross != 0:
+            signs.append(1 if cross > 0 else -1)
+    return sum(1 for s, t in zip(signs, signs[1:]) if s != t)
+
+
+def _exact_pieces(curve: Curve):
+    """Per span: (span, numerators, denominator) with exact coefficients -- ``Fraction``s
+    when all are rational (fast exact arithmetic), else SymPy numbers."""
+    out = []
+    for f in curve.coordinates():
+        values = f.denominator + tuple(c for n in f.numerators for c in n)
+        convert = (lambda c: c.fraction) if all(c.is_rational for c in values) else (lambda c: c.exact)
+        out.append((f.span, [tuple(convert(c) for c in n) for n in f.numerators], tuple(convert(c) for c in f.denominator)))
+    return out
+
+
+def _to_sympy(c):
+    return sympy.Rational(c.numerator, c.denominator) if isinstance(c, Fraction) else c
+
+
+def curvature_numerators(curve: Curve) -> tuple[tuple[tuple, tuple], ...]:
+    """Per span, ``(span, D)``: the coefficients (ascending, exact SymPy) of
+    D(u) = det(P, P', P'') with P = (N_x, N_y, W) from eq. (20)–(21).  Since
+    x'y'' − y'x'' = D/W³ and W = Σ N_{i,p} w_i > 0, the signed curvature has the
+    sign of D.  Exact planar curves only.
+
+    With rational coefficients (unit weights) these are rationals; with centroid
+    weights they are left as unexpanded sums of products of fourth roots
+    (``sympy.expand`` makes them canonical, slowly: products of fourth roots of
+    different radicands multiply the terms)."""
+    _check_planar_exact(curve)
+    return tuple(
+        (span, tuple(_to_sympy(c) for c in determinant_polynomial(nums, den)))
+        for span, nums, den in _exact_pieces(curve)
+    )
+
+
+def curvature_expressions(curve: Curve, u: sympy.Symbol = U) -> tuple[tuple[tuple, sympy.Expr], ...]:
+    """Per span, ``(span, κ(u))``: the exact signed curvature of a planar exact curve,
+
+        κ = (x'y'' − y'x'') / (x'² + y'²)^(3/2) = D·W³ / A^(3/2),
+
+    with D = det(P, P', P''), A = (N_x'W − N_xW')² + (N_y'W − N_yW')², all
+    polynomials in u with the exact coefficients of eq. (20)–(21) (see
+    :func:`curvature_numerators` on their form)."""
+    _check_planar_exact(curve)
+    out = []
+    for span, nums, den in _exact_pieces(curve):
+        if all(isinstance(c, Fraction) for c in den):
+            poly = lambda cs: sympy.Add(*[_to_sympy(c) * u**k for k, c in enumerate(cs)])  # noqa: E731
+            a = speed_polynomial(nums, den)
+            d = determinant_polynomial(nums, den)
+            kappa = poly(d) * poly(den) ** 3 / poly(a) ** sympy.Rational(3, 2)
+        else:
+            # fourth-root coefficients: keep N_x, N_y, W whole, products of their
+            # coefficients would multiply the radicals out
+            poly = lambda cs: sympy.Add(*[c * u**k for k, c in enumerate(cs)])  # noqa: E731
+            x, y, w = (poly(cs) for cs in (*nums, den))
+            dx, dy, dw = (poly(polynomials.derivative(cs)) for cs in (*nums, den))
+            ddx, ddy, ddw = (poly(polynomials.derivative(polynomials.derivative(cs))) for cs in (*nums, den))
+            # unevaluated: SymPy's automatic simplification would query assumptions of
+            # the large coefficients at every step (seconds per span)
+            mul = lambda *f: sympy.Mul(*f, evaluate=False)  # noqa: E731
+            add = lambda *t: sympy.Add(*t, evaluate=False)  # noqa: E731
+            neg = lambda e: mul(-1, e)  # noqa: E731
+            minor = lambda a, b, c, e: add(mul(a, b), neg(mul(c, e)))  # noqa: E731
+            d = add(mul(x, minor(dy, ddw, dw, ddy)), neg(mul(y, minor(dx, ddw, dw, ddx))),
+                    mul(w, minor(dx, ddy, dy, ddx)))
+            a = add(sympy.Pow(minor(dx, w, x, dw), 2, evaluate=False), sympy.Pow(minor(dy, w, y, dw), 2, evaluate=False))
+            kappa = mul(d, sympy.Pow(w, 3, evaluate=False), sympy.Pow(a, sympy.Rational(-3, 2), evaluate=False))
+        out.append((span, kappa))
+    return tuple(out)
+
+
+def _check_planar_exact(curve: Curve) -> None:
+    if curve.dimension != 2:
+        raise ValueError(f"signed curvature is defined for planar curves, this one has dimension {curve.dimension}")
+    if not curve.is_exact:
+        raise ValueError("this curve's coefficients are certified decimals, not exact (irrational H or U)")
+
+
+class _Undecided(ArithmeticError):
+    pass
+
+
+def inflections(curve: Curve) -> Inflections | None:
+    """The number of inflections of a planar curve: sign changes of its signed
+    curvature along u ∈ [0, 1] (spans where the curve is straight skipped), against
+    :func:`polygon_turning_changes` of the data.  ``None`` for non-planar curves.
+
+    Per span the sign of κ is that of the polynomial D (:func:`curvature_numerators`).
+    With rational coefficients its real roots are counted exactly by SymPy
+    (``Poly.sqf_list`` and ``count_roots`` over QQ); otherwise a Bernstein
+    subdivision in interval arithmetic proves each sign change, at rising precision.
+    Where D vanishes at a knot (symmetric data puts inflections there), the count
+    uses the monotony of D on both sides and, when κ is continuous there (degree
+    minus knot multiplicity ≥ 2), that D takes one value at the knot.
+    """
+    if curve.dimension != 2:
+        return None
+    data = [tuple(Fraction(int(c.p), int(c.q)) for c in q) for q in curve.points]
+    polygon = polygon_turning_changes(data)
+    if _collinear(data):
+        # the rows of R(H) sum to 1, so the unique solution P lies on the data's line,
+        # and so does C(u) = Σ R_i(u) P_i: κ ≡ 0
+        return Inflections(0, polygon, "exact: collinear data, so the curve is straight (affine invariance of (4))")
+    functions = curve.coordinates()
+    smooth = _curvature_continuity(curve)
+    coefficients = [c for f in functions for c in f.denominator + tuple(x for n in f.numerators for x in n)]
+    if all(c.is_rational for c in coefficients):
+        spans = [_exact_signs(f) for f in functions]
+        return _combine(spans, smooth, polygon, "exact: SymPy real-root counting over QQ")
+    reason = None
+    for prec in _INFLECTION_BITS:
+        try:
+            spans = [_certified_signs(f, prec) for f in functions]
+            return _combine(spans, smooth, polygon, f"certified: interval Bernstein subdivision at {prec} bits")
+        except (_Undecided, PrecisionTooLow) as error:
+            reason = str(error)
+    return Inflections(None, polygon, "undecided", reason=f"{reason} (up to {_INFLECTION_BITS[-1]} bits)")
+
+
+def _collinear(points) -> bool:
+    a, b = points[0], next((q for q in points if q != points[0]), points[0])
+    return all((b[0] - a[0]) * (q[1] - a[1]) == (b[1] - a[1]) * (q[0] - a[0]) for q in points)
+
+
+def _curvature_continuity(curve: Curve) -> list[bool]:
+    """For each knot between two nonempty spans: is κ continuous there (C², that is
+    degree − multiplicity ≥ 2)?"""
+    out = []
+    for _, b in curve.spans[:-1]:
+        multiplicity = sum(1 for u in curve.knots if compare(u, b) == 0)
+        out.append(curve.degree - multiplicity >= 2)
+    return out
+
+
+@dataclass(frozen=True)
+class _End:
+    """The sign of D at one end of a span: ``sign`` at the knot itself, or, where D
+    cannot be told from zero at the knot, ``sign`` at ``point`` with D monotone
+    (``slope``) between the knot and ``point``."""
+
+    sign: int
+    slope: int | None = None
+    point: Fraction | None = None
+
+
+@dataclass(frozen=True)
+class _SpanSigns:
+    start: _End
+    end: _End
+    changes: int
+    where: list
+    knots: tuple[Fraction, Fraction]
+
+
+def _combine(spans, smooth, polygon: int, method: str) -> Inflections:
+    """Chain the per-span results along u; a change of sign across a knot is an
+    inflection at the knot."""
+    count, locations, last = 0, [], None
+    for k, result in enumerate(spans):
+        if result is None:  # straight span
+            continue
+        if last is not None:
+            changes = _across(last.end, result.start, smooth[k - 1])
+            if changes:
+                lo = last.end.point if last.end.point is not None else result.knots[0]
+                hi = result.start.point if result.start.point is not None else result.knots[0]
+                locations.append((lo, hi))
+            count += changes
+        count += result.changes
+        locations += result.where
+        last = result
+    return Inflections(count, polygon, method, tuple(locations))
+
+
+def _across(left: _End, right: _End, continuous: bool) -> int:
+    """Sign changes of D across a knot, from the left span's end and the right span's start.
+
+    A monotone end runs from D(knot) to its certain sign.  If κ is continuous, D
+    has one value at the knot; a certain end fixes its sign.  Otherwise only an
+    odd/even argument is left, which settles just the cases below."""
+    if left.slope is None and right.slope is None:
+        return int(left.sign != right.sign)
+    one_sided = left.slope is None or right.slope is None
+    if one_sided and continuous:
+        return int(left.sign != right.sign)  # monotone from the certain sign at the knot
+    if one_sided and left.sign != right.sign:
+        return 1  # whatever D(knot) on the monotone side, exactly one change
+    if continuous and left.sign != right.sign:
+        return 1  # two monotone pieces through one value: one change
+    if continuous and left.slope == right.slope:
+        return 0  # monotone through the knot, equal signs at both ends
+    raise _Undecided(
+        "the signed curvature vanishes at a knot or too close to it, and the sides do not settle the count"
+    )
+
+
+def _exact_signs(f):
+    a, b = (Fraction(int(x.p), int(x.q)) for x in f.span)
+    nums = [tuple(c.fraction for c in num) for num in f.numerators]
+    d = determinant_polynomial(nums, tuple(c.fraction for c in f.denominator))
+    poly = sympy.Poly([sympy.Rational(c.numerator, c.denominator) for c in reversed(d)], U, domain="QQ")
+    if poly.is_zero:
+        return None
+    qa, qb = sympy.Rational(a.numerator, a.denominator), sympy.Rational(b.numerator, b.denominator)
+    changes, where = 0, []
+    for factor, multiplicity in poly.sqf_list()[1]:
+        if multiplicity % 2 == 0:
+            continue  # an even root touches zero without a change of sign
+        inside = factor.count_roots(qa, qb) - int(factor.eval(qa) == 0) - int(factor.eval(qb) == 0)
+        changes += inside
+        where += [
+            (Fraction(int(lo.p), int(lo.q)), Fraction(int(hi.p), int(hi.q)))
+            for lo, hi in factor.intervals(inf=qa, sup=qb, sqf=True)
+            if not (lo == hi and lo in (qa, qb))
+        ]
+    return _SpanSigns(_End(_side_sign(poly, qa, +1)), _End(_side_sign(poly, qb, -1)), changes, sorted(where), (a, b))
+
+
+def _side_sign(poly: sympy.Poly, x, direction: int) -> int:
+    """The sign of poly just right (+1) or left (−1) of x: the first nonzero
+    derivative there, with (−1)^k on the left."""
+    k, p = 0, poly
+    while p.eval(x) == 0:
+        p, k = p.diff(), k + 1
+    sign = 1 if p.eval(x) > 0 else -1
+    return sign * (direction**k)
+
+
+def _certified_signs(f, prec: int):
+    nums = [tuple(c.enclosure(prec) for c in num) for num in f.numerators]
+    d = determinant_polynomial(nums, tuple(c.enclosure(prec) for c in f.denominator))
+    if all(c.is_point_zero() for c in d):
+        return None
+    if all(c.contains_zero() for c in d):
+        raise _Undecided("the signed curvature cannot be separated from zero on a span (straight there?)")
+    a_iv, b_iv = (enclose_expr(sympy.sympify(x), prec) for x in f.span)
+    start, c = _end_sign(d, a_iv, b_iv, +1)
+    end, e = _end_sign(d, b_iv, a_iv, -1)
+    first, last, changes, where = _subdivide(d, c, e, prec, 0)
+    return _SpanSigns(start, end, changes, where, (a_iv.lo, b_iv.hi))
+
+
+def _end_sign(d, at: Interval, other: Interval, direction: int) -> tuple[_End, Fraction]:
+    """The sign of D at a span end and the rational point where the interior
+    subdivision starts.  If D(knot) cannot be told from zero, look for a short
+    stretch next to the knot on which D is monotone, with a certain sign at its
+    inner end."""
+    inner = at.hi if direction > 0 else at.lo
+    sign = polynomials.evaluate(d, at).sign()
+    if sign:
+        return _End(sign), inner
+    outer = at.lo if direction > 0 else at.hi
+    width = (other.lo - at.hi) if direction > 0 else (at.lo - other.hi)
+    for k in range(3, 40):
+        point = inner + direction * width / 2**k
+        lo, hi = (outer, point) if direction > 0 else (point, outer)
+        slope = {x.sign() for x in _bernstein(polynomials.derivative(d), lo, hi)}
+        value = polynomials.evaluate(d, Interval.enclose(point, at.prec)).sign()
+        if slope in ({1}, {-1}) and value:
+            return _End(value, slope.pop(), point), point
+    raise _Undecided("the signed curvature vanishes at a knot and is not monotone next to it")
+
+
+def _bernstein(d, c: Fraction, e: Fraction):
+    """Bernstein coefficients of the polynomial d on [c, e] (interval arithmetic)."""
+    a = list(d)
+    n = len(a) - 1
+    for i in range(n):  # Taylor shift: a(u) -> a(c + s)
+        for j in range(n - 1, i - 1, -1):
+            a[j] = a[j] + a[j + 1] * c
+    h = e - c
+    q = [a[k] * h**k for k in range(n + 1)]
+    return [sum((q[k] * Fraction(math.comb(j, k), math.comb(n, k)) for k in range(1, j + 1)), q[0]) for j in range(n + 1)]
+
+
+def _subdivide(d, c: Fraction, e: Fraction, prec: int, depth: int):
+    """(sign at c, sign at e, sign changes in [c, e], isolating intervals), proven:
+    a constant sign of all Bernstein coefficients excludes roots; a constant sign of
+    the derivative's makes d monotone, so one change exactly when the ends differ."""
+    b = _bernstein(d, c, e)
+    signs = {x.sign() for x in b}
+    if signs in ({1}, {-1}):
+        s = signs.pop()
+        return s, s, 0, []
+    ends = b[0].sign(), b[-1].sign()
+    if None not in ends and 0 not in ends:
+        slope = {x.sign() for x in _bernstein(polynomials.derivative(d), c, e)}
+        if slope in ({1}, {-1}):
+            change = int(ends[0] != ends[1])
+            return ends[0], ends[1], change, [(c, e)] if change else []
+    if depth >= _MAX_DEPTH:
+        raise _Undecided("a multiple root or a root too close to a subdivision point of the signed curvature")
+    m = c + (e - c) * Fraction(63, 122)  # off-centre, so split points rarely hit a root
+    left = _subdivide(d, c, m, prec, depth + 1)
+    right = _subdivide(d, m, e, prec, depth + 1)
+    return left[0], right[1], left[2] + right[2], left[3] + right[3]
