@@ -165,10 +165,11 @@ def test_former_paths_are_the_modules_themselves(former, now):
 
 def test_documented_former_imports():
     from symnurbs.basis import U  # noqa: F401
-    from symnurbs.cli import main
     from symnurbs.interpolation import forecast_loss  # noqa: F401
-    from symnurbs.io import read_points  # noqa: F401
     from symnurbs.numbers import Real
+
+    from symnurbs.cli import main
+    from symnurbs.io import read_points  # noqa: F401
     from symnurbs.quality import measure  # noqa: F401
 
     assert Real is symnurbs.Real and callable(main)

@@ -15,14 +15,23 @@ from fractions import Fraction
 
 import sympy
 
-from .verdicts import _affine, _combination, _difference, _is_rational, _quotient, _sign, _sympy_constant
-from .quantities import Piece, _number_text, _plain, _power
 from ..construction.basis import U
 from ..errors import FormulaSyntaxError
-from .formula import Formula, Neg, Node, Number, Power, Product, Sum, Var
 from ..kernel.real import Real, to_sympy
+from .formula import Formula, Neg, Node, Number, Power, Product, Sum, Var
+from .quantities import Piece, number_text, plain_text, power_text
+from .verdicts import (
+    affine_form,
+    combination,
+    difference,
+    is_rational,
+    exact_quotient,
+    exact_sign,
+    sympy_constant,
+)
 
-def _single_number(formula: Formula) -> tuple[Fraction, int] | None:
+
+def single_number(formula: Formula) -> tuple[Fraction, int] | None:
     """(signed value, decimals) if the formula is one printed number."""
     node, sign = formula.tree, 1
     while isinstance(node, Neg):
@@ -32,7 +41,7 @@ def _single_number(formula: Formula) -> tuple[Fraction, int] | None:
     return None
 
 
-def _printed_numbers(formula: Formula, decimals: int | None) -> list[Number]:
+def printed_numbers(formula: Formula, decimals: int | None) -> list[Number]:
     """The numbers of the claim that are rounded values: those with a decimal
     separator, and -- when the context has ``decimals`` -- integers standing alone
     as a coefficient of the numerator or the denominator."""
@@ -61,7 +70,7 @@ def _outer_numbers(node: Node, top: bool) -> list[Number]:
 # -- exact coefficients of a claim part ------------------------------------------------
 
 
-def _poly(expr: sympy.Expr) -> list[sympy.Expr] | None:
+def claimed_poly(expr: sympy.Expr) -> list[sympy.Expr] | None:
     """Ascending coefficients of a polynomial in u, or None (the SymPy path, for
     claims with roots)."""
     try:
@@ -189,7 +198,7 @@ def _power_of(p: list[dict], e: int) -> list[dict]:
     return out
 
 
-def _constants(node: Node) -> list | None:
+def claim_constants(node: Node) -> list | None:
     """Exact rational coefficients of a claim part without printed numbers, or
     None when it needs SymPy (roots) or is not a polynomial."""
     try:
@@ -198,14 +207,14 @@ def _constants(node: Node) -> list | None:
         return None
 
 
-def _cross(cn, cd, piece: Piece) -> list[Real]:
+def cross(cn, cd, piece: Piece) -> list[Real]:
     """Coefficients of claim_num·exact_den − claim_den·exact_num."""
     size = max(len(cn) + len(piece.denominator), len(cd) + len(piece.numerator)) - 1
     out = []
     for k in range(size):
         terms = [(cn[i], piece.denominator[k - i]) for i in range(len(cn)) if 0 <= k - i < len(piece.denominator)]
         terms += [(-cd[i], piece.numerator[k - i]) for i in range(len(cd)) if 0 <= k - i < len(piece.numerator)]
-        out.append(_combination(terms))
+        out.append(combination(terms))
     return out
 
 
@@ -213,7 +222,7 @@ def _cross(cn, cd, piece: Piece) -> list[Real]:
 
 
 @dataclass
-class _Slot:
+class Slot:
     """A printed number of the claim and the exact value it stands for: the
     signed printed number ``sign``·number is compared with ``target``."""
 
@@ -223,11 +232,11 @@ class _Slot:
     sign: int = 1
 
 
-def _over_constant(piece: Piece, formula: Formula):
+def over_constant(piece: Piece, formula: Formula):
     """The numerator divided by a constant denominator (1 for unit weights, as Σ N_i = 1)."""
-    if all(_sign(c) == 0 for c in piece.numerator):
+    if all(exact_sign(c) == 0 for c in piece.numerator):
         return piece.numerator, piece.scale
-    if any(_sign(c) != 0 for c in piece.denominator[1:]):
+    if any(exact_sign(c) != 0 for c in piece.denominator[1:]):
         raise FormulaSyntaxError(
             "to compare coefficient by coefficient, write the claim as (numerator)/(denominator) "
             f"with the denominator Σ N_i w_i, as the thesis does; got {formula.text!r}"
@@ -235,11 +244,11 @@ def _over_constant(piece: Piece, formula: Formula):
     c = piece.denominator[0]
     if c.fraction == 1:
         return piece.numerator, piece.scale
-    scale = None if piece.scale is None else _quotient(piece.scale, c)
-    return tuple(_quotient(x, c) for x in piece.numerator), scale
+    scale = None if piece.scale is None else exact_quotient(piece.scale, c)
+    return tuple(exact_quotient(x, c) for x in piece.numerator), scale
 
 
-def _match_part(formula, node, exact, printed, part, where, scale=None, shape=None):
+def match_part(formula, node, exact, printed, part, where, scale=None, shape=None):
     """Pair each printed number of one part (numerator or denominator) with the
     exact value it stands for; exact coefficients of the claim are compared
     exactly (``notes`` lists those that differ)."""
@@ -262,14 +271,14 @@ def _match_part(formula, node, exact, printed, part, where, scale=None, shape=No
             (key, a), = slopes.items()
             if len(uses[key]) > 1:
                 continue  # a factor of a whole polynomial: below
-            label = f"{part} {_power(k)}{at}"
+            label = f"{part} {power_text(k)}{at}"
             if a in (1, -1) and _is_zero(b):
-                slots.append(_Slot(numbers[key], label, value(k), int(a)))
+                slots.append(Slot(numbers[key], label, value(k), int(a)))
             else:
-                slots.append(_Slot(numbers[key], label, _affine(value(k), a, b)))
-        elif _sign(_difference(value(k), b)) != 0:
-            notes.append(f"{part} {_power(k)}{at}: claimed {_plain(_sympy_constant(b))}, "
-                         f"exact {_number_text(value(k))}")
+                slots.append(Slot(numbers[key], label, affine_form(value(k), a, b)))
+        elif exact_sign(difference(value(k), b)) != 0:
+            notes.append(f"{part} {power_text(k)}{at}: claimed {plain_text(sympy_constant(b))}, "
+                         f"exact {number_text(value(k))}")
     for key, ks in uses.items():
         if len(ks) > 1:
             slots.append(_scaled_slot(numbers[key], key, forms, exact, scale, shape, part, at, notes, formula.text))
@@ -294,7 +303,7 @@ def _affine_forms(formula: Formula, node: Node, mine: list[Number], part: str):
         pass
     symbols = {id(n): sympy.Dummy(f"d{j}") for j, n in enumerate(mine)}
     expr = formula.build(lambda n: symbols.get(id(n)) or to_sympy(n.value), node)
-    coefficients = _poly(expr)
+    coefficients = claimed_poly(expr)
     if coefficients is None:
         raise FormulaSyntaxError(f"the {part} of the claim {formula.text!r} is not a polynomial in u")
     dummies = {symbols[id(n)]: n for n in mine}
@@ -302,7 +311,7 @@ def _affine_forms(formula: Formula, node: Node, mine: list[Number], part: str):
 
 
 def _is_zero(c) -> bool:
-    return c == 0 if _is_rational(c) else sympy.expand(c) == 0
+    return c == 0 if is_rational(c) else sympy.expand(c) == 0
 
 
 def _numbers_in(node: Node) -> list[Number]:
@@ -335,7 +344,7 @@ def _affine_form(c: sympy.Expr, dummies: dict, text: str) -> tuple[dict, sympy.E
     return slopes, sympy.expand(c.subs({d: 0 for d in dummies}))
 
 
-def _scaled_slot(number, key, forms, exact, scale, shape, part, at, notes, text) -> _Slot:
+def _scaled_slot(number, key, forms, exact, scale, shape, part, at, notes, text) -> Slot:
     """A printed number times a whole polynomial, as in 2,12(378u^3 - 162u^2 + 18u):
     the part is (d + β)·A(u) and the exact one scale·shape(u); with
     shape = ρ·A the number stands for scale·ρ − β."""
@@ -354,15 +363,15 @@ def _scaled_slot(number, key, forms, exact, scale, shape, part, at, notes, text)
                 "the polynomial expanded, one printed number per coefficient"
             )
         shape, scale = tuple(c.fraction for c in exact), Real.rational(1)
-    convert = (lambda c: c) if _is_rational(a_poly[lead]) else to_sympy  # noqa: E731
+    convert = (lambda c: c) if is_rational(a_poly[lead]) else to_sympy  # noqa: E731
     size = max(len(shape), len(a_poly))
     s_poly = [convert(shape[k]) if k < len(shape) else 0 for k in range(size)]
     a_poly += [0] * (size - len(a_poly))
     rho = s_poly[lead] / a_poly[lead]
     if _is_zero(rho) or any(not _is_zero(s - rho * a) for s, a in zip(s_poly, a_poly)):
-        shown = _plain(sympy.Add(*[to_sympy(Fraction(c)) * U**k for k, c in enumerate(shape)]))
+        shown = plain_text(sympy.Add(*[to_sympy(Fraction(c)) * U**k for k, c in enumerate(shape)]))
         notes.append(f"{part}{at}: the polynomial multiplied by {number.text} is not proportional to the "
                      f"exact one, {shown} times a constant")
-        return _Slot(number, where, None)
-    target = scale if rho == 1 and _is_zero(beta) else _affine(scale, 1 / rho, beta / rho)
-    return _Slot(number, where, target)
+        return Slot(number, where, None)
+    target = scale if rho == 1 and _is_zero(beta) else affine_form(scale, 1 / rho, beta / rho)
+    return Slot(number, where, target)

@@ -17,16 +17,16 @@ from typing import Callable, Sequence
 import sympy
 
 from ..construction import thesis
-from .verdicts import _as_real, _decimal_text, _exact_text, _sign, round_decimals
 from ..construction.basis import U, basis_functions
-from ..kernel.order import compare
 from ..construction.build import interpolate
 from ..construction.curve import Curve
-from ..errors import QuantityError
-from ..kernel.real import Real, to_fraction, to_sympy
 from ..construction.parameters import PARAMETRIZATIONS
 from ..construction.points import as_points
 from ..construction.weights import centroid
+from ..errors import QuantityError
+from ..kernel.order import compare
+from ..kernel.real import Real, fraction_of, to_fraction, to_sympy
+from .verdicts import as_real, decimal_text, exact_text_of, exact_sign, round_decimals
 
 __all__ = ["Construction", "Piece", "Quantity", "quantity", "quantity_ids"]
 
@@ -145,11 +145,11 @@ class Quantity:
         for a function its exact form on each span."""
         if self.value is not None:
             return str(self.value.fraction) if self.value.fraction is not None else round_decimals(self.value, 15)
-        return _correct_form(self.pieces)
+        return correct_form(self.pieces)
 
     def exact_text(self) -> str | None:
         """The exact SymPy value of a number, where it is short enough to read."""
-        return None if self.value is None else _exact_text(self.value, self.show_exact)
+        return None if self.value is None else exact_text_of(self.value, self.show_exact)
 
 
 _NAME = re.compile(r"^(?P<name>data\.Q|Q|H|U|T|w|N|R|matrix|P|[xyz]\(u\))(?:\[(?P<param>[A-Za-z_]+)\])?(?P<rest>.*)$")
@@ -227,18 +227,18 @@ def _axis(c: str, curve: Curve, qid: str) -> int:
 def _q_point(qid, construction, curve, g, label, name):
     i = _index(g["i"], len(curve.points), "point index", qid)
     d = _axis(g["c"], curve, qid)
-    return Quantity(qid, "number", f"{g['c']}-coordinate of the data point Q_{i}", _as_real(curve.points[i][d]))
+    return Quantity(qid, "number", f"{g['c']}-coordinate of the data point Q_{i}", as_real(curve.points[i][d]))
 
 
 def _q_parameter(qid, construction, curve, g, label, name):
     i = _index(g["i"], len(curve.parameters), "parameter index", qid)
     return Quantity(qid, "number", f"parameter h_{i} ({curve.parametrization} parametrization)",
-                    _as_real(curve.parameters[i]))
+                    as_real(curve.parameters[i]))
 
 
 def _q_knot(qid, construction, curve, g, label, name):
     i = _index(g["i"], len(curve.knots), "knot index", qid)
-    return Quantity(qid, "number", f"knot u_{i} ({curve.knot_vector} knot vector{label})", _as_real(curve.knots[i]))
+    return Quantity(qid, "number", f"knot u_{i} ({curve.knot_vector} knot vector{label})", as_real(curve.knots[i]))
 
 
 def _centroid(construction: Construction, curve: Curve) -> tuple[Fraction, ...]:
@@ -253,7 +253,7 @@ def _q_centroid(qid, construction, curve, g, label, name):
                     Real.rational(_centroid(construction, curve)[d]))
 
 
-def _weight_expr(point, t) -> sympy.Expr:
+def weight_expr(point, t) -> sympy.Expr:
     """sqrt(|Q_i T|) = (|Q_i T|^2)^(1/4), Def. 13."""
     squared = sum(((to_sympy(Fraction(c)) - to_sympy(Fraction(s))) ** 2 for c, s in zip(point, t)), sympy.S.Zero)
     return sympy.Pow(squared, sympy.Rational(1, 4))
@@ -262,7 +262,7 @@ def _weight_expr(point, t) -> sympy.Expr:
 def _q_weight(qid, construction, curve, g, label, name):
     i = _index(g["i"], len(curve.points), "weight index", qid)
     if construction.centroid is not None or curve.weighting == "centroid":
-        value = Real.from_expr(_weight_expr(as_points(curve.points)[i], _centroid(construction, curve)))
+        value = Real.from_expr(weight_expr(as_points(curve.points)[i], _centroid(construction, curve)))
     else:
         value = Real.from_expr(curve.weights[i])
     if g.get("formula"):
@@ -310,7 +310,7 @@ def _spans(curve: Curve, g: dict, qid: str) -> list[int]:
 
 def _equal(knot: sympy.Expr, value: Fraction) -> bool:
     if knot.is_Rational:
-        return Fraction(int(knot.p), int(knot.q)) == value
+        return fraction_of(knot) == value
     return compare(knot, to_sympy(value)) == 0
 
 
@@ -322,7 +322,7 @@ def _basis_pieces(knots: tuple, degree: int) -> tuple[tuple[Piece, ...], ...]:
     out = []
     for f in functions:
         last = len(f.pieces) - 1
-        out.append(tuple(Piece(span, s == last, tuple(_as_real(c) for c in coefficients), one)
+        out.append(tuple(Piece(span, s == last, tuple(as_real(c) for c in coefficients), one)
                          for s, (span, coefficients) in enumerate(f.pieces)))
     return tuple(out)
 
@@ -357,14 +357,14 @@ def _q_rational(qid, construction, curve, g, label, name):
     size = len(curve.points)
     i = _index(str(i), size, "index of R_{i,p}", qid)
     functions = _basis(curve.knots, p)
-    weight = _as_real(curve.weights[i])
+    weight = as_real(curve.weights[i])
     coordinates = curve.coordinates()
     last = len(curve.spans) - 1
     pieces = []
     for s in _spans(curve, g, qid):
         (a, b), shape = functions[i].pieces[s]
-        numerator = tuple(_as_real(curve.weights[i] * c) for c in shape)
-        rational_shape = tuple(Fraction(int(c.p), int(c.q)) for c in shape) if all(c.is_Rational for c in shape) else None
+        numerator = tuple(as_real(curve.weights[i] * c) for c in shape)
+        rational_shape = tuple(fraction_of(c) for c in shape) if all(c.is_Rational for c in shape) else None
         pieces.append(Piece((a, b), s == last, numerator, coordinates[s].denominator, weight, rational_shape))
     description = f"rational basis function R_{{{i},{p}}} (numerator w_{i}·N_{{{i},{p}}}, denominator Σ_j w_j N_{{j,{p}}})"
     quantity_ = Quantity(qid, "function", description, pieces=tuple(pieces))
@@ -396,7 +396,7 @@ def _coefficient_of(q: Quantity, g: dict, qid: str) -> Quantity:
     value = coefficients[e] if e < len(coefficients) else Real.rational(0)
     part = "numerator" if g["part"] == "num" else "denominator"
     return Quantity(qid, "number", f"coefficient of u^{e} in the {part} of the {q.description} "
-                    f"on {_show_span(piece)}", value, show_exact=False)
+                    f"on {show_span(piece)}", value, show_exact=False)
 
 
 _LOOKUP = {
@@ -424,7 +424,7 @@ def quantity_ids(construction: Construction | None = None, parametrization: str 
     return ids
 
 
-def _name_of(qid: str) -> tuple[str, str | None]:
+def name_of(qid: str) -> tuple[str, str | None]:
     match = _NAME.match(qid.replace(" ", ""))
     name = match["name"]
     return ("Q" if name == "data.Q" else "x(u)" if name.endswith("(u)") else name), match["param"]
@@ -433,24 +433,24 @@ def _name_of(qid: str) -> tuple[str, str | None]:
 # -- text of exact pieces --------------------------------------------------------------
 
 
-def _show_span(piece: Piece) -> str:
+def show_span(piece: Piece) -> str:
     a, b = piece.span
     return f"⟨{a}, {b}{'⟩' if piece.closed else ')'}"
 
 
-def _power(k: int) -> str:
+def power_text(k: int) -> str:
     return "1" if k == 0 else "u" if k == 1 else f"u^{k}"
 
 
-def _number_text(x: Real) -> str:
+def number_text(x: Real) -> str:
     if x.fraction is not None:
         return str(x.exact)
-    return _decimal_text(x, 6)
+    return decimal_text(x, 6)
 
 
-def _piece_text(piece: Piece) -> str:
+def piece_text(piece: Piece) -> str:
     num = _polynomial_text(piece.numerator)
-    one = piece.denominator[0].fraction == 1 and all(_sign(c) == 0 for c in piece.denominator[1:])
+    one = piece.denominator[0].fraction == 1 and all(exact_sign(c) == 0 for c in piece.denominator[1:])
     if num == "0" or one and piece.denominator[0].fraction == 1:
         return num
     return f"({num}) / ({_polynomial_text(piece.denominator)})"
@@ -462,7 +462,7 @@ def _polynomial_text(coefficients: Sequence[Real], digits: int = 2) -> str:
     terms = []
     for k in range(len(coefficients) - 1, -1, -1):
         c = coefficients[k]
-        if _sign(c) == 0:
+        if exact_sign(c) == 0:
             continue
         text = str(c.fraction) if c.fraction is not None else round_decimals(c, digits)
         negative = text.startswith("-")
@@ -471,25 +471,25 @@ def _polynomial_text(coefficients: Sequence[Real], digits: int = 2) -> str:
             body = ""
         elif k and "/" in body:
             body = f"({body})"
-        terms.append(("-" if negative else "+", body + ("" if k == 0 else _power(k)) or "1"))
+        terms.append(("-" if negative else "+", body + ("" if k == 0 else power_text(k)) or "1"))
     if not terms:
         return "0"
     out = ("-" if terms[0][0] == "-" else "") + terms[0][1]
     return out + "".join(f" {sign} {body}" for sign, body in terms[1:])
 
 
-def _correct_form(pieces: Sequence[Piece]) -> str:
+def correct_form(pieces: Sequence[Piece]) -> str:
     texts = [_piece_form(p) for p in pieces]
     if len(set(texts)) == 1:
         return texts[0]
-    return "; ".join(f"{t} on {_show_span(p)}" for t, p in zip(texts, pieces))
+    return "; ".join(f"{t} on {show_span(p)}" for t, p in zip(texts, pieces))
 
 
 def _piece_form(piece: Piece) -> str:
     rational = all(c.fraction is not None for c in piece.numerator) and len(piece.denominator) == 1
     if rational:
         return _rational_form(tuple(c.fraction for c in piece.numerator))
-    return _piece_text(piece)
+    return piece_text(piece)
 
 
 @lru_cache(maxsize=1024)
@@ -501,11 +501,11 @@ def _rational_form(coefficients: tuple[Fraction, ...]) -> str:
         factored = sympy.factor(sympy.Add(*[to_sympy(c) * U**k for k, c in enumerate(coefficients)]))
         factors = [f for f in sympy.Mul.make_args(factored) if f.has(U)]
         if any(f.is_Pow for f in factors) or len(factors) > 1:
-            return f"{text} = {_plain(factored)}"
+            return f"{text} = {plain_text(factored)}"
     return text
 
 
-def _plain(expr: sympy.Expr) -> str:
+def plain_text(expr: sympy.Expr) -> str:
     """A SymPy expression in the claims' plain-math notation (2*(3*u - 1)**2 -> 2(3u - 1)^2)."""
     text = sympy.sstr(expr).replace("**", "^")
     return re.sub(r"(?<=[\d)])\*(?=[(u])|(?<=u)\*(?=\()", "", text)

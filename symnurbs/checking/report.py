@@ -29,19 +29,28 @@ from typing import Callable
 
 import sympy
 
-from ..version import __version__
-
 from ..construction import thesis
 from ..construction.basis import basis_functions
-from ..kernel.order import compare
-from ..errors import SymnurbsError
 from ..construction.knots import centroids, knot_vector
-from ..kernel.real import to_sympy
 from ..construction.parameters import parameter_vector
 from ..construction.points import squared_distance
-from .verify import (EXACT, ROUNDED, SLIP, UNDEFINED, VERDICTS, WRONG, Check, Construction, check,
-                     load_transcription)
 from ..construction.weights import centroid
+from ..errors import SymnurbsError
+from ..kernel.order import compare
+from ..kernel.real import to_sympy
+from ..version import __version__
+from .verify import (
+    EXACT,
+    ROUNDED,
+    SLIP,
+    UNDEFINED,
+    VERDICTS,
+    WRONG,
+    Check,
+    Construction,
+    check,
+    load_transcription,
+)
 
 __all__ = ["Item", "Report", "thesis_report", "COMMAND", "run"]
 

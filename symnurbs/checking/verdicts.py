@@ -13,9 +13,16 @@ from typing import Iterable, Sequence
 
 import sympy
 
-from ..kernel.interval import Interval, PrecisionTooLow
 from ..errors import CertificationError
-from ..kernel.real import Real, enclose_expr, round_places, to_sympy
+from ..kernel.interval import Interval, PrecisionTooLow
+from ..kernel.real import (
+    Real,
+    as_real,
+    enclose_expr,
+    fraction_of,
+    round_places,
+    to_sympy,
+)
 
 EXACT, ROUNDED, SLIP, WRONG, UNDEFINED = "exact", "correctly rounded", "last-digit slip", "wrong", "undefined"
 
@@ -27,19 +34,11 @@ VERDICTS = (EXACT, ROUNDED, SLIP, WRONG, UNDEFINED)
 _RANK = {v: i for i, v in enumerate(VERDICTS)}
 
 
-def _worst(verdicts: Iterable[str]) -> str:
+def worst_verdict(verdicts: Iterable[str]) -> str:
     return max(verdicts, key=_RANK.__getitem__, default=EXACT)
 
 
 # -- exact values ----------------------------------------------------------------------
-
-
-def _as_real(value) -> Real:
-    if isinstance(value, Real):
-        return value
-    if isinstance(value, (int, Fraction)):
-        return Real.rational(value)
-    return Real.from_expr(sympy.sympify(value))
 
 
 #: Working precisions, in bits, for every enclosure: one fixed sequence, so that a
@@ -55,7 +54,7 @@ def _enclosures(x: Real):
             continue
 
 
-def _sign(x: Real) -> int:
+def exact_sign(x: Real) -> int:
     """-1, 0 or +1, decided rigorously (intervals, then the exact value)."""
     if x.fraction is not None:
         return (x.fraction > 0) - (x.fraction < 0)
@@ -73,29 +72,29 @@ def _sign(x: Real) -> int:
     raise CertificationError(f"cannot decide the sign of {x!r}")
 
 
-def _is_rational(c) -> bool:
+def is_rational(c) -> bool:
     return isinstance(c, (int, Fraction)) or getattr(c, "is_Rational", False)
 
 
 def _as_fraction(c) -> Fraction:
-    return Fraction(c) if isinstance(c, (int, Fraction)) else Fraction(int(c.p), int(c.q))
+    return Fraction(c) if isinstance(c, (int, Fraction)) else fraction_of(c)
 
 
 def _enclose_constant(c, prec: int) -> Interval:
-    if _is_rational(c):
+    if is_rational(c):
         return Interval.enclose(_as_fraction(c), prec)
     return enclose_expr(c, prec)
 
 
-def _sympy_constant(c) -> sympy.Expr:
+def sympy_constant(c) -> sympy.Expr:
     return to_sympy(c) if isinstance(c, (int, Fraction)) else c
 
 
-def _affine(e: Real, a, b) -> Real:
+def affine_form(e: Real, a, b) -> Real:
     """(e - b) / a for exact constants a != 0 and b (Fractions or SymPy numbers)."""
-    if e.fraction is not None and _is_rational(a) and _is_rational(b):
+    if e.fraction is not None and is_rational(a) and is_rational(b):
         return Real.rational((e.fraction - _as_fraction(b)) / _as_fraction(a))
-    exact = (lambda: (e.exact - _sympy_constant(b)) / _sympy_constant(a)) if e.is_exact else None
+    exact = (lambda: (e.exact - sympy_constant(b)) / sympy_constant(a)) if e.is_exact else None
 
     def enclose(prec):
         return (e.enclosure(prec) - _enclose_constant(b, prec)) / _enclose_constant(a, prec)
@@ -103,13 +102,13 @@ def _affine(e: Real, a, b) -> Real:
     return Real(exact_fn=exact, enclose=enclose)
 
 
-def _combination(terms: Sequence[tuple]) -> Real:
+def combination(terms: Sequence[tuple]) -> Real:
     """Σ c·x for exact constants c (Fractions or SymPy numbers) and Reals x."""
-    if all(_is_rational(c) and x.fraction is not None for c, x in terms):
+    if all(is_rational(c) and x.fraction is not None for c, x in terms):
         return Real.rational(sum((_as_fraction(c) * x.fraction for c, x in terms), Fraction(0)))
     exact = None
     if all(x.is_exact for _, x in terms):
-        exact = lambda: sympy.Add(*[_sympy_constant(c) * x.exact for c, x in terms])  # noqa: E731
+        exact = lambda: sympy.Add(*[sympy_constant(c) * x.exact for c, x in terms])  # noqa: E731
 
     def enclose(prec):
         total = Interval.enclose(0, prec)
@@ -121,11 +120,11 @@ def _combination(terms: Sequence[tuple]) -> Real:
     return Real(exact_fn=exact, enclose=enclose)
 
 
-def _difference(a: Real, b) -> Real:
-    return _combination([(1, a), (-1, _as_real(b))])
+def difference(a: Real, b) -> Real:
+    return combination([(1, a), (-1, as_real(b))])
 
 
-def _quotient(x: Real, c: Real) -> Real:
+def exact_quotient(x: Real, c: Real) -> Real:
     """x / c for a nonzero c."""
     if x.fraction is not None and c.fraction is not None:
         return Real.rational(x.fraction / c.fraction)
@@ -136,7 +135,7 @@ def _quotient(x: Real, c: Real) -> Real:
 # -- rounding and verdicts -------------------------------------------------------------
 
 
-def _round_fraction(x: Fraction, k: int) -> Fraction:
+def round_fraction(x: Fraction, k: int) -> Fraction:
     return Fraction(round(x * 10**k), 10**k)  # half to even, exactly
 
 
@@ -147,10 +146,10 @@ def round_decimals(value, decimals: int) -> str:
     >>> round_decimals(sympy.sqrt(2), 3), round_decimals(Fraction(1, 8), 2)
     ('1.414', '0.12')
     """
-    return _as_real(value).decimal_places(decimals)
+    return as_real(value).decimal_places(decimals)
 
 
-def _truncate(x: Real, k: int) -> Fraction | None:
+def truncate(x: Real, k: int) -> Fraction | None:
     """x cut (towards zero) to k decimals, or None if that cannot be decided."""
     scale = 10**k
     cut = lambda q: Fraction(int(q * scale), scale)  # noqa: E731  int() truncates towards zero
@@ -162,7 +161,7 @@ def _truncate(x: Real, k: int) -> Fraction | None:
     return None
 
 
-def _classify(x: Real, printed: Fraction, k: int) -> str:
+def classify(x: Real, printed: Fraction, k: int) -> str:
     """The verdict of ``printed`` (k decimals) for the exact value x."""
     step = Fraction(1, 10**k)
     half = step / 2
@@ -182,7 +181,7 @@ def _classify(x: Real, printed: Fraction, k: int) -> str:
     raise CertificationError(f"cannot decide how {printed} compares with {x!r}: it is too close to a boundary")
 
 
-def _exact_text(x: Real, show: bool = True) -> str | None:
+def exact_text_of(x: Real, show: bool = True) -> str | None:
     """The exact value as SymPy prints it (rationals always; irrational values
     only where ``show``: a control point's exact form runs to a page)."""
     if x.fraction is not None:
@@ -192,13 +191,13 @@ def _exact_text(x: Real, show: bool = True) -> str | None:
     return sympy.sstr(x.exact)
 
 
-def _decimal_text(x: Real, k: int) -> str:
+def decimal_text(x: Real, k: int) -> str:
     if x.fraction is not None and (x.fraction * 10**k).denominator == 1:
         text = round_places(x.fraction, k)
         return text.rstrip("0").rstrip(".") if "." in text else text
     return round_decimals(x, k)
 
 
-def _styled(text: str, like: str) -> str:
+def styled(text: str, like: str) -> str:
     """Write ``text`` with a decimal comma if the claim used one."""
     return text.replace(".", ",") if "," in like and "." not in like else text

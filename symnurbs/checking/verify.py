@@ -64,33 +64,26 @@ from typing import Sequence
 
 import sympy
 
-from .claims import (_Slot, _constants, _cross, _match_part, _over_constant, _poly, _printed_numbers,
-                      _single_number)
-from .verdicts import (EXACT, ROUNDED, SLIP, UNDEFINED, VERDICTS, WRONG, _as_real, _classify, _decimal_text,
-                     _difference, _exact_text, _is_rational, _round_fraction, _sign, _styled, _sympy_constant,
-                     _truncate, _worst, round_decimals)
-from .quantities import (Construction, Piece, Quantity, _correct_form, _name_of, _number_text, _piece_text,
-                          _power, _show_span, _weight_expr, quantity, quantity_ids)
-from ..kernel.order import compare
 from ..errors import FormulaSyntaxError, QuantityError, SymnurbsError
-from .formula import Formula, Number, parse
+from ..kernel.order import compare
 from ..kernel.real import Real, round_places
+from .claims import (
+    claim_constants, cross, match_part, over_constant, claimed_poly, printed_numbers, single_number, Slot,
+)
+from .formula import Formula, Number, parse
+from .quantities import (
+    Construction, Piece, Quantity, correct_form, name_of, number_text, piece_text, power_text, show_span,
+    weight_expr, quantity, quantity_ids,
+)
+from .verdicts import (
+    EXACT, ROUNDED, SLIP, UNDEFINED, VERDICTS, WRONG, as_real, classify, decimal_text, difference, exact_text_of,
+    is_rational, round_fraction, exact_sign, styled, sympy_constant, truncate, worst_verdict, round_decimals,
+)
 
 __all__ = [
-    "VERDICTS",
-    "Construction",
-    "Alternative",
-    "Quantity",
-    "Coefficient",
-    "Check",
-    "quantity",
-    "quantity_ids",
-    "check",
-    "judge_number",
-    "round_decimals",
-    "thesis_alternatives",
-    "rounded_alternatives",
-    "printed_values",
+    "VERDICTS", "EXACT", "ROUNDED", "SLIP", "WRONG", "UNDEFINED", "Construction", "Alternative", "Quantity",
+    "Coefficient", "Check", "quantity", "quantity_ids", "check", "judge_number", "round_decimals",
+    "thesis_alternatives", "rounded_alternatives", "printed_values",
 ]
 
 
@@ -165,7 +158,7 @@ def rounded_alternatives(construction: Construction, decimals: int) -> tuple[Alt
     parameters, and weights with parameters."""
     curve = construction.curve()
     k = decimals
-    t = tuple(_round_fraction(Fraction(c.p, c.q), k) for c in curve.centroid)
+    t = tuple(round_fraction(Fraction(c.p, c.q), k) for c in curve.centroid)
     ws = tuple(Fraction(round_decimals(Real.from_expr(w), k)) for w in curve.weights)
     hs = []
     for name in construction.names():
@@ -204,11 +197,11 @@ def judge_number(value, printed: str | Fraction, decimals: int | None = None) ->
     if isinstance(printed, Fraction):
         number, k = printed, 0
     else:
-        literal = _single_number(parse(printed))
+        literal = single_number(parse(printed))
         if literal is None:
             raise FormulaSyntaxError(f"expected one printed number, got {printed!r}")
         number, k = literal
-    return _classify(_as_real(value), number, max(k, decimals or 0))
+    return classify(as_real(value), number, max(k, decimals or 0))
 
 
 # -- checks ----------------------------------------------------------------------------
@@ -230,7 +223,7 @@ class Coefficient:
     def computed_text(self) -> str:
         if self.computed is None:
             return "—"
-        return _decimal_text(self.computed, self.decimals + 3)
+        return decimal_text(self.computed, self.decimals + 3)
 
 
 @dataclass(frozen=True)
@@ -305,7 +298,7 @@ def check(
         result = _with_slip_kinds(result)
         if alternatives is None:
             alternatives = _default_alternatives(construction, formula, decimals)
-        name, param = _name_of(qid)
+        name, param = name_of(qid)
         tried = [a for a in alternatives if a.applies(name, param or construction.parametrization)]
         result = _explain(result, qid, formula, decimals, tried)
     return result
@@ -327,13 +320,13 @@ def _slip_kinds(c: Coefficient) -> tuple[str, ...]:
         return ()
     notes = []
     printed = Fraction(c.printed.replace(",", "."))
-    if c.verdict == SLIP and printed == _truncate(c.computed, c.decimals):
+    if c.verdict == SLIP and printed == truncate(c.computed, c.decimals):
         notes.append(f"the exact value truncated, not rounded, to {c.decimals} decimals")
     for factor, places in ((Fraction(1, 10), 1), (Fraction(10), -1)):
         k = c.decimals + places
-        if printed != 0 and k >= 0 and _classify(c.computed, printed * factor, k) in (EXACT, ROUNDED):
+        if printed != 0 and k >= 0 and classify(c.computed, printed * factor, k) in (EXACT, ROUNDED):
             notes.append(f"the digits of {round_decimals(c.computed, k)} with the decimal point shifted by one place")
-    if printed != 0 and _classify(c.computed, -printed, c.decimals) in (EXACT, ROUNDED):
+    if printed != 0 and classify(c.computed, -printed, c.decimals) in (EXACT, ROUNDED):
         notes.append("the sign is wrong")
     correct, shown = round_decimals(c.computed, c.decimals), c.printed.replace(",", ".")
     if len(correct) == len(shown) and correct != shown:
@@ -401,26 +394,26 @@ def _judge_number(q: Quantity, formula: Formula, decimals: int | None) -> Check:
     if not formula.is_constant:
         raise QuantityError(f"{q.id} is a number, but the claim {formula.text!r} contains u")
     x = q.value
-    single = _single_number(formula)
-    exact = _exact_text(x, q.show_exact)
+    single = single_number(formula)
+    exact = exact_text_of(x, q.show_exact)
     if single is not None:
         number, own = single
         k = max(own, decimals or 0)
-        verdict = _classify(x, number, k)
-        correction = _styled(round_decimals(x, k), formula.text) if verdict != EXACT else None
-        computed = _decimal_text(x, k + 3)
+        verdict = classify(x, number, k)
+        correction = styled(round_decimals(x, k), formula.text) if verdict != EXACT else None
+        computed = decimal_text(x, k + 3)
         coefficient = Coefficient("value", formula.text, x, k, verdict, correction, position=1)
         differences = ()
-        if own and k > own and verdict in (SLIP, WRONG) and _classify(x, number, own) in (EXACT, ROUNDED):
+        if own and k > own and verdict in (SLIP, WRONG) and classify(x, number, own) in (EXACT, ROUNDED):
             differences = (f"read with its own {own} decimal{'s' if own != 1 else ''} it would be correctly "
                            f"rounded; the context prints {k} decimals, dropping trailing zeros",)
         return Check(q.id, q.description, formula.text, verdict, computed, correction, exact,
                      differences=differences, coefficients=(coefficient,))
-    claimed = _as_real(formula.expr)
-    equal = _sign(_difference(x, claimed)) == 0
+    claimed = as_real(formula.expr)
+    equal = exact_sign(difference(x, claimed)) == 0
     verdict = EXACT if equal else WRONG
-    differences = () if equal else (f"the claim's value is {_decimal_text(claimed, 12)}",)
-    computed = exact or _decimal_text(x, 15)
+    differences = () if equal else (f"the claim's value is {decimal_text(claimed, 12)}",)
+    computed = exact or decimal_text(x, 15)
     return Check(q.id, q.description, formula.text, verdict, computed, None if equal else computed, exact,
                  differences=differences)
 
@@ -435,24 +428,24 @@ def _judge_weight_formula(q: Quantity, formula: Formula, decimals: int | None) -
         raise QuantityError(f"{q.id} is a number formula, but the claim {formula.text!r} contains u")
     i, points, t = q.context["index"], q.context["points"], q.context["centroid"]
     k = max([n.decimals for n in formula.numbers] + [decimals or 0])
-    t_rounded = tuple(_round_fraction(c, k) for c in t)
+    t_rounded = tuple(round_fraction(c, k) for c in t)
     claimed = formula.expr
-    exact_formula = _weight_expr(points[i], t)
-    computed = f"sqrt(sqrt({_squares(points[i], t, None)})) = {_decimal_text(q.value, 6)}"
+    exact_formula = weight_expr(points[i], t)
+    computed = f"sqrt(sqrt({_squares(points[i], t, None)})) = {decimal_text(q.value, 6)}"
     if compare(claimed, exact_formula) == 0:
         return Check(q.id, q.description, formula.text, EXACT, computed, exact=sympy.sstr(exact_formula))
-    if compare(claimed, _weight_expr(points[i], t_rounded)) == 0:
+    if compare(claimed, weight_expr(points[i], t_rounded)) == 0:
         note = f"the formula of Def. 13 with T rounded to {k} decimals, T ≐ [{'; '.join(round_places(c, k) for c in t_rounded)}]"
         return Check(q.id, q.description, formula.text, ROUNDED, computed, exact=sympy.sstr(exact_formula),
                      differences=(note,))
     differences = []
     for j, other in enumerate(points):
-        if j != i and compare(claimed, _weight_expr(other, t_rounded)) == 0:
+        if j != i and compare(claimed, weight_expr(other, t_rounded)) == 0:
             shown = "; ".join(str(c) for c in other)
             mine = "; ".join(str(c) for c in points[i])
             differences.append(f"it is the formula of w_{j}: it uses Q_{j} = [{shown}] instead of Q_{i} = [{mine}]")
     correction = f"sqrt(sqrt({_squares(points[i], t_rounded, k)}))"
-    differences.append(f"the value of the claim is {_decimal_text(_as_real(claimed), 6)}")
+    differences.append(f"the value of the claim is {decimal_text(as_real(claimed), 6)}")
     return Check(q.id, q.description, formula.text, WRONG, computed, correction, sympy.sstr(exact_formula),
                  differences=tuple(differences))
 
@@ -466,7 +459,7 @@ def _squares(point, t, k) -> str:
 
 
 def _judge_function(q: Quantity, formula: Formula, decimals: int | None) -> Check:
-    printed = _printed_numbers(formula, decimals)
+    printed = printed_numbers(formula, decimals)
     if not printed:
         return _judge_exact_function(q, formula)
     return _judge_printed_function(q, formula, printed, decimals)
@@ -475,29 +468,29 @@ def _judge_function(q: Quantity, formula: Formula, decimals: int | None) -> Chec
 def _judge_exact_function(q: Quantity, formula: Formula) -> Check:
     """A claim without printed decimals: equal as a function on every span?"""
     num_node, den_node = formula.parts()
-    cn = _constants(num_node)
-    cd = [Fraction(1)] if den_node is None else _constants(den_node)
+    cn = claim_constants(num_node)
+    cd = [Fraction(1)] if den_node is None else claim_constants(den_node)
     if cn is None or cd is None:
         num, den = sympy.fraction(sympy.together(formula.expr))
-        cn, cd = _poly(num), _poly(den)
+        cn, cd = claimed_poly(num), claimed_poly(den)
     if cn is None or cd is None:
         raise FormulaSyntaxError(f"the claim {formula.text!r} is not a rational function of u")
     by_message: dict[str, list[str]] = {}
     spans_wrong = []
     for piece in q.pieces:
-        diff = _cross(cn, cd, piece)
-        if all(_sign(d) == 0 for d in diff):
+        diff = cross(cn, cd, piece)
+        if all(exact_sign(d) == 0 for d in diff):
             continue
         spans_wrong.append(piece)
-        by_message.setdefault(_where_differs(cn, cd, piece), []).append(_show_span(piece))
+        by_message.setdefault(_where_differs(cn, cd, piece), []).append(show_span(piece))
     differences = [f"on {', '.join(spans)}: {message}" for message, spans in by_message.items()]
     verdict = WRONG if spans_wrong else EXACT
-    computed = _correct_form(q.pieces)
+    computed = correct_form(q.pieces)
     if spans_wrong and len(spans_wrong) < len(q.pieces):
-        good = [_show_span(p) for p in q.pieces if p not in spans_wrong]
+        good = [show_span(p) for p in q.pieces if p not in spans_wrong]
         differences.append(f"equal on {', '.join(good)}")
     if spans_wrong and q.family is not None and any(c != 0 for c in cn):
-        twins = [name for name, piece in q.family() if all(_sign(d) == 0 for d in _cross(cn, cd, piece))]
+        twins = [name for name, piece in q.family() if all(exact_sign(d) == 0 for d in cross(cn, cd, piece))]
         if twins:
             differences.append("the claim is exactly " + ", ".join(twins))
     return Check(q.id, q.description, formula.text, verdict, computed, None if verdict == EXACT else computed,
@@ -507,14 +500,14 @@ def _judge_exact_function(q: Quantity, formula: Formula) -> Check:
 def _where_differs(cn, cd, piece: Piece) -> str:
     polynomial = len(piece.denominator) == 1 and len(cd) == 1
     if not polynomial:
-        return f"the rational functions differ; exact: {_piece_text(piece)}"
+        return f"the rational functions differ; exact: {piece_text(piece)}"
     parts = []
     for k in range(max(len(cn), len(piece.numerator)) - 1, -1, -1):
         claimed = cn[k] if k < len(cn) else 0
         exact = piece.numerator[k] if k < len(piece.numerator) else Real.rational(0)
-        c = _as_real(claimed / cd[0] if _is_rational(cd[0]) else _sympy_constant(claimed) / cd[0])
-        if _sign(_difference(c, exact)) != 0:
-            parts.append(f"coefficient of {_power(k)}: claimed {_number_text(c)}, exact {_number_text(exact)}")
+        c = as_real(claimed / cd[0] if is_rational(cd[0]) else sympy_constant(claimed) / cd[0])
+        if exact_sign(difference(c, exact)) != 0:
+            parts.append(f"coefficient of {power_text(k)}: claimed {number_text(c)}, exact {number_text(exact)}")
     return "; ".join(parts)
 
 
@@ -527,30 +520,30 @@ def _judge_printed_function(q: Quantity, formula: Formula, printed: list[Number]
     for piece in q.pieces:
         numerator, scale = piece.numerator, piece.scale
         if den_node is None:  # a polynomial claim: the quantity must be one (a constant denominator)
-            numerator, scale = _over_constant(piece, formula)
-        where = _show_span(piece) if len(q.pieces) > 1 else ""
-        slots, notes = _match_part(formula, num_node, numerator, printed, "numerator", where, scale, piece.shape)
+            numerator, scale = over_constant(piece, formula)
+        where = show_span(piece) if len(q.pieces) > 1 else ""
+        slots, notes = match_part(formula, num_node, numerator, printed, "numerator", where, scale, piece.shape)
         if den_node is not None:
-            more, more_notes = _match_part(formula, den_node, piece.denominator, printed, "denominator", where)
+            more, more_notes = match_part(formula, den_node, piece.denominator, printed, "denominator", where)
             slots, notes = slots + more, notes + more_notes
         differences += notes
         coefficients += [_judge_slot(slot, decimals) for slot in slots]
-    verdict = _worst([c.verdict for c in coefficients] + ([WRONG] if differences else []))
+    verdict = worst_verdict([c.verdict for c in coefficients] + ([WRONG] if differences else []))
     correction = _corrected_text(formula, coefficients) if verdict not in (EXACT, ROUNDED) else None
-    return Check(q.id, q.description, formula.text, verdict, _correct_form(q.pieces), correction,
+    return Check(q.id, q.description, formula.text, verdict, correct_form(q.pieces), correction,
                  differences=tuple(differences), coefficients=tuple(coefficients))
 
 
-def _judge_slot(slot: _Slot, decimals: int | None) -> Coefficient:
+def _judge_slot(slot: Slot, decimals: int | None) -> Coefficient:
     n = slot.number
     k = max(n.decimals, decimals or 0)
     shown = ("-" if slot.sign < 0 else "") + n.text
     if slot.target is None:
         return Coefficient(slot.where, shown, None, k, WRONG, position=n.position)
-    verdict = _classify(slot.target, slot.sign * n.value, k)
+    verdict = classify(slot.target, slot.sign * n.value, k)
     correction = None
     if verdict in (SLIP, WRONG):  # the coefficient as it should be printed
-        correction = _styled(round_decimals(slot.target, k), n.text)
+        correction = styled(round_decimals(slot.target, k), n.text)
     return Coefficient(slot.where, shown, slot.target, k, verdict, correction, position=n.position)
 
 

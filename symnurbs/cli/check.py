@@ -16,13 +16,20 @@ from __future__ import annotations
 import json
 import sys
 
-from .args import int_in_range
-from ..errors import InputError
-from ..io.data_files import read_points
+from ..checking.verify import (
+    EXACT,
+    ROUNDED,
+    Construction,
+    check,
+    quantity,
+    quantity_ids,
+)
 from ..construction.knots import KNOT_METHODS
 from ..construction.parameters import PARAMETRIZATIONS
-from ..checking.verify import EXACT, ROUNDED, Construction, check, quantity, quantity_ids
 from ..construction.weights import WEIGHTINGS
+from ..errors import InputError
+from ..io.data_files import read_points
+from .args import int_in_range
 
 __all__ = ["add_parser"]
 

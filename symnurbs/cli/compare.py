@@ -11,15 +11,21 @@ import sys
 from pathlib import Path
 
 from ..construction import thesis
-from .args import int_in_range
-from ..quality.methods import (
-    GROUP_ORDER, METRICS, THESIS_GROUPS, Comparison, MethodResult, compare_methods, comparison_to_dict,
-    show_estimate,
-)
+from ..construction.weights import WEIGHTINGS
 from ..errors import InputError, SymnurbsError
 from ..io.data_files import read_points
 from ..kernel.real import Real
-from ..construction.weights import WEIGHTINGS
+from ..quality.methods import (
+    GROUP_ORDER,
+    METRICS,
+    THESIS_GROUPS,
+    Comparison,
+    MethodResult,
+    compare_methods,
+    comparison_to_dict,
+    show_estimate,
+)
+from .args import int_in_range
 
 __all__ = ["add_parser", "render_text", "render_markdown"]
 

@@ -12,14 +12,14 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..io import latex
-from .args import int_in_range
 from ..construction.build import interpolate
-from ..errors import LatexError
-from ..io.data_files import read_points
 from ..construction.knots import KNOT_METHODS
 from ..construction.parameters import PARAMETRIZATIONS
 from ..construction.weights import WEIGHTINGS
+from ..errors import LatexError
+from ..io import latex
+from ..io.data_files import read_points
+from .args import int_in_range
 
 __all__ = ["add_parser"]
 

@@ -15,19 +15,18 @@ import json
 import sys
 from typing import Sequence
 
-from ..io import text
-
 from ..construction import thesis
 from ..construction.basis import basis_functions
 from ..construction.build import interpolate
 from ..construction.curve import Curve
-from ..errors import SymnurbsError
-from .args import int_in_range
-from ..io.data_files import read_points
 from ..construction.knots import KNOT_METHODS
 from ..construction.parameters import PARAMETRIZATIONS
-from ..io.json_contract import curve_to_dict
 from ..construction.weights import WEIGHTINGS
+from ..errors import SymnurbsError
+from ..io import text
+from ..io.data_files import read_points
+from ..io.json_contract import curve_to_dict
+from .args import int_in_range
 
 __all__ = ["main"]
 

@@ -14,9 +14,9 @@ from typing import Any, Sequence
 
 import sympy
 
-from ..kernel.display import LatexDisplay
-from ..kernel import polynomials as _poly
 from ..errors import DegreeError, KnotVectorError
+from ..kernel import polynomials as _poly
+from ..kernel.display import LatexDisplay
 from ..kernel.rationals import MPQ, rational
 from ..kernel.real import to_fraction
 

@@ -17,7 +17,7 @@ from ..kernel.arithmetic import interval_arithmetic
 from ..kernel.interval import Interval
 from ..kernel.order import compare
 from ..kernel.radicals import RootBasis
-from ..kernel.real import Real, to_sympy
+from ..kernel.real import Real, fraction_of, to_sympy
 from .basis import nonempty_spans
 from .collocation import check_schoenberg_whitney, construct, locate_parameters
 from .curve import Curve
@@ -26,7 +26,12 @@ from .knots import KNOT_METHODS, check_knots, knot_vector
 from .parameters import PARAMETRIZATIONS, check_parameters, parameter_vector
 from .points import as_points
 from .values import (
-    CertifiedNumbers, DeferredNumbers, ExactNumbers, forecast_guard, over_rationals, rational_band,
+    CertifiedNumbers,
+    DeferredNumbers,
+    ExactNumbers,
+    forecast_guard,
+    over_rationals,
+    rational_band,
     rational_enclosures,
 )
 from .weights import weight_radicands
@@ -72,8 +77,8 @@ def interpolate(
     spans = nonempty_spans(us)
     rational = all(v.is_Rational for v in hs + us)
     if rational:
-        hq = [Fraction(int(v.p), int(v.q)) for v in hs]
-        uq = [Fraction(int(v.p), int(v.q)) for v in us]
+        hq = [fraction_of(v) for v in hs]
+        uq = [fraction_of(v) for v in us]
         rows = locate_parameters(n + 1, len(us), p, spans, lambda r, j: (hq[r] > uq[j]) - (hq[r] < uq[j]))
     else:
         rows = locate_parameters(n + 1, len(us), p, spans, _exact_cmp(qs, p, parametrization, knots, hs, us))
@@ -162,11 +167,11 @@ def _enclosures(qs, p, parametrization, knots, hs, us, prec):
     if isinstance(parametrization, str):
         h_iv = parameter_vector(qs, parametrization, arithmetic=arithmetic)
     else:
-        h_iv = tuple(Interval.enclose(Fraction(int(h.p), int(h.q)), prec) for h in hs)
+        h_iv = tuple(Interval.enclose(fraction_of(h), prec) for h in hs)
     if isinstance(knots, str):
         u_iv = knot_vector(qs, p, knots, parameters=h_iv, arithmetic=arithmetic)
     else:
-        u_iv = tuple(Interval.enclose(Fraction(int(u.p), int(u.q)), prec) for u in us)
+        u_iv = tuple(Interval.enclose(fraction_of(u), prec) for u in us)
     return h_iv, u_iv
 
 

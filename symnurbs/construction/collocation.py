@@ -22,9 +22,9 @@ import math
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
+from ..errors import SingularSystemError
 from ..kernel import polynomials as _poly
 from .basis import basis_values, span_polynomials
-from ..errors import SingularSystemError
 
 __all__ = [
     "Row", "locate_parameters", "check_schoenberg_whitney", "solve_banded", "forecast_loss", "collocation",

@@ -10,8 +10,8 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import Literal, Sequence
 
-from ..kernel.arithmetic import EXACT, Arithmetic
 from ..errors import DegenerateDataError, KnotVectorError, MethodError
+from ..kernel.arithmetic import EXACT, Arithmetic
 from ..kernel.real import to_fraction
 from .points import Point, squared_distance
 

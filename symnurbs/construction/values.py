@@ -23,9 +23,15 @@ from ..kernel import polynomials as _poly
 from ..kernel.interval import Interval
 from ..kernel.radicals import RootBasis, RootSum
 from ..kernel.rationals import MPQ, fraction, mpq
-from ..kernel.real import DeferredReal, Real, enclose_expr
+from ..kernel.real import DeferredReal, Real, enclose_expr, fraction_of
 from .basis import U, span_polynomials
-from .collocation import Construction, Row, collocation, forecast_loss, solve_and_combine
+from .collocation import (
+    Construction,
+    Row,
+    collocation,
+    forecast_loss,
+    solve_and_combine,
+)
 from .curve import SpanFunction
 from .points import Point
 
@@ -95,7 +101,7 @@ class ExactNumbers(Numbers):
     def derivative_at(self, s, d, x, order):
         nums, den = self.c.pieces[s]
         if order == 0 and x.is_Rational:
-            q = Fraction(int(x.p), int(x.q))
+            q = fraction_of(x)
             return Real.quotient(_poly.evaluate(nums[d], q), _poly.evaluate(den, q))
         u = U
         numerator = sympy.Add(*[c.to_sympy() * u**k for k, c in enumerate(nums[d])])

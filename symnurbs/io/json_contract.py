@@ -10,7 +10,6 @@ instead of digits (see :func:`number`).
 
 from __future__ import annotations
 
-
 from ..construction.curve import Curve
 from ..errors import CertificationError
 from ..kernel.real import Real, decimal_of_fraction

@@ -26,9 +26,9 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import Callable
 
-from ..kernel.interval import Interval
 from ..errors import ParameterError
-from ..kernel.real import Real
+from ..kernel.interval import Interval
+from ..kernel.real import Real, fraction_of
 
 __all__ = ["evaluator", "span_coefficients"]
 
@@ -79,7 +79,7 @@ def span_coefficients(curve, *, prec: int = 128) -> tuple[list[float], list[list
 def _start(knot, prec: int) -> float:
     """A double next to the knot (any double would do: the shift is exact)."""
     if knot.is_Rational:
-        return float(Fraction(int(knot.p), int(knot.q)))
+        return float(fraction_of(knot))
     return Real.from_expr(knot).enclosure(prec).mid()
 
 

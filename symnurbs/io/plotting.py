@@ -17,12 +17,12 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..construction.basis import BasisFunction
-from ..quality.methods import GROUP_ORDER, METRICS, THESIS_GROUPS, Comparison
 from ..construction.curve import Curve
-from ..errors import InputError
 from ..construction.knots import KNOT_METHODS
-from ..quality.metrics import curve_samples
 from ..construction.rational_basis import RationalBasisFunction
+from ..errors import InputError
+from ..quality.methods import GROUP_ORDER, METRICS, THESIS_GROUPS, Comparison
+from ..quality.metrics import curve_samples
 
 __all__ = [
     "WIDTH", "HEIGHT", "DPI", "COLORS",

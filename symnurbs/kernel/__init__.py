@@ -21,7 +21,14 @@ Nothing here imports from the other subpackages of symnurbs except
 from .interval import Interval, PrecisionTooLow
 from .order import compare
 from .radicals import RootBasis, RootSum
-from .real import Real, certified_decimal, enclose_expr, round_places, to_fraction, to_sympy
+from .real import (
+           Real,
+           certified_decimal,
+           enclose_expr,
+           round_places,
+           to_fraction,
+           to_sympy,
+)
 
 __all__ = ["Interval", "PrecisionTooLow", "RootBasis", "RootSum", "Real", "certified_decimal", "enclose_expr",
            "round_places", "to_fraction", "to_sympy", "compare"]

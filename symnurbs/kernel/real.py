@@ -16,11 +16,13 @@ from typing import Callable
 
 import sympy
 
+from ..errors import CertificationError, InputError
 from .display import LatexDisplay
 from .interval import Interval, PrecisionTooLow
-from ..errors import CertificationError, InputError
 
 __all__ = [
+    "fraction_of",
+    "as_real",
     "to_fraction",
     "to_sympy",
     "round_significant",
@@ -37,6 +39,11 @@ MAX_PRECISION = 1 << 14
 #: Doublings of the precision after which a value whose enclosure still contains
 #: zero is reported as indistinguishable from zero, with its proven bound.
 _ZERO_PATIENCE = 3
+
+
+def fraction_of(value: sympy.Rational) -> Fraction:
+    """A SymPy rational as a ``Fraction`` (both are in lowest terms: no gcd)."""
+    return Fraction(int(value.p), int(value.q))
 
 
 def to_fraction(value, *, what: str = "coordinate") -> Fraction:
@@ -60,7 +67,7 @@ def to_fraction(value, *, what: str = "coordinate") -> Fraction:
             raise InputError(f"{what} must be finite, got {value}")
         return Fraction(value)
     if isinstance(value, sympy.Rational):
-        return Fraction(int(value.p), int(value.q))
+        return fraction_of(value)
     if isinstance(value, str):
         text = value.strip()
         if text.lower().lstrip("+-") in {"nan", "inf", "infinity"}:
@@ -200,7 +207,7 @@ def enclose_expr(expr: sympy.Expr, prec: int) -> Interval:
     """A rigorous enclosure of a real radical expression (rationals, sums,
     products, integer powers and roots of index 2^k) at ``prec`` bits."""
     if expr.is_Rational:
-        return Interval.enclose(Fraction(int(expr.p), int(expr.q)), prec)
+        return Interval.enclose(fraction_of(expr), prec)
     if expr.is_Add:
         total = Interval.enclose(0, prec)
         for term in expr.args:
@@ -264,7 +271,7 @@ class Real(LatexDisplay):
     def from_expr(cls, expr: sympy.Expr) -> Real:
         expr = sympy.sympify(expr)
         if expr.is_Rational:
-            return cls(rational=Fraction(int(expr.p), int(expr.q)))
+            return cls(rational=fraction_of(expr))
         return cls(exact=expr, enclose=lambda prec: enclose_expr(expr, prec))
 
     @classmethod
@@ -438,6 +445,28 @@ class Real(LatexDisplay):
             return f"Real(≈{self.decimal(15)})"
         except CertificationError:
             return "Real(<uncertified>)"
+
+
+def as_real(value, *, decide_zero: bool = True) -> Real:
+    """A number symnurbs holds as a :class:`Real`: a ``Real`` as it is, an int or
+    ``Fraction`` as a rational, a SymPy number as exact.  With
+    ``decide_zero=False`` an irrational SymPy expression skips
+    :meth:`Real.from_expr`'s SymPy zero test (seconds on a long expression), for
+    callers that only round it.  Strings are refused: user text goes through
+    :mod:`symnurbs.checking.formula`, never ``sympify``."""
+    if isinstance(value, Real):
+        return value
+    if isinstance(value, bool):
+        raise TypeError(f"expected a number, got the boolean {value!r}")
+    if isinstance(value, (int, Fraction)):
+        return Real.rational(value)
+    if not isinstance(value, sympy.Basic):
+        raise TypeError(f"expected a number (Real, int, Fraction or SymPy number), got {type(value).__name__}")
+    if value.is_Rational:
+        return Real.rational(fraction_of(value))
+    if decide_zero:
+        return Real.from_expr(value)
+    return Real(exact=value, enclose=lambda prec: enclose_expr(value, prec))
 
 
 #: Precisions tried on a deferred value's enclosures before its exact form is

@@ -10,8 +10,8 @@ same as ``symnurbs.quality.metrics.measure``.  It builds on
 :mod:`symnurbs.construction` and :mod:`symnurbs.kernel`.
 """
 
+from .methods import Comparison, compare_methods, comparison_to_dict
 from .metrics import *  # noqa: F401,F403  (the documented names of symnurbs.quality)
 from .metrics import __all__ as _metrics_all
-from .methods import Comparison, compare_methods, comparison_to_dict
 
 __all__ = [*_metrics_all, "compare_methods", "Comparison", "comparison_to_dict"]

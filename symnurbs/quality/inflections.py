@@ -17,10 +17,10 @@ import sympy
 
 from ..construction.basis import U
 from ..construction.curve import Curve
+from ..kernel import polynomials
 from ..kernel.interval import Interval, PrecisionTooLow
 from ..kernel.order import compare
-from ..kernel.real import enclose_expr
-from ..kernel import polynomials
+from ..kernel.real import enclose_expr, fraction_of
 from .numeric_form import determinant_polynomial, speed_polynomial
 
 __all__ = ["Inflections", "inflections", "polygon_turning_changes", "curvature_numerators", "curvature_expressions"]
@@ -166,7 +166,7 @@ def inflections(curve: Curve) -> Inflections | None:
     """
     if curve.dimension != 2:
         return None
-    data = [tuple(Fraction(int(c.p), int(c.q)) for c in q) for q in curve.points]
+    data = [tuple(fraction_of(c) for c in q) for q in curve.points]
     polygon = polygon_turning_changes(data)
     if _collinear(data):
         # the rows of R(H) sum to 1, so the unique solution P lies on the data's line,
@@ -266,7 +266,7 @@ def _across(left: _End, right: _End, continuous: bool) -> int:
 
 
 def _exact_signs(f):
-    a, b = (Fraction(int(x.p), int(x.q)) for x in f.span)
+    a, b = (fraction_of(x) for x in f.span)
     nums = [tuple(c.fraction for c in num) for num in f.numerators]
     d = determinant_polynomial(nums, tuple(c.fraction for c in f.denominator))
     poly = sympy.Poly([sympy.Rational(c.numerator, c.denominator) for c in reversed(d)], U, domain="QQ")
@@ -280,7 +280,7 @@ def _exact_signs(f):
         inside = factor.count_roots(qa, qb) - int(factor.eval(qa) == 0) - int(factor.eval(qb) == 0)
         changes += inside
         where += [
-            (Fraction(int(lo.p), int(lo.q)), Fraction(int(hi.p), int(hi.q)))
+            (fraction_of(lo), fraction_of(hi))
             for lo, hi in factor.intervals(inf=qa, sup=qb, sqf=True)
             if not (lo == hi and lo in (qa, qb))
         ]

@@ -55,11 +55,30 @@ from mpmath.libmp import to_rational
 from ..construction.curve import Curve
 from ..kernel import polynomials
 from ..kernel.interval import Interval
-from ..kernel.real import Real, decimal_of_fraction
-from .inflections import (Inflections, curvature_expressions, curvature_numerators, inflections,
-                          polygon_turning_changes)
-from .numeric_form import (COEFFICIENT_BITS, FIX, WORKING_DIGITS, SpanForm, from_fixed, fx_div, fx_eval, fx_mul,
-                           fx_sqrt, integrate, numeric, polygon_length, quadrature_method, to_fixed)
+from ..kernel.real import Real, decimal_of_fraction, fraction_of
+from .inflections import (
+    Inflections,
+    curvature_expressions,
+    curvature_numerators,
+    inflections,
+    polygon_turning_changes,
+)
+from .numeric_form import (
+    COEFFICIENT_BITS,
+    FIX,
+    WORKING_DIGITS,
+    SpanForm,
+    from_fixed,
+    fx_div,
+    fx_eval,
+    fx_mul,
+    fx_sqrt,
+    integrate,
+    numeric,
+    polygon_length,
+    quadrature_method,
+    to_fixed,
+)
 from .samples import curve_samples
 
 __all__ = [
@@ -407,7 +426,7 @@ def _distance_real(p, q) -> Real:
     def enclose(prec):
         total = Interval.enclose(0, prec)
         for c, x in zip(p, q):
-            total = total + (c.enclosure(prec) - Fraction(int(x.p), int(x.q))) ** 2
+            total = total + (c.enclosure(prec) - fraction_of(x)) ** 2
         if total.is_point_zero():
             return total
         return total.sqrt()
@@ -415,7 +434,7 @@ def _distance_real(p, q) -> Real:
     exact = None
     if all(c.is_exact for c in p):
         exact = lambda: sympy.sqrt(sympy.Add(*[(c.exact - x) ** 2 for c, x in zip(p, q)]))  # noqa: E731
-    zero = all(c.is_rational and c.fraction == Fraction(int(x.p), int(x.q)) for c, x in zip(p, q))
+    zero = all(c.is_rational and c.fraction == fraction_of(x) for c, x in zip(p, q))
     return Real(exact_fn=exact, enclose=enclose, zero=True if zero else None)
 
 

@@ -21,7 +21,7 @@ from mpmath import mp, mpf
 from ..construction.curve import Curve
 from ..kernel import polynomials
 from ..kernel.interval import Interval
-from ..kernel.real import Real, enclose_expr
+from ..kernel.real import Real, enclose_expr, fraction_of
 
 __all__ = ["COEFFICIENT_BITS", "WORKING_DIGITS", "FIX", "NumericForm", "SpanForm", "numeric", "span_form",
            "polygon_length", "speed_polynomial", "determinant_polynomial", "integrate", "quadrature_method",
@@ -161,7 +161,7 @@ class NumericForm:
         self.curve = curve
         with mp.workdps(WORKING_DIGITS + 40):
             self.pieces = tuple(span_form(f) for f in curve.coordinates())
-            self.points = tuple(tuple(to_mpf(Fraction(int(c.p), int(c.q))) for c in q) for q in curve.points)
+            self.points = tuple(tuple(to_mpf(fraction_of(c)) for c in q) for q in curve.points)
             self.parameters = tuple(midpoint(enclose_expr(h, COEFFICIENT_BITS)) for h in curve.parameters)
             self.polygon_length = midpoint(polygon_length(curve).enclosure(COEFFICIENT_BITS))
 

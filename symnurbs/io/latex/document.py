@@ -6,13 +6,21 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Mapping
 
-
 from ...construction.basis import basis_functions
 from ...construction.curve import Curve
 from ...errors import LatexError
 from ...kernel.real import Real
-from .formulas import (basis_function, certified_rational_bases, collocation_system, control_point_table,
-                       coordinate_function, escape, knot_vector, parameter_vector, rational_basis_function)
+from .formulas import (
+    basis_function,
+    certified_rational_bases,
+    collocation_system,
+    control_point_table,
+    coordinate_function,
+    escape,
+    knot_vector,
+    parameter_vector,
+    rational_basis_function,
+)
 from .typeset import FALLBACK_DIGITS, Form, Intervals, Writer, as_real
 
 __all__ = ["document", "thesis_document"]

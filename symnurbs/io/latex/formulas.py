@@ -5,13 +5,12 @@ from __future__ import annotations
 
 from typing import Literal, Mapping, Sequence
 
-
-from ...kernel.interval import Interval
 from ...construction.basis import BasisFunction, basis_functions
 from ...construction.curve import Curve, SpanFunction
-from ...errors import LatexError
-from ...kernel.real import Real
 from ...construction.rational_basis import RationalBasisFunction
+from ...errors import LatexError
+from ...kernel.interval import Interval
+from ...kernel.real import Real
 from .typeset import AXES, FALLBACK_DIGITS, Form, Intervals, Writer, as_real
 
 __all__ = [

@@ -10,10 +10,11 @@ from typing import Literal, Sequence
 
 import sympy
 
-from ...kernel.interval import PrecisionTooLow
 from ...construction.basis import U
 from ...errors import CertificationError, LatexError
-from ...kernel.real import MAX_PRECISION, Real, enclose_expr, precisions
+from ...kernel.interval import PrecisionTooLow
+from ...kernel.real import MAX_PRECISION, Real, fraction_of, precisions
+from ...kernel.real import as_real as _as_real
 
 #: (the thesis's precision).
 FALLBACK_DIGITS = 2
@@ -56,19 +57,7 @@ class _Num:
 
 
 def as_real(value) -> Real:
-    if isinstance(value, Real):
-        return value
-    if isinstance(value, bool):
-        raise TypeError(f"expected a number, got the boolean {value!r}")
-    if isinstance(value, (int, Fraction)):
-        return Real.rational(value)
-    if isinstance(value, sympy.Basic):
-        if value.is_Rational:
-            return Real.rational(Fraction(int(value.p), int(value.q)))
-        # Not Real.from_expr: its SymPy zero test of a long expression (a basis
-        # coefficient on irrational knots) can take seconds; rounding needs none.
-        return Real(exact=value, enclose=lambda prec: enclose_expr(value, prec))
-    raise TypeError(f"expected a number (Real, int, Fraction or SymPy number), got {type(value).__name__}")
+    return _as_real(value, decide_zero=False)
 
 
 def _rational_num(q: Fraction) -> _Num:
@@ -114,12 +103,12 @@ def _radical_terms(expr: sympy.Expr) -> list[tuple[Fraction, int, int]] | None:
                 continue
             if not (f.is_Pow and f.base.is_Integer and f.base > 0 and f.exp.is_Rational and f.exp > 0):
                 return None
-            powers.append((int(f.base), Fraction(int(f.exp.p), int(f.exp.q))))
+            powers.append((int(f.base), fraction_of(f.exp)))
         index = math.lcm(*(e.denominator for _, e in powers)) if powers else 1
         radicand = math.prod(b ** int(e * index) for b, e in powers)
         outside, r, k = _reduce_root(radicand, index)
         key = (k, r)
-        terms[key] = terms.get(key, Fraction(0)) + Fraction(int(c.p), int(c.q)) * outside
+        terms[key] = terms.get(key, Fraction(0)) + fraction_of(c) * outside
     result = [(c, k, r) for (k, r), c in terms.items() if c]
     result.sort(key=lambda t: (t[1] == 1, t[1], t[2]))  # radicals first, the rational part last
     return result
@@ -142,7 +131,7 @@ def _radical_num(terms: list[tuple[Fraction, int, int]]) -> _Num:
 
 def _exact_num(expr: sympy.Expr) -> _Num:
     if expr.is_Rational:
-        return _rational_num(Fraction(int(expr.p), int(expr.q)))
+        return _rational_num(fraction_of(expr))
     terms = _radical_terms(expr)
     if terms is not None:
         if not terms:
@@ -354,4 +343,4 @@ def _linear_power(reals: Sequence[Real]) -> tuple[Fraction, tuple[int, int], int
     if poly.degree() != 1 or k < 2 or poly.eval(0) == 0:
         return None
     a, b = (int(x) for x in poly.all_coeffs())
-    return Fraction(int(c.p), int(c.q)), (b, a), k
+    return fraction_of(c), (b, a), k
