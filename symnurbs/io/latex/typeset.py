@@ -11,9 +11,8 @@ from typing import Literal, Sequence
 import sympy
 
 from ...construction.basis import U
-from ...errors import CertificationError, LatexError
-from ...kernel.interval import PrecisionTooLow
-from ...kernel.real import MAX_PRECISION, Real, fraction_of, precisions
+from ...errors import LatexError
+from ...kernel.real import Real, fraction_of
 from ...kernel.real import as_real as _as_real
 
 #: (the thesis's precision).
@@ -145,25 +144,13 @@ def _exact_num(expr: sympy.Expr) -> _Num:
 
 
 def _round_places(real: Real, places: int) -> int:
-    """round(x·10^places), to nearest with ties to even, certified from the
-    enclosures of x: both ends of the interval must round alike."""
-    scale = 10**places
+    """round(x·10^places), to nearest with ties to even, every digit proven
+    (:meth:`Real.decimal_places`)."""
     if real.is_rational:
-        return round(real.fraction * scale)
+        return round(real.fraction * 10**places)
     if real.is_zero():
         return 0
-    for prec in precisions(places + 10):
-        try:
-            enclosure = real.enclosure(prec)
-        except PrecisionTooLow:
-            continue
-        lo, hi = round(enclosure.lo * scale), round(enclosure.hi * scale)
-        if lo == hi:
-            return lo
-    raise CertificationError(
-        f"could not certify {places} decimal places within {MAX_PRECISION} bits: "
-        "the value cannot be separated from a rounding tie"
-    )
+    return int(real.decimal_places(places).replace(".", ""))
 
 
 def _decimal_num(real: Real, places: int, decimal_comma: bool) -> _Num:
