@@ -17,10 +17,6 @@ def add(a: Poly, b: Poly) -> Poly:
     return tuple(x + y for x, y in zip(a, b)) + tuple(a[len(b):])
 
 
-def scale(a: Poly, c: Any) -> Poly:
-    return tuple(x * c for x in a)
-
-
 def mul_linear(a: Poly, c0: Any, c1: Any) -> Poly:
     """a(u) · (c0 + c1 u)."""
     out = [x * c0 for x in a] + [a[-1] * c1]
