@@ -30,7 +30,8 @@ def ref_decimal(value) -> str:
 
 
 def agree(ours: dict, theirs) -> bool:
-    if ours["exact"] == "0" or ours["decimal"] == "0" or ours.get("abs_bound"):
+    assert "abs_bound" not in ours  # every value is decided (issue 11)
+    if ours["exact"] == "0" or ours["decimal"] == "0":
         return abs(theirs) < mpmath.mpf("1e-40")
     if ours["exact"] is not None:
         exact = sympy.sympify(ours["exact"])  # our own output, not user input

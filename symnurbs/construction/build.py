@@ -29,6 +29,7 @@ from .values import (
     CertifiedNumbers,
     DeferredNumbers,
     ExactNumbers,
+    RadicalField,
     forecast_guard,
     over_rationals,
     rational_band,
@@ -106,12 +107,20 @@ def interpolate(
                 ),
             )
     else:
+        equal = radicands[0] if all(r == radicands[0] for r in radicands) else None
+
         def compute(prec):
             h_iv, u_iv = _enclosures(qs, p, parametrization, knots, hs, us, prec)
             w_iv = [Interval.enclose(r, prec).sqrt().sqrt() for r in radicands]
-            return construct(h_iv, u_iv, w_iv, qs, p, rows, spans), w_iv
+            if equal is None:
+                return construct(h_iv, u_iv, w_iv, qs, p, rows, spans), w_iv
+            one = Interval.enclose(1, prec)
+            return construct(h_iv, u_iv, [one] * len(w_iv), qs, p, rows, spans), w_iv
 
-        data = CertifiedNumbers(*common, compute=compute)
+        def exact_compute():
+            return _field_construction(qs, p, parametrization, knots, hs, us, radicands, rows, spans, equal)
+
+        data = CertifiedNumbers(*common, compute=compute, exact_compute=exact_compute, equal_weight=equal)
         data.at(128)  # fail early on anything but precision
 
     return Curve(
@@ -173,6 +182,25 @@ def _enclosures(qs, p, parametrization, knots, hs, us, prec):
     else:
         u_iv = tuple(Interval.enclose(fraction_of(u), prec) for u in us)
     return h_iv, u_iv
+
+
+def _field_construction(qs, p, parametrization, knots, hs, us, radicands, rows, spans, equal):
+    """The construction once in exact :class:`RadicalField` arithmetic, by the
+    same formulas as the enclosures, for the values intervals cannot decide
+    (with unit weights when all weights are equal, as the enclosures run)."""
+    field = RadicalField()
+    arithmetic = field.arithmetic()
+    if isinstance(parametrization, str):
+        h = parameter_vector(qs, parametrization, arithmetic=arithmetic)
+    else:
+        h = tuple(field.constant(fraction_of(x)) for x in hs)
+    if isinstance(knots, str):
+        u = knot_vector(qs, p, knots, parameters=h, arithmetic=arithmetic)
+    else:
+        u = tuple(field.constant(fraction_of(x)) for x in us)
+    w = [field.root(r, 4) for r in radicands]
+    unit = w if equal is None else [field.constant(Fraction(1))] * len(w)
+    return construct(h, u, unit, qs, p, rows, spans), w
 
 
 def _exact_cmp(qs, p, parametrization, knots, hs, us):

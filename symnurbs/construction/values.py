@@ -19,15 +19,20 @@ from typing import Any, Callable
 
 import sympy
 
+from ..errors import CertificationError
 from ..kernel import polynomials as _poly
-from ..kernel.interval import Interval
+from ..kernel.interval import Interval, PrecisionTooLow
 from ..kernel.radicals import RootBasis, RootSum
 from ..kernel.rationals import MPQ, fraction, mpq
-from ..kernel.real import DeferredReal, Real, enclose_expr, fraction_of
+from ..kernel.real import (
+    MAX_PRECISION, DeferredReal, Real, certified_decimal, enclose_expr, fraction_of, precisions,
+)
 from .basis import U, span_polynomials
 from .collocation import (
     Construction,
     Row,
+    RadicalField,
+    RadicalNumber,
     collocation,
     forecast_loss,
     solve_and_combine,
@@ -36,7 +41,8 @@ from .curve import SpanFunction
 from .points import Point
 
 __all__ = ["Numbers", "ExactNumbers", "DeferredNumbers", "CertifiedNumbers", "DeferredValue",
-           "over_rationals", "rational_band", "forecast_guard", "rational_enclosures", "derivative_enclosure"]
+           "over_rationals", "rational_band", "forecast_guard", "rational_enclosures", "derivative_enclosure",
+           "CertifiedValue", "RadicalField", "RadicalNumber"]
 
 
 class Numbers:
@@ -281,13 +287,25 @@ class CertifiedNumbers(Numbers):
     bits the interval solve loses; a request for ``prec`` bits then computes
     at prec + guard, so that the first precision a decimal tries usually
     suffices (the enclosures are rigorous at any precision; the guard only
-    saves retries)."""
+    saves retries).
 
-    def __init__(self, *args, compute, guard: Callable[[], int] | None = None):
+    ``exact_compute()``, if given, runs the same construction once in exact
+    :class:`RadicalField` arithmetic; a value whose enclosures cannot be
+    separated from zero is then decided exactly (:class:`CertifiedValue`).
+
+    ``equal_weight`` is the common radicand r when all weights are equal (w =
+    r^(1/4)): the curve is then a B-spline, R_{i,p} = N_{i,p}, the denominator
+    of every span is the constant w (Σ N_{i,p} = 1), and both computations run
+    with unit weights (giving P directly) while returning the true weights."""
+
+    def __init__(self, *args, compute, guard: Callable[[], int] | None = None,
+                 exact_compute: Callable[[], Any] | None = None, equal_weight: Fraction | None = None):
         super().__init__(*args, exact=False)
         self._compute = compute
         self._guard_fn = guard
+        self._exact_compute = exact_compute
         self._cache: dict[int, Any] = {}
+        self.equal_weight = equal_weight
 
     @cached_property
     def _guard(self) -> int:
@@ -304,32 +322,59 @@ class CertifiedNumbers(Numbers):
             raise result
         return result
 
-    def _real(self, extract) -> Real:
-        return Real.certified(lambda prec: extract(prec, *self.at(prec)))
+    @cached_property
+    def exact_construction(self):
+        """(construction, weights) in exact :class:`RadicalField` numbers, or None."""
+        return self._exact_compute() if self._exact_compute is not None else None
+
+    @cached_property
+    def _weight(self) -> Real:
+        r = self.equal_weight
+        from .weights import exact_weight
+
+        return Real.from_expr(exact_weight(r))
+
+    def _real(self, extract, exact_extract=None) -> Real:
+        """A value from ``extract(k, w)`` (or ``extract(prec, k, w)`` with
+        ``exact_extract(k, w)`` given), on interval and on exact constructions."""
+        if exact_extract is None:
+            return CertifiedValue(self, lambda prec: extract(*self.at(prec)), extract)
+        return CertifiedValue(self, lambda prec: extract(prec, *self.at(prec)), exact_extract)
 
     def _basis_entry(self, r, c):
         if r in (0, len(self.points) - 1):
             return Real.rational(1)  # the only nonzero entry of the first and last rows
-        return self._real(lambda prec, k, w: k.band[r][1][c - k.band[r][0]])
+        return self._real(lambda k, w: k.band[r][1][c - k.band[r][0]])
 
     def _rational_entry(self, r, c):
+        if self.equal_weight is not None:
+            return self._basis_entry(r, c)  # R_{c,p} = N_{c,p} w / (w Σ N) = N_{c,p}
         if r in (0, len(self.points) - 1):
             return Real.rational(1)
-        return self._real(lambda prec, k, w: k.band[r][1][c - k.band[r][0]] * w[c] / k.denominators_at_h[r])
+        return self._real(lambda k, w: k.band[r][1][c - k.band[r][0]] * w[c] / k.denominators_at_h[r])
 
     def homogeneous(self, i, d):
-        return self._real(lambda prec, k, w: k.homogeneous[i][d])
+        if self.equal_weight is not None:
+            return self._real(lambda k, w: k.homogeneous[i][d] * w[i])
+        return self._real(lambda k, w: k.homogeneous[i][d])
 
     def _control_point(self, i, d):
-        return self._real(lambda prec, k, w: k.homogeneous[i][d] / w[i])
+        if self.equal_weight is not None:
+            return self._real(lambda k, w: k.homogeneous[i][d])
+        return self._real(lambda k, w: k.homogeneous[i][d] / w[i])
 
     def coordinates(self, spans):
         p = self.degree
+        equal = self.equal_weight is not None
 
         def coefficient(s, d, e):
             if d is None:
-                return self._real(lambda prec, k, w: k.pieces[s][1][e])
-            return self._real(lambda prec, k, w: k.pieces[s][0][d][e])
+                if equal:
+                    return self._weight if e == 0 else Real.rational(0)
+                return self._real(lambda k, w: k.pieces[s][1][e])
+            if equal:
+                return self._real(lambda k, w: k.pieces[s][0][d][e] * w[0])
+            return self._real(lambda k, w: k.pieces[s][0][d][e])
 
         return tuple(
             SpanFunction(
@@ -340,10 +385,98 @@ class CertifiedNumbers(Numbers):
             for s, span in enumerate(spans)
         )
 
+    def _denominator(self, k, s):
+        if self.equal_weight is None:
+            return k.pieces[s][1]
+        zero = k.pieces[s][0][0][0] * 0
+        return (zero + 1,) + (zero,) * self.degree  # x(u) = Σ N_i P_i: the denominator is 1
+
     def derivative_at(self, s, d, x, order):
+        def exact(k, w):
+            if not x.is_Rational:
+                return None
+            return derivative_enclosure(k.pieces[s][0][d], self._denominator(k, s), fraction_of(x), order)
+
         return self._real(
-            lambda prec, k, w: derivative_enclosure(k.pieces[s][0][d], k.pieces[s][1], enclose_expr(x, prec), order)
+            lambda prec, k, w: derivative_enclosure(
+                k.pieces[s][0][d], self._denominator(k, s), enclose_expr(x, prec), order),
+            exact,
         )
+
+
+class CertifiedValue(Real):
+    """A certified value that decides exactly when its enclosures cannot: the
+    decimals come from the interval construction as for any certified value,
+    and only when an enclosure still contains zero after the precision has been
+    raised a few times is the curve's exact :class:`RadicalField` construction
+    consulted.  A value proven zero becomes the exact rational 0 (``exact``,
+    ``is_zero``, ``"0"`` everywhere); a value proven nonzero is refined until
+    its digits separate."""
+
+    __slots__ = ("_numbers", "_exact_extract")
+
+    def __init__(self, numbers: CertifiedNumbers, enclose: Callable[[int], Interval], exact_extract):
+        super().__init__(enclose=enclose)
+        self._numbers = numbers
+        self._exact_extract = exact_extract
+
+    def _decide(self) -> bool | None:
+        """Zero exactly?  None when there is no exact construction to ask."""
+        if self._zero is not None:
+            return self._zero
+        exact = self._numbers.exact_construction
+        if exact is None:
+            return None
+        value = self._exact_extract(*exact)
+        if value is None:
+            return None
+        if value.is_zero():
+            self._rational, self._zero = Fraction(0), True
+        else:
+            self._zero = False
+        return self._zero
+
+    def is_zero(self) -> bool | None:
+        if self._zero is not None:
+            return self._zero
+        for count, prec in enumerate(precisions(15)):
+            if count > _ZERO_TRIES:
+                break
+            try:
+                if not self._enclose(prec).contains_zero():
+                    self._zero = False
+                    return False
+            except PrecisionTooLow:
+                continue
+        return self._decide()
+
+    def decimal(self, digits: int = 15) -> str:
+        if self._rational is not None or self._zero is not None:
+            return self._decimal_known(digits)
+        try:
+            return Real.decimal(self, digits)
+        except CertificationError as error:
+            if not hasattr(error, "bound") or self._decide() is None:
+                raise
+        return self._decimal_known(digits)
+
+    def _decimal_known(self, digits: int) -> str:
+        if self._rational is not None or self._zero:
+            return Real.decimal(self, digits)
+        for prec in precisions(digits):  # proven nonzero: refine until the digits separate
+            try:
+                text = certified_decimal(self._enclose(prec), digits)
+            except PrecisionTooLow:
+                continue
+            if text is not None:
+                return text
+        raise CertificationError(
+            f"could not certify {digits} significant digits of a nonzero value within {MAX_PRECISION} bits"
+        )
+
+
+#: Precisions beyond the first that :meth:`CertifiedValue.is_zero` tries before deciding exactly.
+_ZERO_TRIES = 2
 
 
 def derivative_enclosure(num, den, x, order):

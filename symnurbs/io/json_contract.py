@@ -4,15 +4,15 @@
            "decimal": "<correctly rounded to `digits` significant digits>"}
 
 ``exact`` is null only where the value was computed as a certified decimal.
-A certified value that cannot be separated from zero carries ``abs_bound``
-instead of digits (see :func:`number`).
+A value proven zero is ``{"exact": "0", "decimal": "0"}`` on every path (the
+certified path decides a value its enclosures cannot separate from zero
+exactly); a value that cannot be certified is an error, never printed.
 """
 
 from __future__ import annotations
 
 from ..construction.curve import Curve
-from ..errors import CertificationError
-from ..kernel.real import Real, decimal_of_fraction
+from ..kernel.real import Real
 
 __all__ = ["number", "curve_to_dict"]
 
@@ -20,17 +20,11 @@ __all__ = ["number", "curve_to_dict"]
 def number(value, digits: int) -> dict:
     """One ``num`` object for a :class:`Real` or an exact SymPy number.
 
-    A certified value that cannot be separated from zero (for instance a
-    coordinate that vanishes by symmetry on an irrational path) is written as
-    ``{"exact": null, "decimal": "0", "abs_bound": "<proven bound on |x|>"}``.
+    Raises :class:`~symnurbs.errors.CertificationError` for a value whose digits
+    cannot be certified (the CLI reports it and exits with status 2).
     """
     real = value if isinstance(value, Real) else Real.from_expr(value)
-    try:
-        decimal = real.decimal(digits)
-    except CertificationError as error:
-        if not hasattr(error, "bound"):
-            raise
-        return {"exact": None, "decimal": "0", "abs_bound": decimal_of_fraction(error.bound, 3)}
+    decimal = real.decimal(digits)
     exact = real.exact_text()
     if exact is None and decimal == "0":
         exact = "0"  # a certified "0" comes only from a proven zero (a point interval)
