@@ -19,6 +19,8 @@ __all__ = [
     "FormulaSyntaxError",
     "QuantityError",
     "LatexError",
+    "EvaluationError",
+    "UnsupportedCurveError",
 ]
 
 
@@ -32,7 +34,8 @@ class InputError(SymnurbsError):
 
 
 class DegreeError(SymnurbsError):
-    """A degree below 1, or too high for the number of points."""
+    """A degree that is not an integer, below 1, or too high for the number of
+    points (degree p needs at least p+1 points)."""
 
 
 class MethodError(SymnurbsError):
@@ -78,3 +81,14 @@ class QuantityError(SymnurbsError):
 class LatexError(SymnurbsError):
     """An invalid LaTeX export option: an unknown interval notation, form or
     matrix kind, or a number of decimal places out of range."""
+
+
+class EvaluationError(SymnurbsError):
+    """A curve evaluated where it is undefined: u outside [0, 1] or not an exact
+    number, or a derivative order that is not a non-negative integer."""
+
+
+class UnsupportedCurveError(SymnurbsError):
+    """A curve that a function does not handle: not a :class:`~symnurbs.Curve` at
+    all, a non-planar curve given to a planar-only measure (signed curvature,
+    inflections), or certified-decimal coefficients where exact ones are needed."""

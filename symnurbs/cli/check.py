@@ -5,14 +5,16 @@
     symnurbs check --list [--data FILE ...]
 
 Without CLAIM it shows the exact quantity.  The construction is the thesis
-example unless ``--data`` gives a CSV or JSON file of points.  A claim that starts
-with a minus sign goes after ``--`` or as ``--claim=-36u^2+30u-11/2``.  Exit
+example unless ``--data`` gives a CSV or JSON file of points.  A claim may start
+with a minus sign (``symnurbs check 'N[4,2]@[1/3,1/2]' '-36u^2+30u-11/2'``); after
+``--`` or as ``--claim=TEXT`` works too.  Exit
 status: 0 when the claim is exact or correctly rounded, 1 when it is a
 last-digit slip or wrong, 2 on bad input.
 """
 
 from __future__ import annotations
 
+import argparse
 import json
 import sys
 
@@ -31,7 +33,7 @@ from ..errors import InputError
 from ..io.data_files import read_points
 from .args import int_in_range
 
-__all__ = ["add_parser"]
+__all__ = ["add_parser", "claim_arguments"]
 
 
 _DECIMALS = int_in_range("decimals", 0, 100)
@@ -47,7 +49,8 @@ def add_parser(commands) -> None:
     )
     p.add_argument("id", nargs="?", help="quantity id, e.g. 'N[4,2]@[1/3,1/2]' or 'w[8]'")
     p.add_argument("claim", nargs="?", help="claimed value or formula, e.g. '2(3u-1)^2' or '2,21'")
-    p.add_argument("--claim", dest="claim_option", metavar="TEXT", help="the claim, for one starting with '-'")
+    p.add_argument("--claim", dest="claim_option", metavar="TEXT",
+                   help="the claim as an option (a claim may also start with '-' as the second argument)")
     p.add_argument("--decimals", type=_DECIMALS, default=None,
                    help="decimals of the context when trailing zeros were dropped (1,3 printed for 1,30)")
     p.add_argument("--data", metavar="FILE", help="CSV or JSON file of points (default: the thesis example)")
@@ -59,7 +62,64 @@ def add_parser(commands) -> None:
     p.add_argument("--no-explain", action="store_true",
                    help="do not recompute with rounded intermediates when a printed number is wrong")
     p.add_argument("--list", action="store_true", help="list the quantity ids of the construction")
+    # where claim_arguments puts a positional claim that starts with '-'
+    p.add_argument(_POSITIONAL_CLAIM, dest="claim", help=argparse.SUPPRESS)
     p.set_defaults(run=_run)
+    global _OPTIONS
+    _OPTIONS = {s: action.nargs != 0 for action in p._actions for s in action.option_strings}
+
+
+_POSITIONAL_CLAIM = "--positional-claim"
+
+#: The check subcommand's option strings, each mapped to whether it takes a value
+#: (filled in by :func:`add_parser`).
+_OPTIONS: dict[str, bool] = {}
+
+
+def claim_arguments(tokens: list[str]) -> list[str]:
+    """The arguments after ``check`` with a claim that starts with ``-`` made
+    unambiguous for argparse, which would take ``-36u^2+30u-11/2`` for an option:
+    the first positional token after the id, when it starts with ``-`` and is not
+    an option of ``check``, is passed as the positional claim (a hidden option), and
+    ``--claim TOKEN`` becomes ``--claim=TOKEN``.  Everything after ``--`` is left
+    alone."""
+    out = []
+    positionals = 0
+    i = 0
+    while i < len(tokens):
+        token = tokens[i]
+        if token == "--":
+            out.extend(tokens[i:])
+            break
+        if token == "--claim" and i + 1 < len(tokens) and tokens[i + 1].startswith("-"):
+            out.append(f"--claim={tokens[i + 1]}")
+            i += 2
+            continue
+        if token.startswith("-") and len(token) > 1:
+            option = token.split("=", 1)[0]
+            known = _option(option)
+            if known is not None or token.startswith("--") or positionals != 1:
+                out.append(token)
+                if known and "=" not in token and i + 1 < len(tokens):
+                    out.append(tokens[i + 1])
+                    i += 1
+            else:  # the claim, after the id
+                out.append(f"{_POSITIONAL_CLAIM}={token}")
+                positionals += 1
+        else:
+            out.append(token)
+            positionals += 1
+        i += 1
+    return out
+
+
+def _option(text: str) -> bool | None:
+    """Whether the option ``text`` (or the one long option it abbreviates) takes a
+    value; ``None`` when it names no option of ``check``."""
+    if text in _OPTIONS:
+        return _OPTIONS[text]
+    matches = [s for s in _OPTIONS if text.startswith("--") and s.startswith(text)]
+    return _OPTIONS[matches[0]] if len(matches) == 1 else None
 
 
 def _construction(args) -> Construction:

@@ -35,7 +35,7 @@ _DIGITS = int_in_range("digits", 1, 1000)
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = _parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_prepared(sys.argv[1:] if argv is None else list(argv)))
     try:
         return args.run(args)
     except SymnurbsError as error:
@@ -43,6 +43,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except BrokenPipeError:
         return 0
+
+
+def _prepared(argv: list[str]) -> list[str]:
+    """``argv`` with the ``check`` subcommand's claim made safe for argparse (a claim
+    such as ``-36u^2+30u-11/2`` starts like an option; see
+    :func:`symnurbs.cli.check.claim_arguments`)."""
+    command = next((i for i, token in enumerate(argv) if not token.startswith("-")), None)
+    if command is None or argv[command] != "check":
+        return argv
+    from .check import claim_arguments
+
+    return [*argv[:command + 1], *claim_arguments(argv[command + 1:])]
 
 
 def _parser() -> argparse.ArgumentParser:

@@ -14,11 +14,12 @@ from typing import Any, Sequence
 
 import sympy
 
-from ..errors import DegreeError, KnotVectorError
+from ..errors import DegreeError, EvaluationError, KnotVectorError
 from ..kernel import polynomials as _poly
 from ..kernel.display import LatexDisplay
 from ..kernel.rationals import MPQ, rational
 from ..kernel.real import to_fraction
+from .points import as_sequence
 
 __all__ = ["BasisFunction", "basis_functions", "nonempty_spans", "span_polynomials", "basis_values"]
 
@@ -127,7 +128,7 @@ class BasisFunction(LatexDisplay):
 
     def __call__(self, x) -> sympy.Expr:
         """The exact value at a number x in [u_0, u_m]."""
-        x = sympy.sympify(x)
+        x = _exact_argument(x)
         last = len(self.pieces) - 1
         for index, ((a, b), coefficients) in enumerate(self.pieces):
             if a <= x < b or (index == last and x == b):
@@ -187,6 +188,17 @@ def basis_functions(knots: Sequence, degree: int, *, lower: bool = False):
     return result if lower else result[degree]
 
 
+def _exact_argument(x) -> sympy.Expr:
+    """An argument u of a basis function as an exact SymPy number: SymPy numbers
+    as they are, anything else through :func:`to_fraction` (never ``sympify``)."""
+    if isinstance(x, sympy.Expr):
+        if not x.is_number or not x.is_real:
+            raise EvaluationError(f"u must be an exact real number, got {x}")
+        return x
+    f = to_fraction(x, what="u")
+    return sympy.Rational(f.numerator, f.denominator)
+
+
 def _converter():
     """MPQ -> SymPy Rational, each distinct value converted once."""
     cache: dict = {}
@@ -202,11 +214,14 @@ def _converter():
 
 def _exact_knots(knots: Sequence) -> tuple[sympy.Expr, ...]:
     us = []
-    for i, u in enumerate(knots):
+    for i, u in enumerate(as_sequence(knots, what="knots", error=KnotVectorError)):
         if isinstance(u, sympy.Expr):
             us.append(u)
         else:
-            f = to_fraction(u, what=f"knot u_{i}")
+            try:
+                f = to_fraction(u, what=f"knot u_{i}")
+            except ValueError as error:
+                raise KnotVectorError(str(error)) from None
             us.append(sympy.Rational(f.numerator, f.denominator))
     for i in range(1, len(us)):
         if _less(us[i], us[i - 1]):

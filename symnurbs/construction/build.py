@@ -12,7 +12,7 @@ from typing import Literal, Sequence
 
 import sympy
 
-from ..errors import DegenerateDataError, DegreeError, MethodError
+from ..errors import DegenerateDataError, MethodError
 from ..kernel.arithmetic import interval_arithmetic
 from ..kernel.interval import Interval
 from ..kernel.order import compare
@@ -24,7 +24,7 @@ from .curve import Curve
 from .exact_solve import rational_construction, root_sum_construction
 from .knots import KNOT_METHODS, check_knots, knot_vector
 from .parameters import PARAMETRIZATIONS, check_parameters, parameter_vector
-from .points import as_points
+from .points import as_points, check_degree
 from .values import (
     CertifiedNumbers,
     DeferredNumbers,
@@ -136,13 +136,7 @@ def interpolate(
 
 
 def _check_degree(degree, count: int) -> int:
-    if not isinstance(degree, int) or isinstance(degree, bool):
-        raise DegreeError(f"degree must be an integer, got {degree!r}")
-    if degree < 1:
-        raise DegreeError(f"degree must be at least 1, got {degree}")
-    if count < degree + 1:
-        raise DegreeError(f"degree {degree} needs at least {degree + 1} points (p+1), got {count}")
-    return degree
+    return check_degree(degree, count)
 
 
 def _parameters(qs, method):

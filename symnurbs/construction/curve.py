@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Sequence
 
 import sympy
 
+from ..errors import EvaluationError, UnsupportedCurveError
 from ..kernel.display import LatexDisplay
 from ..kernel.order import compare
 from ..kernel.real import Real, to_fraction, to_sympy
@@ -45,7 +46,7 @@ class SpanFunction(LatexDisplay):
     def expressions(self, u: sympy.Symbol = U) -> tuple[sympy.Expr, ...]:
         """The exact rational functions x(u), y(u)(, z(u)) on this span."""
         if not self.is_exact:
-            raise ValueError("this span's coefficients are certified decimals, not exact")
+            raise UnsupportedCurveError("this span's coefficients are certified decimals, not exact (irrational H or U)")
         den = _as_polynomial(self.denominator, u)
         return tuple(_as_polynomial(num, u) / den for num in self.numerators)
 
@@ -157,10 +158,10 @@ class Curve(LatexDisplay):
         """The ``order``-th derivative C^(order)(u) at an exact u (one-sided from the
         right at interior knots, from the left at u = 1)."""
         if not isinstance(order, int) or order < 0:
-            raise ValueError(f"derivative order must be a non-negative integer, got {order!r}")
+            raise EvaluationError(f"derivative order must be a non-negative integer, got {order!r}")
         x = u if isinstance(u, sympy.Expr) else to_sympy(to_fraction(u, what="u"))
         if compare(x, 0) < 0 or compare(x, 1) > 0:
-            raise ValueError(f"u must lie in [0, 1], got {u}")
+            raise EvaluationError(f"u must lie in [0, 1], got {u}")
         s = self._locate(x)
         return tuple(self._data.derivative_at(s, d, x, order) for d in range(self.dimension))
 

@@ -10,10 +10,10 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import Literal, Sequence
 
-from ..errors import DegenerateDataError, KnotVectorError, MethodError
+from ..errors import DegenerateDataError, KnotVectorError, MethodError, ParameterError
 from ..kernel.arithmetic import EXACT, Arithmetic
 from ..kernel.real import to_fraction
-from .points import Point, squared_distance
+from .points import Point, as_points, as_sequence, check_degree, squared_distance
 
 __all__ = ["KnotMethod", "KNOT_METHODS", "knot_vector", "centroids", "check_knots"]
 
@@ -41,14 +41,18 @@ def knot_vector(
     >>> knot_vector([(i, i * i) for i in range(5)], 2)
     (0, 0, 0, 1/3, 2/3, 1, 1, 1)
     """
-    n, p = len(points) - 1, degree
+    points = as_points(points)
+    p = check_degree(degree, len(points))
+    n = len(points) - 1
     zero, one = arithmetic.constant(Fraction(0)), arithmetic.constant(Fraction(1))
     if method == "uniform":
         inner = [arithmetic.constant(Fraction(i, n - p + 1)) for i in range(1, n - p + 1)]
     elif method == "average":
         if parameters is None:
             raise MethodError("averaging knots need the parameter vector")
-        hs = list(parameters)
+        hs = as_sequence(parameters, what="parameters", error=ParameterError)
+        if len(hs) != n + 1:
+            raise ParameterError(f"averaging knots need {n + 1} parameter values (one per point), got {len(hs)}")
         inner = [sum(hs[i - p:i][1:], hs[i - p]) / p for i in range(p + 1, n + 1)]
     elif method == "centroid":
         inner = _centroid_knots(points, p, arithmetic)
@@ -90,6 +94,7 @@ def check_knots(values: Sequence, count: int, degree: int) -> tuple[Fraction, ..
     """Validate an explicit knot vector: ``count`` = n+p+2 exact numbers,
     non-decreasing, clamped on [0, 1] (p+1 zeros, p+1 ones), and no interior knot
     of multiplicity above p."""
+    values = as_sequence(values, what="knots", error=KnotVectorError, methods=KNOT_METHODS)
     try:
         us = tuple(to_fraction(v, what="knot") for v in values)
     except ValueError as error:

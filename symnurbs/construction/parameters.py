@@ -9,10 +9,10 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import Literal, Sequence
 
-from ..errors import DegenerateDataError, MethodError, ParameterError
+from ..errors import DegenerateDataError, InputError, MethodError, ParameterError
 from ..kernel.arithmetic import EXACT, Arithmetic
 from ..kernel.real import to_fraction
-from .points import Point, squared_distance
+from .points import Point, as_points, as_sequence, squared_distance
 
 __all__ = ["Parametrization", "PARAMETRIZATIONS", "parameter_vector", "check_parameters"]
 
@@ -38,6 +38,9 @@ def parameter_vector(
     >>> parameter_vector([(0, 0), (3, 4), (3, 5)], "chord")
     (0, 5/6, 1)
     """
+    points = as_points(points)
+    if len(points) < 2:
+        raise InputError(f"a parameter vector needs at least 2 points, got {len(points)}")
     n = len(points) - 1
     if method == "uniform":
         return tuple(arithmetic.constant(Fraction(i, n)) for i in range(n + 1))
@@ -71,6 +74,7 @@ def _check_chords(points: Sequence[Point], squared: Sequence[Fraction]) -> None:
 def check_parameters(values: Sequence, count: int) -> tuple[Fraction, ...]:
     """Validate an explicit parameter vector: ``count`` exact numbers, strictly
     increasing from h_0 = 0 to h_n = 1."""
+    values = as_sequence(values, what="parametrization", error=ParameterError, methods=PARAMETRIZATIONS)
     try:
         hs = tuple(to_fraction(v, what="parameter") for v in values)
     except ValueError as error:

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
 from fractions import Fraction
 from typing import Sequence
 
-from ..errors import InputError
+from ..errors import DegreeError, InputError
 from ..kernel.real import to_fraction
 
-__all__ = ["Point", "as_points"]
+__all__ = ["Point", "as_points", "check_degree", "as_sequence"]
 
 Point = tuple[Fraction, ...]
 
@@ -43,6 +44,42 @@ def as_points(points: Sequence[Sequence]) -> tuple[Point, ...]:
             tuple(to_fraction(c, what=f"coordinate {j} of Q_{i}") for j, c in enumerate(row))
         )
     return tuple(result)
+
+
+def check_degree(degree, count: int) -> int:
+    """``degree`` checked as an interpolation degree for ``count`` points: an
+    integer (not a bool) p >= 1 with p+1 <= count.  The message of a too-high
+    degree says which degrees would work."""
+    if isinstance(degree, bool):
+        raise DegreeError(f"degree must be an integer, got the boolean {degree!r}")
+    if not isinstance(degree, int):
+        raise DegreeError(f"degree must be an integer, got {degree!r} of type {type(degree).__name__}")
+    if degree < 1:
+        raise DegreeError(f"degree must be at least 1, got {degree}")
+    if count < degree + 1:
+        raise DegreeError(f"degree {degree} needs at least {degree + 1} points (p+1), got {count}; {_degrees_for(count)}")
+    return degree
+
+
+def _degrees_for(count: int) -> str:
+    if count < 2:
+        return "an interpolating curve needs at least 2 points (and degree 1)"
+    if count == 2:
+        return "with 2 points use degree 1"
+    if count == 3:
+        return "with 3 points use degree 1 or 2"
+    return f"with {count} points use a degree from 1 to {count - 1}"
+
+
+def as_sequence(values, *, what: str, error: type[ValueError], methods: Sequence[str] = ()) -> list:
+    """``values`` as a list when it is a sequence of values (not a string, not a
+    mapping); otherwise ``error`` naming ``what`` and the value."""
+    expected = f"one of {', '.join(methods)} or a sequence of numbers" if methods else "a sequence of numbers"
+    if isinstance(values, (str, bytes)):
+        raise error(f"{what} must be {expected}, got the string {values!r}")
+    if isinstance(values, Mapping) or not isinstance(values, Iterable):
+        raise error(f"{what} must be {expected}, got {values!r} of type {type(values).__name__}")
+    return list(values)
 
 
 def squared_distance(a: Point, b: Point) -> Fraction:

@@ -8,8 +8,12 @@ from typing import Sequence
 
 import sympy
 
+from ..errors import WeightError
 from ..kernel.display import LatexDisplay
+from ..kernel.order import compare
+from ..kernel.real import to_fraction, to_sympy
 from .basis import U, basis_functions
+from .points import as_sequence
 
 __all__ = ["RationalBasisFunction", "rational_basis_functions"]
 
@@ -52,9 +56,12 @@ def rational_basis_functions(knots: Sequence, degree: int, weights: Sequence) ->
     2*u/(u + 1)
     """
     ns = basis_functions(knots, degree)
-    ws = [sympy.sympify(w) for w in weights]
+    ws = _exact_weights(weights)
     if len(ws) != len(ns):
-        raise ValueError(f"expected {len(ns)} weights, got {len(ws)}")
+        raise WeightError(
+            f"expected {len(ns)} weights (one per basis function N_{{i,{degree}}} on {len(ns) + degree + 1} knots), "
+            f"got {len(ws)}"
+        )
     spans = ns[0].spans
     denominators = [
         tuple(sympy.expand(sum((w * f.pieces[s][1][k] for f, w in zip(ns, ws)), sympy.S.Zero))
@@ -68,3 +75,24 @@ def rational_basis_functions(knots: Sequence, degree: int, weights: Sequence) ->
         )
         for f, w in zip(ns, ws)
     )
+
+
+def _exact_weights(weights) -> list[sympy.Expr]:
+    """The weights as exact positive SymPy numbers: SymPy numbers as they are
+    (also irrational ones such as ``sqrt(2)``), anything else through
+    :func:`to_fraction` (strings such as ``"1/3"``, never ``sympify``)."""
+    ws = []
+    for i, w in enumerate(as_sequence(weights, what="weights", error=WeightError)):
+        if isinstance(w, sympy.Expr):
+            if not w.is_number or not w.is_real:
+                raise WeightError(f"weight w_{i} must be an exact real number, got {w}")
+            value = w
+        else:
+            try:
+                value = to_sympy(to_fraction(w, what=f"weight w_{i}"))
+            except ValueError as error:
+                raise WeightError(str(error)) from None
+        if compare(value, 0) <= 0:
+            raise WeightError(f"weights must be positive, got w_{i} = {w}")
+        ws.append(value)
+    return ws

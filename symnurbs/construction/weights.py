@@ -14,7 +14,7 @@ import sympy
 
 from ..errors import DegenerateDataError, MethodError, WeightError
 from ..kernel.real import to_fraction, to_sympy
-from .points import Point, squared_distance
+from .points import Point, as_sequence, squared_distance
 
 __all__ = ["Weighting", "WEIGHTINGS", "centroid", "weight_radicands", "check_weights"]
 
@@ -65,6 +65,7 @@ def exact_weight(r: Fraction) -> sympy.Expr:
 
 def check_weights(values: Sequence, count: int) -> tuple[Fraction, ...]:
     """Validate explicit weights: ``count`` positive exact numbers."""
+    values = as_sequence(values, what="weights", error=WeightError, methods=WEIGHTINGS)
     try:
         ws = tuple(to_fraction(v, what="weight") for v in values)
     except ValueError as error:

@@ -17,6 +17,8 @@ import sympy
 
 from ..construction.basis import U
 from ..construction.curve import Curve
+from ..construction.points import as_points
+from ..errors import InputError, UnsupportedCurveError
 from ..kernel import polynomials
 from ..kernel.interval import Interval, PrecisionTooLow
 from ..kernel.order import compare
@@ -63,6 +65,11 @@ class Inflections:
 def polygon_turning_changes(points) -> int:
     """The sign changes of the turning of the data polygon: the sign of
     (Q_i − Q_{i−1}) × (Q_{i+1} − Q_i) at each interior vertex, zeros skipped.  Exact."""
+    points = as_points(points)
+    if len(points[0]) != 2:
+        raise InputError(
+            f"the turning of a polygon is defined for planar points, these have {len(points[0])} coordinates"
+        )
     signs = []
     for a, b, c in zip(points, points[1:], points[2:]):
         cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0])
@@ -96,7 +103,7 @@ def curvature_numerators(curve: Curve) -> tuple[tuple[tuple, tuple], ...]:
     weights they are left as unexpanded sums of products of fourth roots
     (``sympy.expand`` makes them canonical, slowly: products of fourth roots of
     different radicands multiply the terms)."""
-    _check_planar_exact(curve)
+    _check_planar_exact(curve, "curvature_numerators")
     return tuple(
         (span, tuple(_to_sympy(c) for c in determinant_polynomial(nums, den)))
         for span, nums, den in _exact_pieces(curve)
@@ -111,7 +118,7 @@ def curvature_expressions(curve: Curve, u: sympy.Symbol = U) -> tuple[tuple[tupl
     with D = det(P, P', P''), A = (N_x'W − N_xW')² + (N_y'W − N_yW')², all
     polynomials in u with the exact coefficients of eq. (20)–(21) (see
     :func:`curvature_numerators` on their form)."""
-    _check_planar_exact(curve)
+    _check_planar_exact(curve, "curvature_expressions")
     out = []
     for span, nums, den in _exact_pieces(curve):
         if all(isinstance(c, Fraction) for c in den):
@@ -140,11 +147,27 @@ def curvature_expressions(curve: Curve, u: sympy.Symbol = U) -> tuple[tuple[tupl
     return tuple(out)
 
 
-def _check_planar_exact(curve: Curve) -> None:
+def require_curve(curve, what: str, *, also: tuple[type, ...] = ()) -> None:
+    """:class:`UnsupportedCurveError` unless ``curve`` is a :class:`Curve` (or one of
+    the types ``also``); ``what`` names the function."""
+    if not isinstance(curve, (Curve, *also)):
+        shown = repr(curve)
+        shown = shown if len(shown) <= 60 else shown[:57] + "..."
+        raise UnsupportedCurveError(
+            f"{what} needs a Curve (from symnurbs.interpolate), got {shown} of type {type(curve).__name__}"
+        )
+
+
+def _check_planar_exact(curve: Curve, what: str) -> None:
+    require_curve(curve, what)
     if curve.dimension != 2:
-        raise ValueError(f"signed curvature is defined for planar curves, this one has dimension {curve.dimension}")
+        raise UnsupportedCurveError(
+            f"{what}: signed curvature is defined for planar curves, this one has dimension {curve.dimension}"
+        )
     if not curve.is_exact:
-        raise ValueError("this curve's coefficients are certified decimals, not exact (irrational H or U)")
+        raise UnsupportedCurveError(
+            f"{what}: this curve's coefficients are certified decimals, not exact (irrational H or U)"
+        )
 
 
 class _Undecided(ArithmeticError):
@@ -164,6 +187,7 @@ def inflections(curve: Curve) -> Inflections | None:
     uses the monotony of D on both sides and, when κ is continuous there (degree
     minus knot multiplicity ≥ 2), that D takes one value at the knot.
     """
+    require_curve(curve, "inflections")
     if curve.dimension != 2:
         return None
     data = [tuple(fraction_of(c) for c in q) for q in curve.points]

@@ -62,11 +62,13 @@ from .inflections import (
     curvature_numerators,
     inflections,
     polygon_turning_changes,
+    require_curve,
 )
 from .numeric_form import (
     COEFFICIENT_BITS,
     FIX,
     WORKING_DIGITS,
+    NumericForm,
     SpanForm,
     from_fixed,
     fx_div,
@@ -183,6 +185,7 @@ class Quality:
 
 def arc_length(curve) -> Estimate:
     """L_curve = ∫_0^1 |C'(u)| du, span by span (tanh–sinh quadrature, error estimated)."""
+    require_curve(curve, "arc_length", also=(NumericForm,))
     data = numeric(curve)
     with mp.workdps(WORKING_DIGITS):
         value, error = _sum(integrate(p.speed, mpf(0), mpf(1)) for p in data.pieces)
@@ -199,6 +202,7 @@ def _sum(pairs) -> tuple[mpf, mpf]:
 def arc_length_excess(curve, length: Estimate | None = None) -> Estimate:
     """L_curve / L_polygon − 1.  Never negative: a curve through Q_0, …, Q_n in that
     order is at least as long as the polygon (triangle inequality)."""
+    require_curve(curve, "arc_length_excess", also=(NumericForm,))
     data = numeric(curve)
     length = length or arc_length(data)
     with mp.workdps(WORKING_DIGITS):
@@ -210,6 +214,7 @@ def bending_energy(curve) -> Estimate:
     """E = ∫ κ² ds = ∫_0^1 κ(u)²|C'(u)| du (tanh–sinh quadrature, error estimated).
 
     It scales as 1/length: compare curves through the same data only."""
+    require_curve(curve, "bending_energy", also=(NumericForm,))
     data = numeric(curve)
     with mp.workdps(WORKING_DIGITS):
         value, error = _sum(integrate(p.curvature_squared_speed, mpf(0), mpf(1)) for p in data.pieces)
@@ -281,6 +286,7 @@ def polygon_distance(curve, length: Estimate | None = None) -> tuple[Estimate, E
     between them d is one smooth formula, integrated by quadrature and maximized by
     golden-section search from the best of a few samples (kinks are candidates too).
     """
+    require_curve(curve, "polygon_distance", also=(NumericForm,))
     data = numeric(curve)
     length = length or arc_length(data)
     with mp.workdps(WORKING_DIGITS):
@@ -376,6 +382,7 @@ def speed_range(curve) -> SpeedRange:
     than the grid spacing could be missed; no error bound is claimed).
     The ratio max/min is 1 exactly for a curve traversed at constant speed.
     """
+    require_curve(curve, "speed_range", also=(NumericForm,))
     data = numeric(curve)
     values = []
     with mp.workdps(WORKING_DIGITS):
@@ -417,6 +424,7 @@ def max_control_deviation(curve: Curve) -> Deviation:
 
     The index is that of a control point whose distance is certainly maximal (the
     first of them where several are equal)."""
+    require_curve(curve, "max_control_deviation")
     distances = [_distance_real(p, q) for p, q in zip(curve.control_points, curve.points)]
     index = _certain_argmax(distances)
     return Deviation(distances[index], index)
@@ -456,6 +464,7 @@ def _certain_argmax(values: Sequence[Real]) -> int:
 
 def measure(curve: Curve) -> Quality:
     """Every metric of this module for one curve, sharing one numeric conversion."""
+    require_curve(curve, "measure")
     data = numeric(curve)
     length = arc_length(data)
     maximum, mean = polygon_distance(data, length)
