@@ -14,9 +14,12 @@ import scipy.stats
 import sympy
 from mpmath.libmp import to_rational
 
+import symnurbs
 from symnurbs import thesis
 from symnurbs.cli import main
 from symnurbs.compare_methods import GROUP_ORDER, METRICS, THESIS_GROUPS, compare_methods, comparison_to_dict
+from symnurbs.errors import DegenerateDataError, DegreeError, SingularSystemError
+from symnurbs.quality.methods import failure_cause
 from symnurbs.cli.compare import render_markdown, render_text
 from symnurbs.numbers import decimal_of_fraction
 
@@ -159,7 +162,7 @@ def test_cli_text_on_a_json_file(tmp_path):
 @pytest.mark.parametrize("argv,message", [
     (["compare", "/nonexistent/points.csv"], "no such file"),
     (["compare", "thesis", "--degree", "0"], "degree must be at least 1"),
-    (["compare", "thesis", "--degree", "9"], "needs at least 10 points"),
+    (["compare", "thesis", "--degree", "-1"], "degree must be at least 1"),
 ])
 def test_cli_errors_exit_2_with_one_line(argv, message):
     status, out, err = run(argv)
@@ -186,3 +189,98 @@ def test_methods_undefined_on_repeated_points_are_reported(tmp_path):
         assert methods[n]["status"] == "degenerate" and "zero chord" in methods[n]["error"]
     for n in (1, 4, 7):
         assert methods[n]["status"] == "ok" and methods[n]["metrics"]["max_distance"]["rank"] is not None
+
+
+# -- the cause of a failure, in every output ----------------------------------------------
+
+REPEATED = [(0, 0), (1, 2), (1, 2), (3, 1), (4, 0)]  # issue 11: Q_1 = Q_2
+ZERO_CHORD = "zero chord: Q_1 and Q_2 are the same point [1, 2]"
+#: Q_2 = [1, 1] is the centroid of the data: every method's centroid weight w_2 is 0
+AT_CENTROID = [(0, 0), (2, 0), (1, 1), (0, 2), (2, 2)]
+
+
+def _csv(tmp_path, points, name="data.csv"):
+    path = tmp_path / name
+    path.write_text("".join(",".join(map(str, q)) + "\n" for q in points))
+    return path
+
+
+@pytest.mark.parametrize("error,cause", [
+    (DegenerateDataError("zero chord: Q_1 and Q_2 are the same point [1, 2]; chord-length and centripetal "
+                         "parameters need distinct consecutive points"), "zero chord length"),
+    (DegenerateDataError("all 5 points are equal to [1, 1]"), "all points equal"),
+    (DegenerateDataError("zero weight: Q_2 = [1, 1] is the centroid T of the data, so its centroid weight "
+                         "sqrt(|Q_i T|) is 0"), "point at the centroid"),
+    (DegenerateDataError("centroid knots are undefined: all centroids T_i coincide, so L = 0"), "centroids coincide"),
+    (DegenerateDataError("something else"), "degenerate data"),
+    (SingularSystemError("the collocation system is singular: ..."), "singular system"),
+    (DegreeError("degree 3 needs at least 4 points (p+1), got 3"), "too few points"),
+    (DegreeError("degree must be at least 1, got 0"), None),
+])
+def test_failure_cause(error, cause):
+    assert failure_cause(error) == cause
+
+
+def test_each_failure_says_its_cause_from_the_exception():
+    # the message carried is the exception's own, the cause read from it
+    c = compare_methods(REPEATED)
+    for m in c.methods:
+        if m.parametrization == "uniform":
+            assert m.curve is not None and m.cause is None and m.error is None
+            continue
+        with pytest.raises(DegenerateDataError) as raised:
+            symnurbs.interpolate(REPEATED, 3, parametrization=m.parametrization, knots=m.knots)
+        assert (m.error, m.error_type, m.cause) == (str(raised.value), "DegenerateDataError", "zero chord length")
+        assert ZERO_CHORD in m.error
+
+
+@pytest.mark.parametrize("form", ["text", "markdown", "json"])
+def test_repeated_point_rows_say_zero_chord_length(tmp_path, form):
+    status, out, err = run(["compare", str(_csv(tmp_path, REPEATED)), "--format", form])
+    assert status == 0 and err == ""
+    if form == "json":
+        methods = {m["number"]: m for m in json.loads(out)["methods"]}
+        for n in (2, 3, 5, 6, 8, 9):
+            assert methods[n]["status"] == "degenerate" and methods[n]["cause"] == "zero chord length"
+            assert ZERO_CHORD in methods[n]["error"] and methods[n]["metrics"] is None
+        for n in (1, 4, 7):
+            assert methods[n]["status"] == "ok" and methods[n]["cause"] is None and methods[n]["error"] is None
+        return
+    rows = {line.lstrip("| ").split()[0]: line for line in out.splitlines()
+            if line.lstrip("| ")[:1].isdigit() and ("uniform" in line or "average" in line or "centroid" in line)}
+    assert sorted(rows) == [str(n) for n in range(1, 10)]
+    for n in (2, 3, 5, 6, 8, 9):
+        assert f"no curve (zero chord length): {ZERO_CHORD}" in rows[str(n)]
+    for n in (1, 4, 7):
+        assert "no curve" not in rows[str(n)] and rows[str(n)].count(" [") == len(METRICS)
+    assert "undefined" not in out and "singular" not in out
+    if form == "text":  # the failure note spans the metric columns, it does not widen them
+        header = out.splitlines()[3]
+        assert "arc-length excess  max distance" in header
+
+
+def test_singular_rows_give_the_schoenberg_whitney_failure(tmp_path):
+    status, out, err = run(["compare", str(_csv(tmp_path, SINGULAR)), "--degree", "2"])
+    assert status == 0
+    for n in (7, 9):
+        row = next(line for line in out.splitlines() if line.startswith(f"{n}  centroid"))
+        assert "no curve (singular system): the collocation system is singular: the Schoenberg–Whitney" in row
+        assert "h_3 = " in row and "(u_3, u_6) = (" in row
+
+
+@pytest.mark.parametrize("points,degree,cause,status_name", [
+    (AT_CENTROID, 3, "point at the centroid", "degenerate"),
+    ([(1, 1)] * 5, 3, "all points equal", "degenerate"),
+    ([(0, 0), (1, 2), (3, 2)], 3, "too few points", "too_few_points"),
+])
+def test_every_method_failing_is_a_table_not_an_error(tmp_path, points, degree, cause, status_name):
+    path = _csv(tmp_path, points)
+    status, out, err = run(["compare", str(path), "--degree", str(degree), "--format", "json"])
+    assert status == 0, err
+    data = json.loads(out)
+    assert [m["cause"] for m in data["methods"]] == [cause] * 9
+    assert {m["status"] for m in data["methods"]} == {status_name}
+    assert all(r == [] for r in data["rankings"].values())
+    assert all(a["methods_ranked"] == 0 for a in data["agreement"].values())
+    status, out, err = run(["compare", str(path), "--degree", str(degree)])
+    assert status == 0 and out.count(f"no curve ({cause}): ") == 9

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from symnurbs import plotting
+from symnurbs.compare_methods import METRICS, compare_methods
 from symnurbs.cli import main
 from symnurbs.knots import KNOT_METHODS
 
@@ -155,3 +156,99 @@ def test_markdown_table_escapes_bars_outside_math_only():
         "| 1 | two<br>lines |",
     ]
     assert table._repr_markdown_() == table  # what Jupyter renders
+
+
+# -- every figure whatever fails (issue 11) ------------------------------------------------
+
+from test_compare import AT_CENTROID, REPEATED, ZERO_CHORD  # noqa: E402
+
+#: name -> (points, degree, the cause every failing method reports or None)
+CASES = {
+    "repeated-point": (REPEATED, 3),          # 6 of 9 without a curve: zero chord length
+    "all-fail-centroid": (AT_CENTROID, 3),    # every method: a point at the centroid
+    "all-equal": ([(1, 1)] * 5, 3),           # every method: all points equal
+    "too-few": ([(0, 0), (1, 2), (3, 2)], 3),  # every method: too few points
+    "collinear": ([(0, 0), (1, 1), (2, 2), (4, 4), (6, 6)], 3),  # bending energy 0 on a log panel
+    "3d": ([(0, 0, 0), (2, 1, 0), (3, 3, 1), (2, 5, 2), (0, 6, 4)], 2),  # inflections n/a
+    "fewest": ([(0, 0), (1, 2), (3, 2), (4, 0)], 3),  # p + 1 points
+}
+
+
+def _plot(tmp_path, points, degree, *extra):
+    data = tmp_path / "data.csv"
+    data.write_text("".join(",".join(map(str, q)) + "\n" for q in points))
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        status = main(["compare", str(data), "--degree", str(degree), "--plot", str(tmp_path / "figs"), *extra])
+    return status, out.getvalue(), err.getvalue()
+
+
+def _valid_pngs(directory):
+    assert sorted(p.name for p in directory.iterdir()) == EXPECTED
+    for name in EXPECTED:
+        path = directory / name
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", name
+        assert matplotlib.image.imread(path).shape[:2] == (plotting.HEIGHT, plotting.WIDTH), name
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_all_seven_figures_whatever_fails(tmp_path, case):
+    points, degree = CASES[case]
+    status, out, err = _plot(tmp_path, points, degree)
+    assert status == 0, err
+    assert "Traceback" not in err and err.count("wrote ") == 7
+    _valid_pngs(tmp_path / "figs")
+
+
+def test_repeated_point_issue_11(tmp_path):
+    # the data of issue 11: all seven PNGs, metrics.png included, and the cause in the output
+    status, out, err = _plot(tmp_path, REPEATED, 3, "--format", "markdown")
+    assert status == 0, err
+    _valid_pngs(tmp_path / "figs")
+    assert out.count(f"no curve (zero chord length): {ZERO_CHORD}") == 6
+
+
+def _texts(figure):
+    figure.canvas.draw()
+    return [t.get_text() for t in figure.findobj(lambda a: hasattr(a, "get_text"))]
+
+
+def test_panels_say_the_real_cause():
+    c = compare_methods(REPEATED)
+    combs = " ".join(_texts(plotting.combs_figure(c, "average")))
+    assert "5: chord parameters: no curve (zero chord length)" in combs
+    assert "singular" not in combs
+    assert "zero chord: Q_1 and Q_2 are the same point [1, 2]" in combs.replace("\n", " ")
+    curves = " ".join(_texts(plotting.curves_figure(c, "centroid"))).replace("\n", " ")
+    assert "method 8 (chord parameters): no curve (zero chord length): zero chord: Q_1 and Q_2" in curves
+    metrics = " ".join(_texts(plotting.metrics_figure(c)))
+    assert "2, 3, 5, 6, 8, 9: zero chord length" in metrics
+    singular = compare_methods(SINGULAR, 2)
+    combs = " ".join(_texts(plotting.combs_figure(singular, "centroid"))).replace("\n", " ")
+    assert "9: centripetal parameters: no curve (singular system)" in combs
+    assert "Schoenberg–Whitney" in combs
+
+
+def test_missing_values_on_log_panels_are_drawn_in_axes_coordinates():
+    # the × of a method without a curve sits at the foot of the panel (y in axes
+    # coordinates), never at data y = 0 of a log axis
+    c = compare_methods(REPEATED)
+    figure = plotting.metrics_figure(c)
+    figure.canvas.draw()
+    for ax in figure.axes[:len(METRICS)]:
+        marks = [t for t in ax.texts if t.get_text() == "×"]
+        assert len(marks) == 6
+        for t in marks:
+            shown = t.get_transform().transform(t.get_position())  # display pixels
+            assert ax.transAxes.inverted().transform(shown)[1] == pytest.approx(0.02)  # the panel's foot
+            assert ax.transData.inverted().transform(shown)[0] == pytest.approx(t.get_position()[0])
+    logs = [ax for ax in figure.axes if ax.get_yscale() == "log"]
+    assert len(logs) == 2
+
+
+def test_zero_on_a_log_panel_is_a_mark_not_a_bar():
+    c = compare_methods(CASES["collinear"][0])
+    figure = plotting.metrics_figure(c)
+    figure.canvas.draw()  # bending energy is 0 for every method: no log axis, no crash
+    energy = figure.axes[[m.key for m in METRICS].index("bending_energy")]
+    assert energy.get_yscale() == "linear"

@@ -109,19 +109,25 @@ def _cell(m: MethodResult, key: str, digits: int) -> str:
 
 
 def _table(comparison: Comparison, digits: int):
+    """The header and one row per method; the row of a method without a curve has
+    four cells, the last :func:`failure_note` (it spans the metric columns)."""
     header = ["#", "knots", "parametrization"] + [metric.label for metric in METRICS]
     rows = []
     for m in comparison.methods:
         row = [str(m.number), m.knots, m.parametrization]
         if m.quality is None:
-            row += ["singular" if m.error_type == "SingularSystemError" else "undefined"]
-            row += [""] * (len(METRICS) - 1)
+            row.append(failure_note(m))
         else:
             for metric in METRICS:
                 rank = comparison.ranks[metric.key].get(m.number)
                 row.append(_cell(m, metric.key, digits) + (f" [{rank}]" if rank is not None else ""))
         rows.append(row)
     return header, rows
+
+
+def failure_note(m: MethodResult) -> str:
+    """``no curve (<cause>): <the exception's message>``."""
+    return f"no curve ({m.cause or 'error'}): {m.error}"
 
 
 def _group_text() -> str:
@@ -146,11 +152,6 @@ def _agreement_lines(comparison: Comparison) -> list[str]:
     return lines
 
 
-def _errors(comparison: Comparison) -> list[str]:
-    return [f"method {m.number} ({m.knots} knots, {m.parametrization} parameters): {m.error}"
-            for m in comparison.methods if m.quality is None]
-
-
 def _intro(comparison: Comparison, name: str) -> list[str]:
     return [
         f"The nine methods of Table 2 on {name}: {len(comparison.points)} points, degree {comparison.degree}, "
@@ -165,13 +166,11 @@ def _legend() -> list[str]:
 
 def render_text(comparison: Comparison, digits: int, name: str) -> str:
     header, rows = _table(comparison, digits)
-    widths = [max(len(r[k]) for r in [header] + rows) for k in range(len(header))]
+    spans = lambda r, k: len(r) < len(header) and k == len(r) - 1  # noqa: E731  a failure note, not a column
+    widths = [max(len(r[k]) for r in [header] + rows if k < len(r) and not spans(r, k)) for k in range(len(header))]
     line = lambda r: "  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip()  # noqa: E731
     out = _intro(comparison, name) + ["", line(header), line(["-" * w for w in widths])]
     out += [line(r) for r in rows]
-    errors = _errors(comparison)
-    if errors:
-        out += ["", "Methods without a curve:"] + [f"  {e}" for e in errors]
     out += ["", "Metrics:"] + _legend()
     out += ["", f"Agreement with the thesis's grouping ({_group_text()}):"]
     out += [f"  {x}" for x in _agreement_lines(comparison)]
@@ -184,10 +183,7 @@ def render_markdown(comparison: Comparison, digits: int, name: str) -> str:
     out = _intro(comparison, name) + [""]
     out.append("| " + " | ".join(esc(c) for c in header) + " |")
     out.append("|" + "|".join("---" for _ in header) + "|")
-    out += ["| " + " | ".join(esc(c) for c in r) + " |" for r in rows]
-    errors = _errors(comparison)
-    if errors:
-        out += ["", "Methods without a curve:", ""] + [f"- {esc(e)}" for e in errors]
+    out += ["| " + " | ".join(esc(c) for c in r + [""] * (len(header) - len(r))) + " |" for r in rows]
     out += ["", "Metrics:", ""] + [f"- {x.strip()}" for x in _legend()]
     out += ["", f"Agreement with the thesis's grouping ({_group_text()}):", ""]
     out += [f"- {x}" for x in _agreement_lines(comparison)]

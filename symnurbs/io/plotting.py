@@ -14,6 +14,8 @@ polygons dashed, as in its Figure 1.
 
 from __future__ import annotations
 
+import math
+import textwrap
 from pathlib import Path
 
 from ..construction.basis import BasisFunction
@@ -21,7 +23,7 @@ from ..construction.curve import Curve
 from ..construction.knots import KNOT_METHODS
 from ..construction.rational_basis import RationalBasisFunction
 from ..errors import InputError
-from ..quality.methods import GROUP_ORDER, METRICS, THESIS_GROUPS, Comparison
+from ..quality.methods import GROUP_ORDER, METRICS, THESIS_GROUPS, Comparison, MethodResult
 from ..quality.metrics import curve_samples
 
 __all__ = [
@@ -76,7 +78,7 @@ def curves_figure(comparison: Comparison, knots: str):
     for m in _methods_with(comparison, knots):
         color = COLORS[m.parametrization]
         if m.curve is None:
-            notes.append(f"method {m.number} ({m.parametrization}): no curve, the system is singular")
+            notes.append(f"method {m.number} ({m.parametrization} parameters): {_failure(m)}")
             continue
         samples = curve_samples(m.curve)
         ax.plot([s.point[0] for s in samples], [s.point[1] for s in samples], color=color, linewidth=1.8,
@@ -85,16 +87,25 @@ def curves_figure(comparison: Comparison, knots: str):
                 color=color, linewidth=0.8, alpha=0.7, marker="s", markersize=3)
     ax.set_title(f"Degree {comparison.degree} interpolating NURBS curves, {_KNOT_NAMES[knots]} knot vector "
                  "(control polygons dashed)")
-    _finish(ax, notes)
+    _finish(figure, ax, notes)
     return figure
 
 
-def _finish(ax, notes) -> None:
+def _failure(m: MethodResult) -> str:
+    """Why ``m`` has no curve: its cause and the exception's own message."""
+    return f"no curve ({m.cause or 'error'}): {m.error}"
+
+
+def _finish(figure, ax, notes) -> None:
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, linewidth=0.3)
     ax.legend(loc="best", fontsize=9)
-    for k, note in enumerate(notes):
-        ax.text(0.01, 0.01 + 0.04 * k, note, transform=ax.transAxes, fontsize=9, color="dimgray")
+    if notes:  # below the axes, wrapped to the figure's width, never over the curves
+        text = "\n".join(textwrap.fill(n, 165, subsequent_indent="    ") for n in notes)
+        lines = text.count("\n") + 1
+        bottom = min(0.5, 0.06 + 0.022 * lines)
+        figure.subplots_adjust(bottom=bottom)
+        figure.text(0.01, 0.01, text, fontsize=9, color="dimgray", va="bottom", ha="left")
 
 
 def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
@@ -114,7 +125,11 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
         ax.set_aspect("equal", adjustable="datalim")
         ax.grid(True, linewidth=0.3)
         if m.curve is None:
-            ax.set_title(f"{m.number}: {m.parametrization} parameters: singular system, no curve", fontsize=10)
+            ax.set_title(f"{m.number}: {m.parametrization} parameters: no curve ({m.cause or 'error'})",
+                         fontsize=10)
+            ax.text(0.5, 0.5, textwrap.fill(m.error or "", 70), transform=ax.transAxes, ha="center",
+                    va="center", fontsize=9, color="dimgray",
+                    bbox={"facecolor": "white", "edgecolor": "lightgray", "alpha": 0.9})
             continue
         samples = curve_samples(m.curve, 60)
         kappas = sorted(abs(s.curvature) for s in samples if s.curvature is not None)
@@ -154,31 +169,72 @@ def _comb(ax, samples, scale: float, limit: float, color: str) -> int:
 
 def metrics_figure(comparison: Comparison):
     """One bar chart per metric, methods 1–9 coloured by the thesis's group, the
-    rank printed on each bar; a method without a curve is marked instead."""
+    rank printed on each bar.  A method without a curve is marked × at the foot
+    of the panel, a metric it does not define (inflections of 3-D data) "n/a", and
+    a value a log-scale panel cannot show (zero) "0" there, an infinite one "∞" at
+    the top: in axes coordinates, so that nothing is ever placed at a data y ≤ 0
+    of a log axis.  The last panel says why each method without a curve has none."""
+    from matplotlib.transforms import blended_transform_factory
+
     figure = _figure()
     columns = 4
     rows = -(-len(METRICS) // columns)
     for k, metric in enumerate(METRICS):
         ax = figure.add_subplot(rows, columns, k + 1)
+        foot = blended_transform_factory(ax.transData, ax.transAxes)  # x: method number, y: 0..1 of the panel
+        mark = lambda x, y, text, **kw: ax.text(x, y, text, transform=foot, ha="center", clip_on=False,  # noqa: E731
+                                                **{"fontsize": 9, "color": "black", **kw})
         ranks = comparison.ranks[metric.key]
+        values = {m.number: m.value(metric.key) for m in comparison.methods}
+        finite = [float(v) for v in values.values() if v is not None and math.isfinite(float(v))]
+        log = metric.key in _LOG_SCALE and any(v > 0 for v in finite)
         for m in comparison.methods:
-            value = m.value(metric.key)
-            color = _GROUP_COLORS[THESIS_GROUPS[m.number]]
+            value = values[m.number]
+            rank = ranks.get(m.number)
+            label = "" if rank is None else str(rank)
             if value is None:
-                ax.text(m.number, 0, "×", ha="center", va="bottom", color="black")
+                mark(m.number, 0.02, "×" if m.quality is None else "n/a", va="bottom", fontsize=11 if m.quality is None else 7)
                 continue
-            ax.bar(m.number, float(value), color=color)
-            ax.text(m.number, float(value), str(ranks[m.number]), ha="center", va="bottom", fontsize=8)
-        if metric.key in _LOG_SCALE:
+            y = float(value)
+            if math.isnan(y):
+                mark(m.number, 0.02, "?", va="bottom")
+            elif math.isinf(y):
+                mark(m.number, 0.98, "∞" + (f" [{label}]" if label else ""), va="top")
+            elif log and y <= 0:
+                mark(m.number, 0.02, "0" + (f" [{label}]" if label else ""), va="bottom", fontsize=8)
+            else:
+                ax.bar(m.number, y, color=_GROUP_COLORS[THESIS_GROUPS[m.number]])
+                ax.text(m.number, y, label, ha="center", va="bottom", fontsize=8)
+        if log:
+            from matplotlib.ticker import FuncFormatter
+
             ax.set_yscale("log")
-        ax.set_title(metric.label + (" (log scale)" if metric.key in _LOG_SCALE else ""), fontsize=10)
+            plain = FuncFormatter(lambda y, _: f"{y:.4g}")  # not 9.52×10¹ on a panel within one decade
+            ax.yaxis.set_major_formatter(plain)
+            ax.yaxis.set_minor_formatter(plain)
+        elif not finite:
+            ax.set_ylim(0, 1)
+            ax.set_yticks([])  # no values at all: only the marks at the foot
+        elif max(finite) == min(finite) == 0:
+            ax.set_ylim(-0.05, 1)  # all zero: flat bars on a readable axis
+        ax.set_title(metric.label + (" (log scale)" if log else ""), fontsize=10)
+        ax.set_xlim(0.4, 9.6)
         ax.set_xticks(range(1, 10))
         ax.tick_params(labelsize=8)
     legend = figure.add_subplot(rows, columns, rows * columns)
     legend.axis("off")
     for g in GROUP_ORDER:
         legend.bar(0, 0, color=_GROUP_COLORS[g], label=f"thesis: {g}")
-    legend.legend(loc="center", fontsize=10, title="method number (bar colour)")
+    legend.legend(loc="upper center", fontsize=10, title="method number (bar colour)")
+    causes: dict[str, list[int]] = {}
+    for m in comparison.methods:
+        if m.quality is None:
+            causes.setdefault(m.cause or "error", []).append(m.number)
+    if causes:
+        text = "× no curve:\n" + "\n".join(
+            textwrap.fill(f"{', '.join(map(str, numbers))}: {cause}", 40, subsequent_indent="    ")
+            for cause, numbers in causes.items())
+        legend.text(0.5, 0.0, text, transform=legend.transAxes, ha="center", va="bottom", fontsize=9)
     figure.suptitle("Metrics of the nine methods of Table 2 (lower is better; number on a bar: rank; × no curve)")
     figure.subplots_adjust(hspace=0.35, wspace=0.3)
     return figure

@@ -8,9 +8,12 @@ each ranking agrees with that grouping: Kendall's τ_b and Spearman's ρ between
 the group order and the metric, and the ranks the thesis's top group occupies.
 Nothing is tuned to agree.
 
-A method whose collocation system is singular (centroid knots can break the
-Schoenberg–Whitney condition) or whose knots are undefined is reported with the
-error message, never dropped.
+A method without a curve is reported, never dropped, with the exception's own
+message and a short :func:`failure_cause`: a singular collocation system (centroid
+knots can break the Schoenberg–Whitney condition), a zero chord length (a repeated
+point: chord-length and centripetal parameters undefined), all points equal, a point
+at the centroid (its centroid weight is 0), coinciding centroids (centroid knots
+undefined), or too few points for the degree.
 """
 
 from __future__ import annotations
@@ -25,7 +28,7 @@ import sympy
 from ..construction import thesis
 from ..construction.build import interpolate
 from ..construction.curve import Curve
-from ..errors import DegenerateDataError, SingularSystemError
+from ..errors import DegenerateDataError, DegreeError, SingularSystemError, SymnurbsError
 from ..kernel.real import Real, decimal_of_fraction
 from .metrics import COEFFICIENT_BITS, Quality, measure, mpf_decimal
 
@@ -38,6 +41,7 @@ __all__ = [
     "Agreement",
     "Comparison",
     "compare_methods",
+    "failure_cause",
     "comparison_to_dict",
     "show_estimate",
 ]
@@ -90,6 +94,8 @@ class MethodResult:
     quality: Quality | None
     error: str | None = None
     error_type: str | None = None
+    #: why there is no curve, in short (:func:`failure_cause`); None with a curve
+    cause: str | None = None
 
     def value(self, key: str):
         """The value ranked for metric ``key`` (an mpf or int), or None."""
@@ -164,11 +170,42 @@ def _exact_points(points):
     return tuple(tuple(sympy.Rational(c.numerator, c.denominator) for c in q) for q in as_points(points))
 
 
+#: failure_cause -> the JSON ``status`` of a method without a curve.
+_STATUS = {"singular system": "singular", "too few points": "too_few_points"}
+
+
+def failure_cause(error: SymnurbsError) -> str | None:
+    """Why a method has no curve, in short, read from the error raised building it:
+    ``"singular system"``, ``"zero chord length"``, ``"all points equal"``,
+    ``"point at the centroid"``, ``"centroids coincide"``, ``"degenerate data"`` (any
+    other :class:`DegenerateDataError`) or ``"too few points"``; None for an error
+    that is not about the data (a bad degree)."""
+    text = str(error)
+    if isinstance(error, SingularSystemError):
+        return "singular system"
+    if isinstance(error, DegreeError):
+        return "too few points" if "points (p+1)" in text else None
+    if isinstance(error, DegenerateDataError):
+        if text.startswith("zero chord"):
+            return "zero chord length"
+        if text.startswith("all ") and " points are equal" in text:
+            return "all points equal"
+        if text.startswith("zero weight"):
+            return "point at the centroid"
+        if "centroids T_i coincide" in text:
+            return "centroids coincide"
+        return "degenerate data"
+    return None
+
+
 def _build(number, knots, param, points, degree, weights) -> MethodResult:
     try:
         curve = interpolate(points, degree, parametrization=param, knots=knots, weights=weights)
-    except (SingularSystemError, DegenerateDataError) as error:
-        return MethodResult(number, knots, param, None, None, str(error), type(error).__name__)
+    except (SingularSystemError, DegenerateDataError, DegreeError) as error:
+        cause = failure_cause(error)
+        if cause is None:  # a bad degree, not a property of the data
+            raise
+        return MethodResult(number, knots, param, None, None, str(error), type(error).__name__, cause)
     return MethodResult(number, knots, param, curve, measure(curve))
 
 
@@ -255,7 +292,10 @@ def _spearman_rho(x: Sequence[int], y: Sequence[int]) -> sympy.Expr | None:
 def comparison_to_dict(comparison: Comparison, digits: int = 6) -> dict:
     """The comparison as the JSON object of ``symnurbs compare --format json``:
     ``{data, metrics, thesis_groups, methods: [{number, knots, parametrization, status,
-    error, metrics: {...}}], rankings, agreement}``; numbers as decimal strings."""
+    cause, error, metrics: {...}}], rankings, agreement}``; numbers as decimal strings.
+    A method without a curve has ``status`` ``"singular"``, ``"degenerate"`` or
+    ``"too_few_points"``, ``cause`` (:func:`failure_cause`), the exception's message
+    as ``error`` and ``metrics`` null; a method with one has status ``"ok"``."""
     return {
         "data": {
             "points": [[str(c) for c in q] for q in comparison.points],
@@ -276,8 +316,8 @@ def comparison_to_dict(comparison: Comparison, digits: int = 6) -> dict:
 def _method_dict(m: MethodResult, ranks, digits: int) -> dict:
     out = {"number": m.number, "knots": m.knots, "parametrization": m.parametrization}
     if m.quality is None:
-        status = "singular" if m.error_type == "SingularSystemError" else "degenerate"
-        return {**out, "status": status, "error": m.error, "metrics": None}
+        status = _STATUS.get(m.cause, "degenerate")
+        return {**out, "status": status, "cause": m.cause, "error": m.error, "metrics": None}
     q = m.quality
     estimate = lambda e: {"value": show_estimate(e.value, digits),  # noqa: E731
                           "error_estimate": None if e.error is None else show_estimate(e.error, 2),
@@ -305,7 +345,7 @@ def _method_dict(m: MethodResult, ranks, digits: int) -> dict:
     for key in metrics:
         if key in ranks:
             metrics[key]["rank"] = ranks[key].get(m.number)
-    return {**out, "status": "ok", "error": None, "metrics": metrics}
+    return {**out, "status": "ok", "cause": None, "error": None, "metrics": metrics}
 
 
 def _inflection_dict(q: Quality) -> dict:
