@@ -443,22 +443,29 @@ class CertifiedValue(Real):
             if count > _ZERO_TRIES:
                 break
             try:
-                if not self._enclose(prec).contains_zero():
-                    self._zero = False
-                    return False
+                box = self._enclose(prec)
             except PrecisionTooLow:
                 continue
+            if box.is_point_zero():  # an exact zero of the interval arithmetic
+                self._rational, self._zero = Fraction(0), True
+                return True
+            if not box.contains_zero():
+                self._zero = False
+                return False
         return self._decide()
 
     def decimal(self, digits: int = 15) -> str:
         if self._rational is not None or self._zero is not None:
             return self._decimal_known(digits)
         try:
-            return Real.decimal(self, digits)
+            text = Real.decimal(self, digits)
         except CertificationError as error:
             if not hasattr(error, "bound") or self._decide() is None:
                 raise
-        return self._decimal_known(digits)
+            return self._decimal_known(digits)
+        if text == "0":  # only a point interval certifies "0": a proven zero
+            self._rational, self._zero = Fraction(0), True
+        return text
 
     def _decimal_known(self, digits: int) -> str:
         if self._rational is not None or self._zero:
