@@ -19,6 +19,7 @@ import sympy
 from ..errors import CertificationError, InputError
 from .display import LatexDisplay
 from .interval import Interval, PrecisionTooLow
+from .real_protocol import _UNDECIDED, CertifiedOnlyError, RealProtocol, register
 
 __all__ = [
     "fraction_of",
@@ -30,7 +31,10 @@ __all__ = [
     "round_places",
     "certified_decimal",
     "enclose_expr",
+    "int_text",
+    "fraction_text",
     "Real",
+    "CertifiedOnlyError",
     "MAX_PRECISION",
 ]
 
@@ -91,12 +95,57 @@ def to_sympy(value: Fraction | int) -> sympy.Rational:
 # -- correct rounding ------------------------------------------------------------
 
 
+# Decimal text of integers never goes through one ``str(int)`` of more than
+# _SAFE_BITS bits: Python >= 3.11 refuses int <-> str conversions longer than
+# ``sys.get_int_max_str_digits()`` digits (at least 640, by default 4300).  Rather
+# than lift that process-wide limit (``sys.set_int_max_str_digits`` is global:
+# lifting and restoring it races with other threads, and could leave it lifted),
+# long integers are converted by divide and conquer, in pieces of fewer than 640
+# digits, which is correct whatever the limit and on every Python version.
+_SAFE_BITS = 2000  # 2^2000 < 10^603: under the lowest limit Python allows (640 digits)
+_LOG10_2 = math.log10(2)
+
+
+def _decimal_digits(n: int) -> int:
+    """The number of decimal digits of an integer n > 0, exactly (from its bit
+    length, corrected by exact comparisons; no decimal text)."""
+    d = max(1, int((n.bit_length() - 1) * _LOG10_2))
+    while d > 1 and n < 10 ** (d - 1):
+        d -= 1
+    while n >= 10**d:
+        d += 1
+    return d
+
+
+def int_text(n: int) -> str:
+    """``str(n)`` for an int of any length, whatever ``sys.get_int_max_str_digits()``.
+
+    >>> int_text(-12345), int_text(10**700) == "1" + "0" * 700
+    ('-12345', True)
+    """
+    if n < 0:
+        return "-" + int_text(-n)
+    if n.bit_length() <= _SAFE_BITS:
+        return str(n)
+    k = _decimal_digits(n) // 2
+    high, low = divmod(n, 10**k)
+    return int_text(high) + int_text(low).rjust(k, "0")
+
+
+def fraction_text(q: Fraction) -> str:
+    """``str(q)`` (``"7"``, ``"-1/6"``) for a Fraction of any length, whatever the
+    int-string limit."""
+    if q.denominator == 1:
+        return int_text(q.numerator)
+    return f"{int_text(q.numerator)}/{int_text(q.denominator)}"
+
+
 def _floor_log10(x: Fraction) -> int:
-    """floor(log10(x)) for x > 0, exactly."""
-    e = len(str(x.numerator)) - len(str(x.denominator))
-    if x < Fraction(10) ** e:
+    """floor(log10(x)) for x > 0, exactly (from bit lengths, no decimal text)."""
+    e = int((x.numerator.bit_length() - x.denominator.bit_length()) * _LOG10_2)
+    while x < Fraction(10) ** e:
         e -= 1
-    elif x >= Fraction(10) ** (e + 1):
+    while x >= Fraction(10) ** (e + 1):
         e += 1
     return e
 
@@ -127,7 +176,7 @@ def format_decimal(rounded: tuple[int, int, int], digits: int) -> str:
     sign, mantissa, e = rounded
     if mantissa == 0:
         return "0"
-    text = str(mantissa)
+    text = int_text(mantissa)
     point = len(text) + e  # position of the decimal point from the left
     lead = "-" if sign < 0 else ""
     if -6 < point <= digits:
@@ -162,7 +211,7 @@ def round_places(x: Fraction, places: int) -> str:
         raise ValueError(f"places must be at least 0, got {places}")
     scaled = round(x * 10**places)  # Fraction.__round__ is exact, half-even
     sign = "-" if scaled < 0 else ""
-    text = str(abs(scaled)).rjust(places + 1, "0")
+    text = int_text(abs(scaled)).rjust(places + 1, "0")
     if places == 0:
         return sign + text
     return f"{sign}{text[:-places]}.{text[-places:]}"
@@ -233,7 +282,7 @@ def enclose_expr(expr: sympy.Expr, prec: int) -> Interval:
 # -- the value type --------------------------------------------------------------
 
 
-class Real(LatexDisplay):
+class Real(RealProtocol, LatexDisplay):
     """A real number known exactly, or as a certified limit of intervals.
 
     ``exact`` is the SymPy value, or ``None`` where the value is delivered only as
@@ -241,7 +290,7 @@ class Real(LatexDisplay):
     is proven; ``enclosure(prec)`` is a rigorous interval.
     """
 
-    __slots__ = ("_rational", "_exact", "_exact_fn", "_enclose", "_zero", "_ratio", "_text_fn")
+    __slots__ = ("_rational", "_exact", "_exact_fn", "_enclose", "_zero", "_ratio", "_text_fn", "_decided")
 
     def __init__(
         self,
@@ -261,6 +310,7 @@ class Real(LatexDisplay):
         self._exact_fn = exact_fn
         self._enclose = enclose
         self._zero = True if rational == 0 and rational is not None else zero
+        self._decided = _UNDECIDED
 
     # constructors
     @classmethod
@@ -329,7 +379,7 @@ class Real(LatexDisplay):
     def exact_text(self) -> str | None:
         """The exact value as a string that ``sympy.sympify`` parses back, or None."""
         if self._rational is not None:
-            return str(self._rational)
+            return fraction_text(self._rational)
         if self._text_fn is not None:
             return self._text_fn()
         exact = self.exact
@@ -412,39 +462,18 @@ class Real(LatexDisplay):
         )
 
     def __float__(self) -> float:
+        """The nearest float (an explicit, inexact conversion): the float both
+        ends of an enclosure round to, so rounded once, correctly."""
         if self._rational is not None:
             return float(self._rational)
+        for prec in precisions(17):
+            try:
+                box = self.enclosure(prec)
+            except PrecisionTooLow:
+                continue
+            if float(box.lo) == float(box.hi):
+                return float(box.lo)
         return float(self.decimal(17))
-
-    def __eq__(self, other) -> bool:
-        if isinstance(other, Real):
-            if self._rational is not None and other._rational is not None:
-                return self._rational == other._rational
-            a, b = self.exact, other.exact
-            if a is None or b is None:
-                return NotImplemented
-            return sympy.simplify(a - b) == 0
-        if isinstance(other, (int, Fraction)) and self._rational is not None:
-            return self._rational == other
-        if isinstance(other, (int, Fraction)) and self._ratio is not None:
-            num, den = self._ratio
-            return num == (num.basis.constant(Fraction(other)) if den is None else den * Fraction(other))
-        if isinstance(other, (int, Fraction, sympy.Expr)) and self.exact is not None:
-            return sympy.simplify(self.exact - sympy.sympify(other)) == 0
-        return NotImplemented
-
-    def __hash__(self):
-        return hash(self._rational) if self._rational is not None else id(self)
-
-    def __repr__(self) -> str:
-        if self._rational is not None:
-            return f"Real({self._rational})"
-        if self._exact is not None:
-            return f"Real({self._exact})"
-        try:
-            return f"Real(≈{self.decimal(15)})"
-        except CertificationError:
-            return "Real(<uncertified>)"
 
 
 def as_real(value, *, decide_zero: bool = True) -> Real:
@@ -553,16 +582,11 @@ class DeferredReal(Real):
     def exact_text(self) -> str | None:
         return self._value().exact_text()
 
-    def __float__(self) -> float:
-        return float(self.decimal(17))
+    def _rational_value(self):
+        return self._value()._rational_value()
 
-    def __eq__(self, other) -> bool:
-        return self._value() == (other._value() if isinstance(other, DeferredReal) else other)
+    def sign(self) -> int:
+        return super().sign() if self._made is None else self._made.sign()
 
-    def __hash__(self):
-        return id(self)
 
-    def __repr__(self) -> str:
-        if self._made is not None:
-            return repr(self._made)
-        return f"Real(≈{self.decimal(15)})"
+register(globals())

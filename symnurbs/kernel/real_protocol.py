@@ -1,0 +1,428 @@
+"""The number protocol of :class:`~symnurbs.kernel.real.Real`: arithmetic,
+order, equality, hashing, ``repr`` and the conversion to SymPy.
+
+Mixed into ``Real`` as :class:`RealProtocol`; :mod:`symnurbs.kernel.real`
+registers its classes here with :func:`register` (this module does not import
+it, so there is no import cycle).
+
+* Arithmetic (``+ - * /``, ``**`` with an integer exponent, unary ``-``,
+  ``abs``) combines Reals, ints, Fractions, Decimals and real radical SymPy
+  numbers exactly: rationals as Fractions, exact values as SymPy expressions,
+  and, when an operand is certified-only, a certified Real whose enclosures are
+  the interval operation on the operands' enclosures.  Division by a value
+  proven zero raises ZeroDivisionError.  A float (or a SymPy Float) is refused
+  with a TypeError: it would bring binary rounding into exact arithmetic, so
+  the caller converts it explicitly (``Fraction(repr(x))``, ``Fraction(x)``).
+  With a SymPy number on the left, SymPy computes with the Real's exact value
+  (``_sympy_``) and the result is a SymPy expression; a certified-only Real
+  makes SymPy step aside, and the result is a certified Real.
+* Order (``< <= > >=``) is proven: enclosures at rising precision, an exact
+  zero test only when they cannot separate the values.
+* ``==`` is proven equality, ``hash`` agrees with it: a rational value hashes
+  like the equal ``Fraction`` (and int), every irrational exact value to one
+  constant, a certified-only value (equal only to itself) by identity.  A
+  SymPy ``Rational`` equal to a Real does not hash alike (SymPy's own
+  ``hash(Rational(1, 2)) != hash(Fraction(1, 2))``), nor does an irrational
+  SymPy expression (SymPy hashes structure).
+"""
+
+from __future__ import annotations
+
+import operator
+from decimal import Decimal
+from fractions import Fraction
+
+import sympy
+from mpmath.libmp import libmpi
+
+from ..errors import CertificationError, InputError
+from .interval import Interval, PrecisionTooLow
+
+__all__ = ["CertifiedOnlyError", "RealProtocol", "register"]
+
+#: Filled by :func:`register`: the classes and functions of symnurbs.kernel.real.
+Real = DeferredReal = enclose_expr = precisions = decimal_of_fraction = fraction_text = None
+MAX_PRECISION = 0
+_ZERO_PATIENCE = 0
+
+
+def register(namespace: dict) -> None:
+    """Called once by :mod:`symnurbs.kernel.real` with its globals()."""
+    names = ("Real", "DeferredReal", "enclose_expr", "precisions", "decimal_of_fraction", "fraction_text",
+             "MAX_PRECISION", "_ZERO_PATIENCE")
+    globals().update({name: namespace[name] for name in names})
+
+
+def fraction_of(value: sympy.Rational) -> Fraction:
+    return Fraction(int(value.p), int(value.q))
+
+
+#: Enclosure precisions tried before an exact value's exact zero test.
+_EXACT_ZERO_AFTER = 2
+#: The longest exact text ``repr`` shows in full.
+_REPR_LIMIT = 2000
+#: The hash of every irrational exact Real (see :meth:`Real.__hash__`).
+_IRRATIONAL_HASH = 0x5EED_1EE7
+_UNDECIDED = object()
+_CERTIFIED = object()
+
+
+class CertifiedOnlyError(CertificationError, sympy.SympifyError):
+    """The exact form of a value known only as a certified decimal was asked for
+    (``sympy.sympify(x)``).  A ``SympifyError`` too, so that SymPy's operators
+    return ``NotImplemented`` and the Real's own (certified) ones take over."""
+
+    def __init__(self, value: Real):
+        try:
+            shown = f"≈{value.decimal(15)}"
+        except CertificationError:
+            shown = "<uncertified>"
+        message = (
+            f"the value {shown} has only a certified decimal, no exact SymPy form: "
+            "use .decimal(digits) for a correctly rounded decimal with every digit proven, "
+            "or .enclosure(bits) for a rigorous interval"
+        )
+        Exception.__init__(self, message)
+        self.expr, self.base_exc, self.value = value, None, value
+
+    def __str__(self) -> str:
+        return self.args[0]
+
+
+def _operand(value, *, quiet: bool = False) -> Real | None:
+    """The other operand of an operation as a Real, exactly; ``None`` for a type
+    Real does not combine with (the operator then returns NotImplemented).  A
+    float, a boolean or an inexact SymPy number raises TypeError, or gives
+    ``None`` when ``quiet`` (for ``==``, which must not raise)."""
+    if isinstance(value, Real):
+        return value
+    if isinstance(value, (bool, float)) or (isinstance(value, sympy.Basic) and value.has(sympy.Float)):
+        if quiet:
+            return None
+        kind = "boolean" if isinstance(value, bool) else "float"
+        raise TypeError(
+            f"a Real does not combine with the {kind} {value!r}: "
+            + ("a boolean is not a number" if kind == "boolean" else
+               "a float would bring binary rounding into exact arithmetic; convert it "
+               "explicitly, e.g. Fraction(repr(x)) for its shortest decimal or Fraction(x) "
+               "for its exact binary value")
+        )
+    if isinstance(value, (int, Fraction)):
+        return Real.rational(value)
+    if isinstance(value, Decimal):
+        if not value.is_finite():
+            if quiet:
+                return None
+            raise InputError(f"a Real does not combine with the non-finite Decimal {value}")
+        return Real.rational(Fraction(value))
+    if isinstance(value, sympy.Basic) and value.is_number:
+        if value.is_Rational:
+            return Real.rational(fraction_of(value))
+        try:
+            enclose_expr(value, 32)
+        except (NotImplementedError, PrecisionTooLow):
+            if quiet:
+                return None
+            raise InputError(
+                f"a Real combines with real radical SymPy numbers only, got {value!r} "
+                "(symnurbs cannot enclose it rigorously)"
+            ) from None
+        return Real.from_expr(value)
+    return None
+
+
+def _integer_exponent(value) -> int | None:
+    if isinstance(value, bool):
+        return None
+    if isinstance(value, int):
+        return value
+    if isinstance(value, sympy.Integer):
+        return int(value)
+    if isinstance(value, Fraction) and value.denominator == 1:
+        return value.numerator
+    if isinstance(value, Real) and value._rational is not None and value._rational.denominator == 1:
+        return value._rational.numerator
+    return None
+
+
+def _check_divisor(x: Real) -> None:
+    """ZeroDivisionError for a divisor proven zero.  An exact divisor is decided
+    (see :meth:`Real.sign`); a certified-only one is only checked for a proven
+    zero, its enclosures containing zero otherwise fail at each precision."""
+    if (x._rational is not None or x._zero or x.is_exact) and x.sign() == 0:
+        raise ZeroDivisionError(f"division by {x!r}, which is exactly zero")
+
+
+def _built(x: Real) -> Real:
+    return x._value() if isinstance(x, DeferredReal) else x
+
+
+def _lift(operands: tuple, op, *, zero: bool | None = None) -> Real:
+    """``op`` applied to Reals: exactly on rationals, on the exact SymPy forms
+    when every operand has one (lazily while a deferred operand is not built),
+    and on enclosures otherwise; the enclosures of the result are ``op`` of the
+    operands' enclosures (Interval arithmetic) in every case."""
+    operands = tuple(x._made if isinstance(x, DeferredReal) and x._made is not None else x for x in operands)
+    if all(x._rational is not None for x in operands):
+        return Real.rational(op(*[x._rational for x in operands]))
+
+    def enclose(prec: int) -> Interval:
+        return op(*[x.enclosure(prec) for x in operands])
+
+    if all(x.is_exact for x in operands):
+        if any(isinstance(x, DeferredReal) for x in operands):
+            return DeferredReal(lambda: _lift(tuple(_built(x) for x in operands), op), enclose)
+        expr = op(*[x.exact for x in operands])
+        if expr.is_Rational:
+            return Real.rational(fraction_of(expr))
+        return Real(exact=expr, enclose=enclose, zero=zero)
+    return Real.certified(enclose, zero=zero)
+
+
+def _compare(a: Real, b: Real) -> int:
+    """The sign of a - b, proven (rationals directly, otherwise :meth:`Real.sign`)."""
+    if a is b:
+        return 0
+    if a._rational is not None and b._rational is not None:
+        return (a._rational > b._rational) - (a._rational < b._rational)
+    return (a - b).sign()
+
+
+def _abs_interval(box: Interval) -> Interval:
+    return Interval(libmpi.mpi_abs(box._mpi, box.prec), box.prec)
+
+
+class RealProtocol:
+    """The number protocol of Real (see the module docstring)."""
+
+    __slots__ = ()
+
+    # -- SymPy -----------------------------------------------------------------
+    def _sympy_(self) -> sympy.Expr:
+        """``sympy.sympify(x)`` (and ``sympy.Matrix`` of Reals) is the exact value.
+
+        A certified-only value has no exact form: that raises
+        :class:`CertifiedOnlyError` (a :class:`CertificationError`, and a
+        ``SympifyError`` so that SymPy's operators step aside for the Real's own)."""
+        exact = self.exact
+        if exact is not None:
+            return exact
+        if self._zero:
+            return sympy.Integer(0)
+        raise CertifiedOnlyError(self)
+
+    # -- exact rationality, equality and hashing -------------------------------
+    def _rational_value(self):
+        """The value as a Fraction if it is rational, ``None`` if it is proven (or,
+        for a SymPy expression that ``simplify`` does not reduce to a rational,
+        taken as) irrational, ``_CERTIFIED`` if only enclosures are known.
+        Decided once; ``==`` and ``hash`` both go through it, so they agree."""
+        if self._rational is not None:
+            return self._rational
+        if self._zero:
+            return Fraction(0)
+        if self._decided is _UNDECIDED:
+            self._decided = self._decide_rational()
+        return self._decided
+
+    def _decide_rational(self):
+        if self._ratio is not None:
+            # from_root_sum / quotient turned every rational RootSum value into a
+            # rational Real; the rest are irrational (the fourth roots of distinct
+            # classes are linearly independent over Q)
+            return None
+        if not self.is_exact:
+            return _CERTIFIED
+        expr = self.exact
+        if expr.is_Rational:
+            return fraction_of(expr)
+        if expr.is_rational is False:
+            return None
+        simple = sympy.simplify(expr)
+        return fraction_of(simple) if simple.is_Rational else None
+
+    def __eq__(self, other) -> bool:
+        """Proven equality.  A rational compares by value; two irrational exact
+        values are equal when their difference is proven zero.  A certified-only
+        value (no exact form) equals only itself: enclosures can separate two
+        numbers but never prove them equal."""
+        if self is other:
+            return True
+        o = _operand(other, quiet=True)
+        if o is None:
+            return NotImplemented
+        a, b = self._rational_value(), o._rational_value()
+        if a is _CERTIFIED or b is _CERTIFIED:
+            return False
+        if a is not None or b is not None:
+            return a == b
+        try:
+            return _compare(self, o) == 0
+        except CertificationError:
+            return False
+
+    def __hash__(self) -> int:
+        """Consistent with ``==``: a rational value hashes like the ``Fraction``
+        (so like an equal int: ``hash(Real(7)) == hash(7)``); every irrational
+        exact value hashes to one constant (equality of irrationals is decided
+        by value, and no cheap canonical form exists); a certified-only value,
+        equal only to itself, hashes by identity."""
+        value = self._rational_value()
+        if value is _CERTIFIED:
+            return object.__hash__(self)
+        if value is None:
+            return _IRRATIONAL_HASH
+        return hash(value)
+
+    # -- sign and order --------------------------------------------------------
+    def sign(self) -> int:
+        """-1, 0 or +1, proven: enclosures at rising precision, the exact zero
+        test of an exact value only when they cannot separate it from zero.
+
+        Raises :class:`CertificationError` for a certified-only value that its
+        enclosures cannot separate from zero (it may be exactly zero)."""
+        if self._rational is not None:
+            return (self._rational > 0) - (self._rational < 0)
+        if self._zero:
+            return 0
+        box = None
+        for count, prec in enumerate(precisions(0)):
+            try:
+                box = self.enclosure(prec)
+            except PrecisionTooLow:
+                box = None
+            if box is not None:
+                s = box.sign()
+                if s is not None:
+                    return s
+            if count + 1 == _EXACT_ZERO_AFTER and self.is_exact and self._exact_is_zero():
+                return 0
+            if count >= _ZERO_PATIENCE and not self.is_exact and box is not None:
+                break
+        if box is not None and box.contains_zero():
+            bound = max(abs(box.lo), abs(box.hi))
+            error = CertificationError(
+                f"cannot decide the sign of {self!r}: |x| <= {decimal_of_fraction(bound, 3)} "
+                f"at {box.prec} bits (it may be exactly zero)"
+            )
+            error.bound = bound
+            raise error
+        raise CertificationError(f"cannot decide the sign of {self!r} within {MAX_PRECISION} bits")
+
+    def _exact_is_zero(self) -> bool:
+        expr = self.exact
+        if expr.is_Rational:
+            return expr == 0
+        if expr.is_zero is not None:
+            return bool(expr.is_zero)
+        return sympy.simplify(expr) == 0
+
+    def _order(self, other, test):
+        o = _operand(other)
+        if o is None:
+            return NotImplemented
+        return test(_compare(self, o))
+
+    def __lt__(self, other):
+        return self._order(other, lambda c: c < 0)
+
+    def __le__(self, other):
+        return self._order(other, lambda c: c <= 0)
+
+    def __gt__(self, other):
+        return self._order(other, lambda c: c > 0)
+
+    def __ge__(self, other):
+        return self._order(other, lambda c: c >= 0)
+
+    # -- arithmetic ------------------------------------------------------------
+    # Operands: Reals, ints, Fractions, Decimals and real SymPy numbers, exactly.
+    # A float (or a SymPy Float) is refused with a TypeError: it would bring
+    # binary rounding into exact arithmetic; convert it explicitly.
+    def _binary(self, other, op, reflected=False):
+        o = _operand(other)
+        if o is None:
+            return NotImplemented
+        a, b = (o, self) if reflected else (self, o)
+        if a is b and op is operator.sub:
+            return Real.rational(0)  # x - x is exactly zero, even for a certified-only x
+        if op is operator.truediv:
+            _check_divisor(b)
+        return _lift((a, b), op)
+
+    def __add__(self, other):
+        return self._binary(other, operator.add)
+
+    def __radd__(self, other):
+        return self._binary(other, operator.add, True)
+
+    def __sub__(self, other):
+        return self._binary(other, operator.sub)
+
+    def __rsub__(self, other):
+        return self._binary(other, operator.sub, True)
+
+    def __mul__(self, other):
+        return self._binary(other, operator.mul)
+
+    def __rmul__(self, other):
+        return self._binary(other, operator.mul, True)
+
+    def __truediv__(self, other):
+        return self._binary(other, operator.truediv)
+
+    def __rtruediv__(self, other):
+        return self._binary(other, operator.truediv, True)
+
+    def __pow__(self, exponent):
+        n = _integer_exponent(exponent)
+        if n is None:
+            return NotImplemented
+        if n == 0:
+            return Real.rational(1)
+        if n < 0:
+            _check_divisor(self)
+        return _lift((self,), lambda x: x**n, zero=True if self._zero else None)
+
+    def __rpow__(self, base):
+        n = _integer_exponent(self)
+        o = _operand(base)
+        if n is None or o is None:
+            return NotImplemented
+        return o**n
+
+    def __neg__(self):
+        return _lift((self,), operator.neg, zero=self._zero)
+
+    def __pos__(self):
+        return self
+
+    def __abs__(self):
+        if self._rational is not None:
+            return Real.rational(abs(self._rational))
+        if self._zero:
+            return self
+        if self.is_exact:
+            return self if self.sign() >= 0 else -self
+        return Real.certified(lambda prec: _abs_interval(self.enclosure(prec)))
+
+    # -- display ---------------------------------------------------------------
+    def __repr__(self) -> str:
+        """``Real(7)``, ``Real(sqrt(2)/2)``: the exact value where there is one;
+        ``Real(≈1.23456789012346)`` (15 certified digits) for a certified-only value."""
+        if self._rational is not None:
+            return f"Real({fraction_text(self._rational)})"
+        if self.is_exact:
+            text = self.exact_text()
+            if len(text) <= _REPR_LIMIT:
+                return f"Real({text})"
+            return f"Real({self._approx()}, exact form of {len(text)} characters: see .exact_text())"
+        if self._zero:
+            return "Real(0)"
+        return f"Real({self._approx()})"
+
+    def _approx(self) -> str:
+        try:
+            return f"≈{self.decimal(15)}"
+        except CertificationError:
+            return "<uncertified>"
