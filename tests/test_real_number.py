@@ -119,6 +119,12 @@ def test_deferred_values_hash_by_value():
     assert len({p, q}) == 1
 
 
+def test_comparing_a_deferred_value_with_a_separated_number_does_not_build_it():
+    p = symnurbs.interpolate([(0, 0), (1, 2), (3, 1), (4, 0)], degree=2).control_points[1][0]
+    assert p != 0 and p != Fraction(1, 2) and p < 1 and p > Fraction(2, 5)
+    assert p._made is None  # enclosures decided; the exact construction was not run
+
+
 def test_certified_only_values_equal_only_themselves(certified):
     x, _ = certified
     assert x == x and hash(x) == hash(x)
@@ -317,6 +323,9 @@ def test_repr_shows_the_exact_value(certified):
     deferred = symnurbs.interpolate([(0, 0), (1, 2), (3, 1), (4, 0)], degree=2).control_points[1][0]
     text = repr(deferred)
     assert "≈" not in text and sympy.simplify(sympy.sympify(text[5:-1]) - deferred.exact) == 0
+    long = Real.from_expr(SQRT2 * 10**3000)  # SymPy's printer needs str() of a 3001-digit int
+    with int_str_limit(640):
+        assert repr(long).startswith("Real(≈1.41421356237310e3000, exact form")
     x, _ = certified
     assert re.fullmatch(r"Real\(≈0\.\d{15}\)", repr(x)) and repr(x) == f"Real(≈{x.decimal(15)})"
 

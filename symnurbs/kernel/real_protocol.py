@@ -41,7 +41,7 @@ from .interval import Interval, PrecisionTooLow
 __all__ = ["CertifiedOnlyError", "RealProtocol", "register"]
 
 #: Filled by :func:`register`: the classes and functions of symnurbs.kernel.real.
-Real = DeferredReal = enclose_expr = precisions = decimal_of_fraction = fraction_text = None
+Real = DeferredReal = enclose_expr = precisions = decimal_of_fraction = fraction_text = fraction_of = None
 MAX_PRECISION = 0
 _ZERO_PATIENCE = 0
 
@@ -49,12 +49,8 @@ _ZERO_PATIENCE = 0
 def register(namespace: dict) -> None:
     """Called once by :mod:`symnurbs.kernel.real` with its globals()."""
     names = ("Real", "DeferredReal", "enclose_expr", "precisions", "decimal_of_fraction", "fraction_text",
-             "MAX_PRECISION", "_ZERO_PATIENCE")
+             "fraction_of", "MAX_PRECISION", "_ZERO_PATIENCE")
     globals().update({name: namespace[name] for name in names})
-
-
-def fraction_of(value: sympy.Rational) -> Fraction:
-    return Fraction(int(value.p), int(value.q))
 
 
 #: Enclosure precisions tried before an exact value's exact zero test.
@@ -149,7 +145,7 @@ def _check_divisor(x: Real) -> None:
     """ZeroDivisionError for a divisor proven zero.  An exact divisor is decided
     (see :meth:`Real.sign`); a certified-only one is only checked for a proven
     zero, its enclosures containing zero otherwise fail at each precision."""
-    if (x._rational is not None or x._zero or x.is_exact) and x.sign() == 0:
+    if x.is_zero() or (x.is_exact and x.sign() == 0):
         raise ZeroDivisionError(f"division by {x!r}, which is exactly zero")
 
 
@@ -217,15 +213,15 @@ class RealProtocol:
         for a SymPy expression that ``simplify`` does not reduce to a rational,
         taken as) irrational, ``_CERTIFIED`` if only enclosures are known.
         Decided once; ``==`` and ``hash`` both go through it, so they agree."""
-        if self._rational is not None:
-            return self._rational
-        if self._zero:
-            return Fraction(0)
-        if self._decided is _UNDECIDED:
+        if self._decided is _UNDECIDED:  # decided once: a hash never changes
             self._decided = self._decide_rational()
         return self._decided
 
     def _decide_rational(self):
+        if self._rational is not None:
+            return self._rational
+        if self.is_zero():  # a certified value may prove itself zero (exactly, or as a point interval)
+            return Fraction(0)
         if self._ratio is not None:
             # from_root_sum / quotient turned every rational RootSum value into a
             # rational Real; the rest are irrational (the fourth roots of distinct
@@ -251,6 +247,13 @@ class RealProtocol:
         o = _operand(other, quiet=True)
         if o is None:
             return NotImplemented
+        if self._rational is None or o._rational is None:
+            try:  # separated at 64 bits: unequal, without an exact form
+                x, y = self.enclosure(64), o.enclosure(64)
+                if x < y or x > y:
+                    return False
+            except PrecisionTooLow:
+                pass
         a, b = self._rational_value(), o._rational_value()
         if a is _CERTIFIED or b is _CERTIFIED:
             return False
@@ -299,6 +302,8 @@ class RealProtocol:
                 return 0
             if count >= _ZERO_PATIENCE and not self.is_exact and box is not None:
                 break
+        if self.is_zero():
+            return 0
         if box is not None and box.contains_zero():
             bound = max(abs(box.lo), abs(box.hi))
             error = CertificationError(
@@ -413,7 +418,10 @@ class RealProtocol:
         if self._rational is not None:
             return f"Real({fraction_text(self._rational)})"
         if self.is_exact:
-            text = self.exact_text()
+            try:
+                text = self.exact_text()
+            except ValueError:  # SymPy's printer hit the int-string limit
+                return f"Real({self._approx()}, exact form beyond the int-string limit: see .exact)"
             if len(text) <= _REPR_LIMIT:
                 return f"Real({text})"
             return f"Real({self._approx()}, exact form of {len(text)} characters: see .exact_text())"
