@@ -30,7 +30,7 @@ from .construction.rational_basis import RationalBasisFunction, rational_basis_f
 from .errors import SymnurbsError
 from .io import latex as _latex_writer  # noqa: F401  (registers the LaTeX display hooks)
 from .kernel.real import Real
-from .version import __version__
+from .version import __version__ as __version__
 
 _former_paths.install()
 

@@ -23,8 +23,8 @@ from ..quality.methods import (
     MethodResult,
     compare_methods,
     comparison_to_dict,
-    show_estimate,
 )
+from ..quality.metrics import mpf_decimal
 from .args import int_in_range
 
 __all__ = ["add_parser", "render_text", "render_markdown"]
@@ -104,8 +104,8 @@ def _cell(m: MethodResult, key: str, digits: int) -> str:
         d = q.max_control_deviation
         return f"{d.value.decimal(digits)} @P{d.index}"
     if key == "speed_ratio":
-        return show_estimate(q.speed.ratio, digits)
-    return show_estimate(getattr(q, key).value, digits)
+        return mpf_decimal(q.speed.ratio, digits)
+    return mpf_decimal(getattr(q, key).value, digits)
 
 
 def _table(comparison: Comparison, digits: int):

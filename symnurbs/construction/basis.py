@@ -2,7 +2,7 @@
 
 Every N_{i,k} is an exact piecewise polynomial: one polynomial per nonempty knot
 span.  Spans are half-open [u_j, u_{j+1}), the last nonempty one closed, and the
-0/0 terms of (2) that zero-length spans produce are 0 (DESIGN.md, pitfalls).
+0/0 terms of (2) that zero-length spans produce are 0 (docs/design.md, known pitfalls).
 SymPy's own ``bspline_basis`` uses closed intervals and double-counts at interior
 knots; this module does not.
 """

@@ -1,4 +1,4 @@
-"""Data points Q_i: validation and exact conversion (DESIGN.md, number policy)."""
+"""Data points Q_i: validation and exact conversion (docs/design.md, number policy)."""
 
 from __future__ import annotations
 

@@ -11,6 +11,8 @@
 * :mod:`~symnurbs.kernel.arithmetic` -- the operations that differ between number types;
 * :mod:`~symnurbs.kernel.real` -- exact input numbers, certified decimals and
   :class:`Real`, the value type of every derived number;
+* :mod:`~symnurbs.kernel.real_protocol` -- what makes :class:`Real` a number: exact
+  and certified arithmetic, proven order, ``hash`` consistent with ``==``, ``_sympy_``;
 * :mod:`~symnurbs.kernel.order` -- the exact sign of a − b for radical expressions;
 * :mod:`~symnurbs.kernel.display` -- the LaTeX display protocol the output layer fills.
 

@@ -3,7 +3,7 @@
 Centroid weights are w_i = r_i^(1/4) with r_i = |Q_i T|^2 rational (Def. 13).  On
 rational parameter and knot vectors every later quantity -- homogeneous control
 points w_i·P_i, the coefficients of Σ N_i(u) w_i and of Σ N_i(u) w_i P_i -- is a
-Q-linear combination of the weights (DESIGN.md, number policy).  This module keeps
+Q-linear combination of the weights (docs/design.md, number policy).  This module keeps
 such combinations exactly and canonically.
 
 Canonical form: the radicands are grouped into classes whose members differ by a

@@ -1,6 +1,6 @@
 """Exact input numbers, certified decimals, and the :class:`Real` value type.
 
-Number policy (DESIGN.md): input becomes exact (ints and fractions as they are,
+Number policy (docs/design.md): input becomes exact (ints and fractions as they are,
 decimal strings by their decimal meaning, floats by their shortest repr); an
 irrational result is either an exact SymPy expression or a *certified decimal*,
 computed in interval arithmetic at a precision raised until every printed digit is

@@ -28,7 +28,12 @@ import sympy
 from ..construction import thesis
 from ..construction.build import interpolate
 from ..construction.curve import Curve
-from ..errors import DegenerateDataError, DegreeError, SingularSystemError, SymnurbsError
+from ..errors import (
+    DegenerateDataError,
+    DegreeError,
+    SingularSystemError,
+    SymnurbsError,
+)
 from ..kernel.real import Real, decimal_of_fraction
 from .metrics import COEFFICIENT_BITS, Quality, measure, mpf_decimal
 
@@ -43,7 +48,6 @@ __all__ = [
     "compare_methods",
     "failure_cause",
     "comparison_to_dict",
-    "show_estimate",
 ]
 
 #: The grouping of chapter 4, best group first.
@@ -109,11 +113,6 @@ class MethodResult:
         if key == "speed_ratio":
             return q.speed.ratio
         return getattr(q, key).value
-
-
-def show_estimate(x: mpmath.mpf, digits: int) -> str:
-    """An mpf estimate as a decimal string, formatted like the certified decimals."""
-    return mpf_decimal(x, digits)
 
 
 def _mid(x: Real) -> mpmath.mpf:
@@ -319,8 +318,8 @@ def _method_dict(m: MethodResult, ranks, digits: int) -> dict:
         status = _STATUS.get(m.cause, "degenerate")
         return {**out, "status": status, "cause": m.cause, "error": m.error, "metrics": None}
     q = m.quality
-    estimate = lambda e: {"value": show_estimate(e.value, digits),  # noqa: E731
-                          "error_estimate": None if e.error is None else show_estimate(e.error, 2),
+    estimate = lambda e: {"value": mpf_decimal(e.value, digits),  # noqa: E731
+                          "error_estimate": None if e.error is None else mpf_decimal(e.error, 2),
                           "method": e.method}
     metrics = {
         "arc_length_excess": estimate(q.arc_length_excess),
@@ -334,9 +333,9 @@ def _method_dict(m: MethodResult, ranks, digits: int) -> dict:
             "certified": True,
         },
         "speed_ratio": {
-            "value": show_estimate(q.speed.ratio, digits),
-            "min_speed": show_estimate(q.speed.minimum, digits),
-            "max_speed": show_estimate(q.speed.maximum, digits),
+            "value": mpf_decimal(q.speed.ratio, digits),
+            "min_speed": mpf_decimal(q.speed.minimum, digits),
+            "max_speed": mpf_decimal(q.speed.maximum, digits),
             "method": q.speed.method,
         },
         "arc_length": estimate(q.arc_length),
