@@ -14,7 +14,7 @@ from typing import Iterable, Sequence
 import sympy
 
 from ..errors import CertificationError
-from ..kernel.interval import Interval, PrecisionTooLow
+from ..kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow, ladder
 from ..kernel.real import (
     Real,
     as_real,
@@ -43,7 +43,7 @@ def worst_verdict(verdicts: Iterable[str]) -> str:
 
 #: Working precisions, in bits, for every enclosure: one fixed sequence, so that a
 #: certified curve computes its construction once per precision for all checks.
-_PRECISIONS = tuple(128 << k for k in range(8))
+_PRECISIONS = ladder(128, MAX_PRECISION)
 
 
 def _enclosures(x: Real):

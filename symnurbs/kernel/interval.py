@@ -17,7 +17,24 @@ from fractions import Fraction
 
 from mpmath.libmp import from_int, libmpi, mpf_cmp, mpf_sign, to_rational
 
-__all__ = ["Interval", "PrecisionTooLow"]
+__all__ = ["Interval", "PrecisionTooLow", "MAX_PRECISION", "ladder"]
+
+#: The highest working precision, in bits, any certification tries.
+MAX_PRECISION = 1 << 14
+
+
+def ladder(start: int, stop: int = MAX_PRECISION, factor: int = 2) -> tuple[int, ...]:
+    """Working precisions to try in turn: ``start``, ``start·factor``, … up to ``stop``.
+
+    >>> ladder(64, 4096, factor=4)
+    (64, 256, 1024, 4096)
+    """
+    steps = []
+    prec = start
+    while prec <= stop:
+        steps.append(prec)
+        prec *= factor
+    return tuple(steps)
 
 _ZERO = from_int(0)
 

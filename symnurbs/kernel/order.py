@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import sympy
 
-from .interval import PrecisionTooLow
+from .interval import PrecisionTooLow, ladder
 from .real import enclose_expr
 
 __all__ = ["compare"]
 
-_PRECISIONS = (64, 256, 1024, 4096)
+_PRECISIONS = ladder(64, 4096, factor=4)
 
 
 def compare(a, b) -> int:

@@ -18,7 +18,7 @@ import sympy
 
 from ..errors import CertificationError, InputError
 from .display import LatexDisplay
-from .interval import Interval, PrecisionTooLow
+from .interval import MAX_PRECISION, Interval, PrecisionTooLow, ladder
 from .real_protocol import _UNDECIDED, CertifiedOnlyError, RealProtocol, register
 
 __all__ = [
@@ -39,7 +39,6 @@ __all__ = [
 ]
 
 #: The highest working precision, in bits, that certification tries.
-MAX_PRECISION = 1 << 14
 #: Doublings of the precision after which a value whose enclosure still contains
 #: zero is reported as indistinguishable from zero, with its proven bound.
 _ZERO_PATIENCE = 3
@@ -243,10 +242,7 @@ def certified_decimal(interval: Interval, digits: int) -> str | None:
 
 def precisions(digits: int):
     """The working precisions, in bits, that certification tries in turn."""
-    prec = int(digits * 3.33) + 40
-    while prec <= MAX_PRECISION:
-        yield prec
-        prec *= 2
+    return ladder(int(digits * 3.33) + 40)
 
 
 # -- enclosing exact SymPy expressions -------------------------------------------

@@ -20,7 +20,7 @@ from ..construction.curve import Curve
 from ..construction.points import as_points
 from ..errors import InputError, UnsupportedCurveError
 from ..kernel import polynomials
-from ..kernel.interval import Interval, PrecisionTooLow
+from ..kernel.interval import Interval, PrecisionTooLow, ladder
 from ..kernel.order import compare
 from ..kernel.real import enclose_expr, fraction_of
 from .numeric_form import determinant_polynomial, speed_polynomial
@@ -30,7 +30,7 @@ __all__ = ["Inflections", "inflections", "polygon_turning_changes", "curvature_n
 
 
 #: Working precisions, in bits, that the certified inflection count tries in turn.
-_INFLECTION_BITS = (128, 256, 512, 1024)
+_INFLECTION_BITS = ladder(128, 1024)
 
 
 _MAX_DEPTH = 48

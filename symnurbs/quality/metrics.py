@@ -54,7 +54,7 @@ from mpmath.libmp import to_rational
 
 from ..construction.curve import Curve
 from ..kernel import polynomials
-from ..kernel.interval import Interval
+from ..kernel.interval import Interval, ladder
 from ..kernel.real import Real, decimal_of_fraction, fraction_of
 from .inflections import (
     Inflections,
@@ -450,7 +450,7 @@ def _certain_argmax(values: Sequence[Real]) -> int:
     """The index of a maximum, decided by enclosures at rising precision; among
     values that cannot be separated at the highest precision, the first."""
     candidates = list(range(len(values)))
-    for prec in (64, 256, 1024, 4096):
+    for prec in ladder(64, 4096, factor=4):
         boxes = [values[i].enclosure(prec) for i in candidates]
         top = max(b.lo for b in boxes)
         candidates = [i for i, b in zip(candidates, boxes) if b.hi >= top]
