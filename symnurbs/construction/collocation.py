@@ -22,6 +22,7 @@ cannot separate from zero.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Callable, Sequence
@@ -35,7 +36,7 @@ from .basis import basis_values, span_polynomials
 
 __all__ = [
     "Row", "locate_parameters", "check_schoenberg_whitney", "solve_banded", "forecast_loss", "collocation",
-    "construct", "solve_and_combine", "RadicalField", "RadicalNumber",
+    "construct", "solve_and_combine", "RadicalField", "RadicalNumber", "FieldTooLarge",
 ]
 
 
@@ -260,6 +261,11 @@ def solve_and_combine(band, at_h, rhs, polys, ws, degree: int, spans: Sequence[i
 # -- exact arithmetic for the zero decisions of the certified path ----------------
 
 
+class FieldTooLarge(ArithmeticError):
+    """The exact construction in a :class:`RadicalField` would take too long (its
+    dimension is exponential in the number of primes of the radicands)."""
+
+
 class RadicalField:
     """Exact arithmetic in Q(p_1^(1/4), ..., p_m^(1/4)) for the primes p_j met so
     far: every number of the construction (chord and centripetal parameters,
@@ -269,9 +275,11 @@ class RadicalField:
     canonical and the zero test exact.  Used only for the values whose
     enclosures cannot be separated from zero."""
 
-    def __init__(self):
+    def __init__(self, budget: int = 4_000_000, seconds: float = 5.0):
         self.primes: list[int] = []
         self._index: dict[int, int] = {}
+        # term products left, and the time, before the arithmetic gives up
+        self.budget, self.deadline = budget, time.monotonic() + seconds
 
     def _slot(self, p: int) -> int:
         if p not in self._index:
@@ -374,6 +382,11 @@ class RadicalNumber:
             return RadicalNumber(self.field, {k: c * q for k, c in self.terms.items()} if q else {})
         other = self._lift(other)
         field, terms = self.field, {}
+        field.budget -= len(self.terms) * len(other.terms)
+        if field.budget < 0 or time.monotonic() > field.deadline:
+            raise FieldTooLarge(
+                f"exact arithmetic over the fourth roots of {len(field.primes)} primes exceeds its budget"
+            )
         for ka, ca in self.terms.items():
             for kb, cb in other.terms.items():
                 factor, k = _merge(field, ka, kb)

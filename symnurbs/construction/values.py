@@ -30,6 +30,7 @@ from ..kernel.real import (
 from .basis import U, span_polynomials
 from .collocation import (
     Construction,
+    FieldTooLarge,
     Row,
     RadicalField,
     RadicalNumber,
@@ -324,8 +325,14 @@ class CertifiedNumbers(Numbers):
 
     @cached_property
     def exact_construction(self):
-        """(construction, weights) in exact :class:`RadicalField` numbers, or None."""
-        return self._exact_compute() if self._exact_compute is not None else None
+        """(construction, weights) in exact :class:`RadicalField` numbers, or None
+        (none given, or beyond the field arithmetic's budget)."""
+        if self._exact_compute is None:
+            return None
+        try:
+            return self._exact_compute()
+        except FieldTooLarge:
+            return None
 
     @cached_property
     def _weight(self) -> Real:
