@@ -26,6 +26,7 @@ from .construction.build import interpolate
 from .construction.curve import Curve, SpanFunction
 from .construction.knots import knot_vector
 from .construction.parameters import parameter_vector
+from .checking.explain import Derivation, explain
 from .construction.rational_basis import RationalBasisFunction, rational_basis_functions
 from .errors import SymnurbsError
 from .io import latex as _latex_writer  # noqa: F401  (registers the LaTeX display hooks)
@@ -36,6 +37,8 @@ _former_paths.install()
 
 __all__ = [
     "interpolate",
+    "explain",
+    "Derivation",
     "basis_functions",
     "rational_basis_functions",
     "parameter_vector",

@@ -3,6 +3,13 @@
     symnurbs check ID [CLAIM] [--decimals K] [--data FILE] [--degree P] [--param M]
                    [--knots M] [--weights M] [--format text|json] [--no-explain]
     symnurbs check --list [--data FILE ...]
+    symnurbs check 'N[1,2]' '6u-27/2u^2 on [0,1/3); 1/2(3u-2)^2 on [1/3,2/3); 0 on [2/3,1]'
+                   [--knots u_0,...,u_m --degree P]
+
+A whole function (N[i,k], R[i,p], x(u), y(u) without @span) takes a claim of pieces
+``FORMULA on INTERVAL`` separated by ';' (or a LaTeX cases environment); each piece
+gets a verdict on the spans its interval covers, and the exit status is 0 only when
+every piece is exact (or correctly rounded).
 
 Without CLAIM it shows the exact quantity.  The construction is the thesis
 example unless ``--data`` gives a CSV or JSON file of points.  A claim may start
@@ -26,12 +33,13 @@ from ..checking.verify import (
     quantity,
     quantity_ids,
 )
+from ..checking.pieces import KnotsOnly, check_function, is_whole_function_id, knots_only_ids, whole_function
 from ..construction.knots import KNOT_METHODS
 from ..construction.parameters import PARAMETRIZATIONS
 from ..construction.weights import WEIGHTINGS
 from ..errors import InputError
-from ..io.data_files import read_points
 from .args import int_in_range
+from .explain import construction_of
 
 __all__ = ["add_parser", "claim_arguments"]
 
@@ -56,7 +64,9 @@ def add_parser(commands) -> None:
     p.add_argument("--data", metavar="FILE", help="CSV or JSON file of points (default: the thesis example)")
     p.add_argument("--degree", type=int, default=3, help="degree p (default 3)")
     p.add_argument("--param", choices=PARAMETRIZATIONS, default="uniform", help="parametrization (default uniform)")
-    p.add_argument("--knots", choices=KNOT_METHODS, default="uniform", help="knot vector (default uniform)")
+    p.add_argument("--knots", default="uniform", metavar="M|u_0,...,u_m",
+                   help=f"knot vector: {', '.join(KNOT_METHODS)} (default uniform), or the knots themselves "
+                   "(then, without --data, only N[i,k] is defined)")
     p.add_argument("--weights", choices=WEIGHTINGS, default="centroid", help="weights (default centroid)")
     p.add_argument("--format", choices=("text", "json"), default="text", help="output format (default text)")
     p.add_argument("--no-explain", action="store_true",
@@ -123,29 +133,46 @@ def _option(text: str) -> bool | None:
 
 
 def _construction(args) -> Construction:
-    if args.data is None:
-        if (args.degree, args.param, args.knots, args.weights) != (3, "uniform", "uniform", "centroid"):
-            return Construction.thesis().evolve(degree=args.degree, parametrization=args.param,
-                                                knots=args.knots, weights=args.weights)
-        return Construction.thesis()
-    points = read_points(args.data, stdin=sys.stdin)
-    return Construction.of(points, args.degree, args.param, args.knots, args.weights)
+    return construction_of(args)
 
 
 def _run(args) -> int:
     construction = _construction(args)
     if args.list:
-        sys.stdout.write("\n".join(quantity_ids(construction)) + "\n")
+        ids = knots_only_ids(construction) if isinstance(construction, KnotsOnly) else quantity_ids(construction)
+        sys.stdout.write("\n".join(ids) + "\n")
         return 0
     if args.id is None:
         raise InputError("give a quantity id such as 'N[4,2]@[1/3,1/2]', or --list to see them all")
     claim = args.claim_option if args.claim_option is not None else args.claim
     if args.claim_option is not None and args.claim is not None:
         raise InputError(f"two claims given: {args.claim!r} and --claim={args.claim_option!r}")
+    if is_whole_function_id(args.id):
+        return _whole_function(args, construction, claim)
     if claim is None:
         return _show(args, construction)
     result = check(args.id, claim, construction=construction, decimals=args.decimals,
                    alternatives=() if args.no_explain else None)
+    if args.format == "json":
+        json.dump(result.to_dict(), sys.stdout, indent=1, ensure_ascii=False)
+        sys.stdout.write("\n")
+    else:
+        sys.stdout.write(str(result) + "\n")
+    return 0 if result.verdict in (EXACT, ROUNDED) else 1
+
+
+def _whole_function(args, construction, claim) -> int:
+    """A claim about a whole function (pieces with intervals), or its exact form."""
+    if claim is None:
+        description, form = whole_function(args.id, construction)
+        if args.format == "json":
+            json.dump({"id": args.id, "quantity": description, "exact": form, "value": form}, sys.stdout,
+                      indent=1, ensure_ascii=False)
+            sys.stdout.write("\n")
+        else:
+            sys.stdout.write(f"{args.id}: {description}\n  {form}\n")
+        return 0
+    result = check_function(args.id, claim, construction=construction, decimals=args.decimals)
     if args.format == "json":
         json.dump(result.to_dict(), sys.stdout, indent=1, ensure_ascii=False)
         sys.stdout.write("\n")

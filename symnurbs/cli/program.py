@@ -88,7 +88,8 @@ def _parser() -> argparse.ArgumentParser:
 #: Modules that add further subcommands: each has ``add_parser(commands)``, which
 #: adds one subparser with ``set_defaults(run=...)``; ``run(args)`` returns the exit
 #: status and raises :class:`SymnurbsError` on bad input.
-_COMMAND_MODULES: tuple[str, ...] = ("symnurbs.cli.check", "symnurbs.cli.latex", "symnurbs.cli.compare")
+_COMMAND_MODULES: tuple[str, ...] = ("symnurbs.cli.check", "symnurbs.cli.latex", "symnurbs.cli.compare",
+                                     "symnurbs.cli.explain")
 
 
 def _run_interpolate(args) -> int:

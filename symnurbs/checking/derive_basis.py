@@ -1,0 +1,272 @@
+"""Derivations of N_{i,k} by the recursion (1)–(2), of R_{i,p} by (3) and of the
+collocation matrix entries R_{c,p}(h_r), for :func:`symnurbs.checking.explain.explain`."""
+
+from __future__ import annotations
+
+import sympy
+
+from ..construction.basis import U, nonempty_spans
+from ..kernel.order import compare
+from .derive_data import groups, parameters_of, weight_values
+from .explain import PieceValue, Step, show, show_latex, poly_latex, poly_text
+from .quantities import Construction, _spans
+from .verdicts import as_real, exact_sign
+
+__all__ = ["span_triangle", "recursion_steps", "basis", "rational", "matrix", "span_of", "knot_spans",
+           "curve_weights", "is_zero", "coefficient_step"]
+
+
+def is_zero(x) -> bool:
+    x = sympy.sympify(x)
+    if x.is_Rational:
+        return x == 0
+    if x.free_symbols:
+        return sympy.expand(x) == 0
+    return exact_sign(as_real(x, decide_zero=False)) == 0
+
+
+def _clean(x):
+    """x, with an exact zero written 0 and polynomials expanded."""
+    x = sympy.expand(x)
+    if not x.free_symbols and not x.is_Rational and is_zero(x):
+        return sympy.S.Zero
+    return x
+
+
+def knot_spans(construction: Construction, qid: str, param: str | None, g: dict):
+    """(knots, [(knot index j, s, closed)]) of the spans the id covers."""
+    curve = construction.curve(param)
+    knots = tuple(sympy.sympify(u) for u in curve.knots)
+    nonempty = nonempty_spans(knots)
+    last = len(nonempty) - 1
+    return knots, [(nonempty[s], s, s == last) for s in _spans(curve, g, qid)]
+
+
+def span_triangle(knots, j: int, k: int) -> dict:
+    """{(t, l): N_{t,l} on the span [u_j, u_{j+1})} for l = 0..k and the t with
+    N_{t,l} possibly nonzero there (t = j-l..j); every other N_{t,l} is 0 there."""
+    table = {(j, 0): sympy.S.One}
+    for level in range(1, k + 1):
+        for t in range(j - level, j + 1):
+            table[(t, level)] = _clean(_term(knots, t, level, table)[2])
+    return table
+
+
+def _term(knots, t: int, l: int, table: dict):
+    """(left, right, N_{t,l}) on the span of ``table`` by eq. (2): left and right
+    are (factor or None when 0/0, the lower function on the span)."""
+    lower_left = table.get((t, l - 1), sympy.S.Zero)
+    lower_right = table.get((t + 1, l - 1), sympy.S.Zero)
+    d1 = knots[t + l] - knots[t]
+    d2 = knots[t + l + 1] - knots[t + 1]
+    f1 = None if is_zero(d1) else (U - knots[t]) / d1
+    f2 = None if is_zero(d2) else (knots[t + l + 1] - U) / d2
+    value = (0 if f1 is None else f1 * lower_left) + (0 if f2 is None else f2 * lower_right)
+    return (f1, lower_left, d1), (f2, lower_right, d2), value
+
+
+def _s(x) -> str:
+    return sympy.sstr(x)
+
+
+def _p(x) -> str:
+    """x as a divisor: parenthesised unless an integer or a symbol."""
+    text = sympy.sstr(x)
+    return text if text.lstrip("-").isdigit() else f"({text})"
+
+
+def _lat(x) -> str:
+    return sympy.latex(x)
+
+
+def recursion_steps(knots, i: int, k: int, j: int, closed: bool) -> tuple[list[Step], sympy.Expr]:
+    """The steps of N_{i,k} on the span [u_j, u_{j+1}) by eq. (1)–(2), level by level."""
+    table = span_triangle(knots, j, k)
+    a, b = knots[j], knots[j + 1]
+    where = f"⟨{_s(a)}, {_s(b)}{'⟩' if closed else ')'}"
+    steps = []
+    needed = {(t, l) for l in range(k + 1) for t in range(i, i + k - l + 1)}
+    zero_note = []
+    for t in sorted(t for t, l in needed if l == 0):
+        one = t == j
+        steps.append(Step(
+            f"level 0 (eq. (1)) on {where}: N_{t},0 = {1 if one else 0} "
+            f"(u_{t} = {_s(knots[t])}, u_{t + 1} = {_s(knots[t + 1])}: the span {'is' if one else 'is not'} "
+            f"⟨u_{t}, u_{t + 1}))",
+            rf"N_{{{t},0}}(u) = {1 if one else 0}\quad (u_{{{t}}} = {_lat(knots[t])},\ u_{{{t + 1}}} = {_lat(knots[t + 1])})",
+            sympy.S.One if one else sympy.S.Zero))
+    for l in range(1, k + 1):
+        for t in range(i, i + k - l + 1):
+            (f1, n1, d1), (f2, n2, d2), _ = _term(knots, t, l, table)
+            value = table.get((t, l), sympy.S.Zero)
+            parts, latex_parts = [], []
+            for side, (f, lower, d, lo, hi, below) in enumerate((
+                    (f1, n1, d1, t, t + l, t), (f2, n2, d2, t + 1, t + l + 1, t + 1))):
+                diff = f"u_{hi} - u_{lo} = {_s(knots[hi])} - {_s(knots[lo])} = {_s(d)}"
+                diff_latex = rf"u_{{{hi}}} - u_{{{lo}}} = {_lat(d)}"
+                if f is None:
+                    parts.append(f"[{diff}: 0/0 := 0]")
+                    latex_parts.append(rf"\underbrace{{0}}_{{{diff_latex}:\ 0/0 := 0}}")
+                    zero_note.append((t, l))
+                    continue
+                num = f"(u - {_s(knots[t])})" if side == 0 else f"({_s(knots[t + l + 1])} - u)"
+                num_latex = rf"(u - {_lat(knots[t])})" if side == 0 else rf"({_lat(knots[t + l + 1])} - u)"
+                if is_zero(lower):
+                    parts.append(f"{num}/{_p(d)}·0 [{diff}, N_{below},{l - 1} = 0 here]")
+                    latex_parts.append(rf"\frac{{{num_latex}}}{{{_lat(d)}}}\cdot 0")
+                else:
+                    parts.append(f"{num}/{_p(d)}·({poly_text(lower)}) [{diff}]")
+                    latex_parts.append(rf"\frac{{{num_latex}}}{{{_lat(d)}}}\left({poly_latex(lower)}\right)")
+            steps.append(Step(
+                f"level {l} (eq. (2)) on {where}: N_{t},{l} = (u - u_{t})/(u_{t + l} - u_{t})·N_{t},{l - 1} "
+                f"+ (u_{t + l + 1} - u)/(u_{t + l + 1} - u_{t + 1})·N_{t + 1},{l - 1} = "
+                f"{' + '.join(parts)} = {poly_text(value)}",
+                rf"N_{{{t},{l}}}(u) = {' + '.join(latex_parts)} = {poly_latex(value)}",
+                value))
+    return steps, table.get((i, k), sympy.S.Zero)
+
+
+def basis(qid, construction):
+    _, param, g = groups(qid)
+    i, k = int(g["i"]), int(g["k"])
+    knots, spans = knot_spans(construction, qid, param, g)
+    steps = [Step(f"knot vector U = ({', '.join(_s(u) for u in knots)})",
+                  rf"U = \left({', '.join(_lat(u) for u in knots)}\right)", knots)]
+    pieces = []
+    for j, s, closed in spans:
+        more, value = recursion_steps(knots, i, k, j, closed)
+        steps += more
+        piece = PieceValue((knots[j], knots[j + 1]), closed, value)
+        pieces.append(piece)
+        steps.append(Step(f"N_{i},{k} = {poly_text(value)} on {piece.span_text()}",
+                          rf"N_{{{i},{k}}}(u) = {poly_latex(value)},\quad u \in {piece.span_latex()}", piece))
+    value = tuple(pieces)
+    steps.append(Step(f"N_{i},{k}: " + "; ".join(f"{p.text()} on {p.span_text()}" for p in pieces),
+                      rf"N_{{{i},{k}}}(u) = " + _cases(pieces), value))
+    return steps, value
+
+
+def _cases(pieces) -> str:
+    if len(pieces) == 1:
+        return rf"{pieces[0].latex()},\quad u \in {pieces[0].span_latex()}"
+    rows = r" \\ ".join(rf"{p.latex()} & u \in {p.span_latex()}" for p in pieces)
+    return rf"\begin{{cases}} {rows} \end{{cases}}"
+
+
+def curve_weights(construction: Construction, steps: list, summary: bool = True):
+    """The curve's exact weights (Def. 13 for centroid weights), with one summary step."""
+    inner: list = []
+    ws = weight_values(construction.evolve(centroid=None), inner)
+    if summary:
+        steps.append(Step(f"weights (Def. 13): w = ({', '.join(show(w) for w in ws)})",
+                          rf"w = {show_latex(ws)}", ws))
+    else:
+        steps += inner
+    return ws
+
+
+def rational(qid, construction):
+    _, param, g = groups(qid)
+    i, p = int(g["i"]), int(g["p"])
+    knots, spans = knot_spans(construction, qid, param, g)
+    steps = [Step(f"knot vector U = ({', '.join(_s(u) for u in knots)})",
+                  rf"U = \left({', '.join(_lat(u) for u in knots)}\right)", knots)]
+    ws = curve_weights(construction, steps)
+    steps.append(Step(f"eq. (3): R_{i},{p}(u) = w_{i}·N_{i},{p}(u) / Σ_j w_j·N_j,{p}(u); on the span ⟨u_s, u_(s+1)) "
+                      f"only N_(s-{p}),{p} … N_s,{p} are nonzero",
+                      rf"R_{{{i},{p}}}(u) = \frac{{w_{{{i}}} N_{{{i},{p}}}(u)}}{{\sum_j w_j N_{{j,{p}}}(u)}}", None))
+    pieces = []
+    for j, s, closed in spans:
+        table = span_triangle(knots, j, p)
+        piece_span = PieceValue((knots[j], knots[j + 1]), closed, sympy.S.Zero)
+        where = piece_span.span_text()
+        terms = []
+        for t in range(j - p, j + 1):
+            n_t = table.get((t, p), sympy.S.Zero)
+            steps.append(Step(f"N_{t},{p} = {poly_text(n_t)} on {where} (recursion (2); explain N[{t},{p}]@{s})",
+                              rf"N_{{{t},{p}}}(u) = {poly_latex(n_t)}", n_t))
+            terms.append((t, n_t))
+        denominator = _clean(sum((ws[t] * n_t for t, n_t in terms), sympy.S.Zero))
+        numerator = _clean(ws[i] * table.get((i, p), sympy.S.Zero)) if j - p <= i <= j else sympy.S.Zero
+        steps.append(Step(f"numerator w_{i}·N_{i},{p} = {show(ws[i])}·({poly_text(table.get((i, p), 0))}) = "
+                          f"{poly_text(numerator)}",
+                          rf"w_{{{i}}} N_{{{i},{p}}}(u) = {poly_latex(numerator)}", numerator))
+        steps.append(Step(f"denominator Σ_(t={j - p}..{j}) w_t·N_t,{p} = {poly_text(denominator)}",
+                          rf"\sum_{{t={j - p}}}^{{{j}}} w_t N_{{t,{p}}}(u) = {poly_latex(denominator)}", denominator))
+        piece = PieceValue(piece_span.span, closed, numerator, sympy.S.One if numerator == 0 else denominator)
+        pieces.append(piece)
+        steps.append(Step(f"R_{i},{p} = {piece.text()} on {where}",
+                          rf"R_{{{i},{p}}}(u) = {piece.latex()},\quad u \in {piece.span_latex()}", piece))
+    value = tuple(pieces)
+    if "e" in g:
+        return coefficient_step(steps, pieces, g, f"R_{i},{p}")
+    return steps, value
+
+
+def coefficient_step(steps, pieces, g: dict, name: str):
+    """The last step of a coefficient id (``.num.u^k``, ``.den.u^k``)."""
+    piece, e = pieces[0], int(g["e"])
+    part = g.get("part", "num")
+    if part == "num" and piece.numerator == 0 or part == "den" and piece.denominator == 1 and piece.numerator == 0:
+        coefficients = (sympy.S.Zero,) if part == "num" else (sympy.S.One,)
+    else:
+        coefficients = piece.coefficients(part)
+    value = coefficients[e] if e < len(coefficients) else sympy.S.Zero
+    words = "numerator" if part == "num" else "denominator"
+    steps.append(Step(f"coefficient of u^{e} in the {words} of {name} on {piece.span_text()} = {show(value)}",
+                      rf"[u^{{{e}}}]\ \text{{{words}}} = {show_latex(value)}", value))
+    return steps, value
+
+
+def span_of(knots, h) -> tuple[int, int, bool]:
+    """(knot index j, span index s, last) of the nonempty span containing h
+    (half-open, the last closed)."""
+    nonempty = nonempty_spans(knots)
+    for s, j in enumerate(nonempty):
+        last = s == len(nonempty) - 1
+        if compare(knots[j], h) <= 0 and (compare(h, knots[j + 1]) < 0 or last):
+            return j, s, last
+    raise AssertionError(f"h = {h} outside the knots")  # pragma: no cover  (h in [0, 1])
+
+
+def matrix(qid, construction):
+    _, param, g = groups(qid)
+    r, c = int(g["r"]), int(g["c"])
+    name = param or construction.parametrization
+    curve = construction.curve(param)
+    p = curve.degree
+    knots = tuple(sympy.sympify(u) for u in curve.knots)
+    steps = []
+    hs = parameters_of(construction, name, [])
+    h = hs[r]
+    steps.append(Step(f"h_{r} = {show(h)} ({name} parametrization, explain H[{name}][{r}])",
+                      rf"h_{{{r}}} = {show_latex(h)}", h))
+    steps.append(Step(f"knot vector U = ({', '.join(_s(u) for u in knots)})",
+                      rf"U = \left({', '.join(_lat(u) for u in knots)}\right)", knots))
+    ws = curve_weights(construction, steps)
+    j, s, last = span_of(knots, h)
+    steps.append(Step(f"h_{r} lies in the span ⟨u_{j}, u_{j + 1}{'⟩' if last else ')'} = ⟨{_s(knots[j])}, "
+                      f"{_s(knots[j + 1])}{'⟩' if last else ')'} (span @{s}): only N_{j - p},{p} … N_{j},{p} are nonzero",
+                      rf"h_{{{r}}} \in \langle u_{{{j}}}, u_{{{j + 1}}})", None))
+    table = span_triangle(knots, j, p)
+    values = {}
+    for t in range(j - p, j + 1):
+        poly = table.get((t, p), sympy.S.Zero)
+        values[t] = _clean(poly.subs(U, h)) if poly != 0 else sympy.S.Zero
+        steps.append(Step(f"N_{t},{p}(h_{r}) = [{poly_text(poly)}] at u = {show(h)} = {show(values[t])}",
+                          rf"N_{{{t},{p}}}(h_{{{r}}}) = {show_latex(values[t])}", values[t]))
+    total = _clean(sum((ws[t] * v for t, v in values.items()), sympy.S.Zero))
+    steps.append(Step(f"W(h_{r}) = Σ_(t={j - p}..{j}) w_t·N_t,{p}(h_{r}) = {show(total)}",
+                      rf"W(h_{{{r}}}) = \sum_{{t={j - p}}}^{{{j}}} w_t N_{{t,{p}}}(h_{{{r}}}) = {show_latex(total)}",
+                      total))
+    if c in values and not is_zero(values[c]):
+        value = ws[c] * values[c] / total
+        steps.append(Step(f"eq. (3): R_{c},{p}(h_{r}) = w_{c}·N_{c},{p}(h_{r}) / W(h_{r}) = {show(ws[c])}·"
+                          f"{show(values[c])} / {show(total)} = {show(value)}",
+                          rf"R_{{{c},{p}}}(h_{{{r}}}) = \frac{{w_{{{c}}} N_{{{c},{p}}}(h_{{{r}}})}}{{W(h_{{{r}}})}} = "
+                          rf"{show_latex(value)}", value))
+    else:
+        value = sympy.S.Zero
+        steps.append(Step(f"N_{c},{p}(h_{r}) = 0, so R_{c},{p}(h_{r}) = 0 (eq. (3))",
+                          rf"R_{{{c},{p}}}(h_{{{r}}}) = 0", value))
+    return steps, value

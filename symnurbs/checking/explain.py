@@ -1,0 +1,342 @@
+"""Derivations step by step: how a quantity of :mod:`symnurbs.verify` comes out of
+the thesis's definitions.
+
+:func:`explain` takes an id of ``symnurbs check --list`` (``H[chord][3]``,
+``U[5]``, ``w[2]``, ``N[4,2]@[1/3,1/2]``, ``R[2,3]@1``, ``matrix[4][6]``,
+``P[1].y``, ``x(u)@[0,1/6]``, ...) and returns a :class:`Derivation`: the
+definitions applied one step at a time, every step with its exact value (a
+certified decimal beside it where the value is irrational), the last step's value
+being the value ``symnurbs check ID`` holds.  A derivation renders as text,
+Markdown, LaTeX (a fragment for any amsmath document) and JSON, and in Jupyter.
+
+The steps are computed here, from the definitions (Def. 7–13, eq. (1)–(5)), in
+SymPy arithmetic, and do not reuse the construction's solver: the tests compare
+the last value with :func:`symnurbs.checking.quantities.quantity`.
+
+>>> d = explain("U[4]")
+>>> d.steps[-1].text
+'u_4 = 1/6'
+>>> d.value
+1/6
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from typing import Any, Sequence
+
+import sympy
+
+from ..construction.basis import U
+from ..errors import InputError, QuantityError
+from ..kernel.real import Real
+from .quantities import Construction, quantity
+from .verdicts import as_real
+
+__all__ = ["Step", "Derivation", "PieceValue", "explain", "FORMATS", "number_json", "show", "show_latex",
+           "poly_text", "poly_latex"]
+
+#: The output formats of :meth:`Derivation.render`.
+FORMATS = ("text", "markdown", "latex", "json")
+
+#: Longest exact form printed beside a decimal (longer ones give the decimal only).
+EXACT_LIMIT = 160
+#: Longest exact form written to JSON's "exact" (null beyond).
+JSON_EXACT_LIMIT = 20000
+#: Significant digits of the decimals.
+DIGITS = 15
+
+
+# -- values ----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class PieceValue:
+    """A function on one nonempty span: numerator / denominator, SymPy polynomials
+    in u (denominator 1 for a polynomial)."""
+
+    span: tuple[Any, Any]
+    closed: bool
+    numerator: sympy.Expr
+    denominator: sympy.Expr = sympy.S.One
+
+    def coefficients(self, part: str = "num") -> tuple[sympy.Expr, ...]:
+        """Ascending coefficients of the numerator (``"den"``: the denominator)."""
+        expr = self.numerator if part == "num" else self.denominator
+        poly = sympy.Poly(sympy.expand(expr), U)
+        return tuple(reversed(poly.all_coeffs()))
+
+    def span_text(self) -> str:
+        a, b = self.span
+        return f"⟨{sympy.sstr(a)}, {sympy.sstr(b)}{'⟩' if self.closed else ')'}"
+
+    def span_latex(self) -> str:
+        a, b = self.span
+        close = r"\rangle" if self.closed else ")"
+        return rf"\langle {sympy.latex(a)}, {sympy.latex(b)} {close}"
+
+    def text(self) -> str:
+        num = poly_text(self.numerator)
+        if self.denominator == 1:
+            return num
+        return f"({num}) / ({poly_text(self.denominator)})"
+
+    def latex(self) -> str:
+        if self.denominator == 1:
+            return poly_latex(self.numerator)
+        return rf"\frac{{{poly_latex(self.numerator)}}}{{{poly_latex(self.denominator)}}}"
+
+
+def _short_exact(expr) -> str | None:
+    text = sympy.sstr(expr)
+    return text if len(text) <= EXACT_LIMIT else None
+
+
+def _decimal(expr, digits: int = DIGITS) -> str:
+    return as_real(expr if isinstance(expr, Real) else sympy.sympify(expr), decide_zero=False).decimal(digits)
+
+
+def _is_rational(expr) -> bool:
+    return isinstance(expr, (int,)) or getattr(expr, "is_Rational", False)
+
+
+def show(value) -> str:
+    """A value in plain text: exact where rational or short, ≈ a certified decimal otherwise."""
+    if value is None:
+        return ""
+    if isinstance(value, PieceValue):
+        return f"{value.text()} on {value.span_text()}"
+    if isinstance(value, (tuple, list)):
+        return "(" + ", ".join(show(v) for v in value) + ")"
+    if isinstance(value, Real):
+        value = value.exact if value.exact is not None else value
+        if isinstance(value, Real):
+            return f"≈ {value.decimal(DIGITS)}"
+    expr = sympy.sympify(value)
+    if expr.is_Rational:
+        return sympy.sstr(expr)
+    if expr.free_symbols:
+        return poly_text(expr)
+    exact = _short_exact(expr)
+    decimal = _decimal(expr)
+    return f"{exact} ≈ {decimal}" if exact else f"≈ {decimal}"
+
+
+def show_latex(value) -> str:
+    """The LaTeX of a value (exact where rational or short, ``\\approx`` decimal otherwise)."""
+    if value is None:
+        return ""
+    if isinstance(value, PieceValue):
+        return value.latex()
+    if isinstance(value, (tuple, list)):
+        return r"\left(" + ",\\ ".join(show_latex(v) for v in value) + r"\right)"
+    if isinstance(value, Real):
+        value = value.exact if value.exact is not None else value
+        if isinstance(value, Real):
+            return rf"\approx {value.decimal(DIGITS)}"
+    expr = sympy.sympify(value)
+    if expr.is_Rational or expr.free_symbols:
+        return poly_latex(expr) if expr.free_symbols else sympy.latex(expr)
+    if _short_exact(expr):
+        return rf"{sympy.latex(expr)} \approx {_decimal(expr)}"
+    return rf"\approx {_decimal(expr)}"
+
+
+def poly_text(expr) -> str:
+    """A polynomial in u, descending powers; irrational coefficients as 6-digit decimals."""
+    expr = sympy.expand(expr)
+    if expr == 0:
+        return "0"
+    poly = sympy.Poly(expr, U)
+    terms = []
+    for (k,), c in sorted(poly.terms(), reverse=True):
+        text = sympy.sstr(c) if c.is_Rational else _decimal(c, 6)
+        negative = text.startswith("-")
+        body = text[1:] if negative else text
+        if k and body == "1":
+            body = ""
+        elif k and ("/" in body or "+" in body or " - " in body or "*" in body):
+            body = f"({body})"
+        power = "" if k == 0 else "u" if k == 1 else f"u^{k}"
+        terms.append(("-" if negative else "+", (body + power) or "1"))
+    out = ("-" if terms[0][0] == "-" else "") + terms[0][1]
+    return out + "".join(f" {sign} {body}" for sign, body in terms[1:])
+
+
+def poly_latex(expr) -> str:
+    expr = sympy.expand(expr)
+    if expr == 0:
+        return "0"
+    poly = sympy.Poly(expr, U)
+    if all(c.is_Rational for c in poly.coeffs()):
+        return sympy.latex(expr, order="lex")
+    text = poly_text(expr)
+    return text.replace("*", r"\cdot ").replace("u^", "u^")
+
+
+def number_json(value) -> dict:
+    """``{"exact": <sympify-able string> | null, "decimal": <correctly rounded>}``."""
+    if isinstance(value, Real):
+        exact = value.exact
+        if exact is None:
+            return {"exact": None, "decimal": value.decimal(DIGITS)}
+        value = exact
+    expr = sympy.sympify(value)
+    text = sympy.sstr(expr)
+    return {"exact": text if len(text) <= JSON_EXACT_LIMIT else None, "decimal": _decimal(expr)}
+
+
+def value_json(value):
+    if value is None:
+        return None
+    if isinstance(value, PieceValue):
+        return {"span": [sympy.sstr(value.span[0]), sympy.sstr(value.span[1])], "closed": value.closed,
+                "numerator": [number_json(c) for c in value.coefficients("num")],
+                "denominator": [number_json(c) for c in value.coefficients("den")],
+                "exact": value.text()}
+    if isinstance(value, (tuple, list)):
+        if value and all(isinstance(v, PieceValue) for v in value):
+            return {"exact": "; ".join(f"{v.text()} on {v.span_text()}" for v in value),
+                    "decimal": None, "pieces": [value_json(v) for v in value]}
+        return [value_json(v) for v in value]
+    if isinstance(value, str):
+        return value
+    if isinstance(value, sympy.Basic) and value.free_symbols:  # a polynomial in u
+        return {"exact": sympy.sstr(sympy.expand(value)), "decimal": poly_text(value)}
+    return number_json(value)
+
+
+# -- derivations -----------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step: what is done (plain text with the formula and its result), the
+    same in LaTeX (math mode), and the step's exact value (a SymPy number, a
+    :class:`PieceValue`, a tuple of them, or ``None`` for a statement)."""
+
+    text: str
+    latex: str
+    value: Any = None
+
+    def to_dict(self) -> dict:
+        return {"text": self.text, "latex": self.latex, "value": value_json(self.value)}
+
+
+@dataclass(frozen=True)
+class Derivation:
+    """A quantity derived from the definitions: its id, what it is, its value
+    (the value of the last step) and the steps."""
+
+    id: str
+    quantity: str
+    value: Any
+    steps: tuple[Step, ...]
+
+    def to_dict(self) -> dict:
+        value = value_json(self.value)
+        if not isinstance(value, dict):
+            value = {"exact": None, "decimal": None, "items": value}
+        return {"id": self.id, "quantity": self.quantity, "value": value, "steps": [s.to_dict() for s in self.steps]}
+
+    def text(self) -> str:
+        lines = [f"{self.id}: {self.quantity}"]
+        lines += [f"  {j}. {s.text}" for j, s in enumerate(self.steps, start=1)]
+        lines.append(f"  value: {show(self.value)}")
+        return "\n".join(lines)
+
+    def markdown(self) -> str:
+        lines = [f"**{self.id}**: {self.quantity}", ""]
+        lines += [f"{j}. {s.text}  \n   ${s.latex}$" for j, s in enumerate(self.steps, start=1)]
+        lines += ["", f"**value**: ${show_latex(self.value)}$"]
+        return "\n".join(lines)
+
+    def latex(self) -> str:
+        """A fragment for any document with amsmath: an ``enumerate`` of the steps,
+        each with its formula in display math."""
+        lines = [rf"\noindent\textbf{{{_latex_text(self.id)}}}: {_latex_text(self.quantity)}", r"\begin{enumerate}"]
+        for s in self.steps:
+            lines.append(rf"\item {_latex_text(_words(s.text))}")
+            lines.append(rf"\[ {s.latex} \]")
+        lines.append(r"\end{enumerate}")
+        return "\n".join(lines)
+
+    def render(self, format: str = "text") -> str:
+        if format == "text":
+            return self.text()
+        if format == "markdown":
+            return self.markdown()
+        if format == "latex":
+            return self.latex()
+        if format == "json":
+            return json.dumps(self.to_dict(), indent=1, ensure_ascii=False)
+        raise InputError(f"unknown format {format!r}; expected one of {', '.join(FORMATS)}")
+
+    def __str__(self) -> str:
+        return self.text()
+
+    def _repr_markdown_(self) -> str:
+        return self.markdown()
+
+
+def _words(text: str) -> str:
+    """The words of a step (before its first ':'), for LaTeX prose; the formula follows."""
+    head, sep, _ = text.partition(": ")
+    return head if sep else text
+
+
+_LATEX_SPECIAL = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
+                  "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}"}
+_UNICODE = {"⟨": r"$\langle$", "⟩": r"$\rangle$", "Σ": r"$\Sigma$", "≈": r"$\approx$", "·": r"$\cdot$",
+            "−": "-", "…": r"\dots{}", "←": r"$\leftarrow$", "≤": r"$\le$", "≥": r"$\ge$", "√": r"$\surd$",
+            "–": "--", "≠": r"$\ne$", "∈": r"$\in$", "²": r"$^2$", "|": r"$|$", "<": r"$<$", ">": r"$>$"}
+
+
+def _latex_text(text: str) -> str:
+    out = []
+    for ch in text:
+        out.append(_LATEX_SPECIAL.get(ch) or _UNICODE.get(ch) or (ch if ord(ch) < 128 else "?"))
+    return "".join(out)
+
+
+# -- dispatch --------------------------------------------------------------------------
+
+
+def explain(qid: str, construction: Construction | None = None, *, data=None, degree: int = 3,
+            parametrization="uniform", knots="uniform", weights="centroid") -> Derivation:
+    """The derivation of the quantity ``qid`` of ``construction`` (default: the
+    thesis example, or ``Construction.of(data, degree, ...)`` when ``data`` is
+    given).
+
+    >>> explain("T.x").steps[0].text.startswith("T.x = (1/9)")
+    True
+    """
+    if construction is None:
+        if data is not None:
+            construction = Construction.of(data, degree, parametrization, knots, weights)
+        else:
+            construction = Construction.thesis()
+    if not isinstance(qid, str):
+        raise QuantityError(f"a quantity id must be text such as 'N[4,2]@[1/3,1/2]', got {qid!r}")
+    q = quantity(qid, construction)  # validates the id, with check's messages
+    from . import derive_basis, derive_data, derive_system
+    from .quantities import name_of
+
+    name, _ = name_of(qid)
+    steps, value = {
+        "Q": derive_data.point, "H": derive_data.parameter, "U": derive_data.knot, "T": derive_data.centroid,
+        "w": derive_data.weight, "N": derive_basis.basis, "R": derive_basis.rational, "matrix": derive_basis.matrix,
+        "P": derive_system.control_point, "x(u)": derive_system.coordinate,
+    }[name](qid, construction)
+    return Derivation(q.id, q.description, value, tuple(steps))
+
+
+def pieces_of(derivation: Derivation) -> Sequence[PieceValue]:
+    """The pieces of a function's derivation (empty for a number)."""
+    value = derivation.value
+    if isinstance(value, PieceValue):
+        return (value,)
+    if isinstance(value, tuple) and value and all(isinstance(v, PieceValue) for v in value):
+        return value
+    return ()
