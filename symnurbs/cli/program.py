@@ -71,7 +71,8 @@ def _parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_run_thesis)
 
     p = commands.add_parser("interpolate", help="interpolate the points of a CSV or JSON file")
-    p.add_argument("file", help="CSV or JSON file of points, or - for standard input")
+    p.add_argument("file", metavar="SOURCE",
+                   help="'thesis' (the thesis's data points), a CSV or JSON file of points, or - for standard input")
     p.add_argument("--degree", type=int, default=3, help="degree p (default 3)")
     p.add_argument("--param", choices=PARAMETRIZATIONS, default="uniform", help="parametrization (default uniform)")
     p.add_argument("--knots", choices=KNOT_METHODS, default="uniform", help="knot vector (default uniform)")
@@ -89,11 +90,11 @@ def _parser() -> argparse.ArgumentParser:
 #: adds one subparser with ``set_defaults(run=...)``; ``run(args)`` returns the exit
 #: status and raises :class:`SymnurbsError` on bad input.
 _COMMAND_MODULES: tuple[str, ...] = ("symnurbs.cli.check", "symnurbs.cli.latex", "symnurbs.cli.compare",
-                                     "symnurbs.cli.explain")
+                                     "symnurbs.cli.explain", "symnurbs.cli.export")
 
 
 def _run_interpolate(args) -> int:
-    rows = read_points(args.file, stdin=sys.stdin)
+    rows = thesis.POINTS if args.file == "thesis" else read_points(args.file, stdin=sys.stdin)
     curve = interpolate(rows, args.degree, parametrization=args.param, knots=args.knots, weights=args.weights)
     if args.format == "json":
         json.dump(curve_to_dict(curve, args.digits), sys.stdout, indent=1)
