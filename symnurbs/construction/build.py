@@ -75,14 +75,16 @@ def interpolate(
     knot_name, us = _knots(qs, p, knots, hs)
     weight_name, radicands = _weights(qs, weights)
 
-    spans = nonempty_spans(us)
     rational = all(v.is_Rational for v in hs + us)
     if rational:
+        spans = nonempty_spans(us)
         hq = [fraction_of(v) for v in hs]
         uq = [fraction_of(v) for v in us]
         rows = locate_parameters(n + 1, len(us), p, spans, lambda r, j: (hq[r] > uq[j]) - (hq[r] < uq[j]))
     else:
-        rows = locate_parameters(n + 1, len(us), p, spans, _exact_cmp(qs, p, parametrization, knots, hs, us))
+        cmp = _exact_cmp(qs, p, parametrization, knots, hs, us)
+        spans = tuple(j for j in range(len(us) - 1) if cmp.knots(j, j + 1) < 0)
+        rows = locate_parameters(n + 1, len(us), p, spans, cmp)
     check_schoenberg_whitney(rows, p, lambda i: (_show(hs[i]), _show(us[i]), _show(us[i + p + 1])))
 
     common = (qs, p, rows, spans, radicands)
@@ -197,19 +199,28 @@ def _field_construction(qs, p, parametrization, knots, hs, us, radicands, rows, 
     return construct(h, u, unit, qs, p, rows, spans), w
 
 
-def _exact_cmp(qs, p, parametrization, knots, hs, us):
-    """Compare h_r with u_j exactly: intervals first, SymPy when they overlap."""
-    h_iv, u_iv = _enclosures(qs, p, parametrization, knots, hs, us, 128)
+class _exact_cmp:
+    """Compare h_r with u_j (a call) or u_i with u_j (:meth:`knots`) exactly:
+    128-bit enclosures, computed once, decide nearly every pair; only pairs whose
+    enclosures overlap (equal values, mostly) go to the exact comparison."""
 
-    def cmp(r, j):
-        a, b = h_iv[r], u_iv[j]
+    def __init__(self, qs, p, parametrization, knots, hs, us):
+        self.hs, self.us = hs, us
+        self.h_iv, self.u_iv = _enclosures(qs, p, parametrization, knots, hs, us, 128)
+
+    @staticmethod
+    def _decide(a: Interval, b: Interval, exact_a, exact_b) -> int:
         if a < b:
             return -1
         if a > b:
             return 1
-        return compare(hs[r], us[j])
+        return compare(exact_a, exact_b)
 
-    return cmp
+    def __call__(self, r: int, j: int) -> int:
+        return self._decide(self.h_iv[r], self.u_iv[j], self.hs[r], self.us[j])
+
+    def knots(self, i: int, j: int) -> int:
+        return self._decide(self.u_iv[i], self.u_iv[j], self.us[i], self.us[j])
 
 
 def _show(value: sympy.Expr) -> str:

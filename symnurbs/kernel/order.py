@@ -2,9 +2,11 @@
 
 Rationals compare directly.  Otherwise rigorous enclosures are compared at rising
 precision; two values whose enclosures still overlap at the highest precision are
-equal exactly when SymPy proves their difference zero (for the sums of roots that
-parameters and knots are made of, automatic simplification already merges equal
-terms, so this last step is rare).
+equal exactly when SymPy proves their difference zero.  Equal parameters and
+knots are common (consecutive equal chords make an averaging knot equal to a
+parameter), so once the first enclosure fails to separate them, the numerator of
+the difference is expanded: 0 there is a proof in milliseconds; ``simplify``
+stays the last resort.
 """
 
 from __future__ import annotations
@@ -27,13 +29,26 @@ def compare(a, b) -> int:
     difference = a - b
     if difference.is_Rational:
         return int(bool(difference > 0)) - int(bool(difference < 0))
-    for prec in _PRECISIONS:
+    for k, prec in enumerate(_PRECISIONS):
         try:
             sign = enclose_expr(difference, prec).sign()
         except PrecisionTooLow:
             continue
         if sign is not None:
             return sign
+        if k == 0 and _vanishes_expanded(difference):
+            return 0  # equal values are common (equal chords); prove it before raising the precision
     if sympy.simplify(difference) == 0:
         return 0
     raise ArithmeticError(f"cannot decide the sign of {difference}")
+
+
+def _vanishes_expanded(difference: sympy.Expr) -> bool:
+    """True when the numerator of ``difference`` expands to 0: a proof of zero
+    (expansion is an identity) that costs milliseconds where ``simplify`` takes
+    seconds.  Parameters and knots are quotients of sums of roots over one
+    common denominator (the chord-length total L), so equal ones -- averaging
+    knots equal to a parameter when consecutive chords are equal -- cancel term
+    by term in the numerator.  False proves nothing; the caller goes on."""
+    numerator, _ = difference.as_numer_denom()
+    return sympy.expand(numerator) == 0
