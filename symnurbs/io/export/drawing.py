@@ -49,21 +49,21 @@ def csv_samples(curve, samples: int = 101) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _sampled(data: numbers.Spans) -> list[list[float]]:
+def _sampled(data: numbers.Spans, through: list[float]) -> list[list[float]]:
+    """Points of the curve at _PER_SPAN parameters per span and at ``through``
+    (the h_i: the polyline passes through the data points themselves)."""
     ends = list(data.starts[1:]) + [data.high]
-    points = []
+    us = set(through) | {data.high}
     for a, b in zip(data.starts, ends):
-        for j in range(_PER_SPAN):
-            points.append(data.evaluate(a + (b - a) * j / _PER_SPAN))
-    points.append(data.evaluate(data.high))
-    return points
+        us |= {a + (b - a) * j / _PER_SPAN for j in range(_PER_SPAN)}
+    return [data.evaluate(u) for u in sorted(us)]
 
 
 def svg_drawing(curve, *, polygons: bool = False, name: str = "curve") -> str:
     """An SVG drawing of the curve (and, with ``polygons``, of its data and control polygons)."""
     curve = numbers.checked_curve(curve)
     data = numbers.spans(curve)
-    path = [p[:2] for p in _sampled(data)]
+    path = [p[:2] for p in _sampled(data, [numbers.double(h) for h in curve.parameters])]
     given = [[float(c) for c in q[:2]] for q in curve.points]
     controls = [p[:2] for p in numbers.control_points(curve)] if polygons else []
     every = path + given + controls
