@@ -86,6 +86,42 @@ def braced(text: str, start: int) -> tuple[str, int]:
     raise AssertionError(f"unbalanced braces in {text!r}")
 
 
+def resolve(text: str) -> tuple[str, dict]:
+    r"""A fitted formula read back: (its main formula with every named constant
+    replaced by a symbol the parser reads, {that symbol: the constant's value parsed
+    from its definition below the formula}).  Definitions broken across rows
+    (``&\qquad …``) are joined first."""
+    if r"\text{where}" not in text:
+        return text, {}
+    body = text.removeprefix(r"\begin{gathered} ").removesuffix(r" \end{gathered}")
+    main, defs = body.split(r" \\ \text{where} \\ \begin{aligned} ")
+    rows: list[str] = []
+    for row in defs.removesuffix(r" \end{aligned}").split(r" \\ "):
+        if row.startswith(r"&\qquad"):
+            rows[-1] += " " + row.removeprefix(r"&\qquad")
+        else:
+            rows.append(row)
+    named = [row.split(" &", 1) for row in rows]
+    placeholders = {name: sympy.Symbol(f"omega_{{{k}}}") for k, (name, _) in enumerate(named)}
+
+    def rename(t: str) -> str:
+        for name in sorted(placeholders, key=len, reverse=True):
+            t = t.replace(name, rf"\omega_{{{str(placeholders[name])[7:-1]}}}")
+        return t
+
+    values = {}
+    for name, definition in named:
+        relation, _, value = definition.partition(" ")
+        assert relation in ("=", r"\doteq"), definition
+        scaled = re.fullmatch(r"\\frac\{1\}\{(\d+)\}\\(?:Bigl|left)\((.*)\\(?:Bigr|right)\)", value.strip(), re.S)
+        if scaled:  # \frac{1}{q}(…), which the parser misreads, as \frac{…}{q}
+            value = rf"\frac{{{scaled[2]}}}{{{scaled[1]}}}"
+        values[placeholders[name]] = parse(rename(value))
+    for _ in range(len(values)):  # definitions may use other constants
+        values = {k: v.subs(values) for k, v in values.items()}
+    return rename(main), values
+
+
 def split_dfrac(text: str) -> tuple[str, str]:
     assert text.startswith(r"\dfrac{"), text
     numerator, after = braced(text, len(r"\dfrac"))
@@ -260,22 +296,25 @@ def test_weights_parse_back_exactly(thesis_curve):
 def test_rational_basis_pieces_parse_back_exactly(thesis_curve):
     R = thesis_curve.rational_basis()
     f = R[0]
-    rows = cases_rows(latex.rational_basis_function(f))
+    main, values = resolve(latex.rational_basis_function(f))
+    rows = cases_rows(main)
     (a, b), num, den = f.pieces[0]
     numerator, denominator = split_dfrac(rows[0][0])
     assert numerator.startswith(r"-\frac{\sqrt[4]{53380}}{6}(6u - 1)^3")  # w_0·N_{0,3}, factored
-    assert same_polynomial(parse(numerator), num)
-    assert same_polynomial(parse(denominator), den)
+    assert same_polynomial(parse(numerator).subs(values), num)
+    assert same_polynomial(parse(denominator).subs(values), den)
 
 
 def test_coordinate_functions_parse_back_exactly(thesis_curve):
     # the first span of x(u) on the exact uniform path: every coefficient is a
     # Q-combination of the nine fourth-root weights (each parse takes seconds)
     piece = thesis_curve.coordinates()[0]
-    text = cases_rows(latex.coordinate_function(thesis_curve, 0))[0][0]
+    main, values = resolve(latex.coordinate_function(thesis_curve, 0))
+    assert values  # too wide for the page written out: its coefficients are named
+    text = cases_rows(main)[0][0]
     numerator, denominator = split_dfrac(text)
-    assert same_polynomial(parse(numerator), [c.exact for c in piece.numerators[0]])
-    assert same_polynomial(parse(denominator), [c.exact for c in piece.denominator])
+    assert same_polynomial(parse(numerator).subs(values), [c.exact for c in piece.numerators[0]])
+    assert same_polynomial(parse(denominator).subs(values), [c.exact for c in piece.denominator])
 
 
 def test_small_curve_parses_back_exactly():

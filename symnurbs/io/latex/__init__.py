@@ -59,6 +59,7 @@ from __future__ import annotations
 from ...kernel.display import register_latex_writer
 from .document import document, thesis_document
 from .formulas import *  # noqa: F401,F403
+from .matrices import collocation_matrix, collocation_system, control_point_table, matrix
 from .typeset import FALLBACK_DIGITS, FORMS, INTERVALS
 
 __all__ = [

@@ -10,17 +10,16 @@ from ...construction.basis import basis_functions
 from ...construction.curve import Curve
 from ...errors import LatexError
 from ...kernel.real import Real
+from .fit import Fitted, fit_all, fit_vector, where
 from .formulas import (
-    basis_function,
+    basis_build,
     certified_rational_bases,
-    collocation_system,
-    control_point_table,
-    coordinate_function,
+    coordinate_build,
     escape,
-    knot_vector,
-    parameter_vector,
-    rational_basis_function,
+    rational_build,
 )
+from .layout import width
+from .matrices import fit_system, fit_table
 from .typeset import FALLBACK_DIGITS, Form, Intervals, Writer, as_real
 
 __all__ = ["document", "thesis_document"]
@@ -95,6 +94,11 @@ class _Document:
     intervals: str
     form: str
     matrix_digits: int | None
+    count: int = 0  # the last \gamma_{n} named so far: constants are numbered through the document
+
+    def shown(self, fitted: Fitted) -> Fitted:
+        self.count = max(self.count, fitted.count)
+        return fitted
 
     @property
     def first(self) -> Curve:
@@ -103,6 +107,11 @@ class _Document:
     @property
     def fopts(self) -> dict:
         return dict(self.opts, intervals=self.intervals, form=self.form)
+
+    def _vector(self, values, symbol: str, label: str) -> list[str]:
+        tag = rf" \qquad \text{{({label})}}"
+        fitted = self.shown(fit_vector(values, symbol, self.opts, reserve=width(tag), start=self.count))
+        return [rf"\[ {fitted.texts[0]}{tag} \]", *_where(fitted)]
 
     def _writer(self) -> Writer:
         return Writer(self.opts["digits"], self.opts["decimal_comma"])
@@ -131,14 +140,14 @@ class _Document:
         for name, c in self.named.items():
             label = _THESIS_LABELS.get(name) or (r"\text{" + escape(name) + "}" if name else "")
             symbol = f"H_{{{label}}}" if label else "H"
-            out.append(rf"\[ {parameter_vector(c, name=symbol, **self.opts)} \qquad \text{{({escape(c.parametrization)})}} \]")
+            out += self._vector(c.parameters, symbol, escape(c.parametrization))
         return out
 
     def knots(self) -> list[str]:
         out = [r"\section{Knot vector}", "Thesis section 3.2, Def.~7--9."]
         for names, c in self.groups:
             out += self._group_heading(names)
-            out.append(rf"\[ {knot_vector(c, **self.opts)} \qquad \text{{({escape(c.knot_vector)})}} \]")
+            out += self._vector(c.knots, "U", escape(c.knot_vector))
         return out
 
     def bases(self) -> list[str]:
@@ -149,7 +158,7 @@ class _Document:
             out += self._group_heading(names)
             for k, functions in basis_functions(c.knots, c.degree, lower=True).items():
                 out.append(rf"\subsubsection*{{Degree {k}}}" if len(self.groups) > 1 else rf"\subsection*{{Degree {k}}}")
-                out += [rf"\[ {basis_function(f, **self.fopts)} \]" for f in functions]
+                out += _displays(self.shown(fit_all([basis_build(f) for f in functions], self.fopts, start=self.count)))
         return out
 
     def weights(self) -> list[str]:
@@ -164,10 +173,10 @@ class _Document:
             lines = [_weight_line(i, x, g.weighting, digits, comma) for i, x in enumerate(g.weights)]
             out += [r"\begin{align*}", r" \\ ".join(lines), r"\end{align*}"]
             if all(u.is_Rational for u in g.knots):
-                bases = [rational_basis_function(r, **self.fopts) for r in g.rational_basis()]
+                bases = fit_all([rational_build(r) for r in g.rational_basis()], self.fopts, start=self.count)
             else:
-                bases = certified_rational_bases(g, **self.fopts)
-            out += [rf"\[ {text} \]" for text in bases]
+                bases = certified_rational_bases(g, start=self.count, **self.fopts)
+            out += _displays(self.shown(bases))
         return out
 
     def collocation(self) -> list[str]:
@@ -176,12 +185,14 @@ class _Document:
                rf"The system (5), $\sum_{{j}} R_{{j,{p}}}(h_i)\,\mathbf{{P}}_j = \mathbf{{Q}}_i$, thesis section 3.5."]
         opts = dict(self.opts, digits=self.matrix_digits)
         for name, c in self.named.items():
-            out += self._heading(name) + [rf"\[ {collocation_system(c, **opts)} \]"]
+            fitted = self.shown(fit_system(c, opts, start=self.count))
+            out += self._heading(name) + _displays(Fitted(fitted.texts[0], fitted.constants, fitted.relation))
         return out
 
     def control_points(self) -> list[str]:
+        fitted = self.shown(fit_table(self.named, self.opts, start=self.count))
         return [r"\section{Control points}", "As Table 1 of the thesis.", r"\begin{center}",
-                control_point_table(self.named, **self.opts), r"\end{center}"]
+                fitted.texts[0], r"\end{center}", *_where(fitted)]
 
     def analytic(self) -> list[str]:
         c = self.first
@@ -190,9 +201,20 @@ class _Document:
                rf"R_{{i,{c.degree}}}(u)\,\mathbf{{P}}_i$."]
         for name, curve in self.named.items():
             out += self._heading(name)
-            out += [rf"\[ {coordinate_function(curve, d, intervals=self.intervals, **self.opts)} \]"
-                    for d in range(curve.dimension)]
+            out += _displays(self.shown(fit_all([coordinate_build(curve, d) for d in range(curve.dimension)],
+                                                dict(self.opts, intervals=self.intervals, form="expanded"),
+                                                start=self.count)))
         return out
+
+
+def _displays(fitted: Fitted) -> list[str]:
+    """Each formula as a display, then the definitions of its named constants."""
+    return [rf"\[ {text} \]" for text in fitted.texts] + _where(fitted)
+
+
+def _where(fitted: Fitted) -> list[str]:
+    text = where(fitted)
+    return [text] if text else []
 
 
 def _by_knots(named: Mapping[str, Curve]) -> list[tuple[list[str], Curve]]:

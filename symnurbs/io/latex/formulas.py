@@ -11,15 +11,16 @@ from ...construction.rational_basis import RationalBasisFunction
 from ...errors import LatexError
 from ...kernel.interval import Interval
 from ...kernel.real import Real
+from .fit import Fitted, fit_all, fit_vector
+from .layout import LINE, width
 from .typeset import AXES, FALLBACK_DIGITS, Form, Intervals, Writer, as_real
 
 __all__ = [
     "number", "point", "vector", "interval", "polynomial", "parameter_vector", "knot_vector", "weights", "basis_function",
-    "rational_basis_function", "matrix", "collocation_matrix", "collocation_system", "control_point_table",
+    "rational_basis_function",
     "coordinate_function", "coordinate_functions", "span_function", "to_latex", "display", "certified_rational_bases",
-    "escape",
+    "escape", "basis_build", "rational_build", "coordinate_build",
 ]
-
 
 # -- public functions -----------------------------------------------------------
 
@@ -42,15 +43,14 @@ def point(values: Sequence, *, digits: int | None = None, decimal_comma: bool = 
 
 
 def vector(values: Sequence, *, name: str | None = None, digits: int | None = None, decimal_comma: bool = False) -> str:
-    r"""A vector ``(a; b; c)``, as ``name = (…)`` when ``name`` is given.
+    r"""A vector ``(a; b; c)``, as ``name = (…)`` when ``name`` is given; broken
+    across lines (and long entries named) when it is wider than the page.
 
     >>> from fractions import Fraction
     >>> vector([0, Fraction(1, 2), 1], name="U")
     'U = \\left(0; \\frac{1}{2}; 1\\right)'
     """
-    w = Writer(digits, decimal_comma)
-    text = w.vector(values)
-    return text if name is None else f"{name} {w.relation} {text}"
+    return fit_vector(values, name, dict(digits=digits, decimal_comma=decimal_comma)).combined()
 
 
 def interval(a, b, *, closed: bool = False, intervals: Intervals = "half-open",
@@ -93,34 +93,52 @@ def basis_function(function: BasisFunction, *, form: Form = "factored", interval
                    digits: int | None = None, decimal_comma: bool = False) -> str:
     r"""N_{i,k}(u) as ``cases``, one row per nonempty span, consecutive equal pieces
     (zeros) merged as in the thesis's section 3.3 (Cox–de Boor, eq. (1)–(2))."""
-    w = Writer(digits, decimal_comma, intervals, form)
-    rows = [(coefficients, w.polynomial(coefficients), a, b) for (a, b), coefficients in function.pieces]
-    return w.cases(f"N_{{{function.index},{function.degree}}}(u)", rows)
+    return fit_all([basis_build(function)], dict(digits=digits, decimal_comma=decimal_comma, intervals=intervals,
+                                                 form=form)).combined()
+
+
+def basis_build(function: BasisFunction):
+    """The builder of N_{i,k} for :func:`~.fit.fit_all`."""
+    def build(w: Writer):
+        rows = [(coefficients, w.polynomial(coefficients), a, b) for (a, b), coefficients in function.pieces]
+        return w.cases(f"N_{{{function.index},{function.degree}}}(u)", rows), w.width
+    return build
 
 
 def rational_basis_function(function: RationalBasisFunction, *, form: Form = "factored",
                             intervals: Intervals = "half-open", digits: int | None = None,
                             decimal_comma: bool = False) -> str:
     r"""R_{i,p}(u) = w_i N_{i,p}(u) / Σ_j w_j N_{j,p}(u) as ``cases`` (thesis Def. 5,
-    eq. (3), written as in section 3.4)."""
+    eq. (3), written as in section 3.4); the coefficients d_{s,k} of the denominator
+    on span s named below when the formula would not fit."""
+    return fit_all([rational_build(function)], dict(digits=digits, decimal_comma=decimal_comma,
+                                                    intervals=intervals, form=form)).combined()
+
+
+def rational_build(function: RationalBasisFunction):
+    """The builder of R_{i,p} for :func:`~.fit.fit_all`."""
     pieces = [
         (span, None if all(c == 0 for c in num) else [c / function.weight for c in num], den)
         for span, num, den in function.pieces
     ]  # N_{i,p} = numerator / w_i on each span (w_i ≠ 0)
-    w = Writer(digits, decimal_comma, intervals, form)
-    return _rational_cases(w, function.index, function.degree, function.weight, pieces)
+    return lambda w: _rational_cases(w, function.index, function.degree, function.weight, pieces)
 
 
-def _rational_cases(w: Writer, index: int, degree: int, weight, pieces) -> str:
+def _rational_cases(w: Writer, index: int, degree: int, weight, pieces) -> tuple[str, float]:
     """``pieces`` of (span, N_{i,p} coefficients or None where zero, denominator)."""
     rows = [
-        ("zero", "0", a, b) if n is None else (None, w.quotient(w.weighted(weight, n), den), a, b)
-        for (a, b), n, den in pieces
+        ("zero", "0", a, b) if n is None else
+        (None, w.quotient(w.weighted(weight, n), den, names=_names("d", s)), a, b)
+        for s, ((a, b), n, den) in enumerate(pieces)
     ]
-    return w.cases(f"R_{{{index},{degree}}}(u)", rows)
+    return w.cases(f"R_{{{index},{degree}}}(u)", rows), w.width
 
 
-def certified_rational_bases(curve: Curve, **options) -> list[str]:
+def _names(letter: str, span: int):
+    return lambda k: f"{letter}_{{{span},{k}}}"
+
+
+def certified_rational_bases(curve: Curve, start: int = 0, **options) -> Fitted:
     """The R_{i,p} of a curve on irrational knots, with the denominators
     Σ_j w_j N_{j,p} summed in interval arithmetic: expanding them in SymPy, as
     :func:`~symnurbs.rational.rational_basis_functions` does, takes too long there."""
@@ -136,58 +154,11 @@ def certified_rational_bases(curve: Curve, **options) -> list[str]:
 
     spans = functions[0].spans
     dens = [tuple(denominator(s, k) for k in range(curve.degree + 1)) for s in range(len(spans))]
-    out = []
+    builds = []
     for f, weight in zip(functions, curve.weights):
         pieces = [(span, None if all(c == 0 for c in cs) else cs, dens[s]) for s, (span, cs) in enumerate(f.pieces)]
-        out.append(_rational_cases(Writer(**options), f.index, f.degree, weight, pieces))
-    return out
-
-
-def matrix(rows: Sequence[Sequence], *, digits: int | None = None, decimal_comma: bool = False) -> str:
-    r"""A ``pmatrix`` (amsmath allows 10 columns unless ``MaxMatrixCols`` is raised;
-    :func:`document` raises it)."""
-    w = Writer(digits, decimal_comma)
-    return _pmatrix([[w.number(v) for v in row] for row in rows])
-
-
-def _pmatrix(cells: Sequence[Sequence[str]]) -> str:
-    body = r" \\ ".join(" & ".join(row) for row in cells)
-    return rf"\begin{{pmatrix}} {body} \end{{pmatrix}}"
-
-
-def collocation_matrix(curve: Curve, *, kind: Literal["rational", "basis"] = "rational",
-                       digits: int | None = None, decimal_comma: bool = False) -> str:
-    """R(H) = [R_{j,p}(h_i)], the matrix of the system (5) (section 3.5), or
-    N(H) = [N_{j,p}(h_i)] with ``kind="basis"``."""
-    if kind not in ("rational", "basis"):
-        raise LatexError(f"unknown collocation matrix {kind!r}; expected rational or basis")
-    rows = curve.rational_matrix if kind == "rational" else curve.basis_matrix
-    return matrix(rows, digits=digits, decimal_comma=decimal_comma)
-
-
-def collocation_system(curve: Curve, *, digits: int | None = None, decimal_comma: bool = False) -> str:
-    r"""The system (5) as section 3.5 prints it: R(H)·(P_i) = (Q_i)."""
-    w = Writer(digits, decimal_comma)
-    left = _pmatrix([[w.number(v) for v in row] for row in curve.rational_matrix])
-    unknowns = _pmatrix([[rf"\mathbf{{P}}_{{{i}}}"] for i in range(len(curve.points))])
-    right = _pmatrix([[w.point(q)] for q in curve.points])
-    return rf"{left} \cdot {unknowns} {w.relation} {right}"
-
-
-def control_point_table(curves: Curve | Mapping[str, Curve], *, digits: int | None = None,
-                        decimal_comma: bool = False) -> str:
-    r"""Table 1 of the thesis as a ``tabular``: a row per control point P_i, a
-    column per curve (``curves`` maps column headings, as plain text, to curves)."""
-    columns = {"": curves} if isinstance(curves, Curve) else dict(curves)
-    w = Writer(digits, decimal_comma)
-    size = len(next(iter(columns.values())).points)
-    head = " & ".join([""] + [escape(name) for name in columns]) + r" \\ \hline"
-    lines = [
-        " & ".join([rf"$\mathbf{{P}}_{{{i}}}$"] + [f"${w.point(c.control_points[i])}$" for c in columns.values()]) + r" \\"
-        for i in range(size)
-    ]
-    spec = "c|" + "c" * len(columns)
-    return "\n".join([rf"\begin{{tabular}}{{{spec}}}", head, *lines, r"\end{tabular}"])
+        builds.append(lambda w, f=f, weight=weight, pieces=pieces: _rational_cases(w, f.index, f.degree, weight, pieces))
+    return fit_all(builds, options, start=start)
 
 
 def escape(text: str) -> str:
@@ -199,13 +170,31 @@ def escape(text: str) -> str:
 def coordinate_function(curve: Curve, axis: int = 0, *, intervals: Intervals = "half-open",
                         digits: int | None = None, decimal_comma: bool = False) -> str:
     r"""x(u) (axis 0), y(u), z(u) as ``cases`` of quotients Σ N_{i,p} w_i P_i /
-    Σ N_{i,p} w_i, one row per span (eq. (20)–(21))."""
+    Σ N_{i,p} w_i, one row per span (eq. (20)–(21)).  When the formula would be
+    wider than the page its coefficients are named -- a_{s,k}, b_{s,k}, c_{s,k} of
+    the numerators of x, y, z on span s, d_{s,k} of the denominator -- and defined
+    below it."""
+    _check_axis(curve, axis)
+    return fit_all([coordinate_build(curve, axis)], dict(digits=digits, decimal_comma=decimal_comma,
+                                                         intervals=intervals, form="expanded")).combined()
+
+
+def _check_axis(curve: Curve, axis) -> None:
     if not isinstance(axis, int) or not 0 <= axis < curve.dimension:
         raise LatexError(f"axis must be from 0 to {curve.dimension - 1}, got {axis!r}")
-    w = Writer(digits, decimal_comma, intervals, "expanded")
-    pieces = curve.coordinates()
-    rows = [(None, w.quotient(w.polynomial(p.numerators[axis]), p.denominator), *p.span) for p in pieces]
-    return w.cases(f"{_axis(axis, curve.dimension)}(u)", rows)
+
+
+_LETTERS = "abcefghjklmnopqrstvxyz"  # numerator coefficients; d is the denominator's
+
+
+def coordinate_build(curve: Curve, axis: int):
+    """The builder of x(u) (axis 0), y(u), … for :func:`~.fit.fit_all`."""
+    def build(w: Writer):
+        rows = [(None, w.quotient(w.polynomial(p.numerators[axis], names=_names(_LETTERS[axis], s)), p.denominator,
+                                  names=_names("d", s)), *p.span)
+                for s, p in enumerate(curve.coordinates())]
+        return w.cases(f"{_axis(axis, curve.dimension)}(u)", rows), w.width
+    return build
 
 
 def _axis(axis: int, dimension: int) -> str:
@@ -214,24 +203,38 @@ def _axis(axis: int, dimension: int) -> str:
 
 def coordinate_functions(curve: Curve, *, intervals: Intervals = "half-open", digits: int | None = None,
                          decimal_comma: bool = False) -> str:
-    r"""x(u), y(u) (, z(u)) in one ``aligned`` block."""
+    r"""x(u), y(u) (, z(u)) in one ``aligned`` block (coefficients named as in
+    :func:`coordinate_function` when they would not fit)."""
+    fitted = fit_all([coordinate_build(curve, d) for d in range(curve.dimension)],
+                     dict(digits=digits, decimal_comma=decimal_comma, intervals=intervals, form="expanded"))
     lines = []
-    for axis in range(curve.dimension):
-        text = coordinate_function(curve, axis, intervals=intervals, digits=digits, decimal_comma=decimal_comma)
+    for text in fitted.texts:
         name, _, rest = text.partition(" ")
         lines.append(f"{name} &{rest}")
-    return r"\begin{aligned} " + r" \\ ".join(lines) + r" \end{aligned}"
+    fitted.texts = [r"\begin{aligned} " + r" \\ ".join(lines) + r" \end{aligned}"]
+    return fitted.combined()
 
 
 def span_function(function: SpanFunction, *, intervals: Intervals = "half-open", digits: int | None = None,
                   decimal_comma: bool = False) -> str:
     r"""The coordinate functions on one span: ``\left(x(u); y(u)\right) = …, u ∈ ⟨a, b)``
-    (the span is written closed only with ``intervals="thesis"``)."""
-    w = Writer(digits, decimal_comma, intervals, "expanded")
-    values = [w.quotient(w.polynomial(num), function.denominator) for num in function.numerators]
-    names = "; ".join(f"{_axis(d, len(values))}(u)" for d in range(len(values)))
-    a, b = function.span
-    return rf"\left({names}\right) {w.relation} \left({'; '.join(values)}\right), \quad u \in {w.interval(a, b, False)}"
+    (the span is written closed only with ``intervals="thesis"``); one line per
+    coordinate, and coefficients named, when that would not fit."""
+    def build(w: Writer):
+        values = [w.quotient(w.polynomial(num, names=lambda k, d=d: f"{_LETTERS[d]}_{{{k}}}"),
+                             function.denominator, names=lambda k: f"d_{{{k}}}")
+                  for d, num in enumerate(function.numerators)]
+        names = "; ".join(f"{_axis(d, len(values))}(u)" for d in range(len(values)))
+        a, b = function.span
+        where = w.interval(a, b, False)
+        text = rf"\left({names}\right) {w.relation} \left({'; '.join(values)}\right), \quad u \in {where}"
+        if width(text) <= LINE:
+            return text, width(text)
+        rows = [rf"{_axis(d, len(values))}(u) &{w.relation} {v}" for d, v in enumerate(values)]
+        rows[-1] += rf", \quad u \in {where}"
+        return r"\begin{aligned} " + r" \\ ".join(rows) + r" \end{aligned}", max(width(r) for r in rows)
+    return fit_all([build], dict(digits=digits, decimal_comma=decimal_comma, intervals=intervals,
+                                 form="expanded")).combined()
 
 
 def to_latex(obj, **options) -> str:

@@ -14,6 +14,7 @@ from ...construction.basis import U
 from ...errors import LatexError
 from ...kernel.real import Real, fraction_of
 from ...kernel.real import as_real as _as_real
+from .layout import LINE, Constants, Named, width
 
 #: (the thesis's precision).
 FALLBACK_DIGITS = 2
@@ -41,6 +42,12 @@ class _Num:
     grouped: bool = False  # body is a sum
     one: bool = False  # magnitude exactly 1
     zero: bool = False  # exactly zero, or rounded to zero
+    prefix: str = ""  # the magnitude as prefix + sum of terms + suffix, to break across lines
+    terms: tuple = ()
+    suffix: str = ""
+
+    def parts(self) -> tuple[str, list, str]:
+        return (self.prefix, list(self.terms), self.suffix) if self.terms else ("", [(False, self.body)], "")
 
     def text(self) -> str:
         if self.negative:
@@ -123,12 +130,13 @@ def _radical_num(terms: list[tuple[Fraction, int, int]]) -> _Num:
         text = str(abs(a)) if r == 1 else (_root(k, r) if abs(a) == 1 else f"{abs(a)}{_root(k, r)}")
         parts.append(("-" if a < 0 else "+", text))
     body = parts[0][1] + "".join(f" {s} {t}" for s, t in parts[1:])
+    terms = tuple((s == "-", t) for s, t in parts)
     if q > 1:
-        return _Num(negative, rf"\frac{{{body}}}{{{q}}}")
-    return _Num(negative, body, times=r" \cdot ", grouped=len(parts) > 1)
+        return _Num(negative, rf"\frac{{{body}}}{{{q}}}", prefix=rf"\frac{{1}}{{{q}}}\left(", terms=terms, suffix=r"\right)")
+    return _Num(negative, body, times=r" \cdot ", grouped=len(parts) > 1, terms=terms)
 
 
-def _exact_num(expr: sympy.Expr) -> _Num:
+def _exact_num(expr: sympy.Expr, writer=None) -> _Num:
     if expr.is_Rational:
         return _rational_num(fraction_of(expr))
     terms = _radical_terms(expr)
@@ -140,7 +148,14 @@ def _exact_num(expr: sympy.Expr) -> _Num:
         return _radical_num(terms)
     negative = expr.could_extract_minus_sign()
     magnitude = -expr if negative else expr
-    return _Num(negative, sympy.latex(magnitude), times=r" \cdot ", grouped=magnitude.is_Add)
+    if writer is not None and writer.constants is not None:
+        magnitude = writer.shrink(magnitude, writer.name_limit)
+    terms = tuple(_signed(sympy.latex(t)) for t in magnitude.as_ordered_terms()) if magnitude.is_Add else ()
+    return _Num(negative, sympy.latex(magnitude), times=r" \cdot ", grouped=magnitude.is_Add, terms=terms)
+
+
+def _signed(tex: str) -> tuple[bool, str]:
+    return (True, tex[1:].lstrip()) if tex.startswith("-") else (False, tex)
 
 
 def _round_places(real: Real, places: int) -> int:
@@ -163,7 +178,8 @@ def _decimal_num(real: Real, places: int, decimal_comma: bool) -> _Num:
 class Writer:
     """The options of one export, and whether it has rounded any number."""
 
-    def __init__(self, digits, decimal_comma, intervals="half-open", form="factored"):
+    def __init__(self, digits, decimal_comma, intervals="half-open", form="factored", constants=None,
+                 name_limit=math.inf):
         if digits is not None and (not isinstance(digits, int) or isinstance(digits, bool) or not 0 <= digits <= 1000):
             raise LatexError(f"digits must be None or a number of decimal places from 0 to 1000, got {digits!r}")
         if intervals not in INTERVALS:
@@ -175,20 +191,43 @@ class Writer:
         self.intervals = intervals
         self.factored = form == "factored"
         self.rounded = False
+        #: named constants (None: every number written out) and the width from which a number is named
+        self.constants: Constants | None = constants
+        self.name_limit = name_limit
+        self.width = 0.0  # of the last cases written
 
     @property
     def relation(self) -> str:
         return r"\doteq" if self.rounded else "="
 
-    def num(self, value) -> _Num:
+    def num(self, value, name: str | None = None) -> _Num:
+        """A number; with named constants, one wider than ``name_limit`` is named
+        (``name`` or the next ``\\gamma_{n}``) and defined in ``constants``."""
         real = as_real(value)
+        exact = True
         if real.is_rational:
-            return _rational_num(real.fraction)
-        if self.digits is None and real.is_exact:
-            return _exact_num(real.exact)
-        self.rounded = True
-        places = FALLBACK_DIGITS if self.digits is None else self.digits
-        return _decimal_num(real, places, self.decimal_comma)
+            n = _rational_num(real.fraction)
+        elif self.digits is None and real.is_exact:
+            n = _exact_num(real.exact, self)
+        else:
+            self.rounded, exact = True, False
+            places = FALLBACK_DIGITS if self.digits is None else self.digits
+            n = _decimal_num(real, places, self.decimal_comma)
+        if self.constants is None or n.zero or n.one or width(n.body) <= max(self.name_limit, 30.0):
+            return n
+        prefix, terms, suffix = n.parts()
+        named = self.constants.define(n.body, name, prefix, terms, suffix, exact)
+        return _Num(n.negative, named, times=" ")
+
+    def shrink(self, expr: sympy.Expr, limit: float) -> sympy.Expr:
+        """``expr`` with subexpressions named until its LaTeX is at most ``limit`` pt
+        wide: a sum is named (its terms defined below), other nodes shrink their parts."""
+        if expr.is_Atom or width(sympy.latex(expr)) <= max(limit, 30.0):
+            return expr
+        if expr.is_Add:
+            terms = [_signed(sympy.latex(self.shrink(t, LINE - 60.0))) for t in expr.as_ordered_terms()]
+            return Named(self.constants.define(expr, None, "", terms))
+        return expr.func(*[self.shrink(a, limit / 2) for a in expr.args])
 
     def number(self, value) -> str:
         return self.num(value).text()
@@ -208,7 +247,7 @@ class Writer:
         return rf"\langle {left}{sep}{right}{end}"
 
     # -- polynomials ------------------------------------------------------
-    def polynomial(self, coefficients: Sequence, *, factored: bool | None = None) -> str:
+    def polynomial(self, coefficients: Sequence, *, factored: bool | None = None, names=None) -> str:
         """Descending powers of u; in the thesis's form a power of one linear
         factor is written factored."""
         factored = self.factored if factored is None else factored
@@ -222,7 +261,7 @@ class Writer:
         for k in range(len(reals) - 1, -1, -1):
             if reals[k].is_zero():
                 continue
-            num = self.num(reals[k])
+            num = self.num(reals[k], None if names is None else names(k))
             if num.zero:
                 continue  # rounded to zero: the formula already says \doteq
             if k == 0:
@@ -260,12 +299,12 @@ class Writer:
             return self.polynomial([_product_real(c, w) for c in reals])
         return self._times(self.num(w), f"({self.polynomial(reals)})")
 
-    def quotient(self, numerator: str, denominator: Sequence) -> str:
+    def quotient(self, numerator: str, denominator: Sequence, names=None) -> str:
         den = [as_real(c) for c in denominator]
         if den[0].is_rational and den[0].fraction == 1 and all(c.is_zero() for c in den[1:]):
             return numerator
         # \dfrac: in the rows of `cases` a plain \frac is set in the small text style
-        return rf"\dfrac{{{numerator}}}{{{self.polynomial(den, factored=False)}}}"
+        return rf"\dfrac{{{numerator}}}{{{self.polynomial(den, factored=False, names=names)}}}"
 
     # -- piecewise functions ------------------------------------------------
     def cases(self, name: str, rows: list[tuple[object, str, object, object]]) -> str:
@@ -279,6 +318,12 @@ class Writer:
             else:
                 merged.append([key, text, a, b])
         lines = [(text, self.interval(a, b, closed=i == len(merged) - 1)) for i, (_, text, a, b) in enumerate(merged)]
+        head = width(f"{name} {self.relation}") + 6.0
+        if len(lines) == 1:
+            self.width = head + width(rf"{lines[0][0]}, \quad u \in {lines[0][1]}")
+        else:
+            self.width = (head + 12.0 + max(width(t) + 5.0 for t, _ in lines) + 11.0
+                          + max(width(rf"u \in {where}") for _, where in lines))
         if len(lines) == 1:
             text, where = lines[0]
             return rf"{name} {self.relation} {text}, \quad u \in {where}"

@@ -1,0 +1,164 @@
+r"""The collocation matrices, the system (5) and Table 1 (control points), fitted to
+the page: a matrix wider than the page is split into blocks of columns, numbers too
+wide for their cell are named and defined below."""
+
+from __future__ import annotations
+
+from typing import Literal, Mapping, Sequence
+
+from ...construction.curve import Curve
+from ...errors import LatexError
+from .fit import Fitted, fit_all, where
+from .formulas import escape
+from .layout import LINE, width
+from .typeset import Writer
+
+__all__ = ["matrix", "collocation_matrix", "collocation_system", "control_point_table", "fit_matrix",
+           "fit_system", "fit_table"]
+
+_COLSEP = 10.0  # 2\arraycolsep
+_PARENS = 16.0  # the two delimiters of a pmatrix and their spacing
+_MAX_BLOCKS = 3
+
+
+def matrix(rows: Sequence[Sequence], *, digits: int | None = None, decimal_comma: bool = False,
+           symbol: str = r"\mathbf{M}") -> str:
+    r"""A ``pmatrix`` (amsmath allows 10 columns unless ``MaxMatrixCols`` is raised;
+    :func:`document` raises it).  Wider than the page, it is written as
+    ``M = (M_1 M_2 …)`` with each block of columns below; numbers too wide are named."""
+    return _combined(fit_matrix(rows, symbol, symbol, dict(digits=digits, decimal_comma=decimal_comma)))
+
+
+def _combined(fitted: Fitted) -> str:
+    texts = fitted.texts[0]
+    return Fitted(list(texts), fitted.constants, fitted.relation).combined()
+
+
+def _pmatrix(cells: Sequence[Sequence[str]]) -> str:
+    body = r" \\ ".join(" & ".join(row) for row in cells)
+    return rf"\begin{{pmatrix}} {body} \end{{pmatrix}}"
+
+
+def _blocks(widths: list[float], room: float) -> list[list[int]]:
+    """Consecutive columns grouped so that each block is at most ``room`` wide."""
+    blocks, current, used = [], [], _PARENS
+    for j, w in enumerate(widths):
+        add = w + (_COLSEP if current else 0.0)
+        if current and used + add > room:
+            blocks.append(current)
+            current, used, add = [], _PARENS, w
+        current.append(j)
+        used += add
+    blocks.append(current)
+    return blocks
+
+
+def _matrix_texts(w: Writer, rows, label: str, symbol: str, room: float):
+    """(texts, width, blocks): the matrix as one pmatrix, or as its blocks of columns."""
+    cells = [[w.number(v) for v in row] for row in rows]
+    widths = [max(width(row[j]) for row in cells) for j in range(len(cells[0]))]
+    blocks = _blocks(widths, room)
+    if len(blocks) > 1:
+        blocks = _blocks(widths, room - width(rf"{symbol}_{{1}} = \quad \text{{columns }} j = 10, \dots, 14"))
+    if len(blocks) == 1:
+        return [_pmatrix(cells)], _PARENS + sum(widths) + _COLSEP * (len(widths) - 1), blocks
+    names = [f"{symbol}_{{{k + 1}}}" for k in range(len(blocks))]
+    texts = [rf"{label} {w.relation} \begin{{pmatrix}} {' & '.join(names)} \end{{pmatrix}}"]
+    wide = 0.0
+    for name, block in zip(names, blocks):
+        part = _pmatrix([[row[j] for j in block] for row in cells])
+        tag = rf"\quad \text{{columns }} j = {block[0]}, \dots, {block[-1]}"
+        texts.append(rf"{name} {w.relation} {part} {tag}")
+        wide = max(wide, width(f"{name} {w.relation} {tag}") + _PARENS + sum(widths[j] for j in block)
+                   + _COLSEP * (len(block) - 1))
+    return texts, wide, blocks
+
+
+def fit_matrix(rows, label: str, symbol: str, options: dict, start: int = 0) -> Fitted:
+    """The matrix ``label = …`` fitted: texts[0] is the list of its displays."""
+    count = [0]
+
+    def build(w: Writer):
+        texts, wide, blocks = _matrix_texts(w, rows, label, symbol, LINE)
+        count[0] = len(blocks)
+        return texts, wide
+
+    return fit_all([build], options, accept=lambda ws: ws[0] <= LINE and count[0] <= _MAX_BLOCKS, start=start)
+
+
+def collocation_matrix(curve: Curve, *, kind: Literal["rational", "basis"] = "rational",
+                       digits: int | None = None, decimal_comma: bool = False) -> str:
+    """R(H) = [R_{j,p}(h_i)], the matrix of the system (5) (section 3.5), or
+    N(H) = [N_{j,p}(h_i)] with ``kind="basis"``; blocks of columns when wider than
+    the page."""
+    if kind not in ("rational", "basis"):
+        raise LatexError(f"unknown collocation matrix {kind!r}; expected rational or basis")
+    rows = curve.rational_matrix if kind == "rational" else curve.basis_matrix
+    symbol = r"\mathbf{R}" if kind == "rational" else r"\mathbf{N}"
+    return _combined(fit_matrix(rows, symbol + "(H)", symbol, dict(digits=digits, decimal_comma=decimal_comma)))
+
+
+def fit_system(curve: Curve, options: dict, start: int = 0) -> Fitted:
+    r"""The system (5): ``R(H)·(P_i) = (Q_i)`` with the matrices written out when
+    it fits; else ``R(H)·P = Q`` and R(H) in blocks of columns.  texts[0] is the
+    list of displays."""
+    count = [0]
+    n = len(curve.points) - 1
+
+    def build(w: Writer):
+        right = [w.point(q) for q in curve.points]
+        unknowns = _pmatrix([[rf"\mathbf{{P}}_{{{i}}}"] for i in range(n + 1)])
+        extra = width(rf"\cdot \mathbf{{P}}_{{{n}}} =") + 2 * _PARENS + max(width(r) for r in right)
+        room = LINE - extra
+        texts, wide, blocks = _matrix_texts(w, curve.rational_matrix, r"\mathbf{R}(H)", r"\mathbf{R}", room)
+        count[0] = len(blocks)
+        if len(blocks) == 1 and wide <= room:
+            text = rf"{texts[0]} \cdot {unknowns} {w.relation} {_pmatrix([[r] for r in right])}"
+            return [text], wide + extra
+        texts, wide, blocks = _matrix_texts(w, curve.rational_matrix, r"\mathbf{R}(H)", r"\mathbf{R}", LINE)
+        count[0] = len(blocks)
+        if len(blocks) == 1:
+            texts = [rf"\mathbf{{R}}(H) {w.relation} {texts[0]}"]
+            wide += 60.0
+        system = (rf"\mathbf{{R}}(H)\,\mathbf{{P}} = \mathbf{{Q}}, \quad \mathbf{{P}} = \left(\mathbf{{P}}_{{0}}; \dots; "
+                  rf"\mathbf{{P}}_{{{n}}}\right)^{{T}}, \quad \mathbf{{Q}} = \left(\mathbf{{Q}}_{{0}}; \dots; "
+                  rf"\mathbf{{Q}}_{{{n}}}\right)^{{T}}")
+        return [system, *texts], wide
+
+    return fit_all([build], options, accept=lambda ws: ws[0] <= LINE and count[0] <= _MAX_BLOCKS, start=start)
+
+
+def collocation_system(curve: Curve, *, digits: int | None = None, decimal_comma: bool = False) -> str:
+    r"""The system (5) as section 3.5 prints it: R(H)·(P_i) = (Q_i) (see :func:`fit_system`)."""
+    return _combined(fit_system(curve, dict(digits=digits, decimal_comma=decimal_comma)))
+
+
+def fit_table(curves: Curve | Mapping[str, Curve], options: dict, start: int = 0) -> Fitted:
+    """Table 1 fitted: coordinates too wide for the page named below the table."""
+    columns = {"": curves} if isinstance(curves, Curve) else dict(curves)
+    size = len(next(iter(columns.values())).points)
+
+    def build(w: Writer):
+        cells = [[w.point(c.control_points[i]) for c in columns.values()] for i in range(size)]
+        lines = []
+        if any(columns):
+            lines.append(" & ".join([""] + [escape(name) for name in columns]) + r" \\ \hline")
+        lines += [" & ".join([rf"$\mathbf{{P}}_{{{i}}}$"] + [f"${cell}$" for cell in row]) + r" \\"
+                  for i, row in enumerate(cells)]
+        spec = "c|" + "c" * len(columns)
+        wide = 30.0 + sum(max(max(width(row[j]) for row in cells), 6.0 * len(name)) + 12.0
+                          for j, name in enumerate(columns))
+        return "\n".join([rf"\begin{{tabular}}{{{spec}}}", *lines, r"\end{tabular}"]), wide
+
+    return fit_all([build], options, start=start)
+
+
+def control_point_table(curves: Curve | Mapping[str, Curve], *, digits: int | None = None,
+                        decimal_comma: bool = False) -> str:
+    r"""Table 1 of the thesis as a ``tabular``: a row per control point P_i, a
+    column per curve (``curves`` maps column headings, as plain text, to curves; a
+    single curve's table has no heading row).  Coordinates too wide for the page
+    are named, and their definitions follow the table as an ``align*``."""
+    fitted = fit_table(curves, dict(digits=digits, decimal_comma=decimal_comma))
+    defs = where(fitted)
+    return fitted.texts[0] + ("\n" + defs if defs else "")
