@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import random
 import shutil
 import subprocess
@@ -199,10 +200,18 @@ def test_python_module_is_vectorised(tmp_path):
     assert "symnurbs" not in (tmp_path / "probe_curve.py").read_text().split('"""', 2)[2]
 
 
-@pytest.mark.skipif(shutil.which("glslangValidator") is None,
-                    reason="glslangValidator is not installed (apt-get install glslang-tools; .ci/run installs it)")
+def need_glslang():
+    """Skip (with the reason) where glslangValidator is missing; in CI, where
+    .ci/run installs it, its absence is a failure instead."""
+    if shutil.which("glslangValidator") is None:
+        if os.environ.get("CI"):
+            pytest.fail("glslangValidator is missing in CI: .ci/run should have installed glslang-tools")
+        pytest.skip("glslangValidator is not installed (apt-get install glslang-tools; .ci/run installs it)")
+
+
 @pytest.mark.parametrize("case", CASES + EXTRA_CASES, ids=lambda c: "-".join(map(str, c)))
 def test_glsl_passes_glslangvalidator(case, tmp_path):
+    need_glslang()
     curve = make(*case)
     assert clients.glsl_validate(curve, tmp_path) == []
     source = export.glsl_source(curve, "probe")
@@ -211,8 +220,7 @@ def test_glsl_passes_glslangvalidator(case, tmp_path):
 
 def test_glsl_validator_rejects_a_broken_shader(tmp_path):
     """The GLSL check can fail: a misspelt function is reported."""
-    if shutil.which("glslangValidator") is None:
-        pytest.skip("glslangValidator is not installed (apt-get install glslang-tools; .ci/run installs it)")
+    need_glslang()
     path = tmp_path / "bad.vert"
     path.write_text("#version 330 core\nvoid main() { gl_Position = vec4(probe_eval(0.5), 0.0, 1.0); }\n")
     assert subprocess.run(["glslangValidator", str(path)], capture_output=True).returncode != 0

@@ -24,10 +24,6 @@ from __future__ import annotations
 import re
 
 import sympy
-from sympy.printing.c import ccode
-from sympy.printing.glsl import glsl_code
-from sympy.printing.jscode import jscode
-from sympy.printing.pycode import pycode
 
 from ...errors import InputError, UnsupportedCurveError
 from ...version import __version__
@@ -93,6 +89,8 @@ def _list(values, printer, per_line: int = 4, indent: str = "    ") -> str:
 
 def c_source(curve, name: str = "curve") -> str:
     """One self-contained C99 file defining ``NAME_DIMENSION`` and ``NAME_eval``."""
+    from sympy.printing.c import ccode  # the printers load on first use (import symnurbs stays quick)
+
     name = check_name(name)
     data = numbers.spans(numbers.checked_curve(curve))
     d, count = data.dimension, len(data.starts)
@@ -138,6 +136,8 @@ def c_source(curve, name: str = "curve") -> str:
 
 def js_source(curve, name: str = "curve") -> str:
     """An ES module exporting ``evaluate(u)`` (an array of coordinates)."""
+    from sympy.printing.jscode import jscode
+
     name = check_name(name)
     data = numbers.spans(numbers.checked_curve(curve))
     d = data.dimension
@@ -179,6 +179,8 @@ def js_source(curve, name: str = "curve") -> str:
 
 def glsl_source(curve, name: str = "curve") -> str:
     """GLSL (3.30 core / ES 3.00): ``const float NAME_starts[]`` and ``vecD NAME_eval(float u)``."""
+    from sympy.printing.glsl import glsl_code
+
     name = check_name(name)
     curve = numbers.checked_curve(curve, max_dimension=4, target="GLSL")
     data = numbers.spans(curve)
@@ -220,6 +222,8 @@ def glsl_source(curve, name: str = "curve") -> str:
 
 def python_source(curve, name: str = "curve") -> str:
     """A Python module (it needs NumPy) with a vectorised ``evaluate(u)``."""
+    from sympy.printing.pycode import pycode
+
     name = check_name(name)
     data = numbers.spans(numbers.checked_curve(curve))
     d, order = data.dimension, data.degree + 1

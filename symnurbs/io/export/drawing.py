@@ -13,7 +13,6 @@
 from __future__ import annotations
 
 from fractions import Fraction
-from xml.sax.saxutils import escape
 
 from ...errors import InputError
 from ...kernel.real import to_sympy
@@ -29,6 +28,10 @@ COLOURS = {"uniform": "#1a9641", "chord": "#2c7bb6", "centripetal": "#d7191c"}
 
 _PER_SPAN = 48
 _SIZE = 800.0
+
+
+def _escape(text: str) -> str:
+    return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
 
 
 def _axes(dimension: int) -> list[str]:
@@ -98,7 +101,7 @@ def svg_drawing(curve, *, polygons: bool = False, name: str = "curve") -> str:
         '<?xml version="1.0" encoding="UTF-8"?>',
         f'<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0f}" height="{height:.0f}" '
         f'viewBox="0 0 {width:.3f} {height:.3f}">',
-        f"  <title>{escape(title)}</title>",
+        f"  <title>{_escape(title)}</title>",
         f'  <rect width="100%" height="100%" fill="white"/>',
     ]
     if polygons:
