@@ -12,6 +12,7 @@ import json
 import math
 import os
 import random
+import re
 import shutil
 import subprocess
 import sys
@@ -108,6 +109,7 @@ def test_3dm_holds_rhinos_knots_and_homogeneous_points(tmp_path):
     curve = make("3d", "chord", "centroid")
     path = tmp_path / "c.3dm"
     path.write_bytes(export.export(curve, "3dm"))
+    assert rhino3dm.File3dm.ReadArchiveVersion(str(path)) == 70  # Rhino 7 and later open it
     shape = rhino3dm.File3dm.Read(str(path)).Objects[0].Geometry
     n, p = len(curve.points) - 1, curve.degree
     assert shape.Order == p + 1 and len(shape.Points) == n + 1 and shape.IsRational
@@ -226,22 +228,23 @@ def test_glsl_validator_rejects_a_broken_shader(tmp_path):
     assert subprocess.run(["glslangValidator", str(path)], capture_output=True).returncode != 0
 
 
-def test_code_constants_read_back_as_the_same_doubles():
+@pytest.mark.parametrize("language", ["c", "js", "glsl", "python"])
+def test_code_constants_read_back_as_the_same_doubles(language):
+    """Every number literal in the generated code is one of the doubles of the span
+    table (starts, coefficients, domain ends), and every one of those appears: the
+    printers lose nothing.  Signs may be printed as subtraction, so magnitudes."""
     curve = make("2d", "centripetal", "centroid")
     data = numbers.spans(curve)
-    source = export.c_source(curve)
-    starts = source.split("curve_starts[", 1)[1].split("{", 1)[1].split("}", 1)[0]
-    assert [float(x) for x in starts.split(",")] == list(data.starts)
-    for s, polys in enumerate(data.polynomials):
-        for poly in polys:
-            assert repr(poly[0]) in source or float(poly[0]) == 0 or any(
-                float(tok) == poly[0] for tok in _numbers_in(source))
-
-
-def _numbers_in(text):
-    import re
-
-    return re.findall(r"[0-9]+\.[0-9]+(?:e[-+]?[0-9]+)?", text)
+    expected = {abs(x) for x in (*data.starts, data.low, data.high)}
+    expected |= {abs(c) for polys in data.polynomials for poly in polys for c in poly}
+    source = export.export(curve, language, name="probe")
+    body = "\n".join(line for line in source.splitlines()
+                     if not line.lstrip().startswith(("//", "/*", "*", "#")))
+    if language == "python":
+        body = body.split('"""', 2)[2]
+    literals = {float(x) for x in re.findall(r"(?<![\w.])[0-9]+\.[0-9]+(?:e[-+]?[0-9]+)?", body)}
+    assert literals == expected
+    assert len(expected) > 30
 
 
 def test_svg_draws_curve_and_polygons():

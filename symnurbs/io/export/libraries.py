@@ -22,7 +22,7 @@ from ...errors import ParameterError
 from . import numbers
 
 __all__ = ["to_geomdl", "to_scipy", "to_rhino", "to_dxf", "RationalBSpline",
-           "geomdl_json", "rhino_file", "dxf_text"]
+           "geomdl_json", "rhino_file", "dxf_text", "RHINO_ARCHIVE_VERSION"]
 
 
 def to_geomdl(curve):
@@ -105,8 +105,13 @@ def to_rhino(curve):
     return result
 
 
+#: The 3dm archive version written: Rhino 7 and every later Rhino open it.
+RHINO_ARCHIVE_VERSION = 7
+
+
 def rhino_file(curve, name: str = "curve") -> bytes:
-    """A Rhino 3dm file (``rhino3dm.File3dm``) holding the curve as one object named ``name``."""
+    """A Rhino 3dm file (``rhino3dm.File3dm``, archive version 7) holding the curve
+    as one object named ``name``."""
     rhino3dm = numbers.require("rhino3dm", "cad", "the 3dm format")
     shape = to_rhino(curve)
     model = rhino3dm.File3dm()
@@ -115,7 +120,7 @@ def rhino_file(curve, name: str = "curve") -> bytes:
     model.Objects.AddCurve(shape, attributes)
     with tempfile.TemporaryDirectory() as folder:
         path = os.path.join(folder, "curve.3dm")
-        if not model.Write(path, 0):
+        if not model.Write(path, RHINO_ARCHIVE_VERSION):
             raise OSError(f"rhino3dm could not write {path}")
         with open(path, "rb") as stream:
             return stream.read()
