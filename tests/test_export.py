@@ -286,6 +286,22 @@ def test_csv_rows_are_the_certified_points():
     assert lines[1].split(",")[1:] == [repr(float(c)) for c in curve.points[0]]
 
 
+@pytest.mark.parametrize("points, degree", [
+    (((0, 0), (1, 2), (3, 2), (4, 0)), 1),
+    (((0, 0, 0, 0), (1, 2, 0, 1), (3, 1, 1, 2), (4, 0, 2, 2), (5, 1, 1, 0)), 3),
+], ids=["degree-1", "4-D"])
+def test_code_on_degree_1_and_4d(points, degree, tmp_path):
+    """The code formats take any degree and dimension (GLSL up to vec4)."""
+    curve = symnurbs.interpolate(points, degree, parametrization="chord")
+    us = probes(curve)
+    for client in ("c", "js", "python", "scipy", "geomdl"):
+        folder = tmp_path / client
+        folder.mkdir()
+        assert_agrees(curve, us, clients.EVALUATING_CLIENTS[client](curve, us, folder), client)
+    need_glslang()
+    assert clients.glsl_validate(curve, tmp_path) == []
+
+
 # -- 500 points ----------------------------------------------------------------
 
 @pytest.mark.parametrize("weights", ["centroid"])
