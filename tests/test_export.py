@@ -358,6 +358,10 @@ def test_bad_input_names_the_value():
         export.c_source(curve, "9lives")
     with pytest.raises(InputError, match="'double'"):
         export.export(curve, "c", name="double")
+    with pytest.raises(InputError, match="'my layer'"):
+        export.to_dxf(curve, "my layer")
+    with pytest.raises(InputError, match="'a/b'"):
+        export.rhino_file(curve, "a/b")
     with pytest.raises(InputError, match="'pdf'"):
         export.export(curve, "pdf")
     with pytest.raises(InputError, match="got 1"):

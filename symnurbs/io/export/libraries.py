@@ -20,6 +20,7 @@ import tempfile
 
 from ...errors import ParameterError
 from . import numbers
+from .code import check_name
 
 __all__ = ["to_geomdl", "to_scipy", "to_rhino", "to_dxf", "RationalBSpline",
            "geomdl_json", "rhino_file", "dxf_text", "RHINO_ARCHIVE_VERSION"]
@@ -112,6 +113,7 @@ RHINO_ARCHIVE_VERSION = 7
 def rhino_file(curve, name: str = "curve") -> bytes:
     """A Rhino 3dm file (``rhino3dm.File3dm``, archive version 7) holding the curve
     as one object named ``name``."""
+    name = check_name(name)
     rhino3dm = numbers.require("rhino3dm", "cad", "the 3dm format")
     shape = to_rhino(curve)
     model = rhino3dm.File3dm()
@@ -133,6 +135,7 @@ def to_dxf(curve, name: str = "curve"):
     flag and the weights.  ezdxf writes every double at full precision (its
     shortest round-trip repr)."""
     curve = numbers.checked_curve(curve, max_dimension=3, target="DXF")
+    name = check_name(name)
     ezdxf = numbers.require("ezdxf", "cad", "to_dxf")
     document = ezdxf.new("R2010")
     document.layers.add(name)
