@@ -21,7 +21,7 @@ layers, the data flow and the number policy.
 
 from . import _former_paths, errors
 from .construction import thesis
-from .construction.basis import BasisFunction, basis_functions
+from .construction.basis import BasisFunction, basis_functions, u
 from .construction.build import interpolate
 from .construction.curve import Curve, SpanFunction
 from .construction.knots import knot_vector
@@ -36,6 +36,7 @@ from .version import __version__ as __version__
 _former_paths.install()
 
 __all__ = [
+    "u",
     "interpolate",
     "explain",
     "Derivation",

@@ -12,7 +12,7 @@ import symnurbs
 from symnurbs.errors import DegreeError, KnotVectorError
 from strategies import clamped_knot_vectors
 
-U = sympy.Symbol("u", real=True)
+U = sympy.Symbol("u")  # plain, as symnurbs.u
 
 
 def _values(functions, x):

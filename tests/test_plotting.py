@@ -86,7 +86,7 @@ import symnurbs  # noqa: E402
 from symnurbs import thesis  # noqa: E402
 from symnurbs.errors import InputError  # noqa: E402
 
-U = sympy.Symbol("u", real=True)
+U = sympy.Symbol("u")  # plain, as symnurbs.u
 
 
 def _close(a: float, b, scale: float = 1.0) -> bool:

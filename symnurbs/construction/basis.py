@@ -14,16 +14,59 @@ from typing import Any, Sequence
 
 import sympy
 
-from ..errors import DegreeError, EvaluationError, KnotVectorError
+from ..errors import DegreeError, EvaluationError, InputError, KnotVectorError
 from ..kernel import polynomials as _poly
 from ..kernel.display import LatexDisplay
 from ..kernel.rationals import MPQ, rational
 from ..kernel.real import to_fraction
 from .points import as_sequence
 
-__all__ = ["BasisFunction", "basis_functions", "nonempty_spans", "span_polynomials", "basis_values"]
+__all__ = ["BasisFunction", "basis_functions", "nonempty_spans", "span_polynomials", "basis_values", "u", "U"]
 
-U = sympy.Symbol("u", real=True)
+#: The default variable of every function of u that symnurbs returns: a plain
+#: ``Symbol('u')`` without assumptions, so that ``expr.subs(sympy.Symbol('u'), v)``
+#: and ``lambdify(sympy.Symbol('u'), expr)`` work on it.  Exported as ``symnurbs.u``.
+u = sympy.Symbol("u")
+U = u  # the former name, the same symbol
+
+
+def variable(symbol) -> sympy.Symbol:
+    """``symbol`` if it is a SymPy ``Symbol``, :data:`u` if it is None."""
+    if symbol is None:
+        return u
+    if not isinstance(symbol, sympy.Symbol):
+        raise InputError(f"symbol must be a SymPy Symbol such as sympy.Symbol('t'), got {symbol!r}")
+    return symbol
+
+
+def interval_piecewise(symbol: sympy.Symbol, pieces, rest) -> sympy.Expr:
+    """A ``Piecewise`` of simple interval conditions.
+
+    ``pieces`` yields (a, b, closed, expression) for consecutive nonempty spans:
+    the piece holds for a <= u < b, or a <= u <= b when ``closed`` (the last span).
+    Adjacent spans with the same expression become one interval, and zero
+    expressions are left out and covered by one last piece ``(0, rest)`` (``rest``
+    is True, or a condition such as the curve's parameter range).  So no two
+    equal pieces stand side by side, and SymPy -- which joins equal neighbours'
+    conditions with ``Or`` whenever it re-evaluates a ``Piecewise``, as ``diff``
+    does -- never produces Ors.  Returns 0 when every piece is zero and
+    ``rest`` is True.
+    """
+    joined: list[list] = []
+    for a, b, closed, expr in pieces:
+        if joined and joined[-1][3] == expr:
+            joined[-1][1:3] = [b, closed]
+        else:
+            joined.append([a, b, closed, expr])
+    branches = [(expr, sympy.And(symbol >= a, symbol <= b if closed else symbol < b))
+                for a, b, closed, expr in joined if expr != 0]
+    if rest is True:
+        if not branches:
+            return sympy.S.Zero
+        branches.append((sympy.S.Zero, sympy.true))
+    elif len(branches) < len(joined):
+        branches.append((sympy.S.Zero, rest))
+    return sympy.Piecewise(*branches, evaluate=False)
 
 
 def nonempty_spans(knots: Sequence) -> tuple[int, ...]:
@@ -111,20 +154,23 @@ class BasisFunction(LatexDisplay):
     def spans(self) -> tuple[tuple[sympy.Expr, sympy.Expr], ...]:
         return tuple(span for span, _ in self.pieces)
 
-    def polynomial(self, span_index: int, u: sympy.Symbol = U) -> sympy.Expr:
-        """The piece on the ``span_index``-th nonempty span as an expression in u."""
+    def polynomial(self, span_index: int, symbol: sympy.Symbol | None = None) -> sympy.Expr:
+        """The piece on the ``span_index``-th nonempty span as an expression in
+        ``symbol`` (default :data:`u`)."""
+        x = variable(symbol)
         _, coefficients = self.pieces[span_index]
-        return sympy.Add(*[c * u**k for k, c in enumerate(coefficients)])
+        return sympy.Add(*[c * x**k for k, c in enumerate(coefficients)])
 
-    def as_piecewise(self, u: sympy.Symbol = U) -> sympy.Piecewise:
-        """A SymPy ``Piecewise``: half-open spans, the last one closed, 0 outside."""
-        branches = []
+    def as_piecewise(self, symbol: sympy.Symbol | None = None) -> sympy.Expr:
+        """A SymPy ``Piecewise`` in ``symbol`` (default :data:`u`): one piece
+        ``(polynomial, a <= u < b)`` per nonempty span of the support, the last
+        span of the knot vector closed, and ``(0, True)`` last for everything else
+        (0 itself for a function that vanishes everywhere)."""
+        x = variable(symbol)
         last = len(self.pieces) - 1
-        for index, ((a, b), _) in enumerate(self.pieces):
-            condition = (u >= a) & ((u <= b) if index == last else (u < b))
-            branches.append((self.polynomial(index, u), condition))
-        branches.append((sympy.S.Zero, True))
-        return sympy.Piecewise(*branches)
+        return interval_piecewise(
+            x, ((a, b, s == last, self.polynomial(s, x)) for s, ((a, b), _) in enumerate(self.pieces)), True
+        )
 
     def __call__(self, x) -> sympy.Expr:
         """The exact value at a number x in [u_0, u_m]."""

@@ -15,11 +15,11 @@ from typing import TYPE_CHECKING, Sequence
 
 import sympy
 
-from ..errors import EvaluationError, UnsupportedCurveError
+from ..errors import CertificationError, EvaluationError, UnsupportedCurveError
 from ..kernel.display import LatexDisplay
 from ..kernel.order import compare
 from ..kernel.real import Real, to_fraction, to_sympy
-from .basis import U, basis_functions
+from .basis import basis_functions, interval_piecewise, variable
 from .collocation import construct
 from .weights import centroid, exact_weight
 
@@ -43,12 +43,14 @@ class SpanFunction(LatexDisplay):
     def is_exact(self) -> bool:
         return all(c.is_exact for c in self.denominator)
 
-    def expressions(self, u: sympy.Symbol = U) -> tuple[sympy.Expr, ...]:
-        """The exact rational functions x(u), y(u)(, z(u)) on this span."""
+    def expressions(self, symbol: sympy.Symbol | None = None) -> tuple[sympy.Expr, ...]:
+        """The exact rational functions x(u), y(u)(, z(u)) on this span, in
+        ``symbol`` (default :data:`symnurbs.u`)."""
+        x = variable(symbol)
         if not self.is_exact:
             raise UnsupportedCurveError("this span's coefficients are certified decimals, not exact (irrational H or U)")
-        den = _as_polynomial(self.denominator, u)
-        return tuple(_as_polynomial(num, u) / den for num in self.numerators)
+        den = _as_polynomial(self.denominator, x)
+        return tuple(_as_polynomial(num, x) / den for num in self.numerators)
 
     def __repr__(self) -> str:
         a, b = self.span
@@ -150,15 +152,57 @@ class Curve(LatexDisplay):
 
         return rational_basis_functions(self.knots, self.degree, self.weights)
 
-    def __call__(self, u) -> tuple[Real, ...]:
-        """C(u) at an exact u in [0, 1]."""
+    def as_piecewise(self, symbol: sympy.Symbol | None = None) -> tuple[sympy.Expr, ...]:
+        """x(u), y(u)(, z(u)) as SymPy ``Piecewise`` functions of ``symbol``
+        (default :data:`symnurbs.u`), one per coordinate.
+
+        Each has one piece ``(numerator/denominator, a <= u < b)`` per nonempty
+        span (the last one closed, b = 1); a coordinate that is identically zero on
+        some spans has instead one last piece ``(0, (u >= 0) & (u <= 1))``.  Outside
+        [0, 1] the curve is undefined (SymPy gives ``nan``).  The pieces are exact:
+        on rational H and U rationals and fourth-root sums.  Where H or U is
+        irrational the coefficients are certified decimals only and this raises
+        :class:`CertificationError`; ``exact_control_points()`` gives exact control
+        points there, ``coordinates()`` the certified coefficients.
+        """
+        x = variable(symbol)
+        if not self.is_exact:
+            raise CertificationError(
+                f"{self!r}: the coefficients of x(u) are certified decimals only (irrational H or U), so there is "
+                "no exact Piecewise; use coordinates() for the certified coefficients or exact_control_points() "
+                "for exact control points"
+            )
+        return self._piecewise(x, [piece.expressions(x) for piece in self.coordinates()])
+
+    def _piecewise(self, x: sympy.Symbol, pieces: list) -> tuple[sympy.Expr, ...]:
+        """One ``Piecewise`` per coordinate from the expressions on each span."""
+        spans = self.spans
+        last = len(spans) - 1
+        rest = sympy.And(x >= self.knots[0], x <= self.knots[-1])
+        return tuple(
+            interval_piecewise(x, ((a, b, s == last, pieces[s][d]) for s, (a, b) in enumerate(spans)), rest)
+            for d in range(self.dimension)
+        )
+
+    def __call__(self, u) -> tuple:
+        """C(u) at an exact u in [0, 1] (a tuple of :class:`Real`), or, for a SymPy
+        ``Symbol`` u, :meth:`as_piecewise` in it."""
+        if isinstance(u, sympy.Symbol):
+            return self.as_piecewise(u)
         return self.derivative(u, 0)
 
     def derivative(self, u, order: int = 1) -> tuple[Real, ...]:
         """The ``order``-th derivative C^(order)(u) at an exact u (one-sided from the
-        right at interior knots, from the left at u = 1)."""
+        right at interior knots, from the left at u = 1); for a SymPy ``Symbol`` u the
+        derivatives of :meth:`as_piecewise`."""
         if not isinstance(order, int) or order < 0:
             raise EvaluationError(f"derivative order must be a non-negative integer, got {order!r}")
+        if isinstance(u, sympy.Symbol):
+            self.as_piecewise(u)  # the error on certified-only curves
+            return self._piecewise(u, [tuple(sympy.diff(e, u, order) for e in piece.expressions(u))
+                                       for piece in self.coordinates()])
+        if isinstance(u, sympy.Expr) and not u.is_number:
+            raise EvaluationError(f"u must be an exact number or a SymPy Symbol, got {u}")
         x = u if isinstance(u, sympy.Expr) else to_sympy(to_fraction(u, what="u"))
         if compare(x, 0) < 0 or compare(x, 1) > 0:
             raise EvaluationError(f"u must lie in [0, 1], got {u}")

@@ -12,7 +12,7 @@ from ..errors import WeightError
 from ..kernel.display import LatexDisplay
 from ..kernel.order import compare
 from ..kernel.real import to_fraction, to_sympy
-from .basis import U, basis_functions
+from .basis import basis_functions, interval_piecewise, variable
 from .points import as_sequence
 
 __all__ = ["RationalBasisFunction", "rational_basis_functions"]
@@ -28,20 +28,25 @@ class RationalBasisFunction(LatexDisplay):
     weight: sympy.Expr
     pieces: tuple[tuple[tuple[sympy.Expr, sympy.Expr], tuple[sympy.Expr, ...], tuple[sympy.Expr, ...]], ...]
 
-    def expression(self, span_index: int, u: sympy.Symbol = U) -> sympy.Expr:
+    def expression(self, span_index: int, symbol: sympy.Symbol | None = None) -> sympy.Expr:
+        """w_i·N_{i,p} / Σ_j w_j N_{j,p} on the ``span_index``-th nonempty span, in
+        ``symbol`` (default :data:`symnurbs.u`)."""
+        x = variable(symbol)
         _, num, den = self.pieces[span_index]
-        numerator = sympy.Add(*[c * u**k for k, c in enumerate(num)])
+        numerator = sympy.Add(*[c * x**k for k, c in enumerate(num)])
         if numerator == 0:
             return sympy.S.Zero
-        return numerator / sympy.Add(*[c * u**k for k, c in enumerate(den)])
+        return numerator / sympy.Add(*[c * x**k for k, c in enumerate(den)])
 
-    def as_piecewise(self, u: sympy.Symbol = U) -> sympy.Piecewise:
+    def as_piecewise(self, symbol: sympy.Symbol | None = None) -> sympy.Expr:
+        """A SymPy ``Piecewise`` in ``symbol``, shaped as
+        :meth:`BasisFunction.as_piecewise`: one piece per nonempty span of the
+        support (half-open, the last span closed), ``(0, True)`` last."""
+        x = variable(symbol)
         last = len(self.pieces) - 1
-        branches = [
-            (self.expression(s, u), (u >= a) & ((u <= b) if s == last else (u < b)))
-            for s, ((a, b), _, _) in enumerate(self.pieces)
-        ]
-        return sympy.Piecewise(*branches, (sympy.S.Zero, True))
+        return interval_piecewise(
+            x, ((a, b, s == last, self.expression(s, x)) for s, ((a, b), _, _) in enumerate(self.pieces)), True
+        )
 
     def __repr__(self) -> str:
         return f"R[{self.index},{self.degree}]"

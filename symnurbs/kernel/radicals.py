@@ -22,8 +22,10 @@ from fractions import Fraction
 import sympy
 from sympy import integer_nthroot
 
+from . import sympy_build
 from .interval import Interval
 from .rationals import coprime
+from .real import fraction_text
 
 __all__ = ["RootBasis", "RootSum"]
 
@@ -100,6 +102,15 @@ class RootBasis:
 
     def zero(self) -> RootSum:
         return RootSum(self, {})
+
+    def sympy_root(self, k: int) -> tuple[sympy.Rational, sympy.Expr]:
+        """s_k^(1/4) as SymPy writes it, split as (rational coefficient, radical
+        part); built once per class."""
+        cache = self.__dict__.setdefault("_sympy_roots", {})
+        value = cache.get(k)
+        if value is None:
+            value = cache[k] = sympy_build.radical(self.representatives[k])
+        return value
 
     def enclose_root(self, k: int, prec: int) -> Interval:
         roots = self._roots.setdefault(prec, [])
@@ -236,25 +247,32 @@ class RootSum:
         return Fraction(a0 * other.denominator, b0 * self.denominator)
 
     def to_sympy(self) -> sympy.Expr:
-        reps = self.basis.representatives
-        quarter = sympy.Rational(1, 4)
-        return sympy.Add(*[
-            sympy.Rational(c.numerator, c.denominator)
-            * sympy.Pow(sympy.Rational(reps[k].numerator, reps[k].denominator), quarter)
-            for k, c in sorted(self.terms.items())
-        ])
+        """The exact value as a SymPy expression, equal (``==``) to what SymPy's
+        own arithmetic gives for Σ c_k · s_k^(1/4) (see :mod:`.sympy_build`)."""
+        return sympy_build.root_sum(self.basis.sympy_root, self.terms)
 
     def to_text(self) -> str:
-        """The exact value as a string that ``sympy.sympify`` parses back, built
-        without SymPy (its printer is slow on long radical sums)."""
+        """The exact value as a string that ``sympy.sympify`` parses back to it,
+        built without SymPy (its printer is slow on long radical sums):
+        ``3/5*(1234/7)**(1/4) - 2*5**(1/4) + 1/2``.  With ``**`` written ``^`` it is
+        also a claim the grammar of ``symnurbs check`` reads."""
         if not self.terms:
             return "0"
         reps = self.basis.representatives
-        parts = []
+        out = []
         for k, c in sorted(self.terms.items()):
             s = reps[k]
-            parts.append(f"({c})" if s == 1 else f"({c})*({s})**(1/4)")
-        return " + ".join(parts)
+            size = fraction_text(abs(c))
+            if s == 1:
+                body = size
+            else:
+                root = f"{fraction_text(s)}**(1/4)" if s.denominator == 1 else f"({fraction_text(s)})**(1/4)"
+                body = root if abs(c) == 1 else f"{size}*{root}"
+            if not out:
+                out.append(f"-{body}" if c < 0 else body)
+            else:
+                out.append(f" - {body}" if c < 0 else f" + {body}")
+        return "".join(out)
 
     def enclose(self, prec: int) -> Interval:
         total = Interval.enclose(0, prec)
