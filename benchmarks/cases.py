@@ -35,10 +35,12 @@ class Sizes:
     samples: int = 10**6
     geomdl_points: int = 400
     cold: bool = True
+    boundary_points: int = 50
 
 
 FULL = Sizes()
-TINY = Sizes(interior_knots=6, spline_points=(5, 8), growth=(6, 12), samples=1000, geomdl_points=12, cold=False)
+TINY = Sizes(interior_knots=6, spline_points=(5, 8), growth=(6, 12), samples=1000, geomdl_points=12, cold=False,
+             boundary_points=8)
 
 
 # -- data ----------------------------------------------------------------------
@@ -299,4 +301,33 @@ def case_7(sizes: Sizes, repeat: int) -> list[Result]:
     ]
 
 
-CASES = (case_1, case_2, case_3, case_4, case_5, case_6, case_7)
+# -- 8. the SymPy boundary: .exact vs exact_text() (issue 12, item 4) ---------------------------------
+
+
+def case_8(sizes: Sizes, repeat: int) -> list[Result]:
+    """``.exact`` (SymPy objects) against ``exact_text()`` (strings) of every value
+    of an n-point centroid-weight curve, side by side.  The canonical fourth-root
+    sums are built once, outside the timing; each round converts them afresh
+    (new ``Real``\ s, so nothing is cached but the one SymPy radical per class)."""
+    n = sizes.boundary_points
+    curve = symnurbs.interpolate(points(n), 3)
+    # the values' canonical forms (RootSum numerator, denominator or None): internals, read here only
+    made = [v._value() if hasattr(v, "_value") else v for v in every_value(curve)]
+    forms = [m._ratio for m in made if not m.is_rational]
+
+    def fresh():
+        return [symnurbs.Real.from_root_sum(num) if den is None else symnurbs.Real.quotient(num, den)
+                for num, den in forms]
+
+    times = alternate({"exact": lambda: [v.exact for v in fresh()],
+                       "text": lambda: [v.exact_text() for v in fresh()]}, repeat)
+    ratio = times["exact"] / times["text"]
+    sample = fresh()[:: max(1, len(forms) // 25)]
+    equal = all(v.exact == sympy.sympify(v.exact_text()) for v in sample)
+    return [Result(f"8 .exact vs exact_text() of all {len(forms)} irrational values, {n} pts centroid w",
+                   times["exact"], times["text"], f".exact = {ratio:.3g}× exact_text()", "≤ 3×",
+                   ratio <= 3 and equal,
+                   (f"equal to sympify(exact_text()) on {len(sample)} values: {'yes' if equal else 'NO'}",))]
+
+
+CASES = (case_1, case_2, case_3, case_4, case_5, case_6, case_7, case_8)

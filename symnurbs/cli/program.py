@@ -2,7 +2,7 @@
 
     symnurbs thesis [--digits D]
     symnurbs interpolate FILE|- [--degree P] [--param M] [--knots M] [--weights M]
-                                [--format text|json] [--digits D]
+                                [--format text|json] [--digits D] [--exact]
 
 Errors in the input print one line on stderr and exit with status 2.
 """
@@ -79,6 +79,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--weights", choices=WEIGHTINGS, default="centroid", help="weights (default centroid)")
     p.add_argument("--format", choices=("text", "json"), default="text", help="output format (default text)")
     p.add_argument("--digits", type=_DIGITS, default=15, help="significant digits of certified decimals (default 15)")
+    p.add_argument("--exact", action="store_true",
+                   help="text format: every value on a line 'ID = VALUE', exact, in the notation `symnurbs check ID "
+                        "VALUE` reads (a certified-only value 'ID ≈ DECIMAL')")
     p.set_defaults(run=_run_interpolate)
 
     for name in _COMMAND_MODULES:
@@ -100,7 +103,7 @@ def _run_interpolate(args) -> int:
         json.dump(curve_to_dict(curve, args.digits), sys.stdout, indent=1)
         sys.stdout.write("\n")
     else:
-        sys.stdout.write(describe(curve, args.digits))
+        sys.stdout.write(exact_values(curve, args.digits) if args.exact else describe(curve, args.digits))
     return 0
 
 
@@ -127,6 +130,43 @@ def describe(curve: Curve, digits: int) -> str:
 _AXES = "xyzw"
 
 
+def exact_values(curve: Curve, digits: int) -> str:
+    """Every value of one construction on a line ``ID = VALUE``: the ids of
+    ``symnurbs check``, the exact value in its plain-math notation, so that
+    ``symnurbs check --data FILE [the same options] ID VALUE`` says ``exact``.  A
+    value that exists only as a certified decimal is ``ID ≈ DECIMAL``."""
+    axes = "xyz" if curve.dimension <= 3 else [f"c{k}" for k in range(curve.dimension)]
+    out = [
+        f"# {curve!r}",
+        "# ID = VALUE: exact, in the notation of `symnurbs check ID VALUE` (with --data FILE and the same options)",
+    ]
+    if not curve.is_exact:
+        out.append(
+            f"# H or U is irrational: control points and coordinate coefficients exist only as certified decimals, "
+            f"written ID ≈ DECIMAL ({digits} significant digits, every one proven); the library's "
+            "curve.exact_control_points() builds exact control points"
+        )
+
+    def line(name: str, value) -> str:
+        exact = text.exact(value)
+        return f"{name} = {exact}" if exact is not None else f"{name} ≈ {text.show(value, digits)}"
+
+    out += [line(f"Q[{i}].{axes[d]}", c) for i, q in enumerate(curve.points) for d, c in enumerate(q)]
+    out += [line(f"H[{i}]", h) for i, h in enumerate(curve.parameters)]
+    out += [line(f"U[{i}]", u) for i, u in enumerate(curve.knots)]
+    out += [line(f"T.{axes[d]}", c) for d, c in enumerate(curve.centroid)]
+    out += [line(f"w[{i}]", w) for i, w in enumerate(curve.weights)]
+    out += [line(f"P[{i}].{axes[d]}", c) for i, p in enumerate(curve.control_points) for d, c in enumerate(p)]
+    for s, piece in enumerate(curve.coordinates()):
+        a, b = piece.span
+        where = f"@[{a},{b}]" if a.is_Rational and b.is_Rational else f"@{s}"
+        for d, numerator in enumerate(piece.numerators):
+            out += [line(f"{axes[d]}(u){where}.u^{k}", c) for k, c in enumerate(numerator)]
+        out += [line(f"x(u){where}.den.u^{k}", c) for k, c in enumerate(piece.denominator)]
+    out.append("")
+    return "\n".join(out)
+
+
 def _coordinate_lines(curve: Curve, digits: int) -> list[str]:
     lines = []
     spans = curve.coordinates()
@@ -145,12 +185,15 @@ def _run_thesis(args) -> int:
 
         return run(args)
     d = args.digits
+    matrix_digits, table_digits = min(d, 3), min(d, 4)  # as the thesis prints its matrices and Table 1
     curves = thesis.curves()
     uniform = curves["uniform"]
     out = [
         "The thesis example (chapter 3): a simple clamped interpolating NURBS curve of degree 3",
-        "through 9 points, uniform knot vector, centroid weights; exact values where rational,",
-        f"otherwise certified decimals correctly rounded to {d} significant digits.",
+        "through 9 points, uniform knot vector, centroid weights.  Exact values where rational, and",
+        "the weights exactly too, in the plain-math notation of `symnurbs check` (^ for powers);",
+        f"otherwise certified decimals, correctly rounded: {d} significant digits, the collocation",
+        f"matrices (3.5) {matrix_digits} and Table 1 {table_digits}.",
         "",
         "Data points:",
         "  " + ", ".join(f"Q_{i} = {text.point(q, d)}" for i, q in enumerate(uniform.points)),
@@ -177,13 +220,15 @@ def _run_thesis(args) -> int:
         f"  T = {text.point(uniform.centroid, d)}",
     ]
     for i, w in enumerate(uniform.weights):
-        out.append(f"  w_{i} = {w} ≈ {text.show(w, d)}")
-    out += ["", "3.5 Collocation matrices R_{j,3}(h_i) (row i = parameter, column j = basis function)"]
+        out.append(f"  w_{i} = {text.exact(w)} ≈ {text.show(w, d)}")
+    out += ["", "3.5 Collocation matrices R_{j,3}(h_i) (row i = parameter, column j = basis function; "
+                f"{matrix_digits} significant digits)"]
     for name, curve in curves.items():
-        out += [f"  {name} parametrization:", _indent(text.matrix(curve.rational_matrix, min(d, 3)), 4)]
-    out += ["", "Table 1: control points P_i", f"  {'':4} " + "".join(f"{n:>28}" for n in curves)]
+        out += [f"  {name} parametrization:", _indent(text.matrix(curve.rational_matrix, matrix_digits), 4)]
+    out += ["", f"Table 1: control points P_i ({table_digits} significant digits)",
+            f"  {'':4} " + "".join(f"{n:>28}" for n in curves)]
     for i in range(len(uniform.points)):
-        cells = "".join(f"{text.point(c.control_points[i], min(d, 4)):>28}" for c in curves.values())
+        cells = "".join(f"{text.point(c.control_points[i], table_digits):>28}" for c in curves.values())
         out.append(f"  P_{i}  {cells}")
     out += ["", "3.6 Coordinate functions x(u), y(u) of the uniform-parameter curve (eq. (20)–(21))"]
     out += _coordinate_lines(uniform, d)

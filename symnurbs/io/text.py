@@ -1,5 +1,10 @@
 """Plain-text rendering of numbers, vectors, polynomials and matrices, in the
-thesis's notation (points as [x; y], intervals ⟨a, b)), for terminals."""
+thesis's notation (points as [x; y], intervals ⟨a, b)), for terminals.
+
+Numbers are written in the plain-math notation that ``symnurbs check`` reads
+(:mod:`symnurbs.checking.formula`): ``7/2``, ``-1/6``, ``sqrt(2)``, ``2^(1/4)``,
+``3/5*(1234/7)^(1/4) - 2*5^(1/4)``; decimals where only a certified decimal
+exists or where decimals are asked for."""
 
 from __future__ import annotations
 
@@ -7,9 +12,19 @@ from typing import Sequence
 
 import sympy
 
-from ..kernel.real import Real
+from ..kernel.real import Real, as_real
 
-__all__ = ["show", "vector", "point", "polynomial", "matrix"]
+__all__ = ["show", "exact", "vector", "point", "polynomial", "matrix"]
+
+
+def exact(value) -> str | None:
+    """The exact value in the plain-math notation of ``symnurbs check`` (``^`` for
+    powers, ``sqrt``), or None where only a certified decimal exists.  Built from
+    :meth:`Real.exact_text` (sympify-able text, made without SymPy's printer for
+    fourth-root sums), whose only Python-specific token is ``**``."""
+    real = as_real(value, decide_zero=False)
+    text = real.exact_text()
+    return None if text is None else text.replace("**", "^")
 
 
 def show(value, digits: int) -> str:
