@@ -308,7 +308,7 @@ def case_8(sizes: Sizes, repeat: int) -> list[Result]:
     """``.exact`` (SymPy objects) against ``exact_text()`` (strings) of every value
     of an n-point centroid-weight curve, side by side.  The canonical fourth-root
     sums are built once, outside the timing; each round converts them afresh
-    (new ``Real``\ s, so nothing is cached but the one SymPy radical per class)."""
+    (new Real objects, so nothing is cached but the one SymPy radical per class)."""
     n = sizes.boundary_points
     curve = symnurbs.interpolate(points(n), 3)
     # the values' canonical forms (RootSum numerator, denominator or None): internals, read here only
