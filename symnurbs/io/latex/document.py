@@ -20,6 +20,8 @@ from .formulas import (
 )
 from .layout import width
 from .matrices import fit_system, fit_table
+from .symbolic import symbolic_rational_basis
+from .symbolic import symbolic_weights as symbolic_weights_of
 from .typeset import FALLBACK_DIGITS, Form, Intervals, Writer, as_real
 
 __all__ = ["document", "thesis_document"]
@@ -44,7 +46,7 @@ _THESIS_LABELS = {"uniform": "u", "chord": "t", "centripetal": "d"}
 
 def document(curves: Curve | Mapping[str, Curve], *, title: str = "Simple clamped interpolating NURBS curve",
              digits: int | None = 2, matrix_digits: int | None = None, decimal_comma: bool = False,
-             intervals: Intervals = "half-open", form: Form = "factored") -> str:
+             intervals: Intervals = "half-open", form: Form = "factored", symbolic_weights: bool = False) -> str:
     r"""A standalone LaTeX document of the whole construction, its sections
     mirroring the thesis's chapter 3: parameter vectors (3.1), knot vector (3.2),
     basis functions (3.3), weights and rational basis (3.4), collocation matrices
@@ -56,6 +58,12 @@ def document(curves: Curve | Mapping[str, Curve], *, title: str = "Simple clampe
     formula functions, ``digits`` defaults to the thesis's 2 decimal places;
     ``matrix_digits`` (default: ``digits``) are the places in the collocation
     matrices, where the thesis uses 3.
+
+    ``symbolic_weights=True`` writes R_{i,p}, the control points (as w_i·P_i) and
+    x(u), y(u) with the weights as the symbols w_0 … w_n, each defined once in the
+    weights section (exactly and to ``digits`` places).  Curves with irrational
+    parameters or knots keep their numbers (the document says which): their
+    coefficients would not be rational (:mod:`~symnurbs.io.latex.symbolic`).
     """
     named = {"": curves} if isinstance(curves, Curve) else dict(curves)
     if not named:
@@ -65,7 +73,7 @@ def document(curves: Curve | Mapping[str, Curve], *, title: str = "Simple clampe
         if c.points != first.points or c.degree != first.degree:
             raise LatexError(f"the curves of one document must share points and degree; {name!r} does not")
     doc = _Document(named, _by_knots(named), dict(digits=digits, decimal_comma=decimal_comma),
-                    intervals, form, digits if matrix_digits is None else matrix_digits)
+                    intervals, form, digits if matrix_digits is None else matrix_digits, bool(symbolic_weights))
     parts = [
         _PREAMBLE % max(10, len(first.points)),
         r"\begin{document}",
@@ -94,6 +102,7 @@ class _Document:
     intervals: str
     form: str
     matrix_digits: int | None
+    symbolic: bool = False
     count: int = 0  # the last \gamma_{n} named so far: constants are numbered through the document
 
     def shown(self, fitted: Fitted) -> Fitted:
@@ -127,12 +136,21 @@ class _Document:
     def introduction(self) -> list[str]:
         c, w = self.first, self._writer()
         points = ", ".join(rf"$\mathbf{{Q}}_{{{i}}} = {w.point(q)}$" for i, q in enumerate(c.points))
-        return [
+        out = [
             f"A simple clamped interpolating NURBS curve of degree ${c.degree}$ through the "
             f"${len(c.points)}$ data points {points}.",
             "",
             _numbers_note(self.opts["digits"], self.matrix_digits),
         ]
+        if self.symbolic:
+            out[-1] += (r" The weights are written as the symbols $w_0, \dots, w_{" + str(len(c.points) - 1)
+                        + "}$, each defined once in section 4.")
+            numeric = [name or "the curve" for name, curve in self.named.items() if not _rational_path(curve)]
+            if numeric:
+                out[-1] += (f" The control points and coordinate functions of {escape(', '.join(numeric))} keep "
+                            "their numbers: their parameters or knots are irrational, and so would be the "
+                            "coefficients of the weights.")
+        return out
 
     def parameters(self) -> list[str]:
         out = [r"\section{Parameter vectors}" if len(self.named) > 1 else r"\section{Parameter vector}",
@@ -172,7 +190,10 @@ class _Document:
             out += self._group_heading(names)
             lines = [_weight_line(i, x, g.weighting, digits, comma) for i, x in enumerate(g.weights)]
             out += [r"\begin{align*}", r" \\ ".join(lines), r"\end{align*}"]
-            if all(u.is_Rational for u in g.knots):
+            if self.symbolic and all(u.is_Rational for u in g.knots):
+                functions = symbolic_rational_basis(g.knots, g.degree)
+                bases = fit_all([rational_build(r) for r in functions], self.fopts, start=self.count)
+            elif all(u.is_Rational for u in g.knots):
                 bases = fit_all([rational_build(r) for r in g.rational_basis()], self.fopts, start=self.count)
             else:
                 bases = certified_rational_bases(g, start=self.count, **self.fopts)
@@ -190,9 +211,17 @@ class _Document:
         return out
 
     def control_points(self) -> list[str]:
-        fitted = self.shown(fit_table(self.named, self.opts, start=self.count))
-        return [r"\section{Control points}", "As Table 1 of the thesis.", r"\begin{center}",
-                fitted.texts[0], r"\end{center}", *_where(fitted)]
+        out = [r"\section{Control points}", "As Table 1 of the thesis."]
+        symbolic = {n: c for n, c in self.named.items() if self.symbolic and _rational_path(c)}
+        numeric = {n: c for n, c in self.named.items() if n not in symbolic}
+        for part, sym in ((symbolic, True), (numeric, False)):
+            if not part:
+                continue
+            if sym:
+                out.append(r"The homogeneous control points $w_i\mathbf{P}_i$, linear in the weights.")
+            fitted = self.shown(fit_table(part, self.opts, start=self.count, symbolic_weights=sym))
+            out += [r"\begin{center}", fitted.texts[0], r"\end{center}", *_where(fitted)]
+        return out
 
     def analytic(self) -> list[str]:
         c = self.first
@@ -201,10 +230,15 @@ class _Document:
                rf"R_{{i,{c.degree}}}(u)\,\mathbf{{P}}_i$."]
         for name, curve in self.named.items():
             out += self._heading(name)
-            out += _displays(self.shown(fit_all([coordinate_build(curve, d) for d in range(curve.dimension)],
+            symbolic = symbolic_weights_of(curve) if self.symbolic and _rational_path(curve) else None
+            out += _displays(self.shown(fit_all([coordinate_build(curve, d, symbolic) for d in range(curve.dimension)],
                                                 dict(self.opts, intervals=self.intervals, form="expanded"),
                                                 start=self.count)))
         return out
+
+
+def _rational_path(curve: Curve) -> bool:
+    return all(h.is_Rational for h in curve.parameters) and all(u.is_Rational for u in curve.knots)
 
 
 def _displays(fitted: Fitted) -> list[str]:
@@ -266,7 +300,7 @@ def _places_text(digits) -> str:
 
 
 def thesis_document(*, digits: int | None = 2, matrix_digits: int | None = 3, decimal_comma: bool = False,
-                    intervals: Intervals = "half-open", form: Form = "factored") -> str:
+                    intervals: Intervals = "half-open", form: Form = "factored", symbolic_weights: bool = False) -> str:
     """The thesis's chapter 3 as a standalone document: nine points, degree 3,
     uniform knots, centroid weights, the uniform, chord-length and centripetal
     parametrizations; 2 decimal places, 3 in the matrices, as the thesis prints."""
@@ -274,4 +308,4 @@ def thesis_document(*, digits: int | None = 2, matrix_digits: int | None = 3, de
 
     return document(thesis.curves(), title="Construction of a simple interpolating NURBS curve (thesis, chapter 3)",
                     digits=digits, matrix_digits=matrix_digits, decimal_comma=decimal_comma,
-                    intervals=intervals, form=form)
+                    intervals=intervals, form=form, symbolic_weights=symbolic_weights)

@@ -27,8 +27,11 @@ class Fitted:
         """The last \\gamma_{n} these formulas use."""
         return 0 if self.constants is None else self.constants.count
 
+    #: rows defined before the named constants (the weights w_i of ``symbolic_weights``)
+    extra: tuple = ()
+
     def definitions(self) -> list[str]:
-        return [] if self.constants is None else self.constants.lines()
+        return list(self.extra) + ([] if self.constants is None else self.constants.lines())
 
     def combined(self, separator: str = r" \\ ") -> str:
         """One math-mode string: the formulas, then "where" and the definitions."""

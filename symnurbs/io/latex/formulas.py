@@ -11,7 +11,12 @@ from ...construction.rational_basis import RationalBasisFunction
 from ...errors import LatexError
 from ...kernel.interval import Interval
 from ...kernel.real import Real
+import sympy
+
+from ...errors import UnsupportedCurveError
 from .fit import Fitted, fit_all, fit_vector
+from .symbolic import SymbolicRational, symbolic_rational_basis
+from .symbolic import symbolic_weights as symbolic_weights_of
 from .layout import LINE, width
 from .typeset import AXES, FALLBACK_DIGITS, Form, Intervals, Writer, as_real
 
@@ -19,7 +24,7 @@ __all__ = [
     "number", "point", "vector", "interval", "polynomial", "parameter_vector", "knot_vector", "weights", "basis_function",
     "rational_basis_function",
     "coordinate_function", "coordinate_functions", "span_function", "to_latex", "display", "certified_rational_bases",
-    "escape", "basis_build", "rational_build", "coordinate_build",
+    "escape", "basis_build", "rational_build", "coordinate_build", "weight_rows",
 ]
 
 # -- public functions -----------------------------------------------------------
@@ -107,12 +112,52 @@ def basis_build(function: BasisFunction):
 
 def rational_basis_function(function: RationalBasisFunction, *, form: Form = "factored",
                             intervals: Intervals = "half-open", digits: int | None = None,
-                            decimal_comma: bool = False) -> str:
+                            decimal_comma: bool = False, symbolic_weights: bool = False) -> str:
     r"""R_{i,p}(u) = w_i N_{i,p}(u) / Σ_j w_j N_{j,p}(u) as ``cases`` (thesis Def. 5,
     eq. (3), written as in section 3.4); the coefficients d_{s,k} of the denominator
-    on span s named below when the formula would not fit."""
+    on span s named below when the formula would not fit.  ``symbolic_weights=True``
+    writes the weights as the symbols w_j (the knots must be rational; the values of
+    the w_j are a curve's, see :func:`coordinate_functions`)."""
+    if symbolic_weights:
+        function = _symbolic_rational(function)
     return fit_all([rational_build(function)], dict(digits=digits, decimal_comma=decimal_comma,
                                                     intervals=intervals, form=form)).combined()
+
+
+def _symbolic_rational(function):
+    """The R_{i,p} of ``function`` with symbolic weights: its knots rebuilt from its
+    spans (clamped, simple interior knots) and checked against its numerators."""
+    if isinstance(function, SymbolicRational):
+        return function
+    spans = [span for span, _, _ in function.pieces]
+    p = function.degree
+    knots = [spans[0][0]] * (p + 1) + [b for _, b in spans[:-1]] + [spans[-1][1]] * (p + 1)
+    if not all(sympy.sympify(u).is_Rational for u in knots):
+        raise UnsupportedCurveError(f"symbolic weights need rational knots; R_{{{function.index},{p}}} has irrational ones")
+    symbolic = symbolic_rational_basis(knots, p)
+    if function.index >= len(symbolic):
+        raise LatexError(f"cannot rebuild the knots of R_{{{function.index},{p}}} from its spans")
+    result = symbolic[function.index]
+    for (_, num, _), (_, snum, _) in zip(function.pieces, result.pieces):
+        padded = list(snum) + [0] * (len(num) - len(snum))
+        if any(sympy.expand(sympy.sympify(a) - function.weight * (b / result.weight)) != 0 for a, b in zip(num, padded)):
+            raise LatexError(f"R_{{{function.index},{p}}} has repeated interior knots; write "
+                             "symnurbs.latex.symbolic.symbolic_rational_basis(knots, degree) instead")
+    return result
+
+
+def weight_rows(weights: Sequence, digits: int | None, decimal_comma: bool) -> list[str]:
+    r"""``w_i &= exact \doteq decimal``: each weight defined once, exactly and to
+    ``digits`` places (:data:`FALLBACK_DIGITS` when ``None``)."""
+    rows = []
+    for i, value in enumerate(weights):
+        text = rf"w_{{{i}}} &= {Writer(None, decimal_comma).number(value)}"
+        real = as_real(value)
+        if not real.is_rational:
+            places = FALLBACK_DIGITS if digits is None else digits
+            text += r" \doteq " + Writer(places, decimal_comma).number(Real.certified(real.enclosure))
+        rows.append(text)
+    return rows
 
 
 def rational_build(function: RationalBasisFunction):
@@ -168,15 +213,21 @@ def escape(text: str) -> str:
 
 
 def coordinate_function(curve: Curve, axis: int = 0, *, intervals: Intervals = "half-open",
-                        digits: int | None = None, decimal_comma: bool = False) -> str:
+                        digits: int | None = None, decimal_comma: bool = False, symbolic_weights: bool = False) -> str:
     r"""x(u) (axis 0), y(u), z(u) as ``cases`` of quotients Σ N_{i,p} w_i P_i /
     Σ N_{i,p} w_i, one row per span (eq. (20)–(21)).  When the formula would be
     wider than the page its coefficients are named -- a_{s,k}, b_{s,k}, c_{s,k} of
     the numerators of x, y, z on span s, d_{s,k} of the denominator -- and defined
-    below it."""
+    below it.  ``symbolic_weights=True`` writes the coefficients as linear forms in
+    the symbols w_i (:mod:`~symnurbs.io.latex.symbolic`; rational parameters and
+    knots only) and defines each w_i below, exactly and to ``digits`` places."""
     _check_axis(curve, axis)
-    return fit_all([coordinate_build(curve, axis)], dict(digits=digits, decimal_comma=decimal_comma,
-                                                         intervals=intervals, form="expanded")).combined()
+    symbolic = symbolic_weights_of(curve) if symbolic_weights else None
+    fitted = fit_all([coordinate_build(curve, axis, symbolic)], dict(digits=digits, decimal_comma=decimal_comma,
+                                                                     intervals=intervals, form="expanded"))
+    if symbolic is not None:
+        fitted.extra = tuple(weight_rows(curve.weights, digits, decimal_comma))
+    return fitted.combined()
 
 
 def _check_axis(curve: Curve, axis) -> None:
@@ -187,12 +238,18 @@ def _check_axis(curve: Curve, axis) -> None:
 _LETTERS = "abcefghjklmnopqrstvxyz"  # numerator coefficients; d is the denominator's
 
 
-def coordinate_build(curve: Curve, axis: int):
-    """The builder of x(u) (axis 0), y(u), … for :func:`~.fit.fit_all`."""
+def coordinate_build(curve: Curve, axis: int, symbolic=None):
+    """The builder of x(u) (axis 0), y(u), … for :func:`~.fit.fit_all` (with the
+    weights as symbols when ``symbolic`` is the curve's :class:`SymbolicCurve`)."""
+    if symbolic is None:
+        pieces = [(p.span, p.numerators[axis], p.denominator) for p in curve.coordinates()]
+    else:
+        pieces = [(span, nums[axis], den) for span, nums, den in symbolic.coordinates]
+
     def build(w: Writer):
-        rows = [(None, w.quotient(w.polynomial(p.numerators[axis], names=_names(_LETTERS[axis], s)), p.denominator,
-                                  names=_names("d", s)), *p.span)
-                for s, p in enumerate(curve.coordinates())]
+        rows = [(None, w.quotient(w.polynomial(num, names=_names(_LETTERS[axis], s)), den,
+                                  names=_names("d", s)), *span)
+                for s, (span, num, den) in enumerate(pieces)]
         return w.cases(f"{_axis(axis, curve.dimension)}(u)", rows), w.width
     return build
 
@@ -202,11 +259,14 @@ def _axis(axis: int, dimension: int) -> str:
 
 
 def coordinate_functions(curve: Curve, *, intervals: Intervals = "half-open", digits: int | None = None,
-                         decimal_comma: bool = False) -> str:
+                         decimal_comma: bool = False, symbolic_weights: bool = False) -> str:
     r"""x(u), y(u) (, z(u)) in one ``aligned`` block (coefficients named as in
-    :func:`coordinate_function` when they would not fit)."""
-    fitted = fit_all([coordinate_build(curve, d) for d in range(curve.dimension)],
+    :func:`coordinate_function` when they would not fit; ``symbolic_weights`` as there)."""
+    symbolic = symbolic_weights_of(curve) if symbolic_weights else None
+    fitted = fit_all([coordinate_build(curve, d, symbolic) for d in range(curve.dimension)],
                      dict(digits=digits, decimal_comma=decimal_comma, intervals=intervals, form="expanded"))
+    if symbolic is not None:
+        fitted.extra = tuple(weight_rows(curve.weights, digits, decimal_comma))
     lines = []
     for text in fitted.texts:
         name, _, rest = text.partition(" ")

@@ -9,7 +9,8 @@ from typing import Literal, Mapping, Sequence
 from ...construction.curve import Curve
 from ...errors import LatexError
 from .fit import Fitted, fit_all, where
-from .formulas import escape
+from .formulas import escape, weight_rows
+from .symbolic import symbolic_weights as symbolic_weights_of
 from .layout import LINE, width
 from .typeset import Writer
 
@@ -133,17 +134,26 @@ def collocation_system(curve: Curve, *, digits: int | None = None, decimal_comma
     return _combined(fit_system(curve, dict(digits=digits, decimal_comma=decimal_comma)))
 
 
-def fit_table(curves: Curve | Mapping[str, Curve], options: dict, start: int = 0) -> Fitted:
-    """Table 1 fitted: coordinates too wide for the page named below the table."""
+def fit_table(curves: Curve | Mapping[str, Curve], options: dict, start: int = 0,
+              symbolic_weights: bool = False) -> Fitted:
+    """Table 1 fitted: coordinates too wide for the page named below the table.
+    With ``symbolic_weights`` the rows are the homogeneous control points w_i·P_i,
+    linear forms in the symbols w_j."""
     columns = {"": curves} if isinstance(curves, Curve) else dict(curves)
     size = len(next(iter(columns.values())).points)
+    if symbolic_weights:
+        points = [symbolic_weights_of(c).homogeneous for c in columns.values()]
+        label = r"$w_{{{0}}}\mathbf{{P}}_{{{0}}}$"
+    else:
+        points = [c.control_points for c in columns.values()]
+        label = r"$\mathbf{{P}}_{{{0}}}$"
 
     def build(w: Writer):
-        cells = [[w.point(c.control_points[i]) for c in columns.values()] for i in range(size)]
+        cells = [[w.point(column[i]) for column in points] for i in range(size)]
         lines = []
         if any(columns):
             lines.append(" & ".join([""] + [escape(name) for name in columns]) + r" \\ \hline")
-        lines += [" & ".join([rf"$\mathbf{{P}}_{{{i}}}$"] + [f"${cell}$" for cell in row]) + r" \\"
+        lines += [" & ".join([label.format(i)] + [f"${cell}$" for cell in row]) + r" \\"
                   for i, row in enumerate(cells)]
         spec = "c|" + "c" * len(columns)
         wide = 30.0 + sum(max(max(width(row[j]) for row in cells), 6.0 * len(name)) + 12.0
@@ -154,11 +164,16 @@ def fit_table(curves: Curve | Mapping[str, Curve], options: dict, start: int = 0
 
 
 def control_point_table(curves: Curve | Mapping[str, Curve], *, digits: int | None = None,
-                        decimal_comma: bool = False) -> str:
+                        decimal_comma: bool = False, symbolic_weights: bool = False) -> str:
     r"""Table 1 of the thesis as a ``tabular``: a row per control point P_i, a
     column per curve (``curves`` maps column headings, as plain text, to curves; a
     single curve's table has no heading row).  Coordinates too wide for the page
-    are named, and their definitions follow the table as an ``align*``."""
-    fitted = fit_table(curves, dict(digits=digits, decimal_comma=decimal_comma))
+    are named, and their definitions follow the table as an ``align*``.
+    ``symbolic_weights=True`` writes w_i·P_i as linear forms in the symbols w_j
+    (rational parameters and knots only) and defines the w_j below."""
+    fitted = fit_table(curves, dict(digits=digits, decimal_comma=decimal_comma), symbolic_weights=symbolic_weights)
+    if symbolic_weights:
+        first = curves if isinstance(curves, Curve) else next(iter(dict(curves).values()))
+        fitted.extra = tuple(weight_rows(first.weights, digits, decimal_comma))
     defs = where(fitted)
     return fitted.texts[0] + ("\n" + defs if defs else "")

@@ -3,6 +3,7 @@ radicals, certified decimals to k places with every digit proven."""
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from fractions import Fraction
@@ -62,8 +63,53 @@ class _Num:
         return body + self.times + factor
 
 
-def as_real(value) -> Real:
+class Symbolic:
+    """A coefficient that is a linear form in the weight symbols w_j (the option
+    ``symbolic_weights``), with the interface of :class:`Real` the writer uses."""
+
+    is_rational = False
+    is_exact = True
+    fraction = None
+
+    def __init__(self, expr: sympy.Expr):
+        self.exact = sympy.expand(expr)
+
+    def is_zero(self) -> bool:
+        return self.exact == 0
+
+
+def as_real(value):
+    """A :class:`Real`, or a :class:`Symbolic` for an expression in symbols."""
+    if isinstance(value, Symbolic):
+        return value
+    if isinstance(value, sympy.Basic) and value.free_symbols:
+        return Symbolic(value)
     return _as_real(value, decide_zero=False)
+
+
+def _linear_num(expr: sympy.Expr) -> _Num:
+    """Σ c_j w_j with rational c_j, over their common denominator."""
+    coefficients = expr.as_coefficients_dict()
+    items = []
+    for symbol, c in coefficients.items():
+        if not (c.is_Rational and symbol.is_Symbol):
+            raise LatexError(f"expected a linear form in the weights with rational coefficients, got {expr}")
+        items.append((fraction_of(c), symbol))
+    if not items:
+        return _rational_num(Fraction(0))
+    items.sort(key=lambda t: (len(t[1].name), t[1].name))
+    q = math.lcm(*(c.denominator for c, _ in items))
+    ints = [(int(c * q), sympy.latex(w)) for c, w in items]
+    negative = ints[0][0] < 0
+    parts = []
+    for a, w in ints:
+        a = -a if negative else a
+        parts.append((a < 0, w if abs(a) == 1 else f"{abs(a)}{w}"))
+    body = parts[0][1] + "".join(f" {'-' if n else '+'} {t}" for n, t in parts[1:])
+    if q > 1:
+        return _Num(negative, rf"\frac{{{body}}}{{{q}}}", prefix=rf"\frac{{1}}{{{q}}}\left(", terms=tuple(parts),
+                    suffix=r"\right)")
+    return _Num(negative, body, grouped=len(parts) > 1, terms=tuple(parts))
 
 
 def _rational_num(q: Fraction) -> _Num:
@@ -150,8 +196,24 @@ def _exact_num(expr: sympy.Expr, writer=None) -> _Num:
     magnitude = -expr if negative else expr
     if writer is not None and writer.constants is not None:
         magnitude = writer.shrink(magnitude, writer.name_limit)
-    terms = tuple(_signed(sympy.latex(t)) for t in magnitude.as_ordered_terms()) if magnitude.is_Add else ()
-    return _Num(negative, sympy.latex(magnitude), times=r" \cdot ", grouped=magnitude.is_Add, terms=terms)
+    terms = tuple(_signed(_tex(t)) for t in _terms(magnitude)) if magnitude.is_Add else ()
+    return _Num(negative, _tex(magnitude), times=r" \cdot ", grouped=magnitude.is_Add, terms=terms)
+
+
+@functools.lru_cache(maxsize=8192)
+def _tex(expr: sympy.Expr) -> str:
+    """sympy.latex, remembered: fitting a formula asks for the same subexpressions often."""
+    return sympy.latex(expr)
+
+
+@functools.lru_cache(maxsize=8192)
+def _terms(expr: sympy.Expr) -> tuple:
+    return tuple(expr.as_ordered_terms())
+
+
+@functools.lru_cache(maxsize=8192)
+def _width(expr: sympy.Expr) -> float:
+    return width(_tex(expr))
 
 
 def _signed(tex: str) -> tuple[bool, str]:
@@ -205,7 +267,9 @@ class Writer:
         (``name`` or the next ``\\gamma_{n}``) and defined in ``constants``."""
         real = as_real(value)
         exact = True
-        if real.is_rational:
+        if isinstance(real, Symbolic):
+            n = _linear_num(real.exact)
+        elif real.is_rational:
             n = _rational_num(real.fraction)
         elif self.digits is None and real.is_exact:
             n = _exact_num(real.exact, self)
@@ -222,10 +286,10 @@ class Writer:
     def shrink(self, expr: sympy.Expr, limit: float) -> sympy.Expr:
         """``expr`` with subexpressions named until its LaTeX is at most ``limit`` pt
         wide: a sum is named (its terms defined below), other nodes shrink their parts."""
-        if expr.is_Atom or width(sympy.latex(expr)) <= max(limit, 30.0):
+        if expr.is_Atom or _width(expr) <= max(limit, 30.0):
             return expr
         if expr.is_Add:
-            terms = [_signed(sympy.latex(self.shrink(t, LINE - 60.0))) for t in expr.as_ordered_terms()]
+            terms = [_signed(_tex(self.shrink(t, LINE - 60.0))) for t in _terms(expr)]
             return Named(self.constants.define(expr, None, "", terms))
         return expr.func(*[self.shrink(a, limit / 2) for a in expr.args])
 
@@ -332,6 +396,8 @@ class Writer:
 
 
 def _product(c: Fraction, w: Real) -> Real:
+    if isinstance(w, Symbolic):
+        return Symbolic(sympy.Rational(c.numerator, c.denominator) * w.exact)
     if w.is_rational:
         return Real.rational(c * w.fraction)
     if w.is_exact:
@@ -340,6 +406,8 @@ def _product(c: Fraction, w: Real) -> Real:
 
 
 def _product_real(c: Real, w: Real) -> Real:
+    if isinstance(c, Symbolic) or isinstance(w, Symbolic):
+        return Symbolic(c.exact * w.exact)
     if c.is_rational:
         return _product(c.fraction, w)
     if c.is_exact and w.is_exact:
