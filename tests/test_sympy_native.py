@@ -167,6 +167,15 @@ def test_rational_basis_piecewise_against_sympy():
             pw = r.as_piecewise()
             assert not pw.atoms(sympy.Or)
             assert pw.subs(PLAIN, x) == w * v / total
+    for r in ours:  # lambdify, latex, diff on the rational pieces
+        pw = r.as_piecewise()
+        f = sympy.lambdify(PLAIN, pw, "math")
+        d = sympy.diff(pw, PLAIN)
+        assert not d.atoms(sympy.Or) and sympy.latex(pw).startswith(r"\begin{cases}")
+        for a, b in _spans(knots):
+            x = (a + 2 * b) / 3
+            assert f(float(x)) == pytest.approx(float(pw.subs(PLAIN, x)), rel=1e-12, abs=1e-15)
+            assert d.subs(PLAIN, x) == sympy.diff(r.expression(_spans(knots).index((a, b)), T), T).subs(T, x)
     unity = sympy.Add(*[r.as_piecewise() for r in ours])
     assert all(unity.subs(PLAIN, sympy.Rational(k, 7)) == 1 for k in range(8))
     assert sympy.integrate(ours[0].as_piecewise(), (PLAIN, 0, sympy.Rational(1, 6))) == sympy.integrate(
