@@ -6,6 +6,8 @@
   (SymPy's ground type: gmpy2, python-flint or pure Python);
 * :mod:`~symnurbs.kernel.radicals` -- exact Q-combinations of fourth roots
   (:class:`RootBasis`, :class:`RootSum`), the field of the centroid weights;
+* :mod:`~symnurbs.kernel.sympy_build` -- SymPy values of canonical fourth-root sums,
+  assembled from their parts (equal to SymPy's own construction, several times faster);
 * :mod:`~symnurbs.kernel.polynomials` -- dense univariate polynomials over any ring;
 * :mod:`~symnurbs.kernel.fraction_free` -- Bareiss elimination of banded integer systems;
 * :mod:`~symnurbs.kernel.arithmetic` -- the operations that differ between number types;
