@@ -26,11 +26,21 @@ def is_zero(x) -> bool:
 
 
 def _clean(x):
-    """x, with an exact zero written 0 and polynomials expanded."""
-    x = sympy.expand(x)
-    if not x.free_symbols and not x.is_Rational and is_zero(x):
-        return sympy.S.Zero
-    return x
+    """x, with an exact zero written 0 and polynomials expanded (irrational
+    constants are left as they are: expanding them costs more than it shows)."""
+    x = sympy.sympify(x)
+    if x.free_symbols or x.is_Rational:
+        return sympy.expand(x)
+    if _radical_sum(x):
+        x = sympy.expand(x)
+        return sympy.S.Zero if x == 0 else x
+    return sympy.S.Zero if is_zero(x) else x
+
+
+def _radical_sum(x) -> bool:
+    """A Q-combination of products of roots of rationals (no quotient of sums)."""
+    return not any(isinstance(a, sympy.Pow) and a.exp.is_negative and a.base.is_Add
+                   for a in sympy.preorder_traversal(x))
 
 
 def knot_spans(construction: Construction, qid: str, param: str | None, g: dict):

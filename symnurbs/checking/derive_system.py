@@ -9,11 +9,16 @@ Gaussian elimination without pivoting (N is totally positive), then P_c = Z_c / 
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy
 
 from ..construction.basis import U
+from ..kernel.interval import Interval
+from ..kernel.real import Real, enclose_expr
 from .derive_basis import _clean, coefficient_step, curve_weights, is_zero, knot_spans, span_of, span_triangle
 from .derive_data import groups, parameters_of, points_of
+from .verdicts import as_real
 from .explain import PieceValue, Step, poly_latex, poly_text, show, show_latex
 from .quantities import _AXES, Construction
 
@@ -44,20 +49,23 @@ def solve(construction: Construction, param: str | None, d: int, steps: list, ta
     steps.append(Step(f"knot vector U (Def. 7–9; explain U[i]) = ({', '.join(sympy.sstr(u) for u in knots)})",
                       rf"U = \left({', '.join(sympy.latex(u) for u in knots)}\right)", knots))
     ws = curve_weights(construction, steps)
-    rows, rhs, band = [], [], []
+    exact = all(sympy.sympify(h).is_Rational for h in hs) and all(k.is_Rational for k in knots)
+    polys, band = [], []
     for r, h in enumerate(hs):
         j, _, _ = span_of(knots, h)
         table = span_triangle(knots, j, p)
-        row = {}
-        for t in range(j - p, j + 1):
-            poly = table.get((t, p), sympy.S.Zero)
-            v = _clean(poly.subs(U, h)) if poly != 0 else sympy.S.Zero
-            if v != 0:
-                row[t] = v
-        total = _clean(sum((ws[t] * v for t, v in row.items()), sympy.S.Zero))
-        rows.append(row)
-        rhs.append(_clean(total * qs[r][d]))
+        polys.append({t: table[(t, p)] for t in range(j - p, j + 1) if table.get((t, p), 0) != 0})
         band.append((j - p, j))
+    if exact:
+        rows, rhs = [], []
+        for r, h in enumerate(hs):
+            row = {t: v for t, poly in polys[r].items() if (v := _clean(poly.subs(U, h))) != 0}
+            total = _clean(sum((ws[t] * v for t, v in row.items()), sympy.S.Zero))
+            rows.append(row)
+            rhs.append(_clean(total * qs[r][d]))
+        result = _eliminate(rows, rhs, n, p, _EXACT)
+    else:
+        result, rows, rhs = _certified_run(polys, hs, ws, [q[d] for q in qs], n, p)
     axis = _AXES[d]
     steps.append(Step(f"system (5): R(H)·P = Q, R_r,c = w_c·N_c,{p}(h_r)/W(h_r), W(h_r) = Σ_t w_t·N_t,{p}(h_r); "
                       f"row r times W(h_r): N·Z = b with N_r,c = N_c,{p}(h_r), Z_c = w_c·P_c.{axis}, "
@@ -75,42 +83,112 @@ def solve(construction: Construction, param: str | None, d: int, steps: list, ta
     if not full:
         steps.append(Step(f"… the other {n + 1 - sum(1 for r in range(n + 1) if target is not None and abs(r - target) <= p + 1)} "
                           f"rows the same way", r"\dots", None))
-    # forward elimination, banded, no pivoting
-    a = [dict(row) for row in rows]
-    b = list(rhs)
-    eliminated = 0
-    for k in range(n + 1):
-        for r in range(k + 1, min(k + p, n) + 1):
-            if k not in a[r] or is_zero(a[r][k]):
-                a[r].pop(k, None)
-                continue
-            factor = _clean(a[r][k] / a[k][k])
-            for c, v in a[k].items():
-                if c == k:
-                    continue
-                a[r][c] = _clean(a[r].get(c, 0) - factor * v)
-            a[r].pop(k)
-            b[r] = _clean(b[r] - factor * b[k])
-            eliminated += 1
-            if full or target is not None and abs(r - target) <= p:
-                cols = sorted(a[r])
-                steps.append(Step(
-                    f"eliminate N_{r},{k}: row {r} ← row {r} − ℓ·row {k}, ℓ = {show(rows[r][k] if False else factor)}; "
-                    f"row {r} = {_row_text(a[r], cols[0], cols[-1])} (columns {cols[0]}..{cols[-1]}), b_{r} = {show(b[r])}",
-                    rf"\ell = {show_latex(factor)},\quad b_{{{r}}} = {show_latex(b[r])}", (factor, b[r])))
+    if not exact:
+        steps.append(Step("the parameters or knots are irrational: the elimination below runs in interval "
+                          "arithmetic and every value is a certified decimal (each digit proven)",
+                          r"\text{certified decimals}", None))
+    for idx, (r, k, factor, row, b_r) in enumerate(result["elim"]):
+        if full or target is not None and abs(r - target) <= p:
+            cols = sorted(row)
+            shown = _row_text(row, cols[0], cols[-1]) if cols else "[]"
+            span = f" (columns {cols[0]}..{cols[-1]})" if cols else ""
+            steps.append(Step(
+                f"eliminate N_{r},{k}: row {r} ← row {r} − ℓ·row {k}, ℓ = {show(factor)}; "
+                f"row {r} = {shown}{span}, b_{r} = {show(b_r)}",
+                rf"\ell = {show_latex(factor)},\quad b_{{{r}}} = {show_latex(b_r)}", (factor, b_r)))
     if not full:
-        steps.append(Step(f"… {eliminated} eliminations below the diagonal in all (band width {p})", r"\dots", None))
-    # back substitution
-    z = [sympy.S.Zero] * (n + 1)
+        steps.append(Step(f"… {len(result['elim'])} eliminations below the diagonal in all (band width {p})",
+                          r"\dots", None))
     stop = 0 if target is None else target
-    for r in range(n, -1, -1):
-        known = [(c, v) for c, v in a[r].items() if c > r]
-        z[r] = _clean((b[r] - sum((v * z[c] for c, v in known), sympy.S.Zero)) / a[r][r])
+    for r, known, diagonal, z_r in result["back"]:
         if r >= stop and (full or target is None or r - target <= p + 1):
             terms = " − ".join([f"b_{r}"] + [f"({show(v)})·Z_{c}" for c, v in known])
-            steps.append(Step(f"back substitution: Z_{r} = ({terms}) / {show(a[r][r])} = {show(z[r])}",
-                              rf"Z_{{{r}}} = w_{{{r}}} P_{{{r}}} = {show_latex(z[r])}", z[r]))
+            steps.append(Step(f"back substitution: Z_{r} = ({terms}) / {show(diagonal)} = {show(z_r)}",
+                              rf"Z_{{{r}}} = w_{{{r}}} P_{{{r}}} = {show_latex(z_r)}", z_r))
+    z = result["z"]
     return z, ws, hs, knots
+
+
+class _Ops:
+    def __init__(self, clean, zero):
+        self.clean, self.zero = clean, zero
+
+
+_EXACT = _Ops(_clean, lambda: sympy.S.Zero)
+
+
+def _eliminate(rows, rhs, n: int, p: int, ops) -> dict:
+    """Banded Gaussian elimination without pivoting of N·Z = b (rows as dicts
+    column -> entry), in any number domain; the log of every operation."""
+    a = [dict(row) for row in rows]
+    b = list(rhs)
+    elim = []
+    for k in range(n + 1):
+        for r in range(k + 1, min(k + p, n) + 1):
+            if k not in a[r]:
+                continue
+            factor = ops.clean(a[r][k] / a[k][k])
+            for c, v in a[k].items():
+                if c != k:
+                    a[r][c] = ops.clean(a[r].get(c, ops.zero()) - factor * v)
+            a[r].pop(k)
+            b[r] = ops.clean(b[r] - factor * b[k])
+            elim.append((r, k, factor, dict(a[r]), b[r]))
+    z = [ops.zero()] * (n + 1)
+    back = []
+    for r in range(n, -1, -1):
+        known = [(c, v) for c, v in sorted(a[r].items()) if c > r]
+        total = b[r]
+        for c, v in known:
+            total = total - v * z[c]
+        z[r] = ops.clean(total / a[r][r])
+        back.append((r, known, a[r][r], z[r]))
+    return {"elim": elim, "back": back, "z": z}
+
+
+def _certified_run(polys, hs, ws, coordinates, n: int, p: int):
+    """The system and its elimination on enclosures (one interval run per
+    precision, shared by all values), its values certified :class:`Real`\\ s."""
+    ops = _Ops(lambda x: x, None)
+
+    @lru_cache(maxsize=16)
+    def run(prec: int) -> dict:
+        ops.zero = lambda: Interval.enclose(0, prec)
+        w_iv = [enclose_expr(sympy.sympify(w), prec) for w in ws]
+        rows, rhs = [], []
+        for r, h in enumerate(hs):
+            h_iv = enclose_expr(sympy.sympify(h), prec)
+            row = {}
+            for t, poly in polys[r].items():
+                value = Interval.enclose(0, prec)
+                for (k,), c in sympy.Poly(poly, U).terms():
+                    value = value + enclose_expr(c, prec) * h_iv**k
+                if not value.is_point_zero():
+                    row[t] = value
+            total = Interval.enclose(0, prec)
+            for t, v in row.items():
+                total = total + w_iv[t] * v
+            rows.append(row)
+            rhs.append(total * enclose_expr(coordinates[r], prec))
+        return {"rows": rows, "rhs": rhs, **_eliminate(rows, rhs, n, p, ops)}
+
+    def real(path):
+        return Real.certified(lambda prec: path(run(prec)))
+
+    shape = run(128)
+    rows = [{c: real(lambda x, r=r, c=c: x["rows"][r][c]) for c in row} for r, row in enumerate(shape["rows"])]
+    rhs = [real(lambda x, r=r: x["rhs"][r]) for r in range(n + 1)]
+    elim = [(r, k, real(lambda x, j=j: x["elim"][j][2]),
+             {c: real(lambda x, j=j, c=c: x["elim"][j][3][c]) for c in row},
+             real(lambda x, j=j: x["elim"][j][4]))
+            for j, (r, k, _, row, _) in enumerate(shape["elim"])]
+    back = [(r, [(c, real(lambda x, j=j, i=i: x["back"][j][1][i][1])) for i, (c, _) in enumerate(known)],
+             real(lambda x, j=j: x["back"][j][2]), real(lambda x, j=j: x["back"][j][3]))
+            for j, (r, known, _, _) in enumerate(shape["back"])]
+    z = [None] * (n + 1)
+    for r, _, _, z_r in back:
+        z[r] = z_r
+    return {"elim": elim, "back": back, "z": z}, rows, rhs
 
 
 def control_point(qid, construction):
@@ -118,10 +196,22 @@ def control_point(qid, construction):
     i, d = int(g["i"]), _AXES.index(g["c"])
     steps = []
     z, ws, _, _ = solve(construction, param, d, steps, target=i)
-    value = _clean(z[i] / ws[i])
+    value = _clean(z[i] / ws[i]) if not isinstance(z[i], Real) else z[i] / as_real(ws[i])
     steps.append(Step(f"P_{i}.{g['c']} = Z_{i} / w_{i} = {show(z[i])} / {show(ws[i])} = {show(value)}",
                       rf"P_{{{i}}}.{g['c']} = \frac{{Z_{{{i}}}}}{{w_{{{i}}}}} = {show_latex(value)}", value))
     return steps, value
+
+
+def _real_polynomial(table, z, j: int, p: int) -> tuple:
+    """Ascending coefficients of Σ_t N_{t,p}·z_t with certified z_t."""
+    coefficients = [Real.rational(0)] * (p + 1)
+    for t in range(j - p, j + 1):
+        poly = table.get((t, p), sympy.S.Zero)
+        if poly == 0:
+            continue
+        for (k,), c in sympy.Poly(poly, U).terms():
+            coefficients[k] = coefficients[k] + as_real(c, decide_zero=False) * z[t]
+    return tuple(coefficients)
 
 
 def coordinate(qid, construction):
@@ -148,7 +238,10 @@ def coordinate(qid, construction):
             poly = table.get((t, p), sympy.S.Zero)
             steps.append(Step(f"N_{t},{p} = {poly_text(poly)} on {where} (explain N[{t},{p}]@{s})",
                               rf"N_{{{t},{p}}}(u) = {poly_latex(poly)}", poly))
-        numerator = _clean(sum((table.get((t, p), 0) * z[t] for t in range(j - p, j + 1)), sympy.S.Zero))
+        if isinstance(z[0], Real):
+            numerator = _real_polynomial(table, z, j, p)
+        else:
+            numerator = _clean(sum((table.get((t, p), 0) * z[t] for t in range(j - p, j + 1)), sympy.S.Zero))
         denominator = _clean(sum((table.get((t, p), 0) * ws[t] for t in range(j - p, j + 1)), sympy.S.Zero))
         steps.append(Step(f"numerator Σ_t N_t,{p}·w_t·P_t.{name[0]} = {poly_text(numerator)} on {where}",
                           rf"\sum_t N_{{t,{p}}}(u) w_t P_t = {poly_latex(numerator)}", numerator))

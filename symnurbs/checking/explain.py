@@ -29,7 +29,7 @@ from typing import Any, Sequence
 import sympy
 
 from ..construction.basis import U
-from ..errors import InputError, QuantityError
+from ..errors import CertificationError, InputError, QuantityError
 from ..kernel.real import Real
 from .quantities import Construction, quantity
 from .verdicts import as_real
@@ -61,9 +61,12 @@ class PieceValue:
     numerator: sympy.Expr
     denominator: sympy.Expr = sympy.S.One
 
-    def coefficients(self, part: str = "num") -> tuple[sympy.Expr, ...]:
-        """Ascending coefficients of the numerator (``"den"``: the denominator)."""
+    def coefficients(self, part: str = "num") -> tuple:
+        """Ascending coefficients of the numerator (``"den"``: the denominator);
+        SymPy numbers, or certified :class:`Real`\\ s on an irrational path."""
         expr = self.numerator if part == "num" else self.denominator
+        if isinstance(expr, tuple):
+            return expr
         poly = sympy.Poly(sympy.expand(expr), U)
         return tuple(reversed(poly.all_coeffs()))
 
@@ -78,23 +81,54 @@ class PieceValue:
 
     def text(self) -> str:
         num = poly_text(self.numerator)
-        if self.denominator == 1:
+        if _is_one(self.denominator):
             return num
         return f"({num}) / ({poly_text(self.denominator)})"
 
     def latex(self) -> str:
-        if self.denominator == 1:
+        if _is_one(self.denominator):
             return poly_latex(self.numerator)
         return rf"\frac{{{poly_latex(self.numerator)}}}{{{poly_latex(self.denominator)}}}"
 
 
+def _is_one(x) -> bool:
+    return not isinstance(x, tuple) and x == 1
+
+
+def _real_decimal(x: Real, digits: int) -> str:
+    try:
+        return x.decimal(digits)
+    except CertificationError as error:  # an exact zero that intervals cannot prove
+        return f"0 (|x| <= {getattr(error, 'bound', '?')}, not separated from zero)" if digits > 6 else "0"
+
+
+def coefficients_polynomial(coefficients) -> sympy.Expr:
+    """A SymPy polynomial from ascending coefficients: exact ones as they are,
+    certified-only ones as Floats of 6 digits (for display only)."""
+    terms = []
+    for k, c in enumerate(coefficients):
+        if isinstance(c, Real):
+            c = c.exact if c.exact is not None else sympy.Float(_real_decimal(c, 6).split(" ")[0], 6)
+        terms.append(sympy.sympify(c) * U**k)
+    return sympy.Add(*terms)
+
+
+def _small(expr, limit: int = 80) -> bool:
+    for count, _ in enumerate(sympy.preorder_traversal(expr)):
+        if count > limit:
+            return False
+    return True
+
+
 def _short_exact(expr) -> str | None:
+    if not _small(expr):
+        return None
     text = sympy.sstr(expr)
     return text if len(text) <= EXACT_LIMIT else None
 
 
 def _decimal(expr, digits: int = DIGITS) -> str:
-    return as_real(expr if isinstance(expr, Real) else sympy.sympify(expr), decide_zero=False).decimal(digits)
+    return _real_decimal(as_real(expr if isinstance(expr, Real) else sympy.sympify(expr), decide_zero=False), digits)
 
 
 def _is_rational(expr) -> bool:
@@ -112,7 +146,7 @@ def show(value) -> str:
     if isinstance(value, Real):
         value = value.exact if value.exact is not None else value
         if isinstance(value, Real):
-            return f"≈ {value.decimal(DIGITS)}"
+            return f"≈ {_real_decimal(value, DIGITS)}"
     expr = sympy.sympify(value)
     if expr.is_Rational:
         return sympy.sstr(expr)
@@ -134,7 +168,7 @@ def show_latex(value) -> str:
     if isinstance(value, Real):
         value = value.exact if value.exact is not None else value
         if isinstance(value, Real):
-            return rf"\approx {value.decimal(DIGITS)}"
+            return rf"\approx {_real_decimal(value, DIGITS)}"
     expr = sympy.sympify(value)
     if expr.is_Rational or expr.free_symbols:
         return poly_latex(expr) if expr.free_symbols else sympy.latex(expr)
@@ -145,13 +179,15 @@ def show_latex(value) -> str:
 
 def poly_text(expr) -> str:
     """A polynomial in u, descending powers; irrational coefficients as 6-digit decimals."""
+    if isinstance(expr, tuple):
+        expr = coefficients_polynomial(expr)
     expr = sympy.expand(expr)
     if expr == 0:
         return "0"
     poly = sympy.Poly(expr, U)
     terms = []
     for (k,), c in sorted(poly.terms(), reverse=True):
-        text = sympy.sstr(c) if c.is_Rational else _decimal(c, 6)
+        text = sympy.sstr(c) if c.is_Rational else _decimal(c, 6) if not c.is_Float else sympy.sstr(c)
         negative = text.startswith("-")
         body = text[1:] if negative else text
         if k and body == "1":
@@ -165,6 +201,8 @@ def poly_text(expr) -> str:
 
 
 def poly_latex(expr) -> str:
+    if isinstance(expr, tuple):
+        expr = coefficients_polynomial(expr)
     expr = sympy.expand(expr)
     if expr == 0:
         return "0"
@@ -180,7 +218,7 @@ def number_json(value) -> dict:
     if isinstance(value, Real):
         exact = value.exact
         if exact is None:
-            return {"exact": None, "decimal": value.decimal(DIGITS)}
+            return {"exact": None, "decimal": _real_decimal(value, DIGITS)}
         value = exact
     expr = sympy.sympify(value)
     text = sympy.sstr(expr)
