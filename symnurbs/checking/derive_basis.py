@@ -151,8 +151,11 @@ def basis(qid, construction):
         steps.append(Step(f"N_{i},{k} = {poly_text(value)} on {piece.span_text()}",
                           rf"N_{{{i},{k}}}(u) = {poly_latex(value)},\quad u \in {piece.span_latex()}", piece))
     value = tuple(pieces)
-    steps.append(Step(f"N_{i},{k}: " + "; ".join(f"{p.text()} on {p.span_text()}" for p in pieces),
-                      rf"N_{{{i},{k}}}(u) = " + _cases(pieces), value))
+    if len(pieces) > 1:
+        steps.append(Step(f"N_{i},{k}: " + "; ".join(f"{p.text()} on {p.span_text()}" for p in pieces),
+                          rf"N_{{{i},{k}}}(u) = " + _cases(pieces), value))
+    else:
+        steps[-1] = Step(steps[-1].text, steps[-1].latex, value)
     return steps, value
 
 

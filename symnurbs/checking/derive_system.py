@@ -29,6 +29,11 @@ __all__ = ["solve", "control_point", "coordinate", "MAX_FULL"]
 MAX_FULL = 12
 
 
+def _divisor(x) -> str:
+    text = show(x)
+    return text if text.lstrip("-").isdigit() or " " not in text and "/" not in text else f"({text})"
+
+
 def _row_text(row: dict, lo: int, hi: int) -> str:
     return "[" + ", ".join(show(row.get(c, 0)) for c in range(lo, hi + 1)) + "]"
 
@@ -103,7 +108,7 @@ def solve(construction: Construction, param: str | None, d: int, steps: list, ta
     for r, known, diagonal, z_r in result["back"]:
         if r >= stop and (full or target is None or r - target <= p + 1):
             terms = " − ".join([f"b_{r}"] + [f"({show(v)})·Z_{c}" for c, v in known])
-            steps.append(Step(f"back substitution: Z_{r} = ({terms}) / {show(diagonal)} = {show(z_r)}",
+            steps.append(Step(f"back substitution: Z_{r} = ({terms}) / {_divisor(diagonal)} = {show(z_r)}",
                               rf"Z_{{{r}}} = w_{{{r}}} P_{{{r}}} = {show_latex(z_r)}", z_r))
     z = result["z"]
     return z, ws, hs, knots
@@ -197,7 +202,7 @@ def control_point(qid, construction):
     steps = []
     z, ws, _, _ = solve(construction, param, d, steps, target=i)
     value = _clean(z[i] / ws[i]) if not isinstance(z[i], Real) else z[i] / as_real(ws[i])
-    steps.append(Step(f"P_{i}.{g['c']} = Z_{i} / w_{i} = {show(z[i])} / {show(ws[i])} = {show(value)}",
+    steps.append(Step(f"P_{i}.{g['c']} = Z_{i} / w_{i} = {show(z[i])} / {_divisor(ws[i])} = {show(value)}",
                       rf"P_{{{i}}}.{g['c']} = \frac{{Z_{{{i}}}}}{{w_{{{i}}}}} = {show_latex(value)}", value))
     return steps, value
 
