@@ -77,6 +77,7 @@ class RootBasis:
         self.representatives: list[Fraction] = []
         self._buckets: dict[tuple[int, ...], list[int]] = {}
         self._roots: dict[int, list[Interval]] = {}
+        self._sympy_roots: dict[int, tuple] = {}
 
     def classify(self, r: Fraction) -> tuple[int, Fraction]:
         """``(k, t)`` with r = t^4 · s_k, adding a class if r starts a new one."""
@@ -103,13 +104,12 @@ class RootBasis:
     def zero(self) -> RootSum:
         return RootSum(self, {})
 
-    def sympy_root(self, k: int) -> tuple[sympy.Rational, sympy.Expr]:
+    def sympy_root(self, k: int) -> tuple[sympy.Rational, sympy.Expr, tuple]:
         """s_k^(1/4) as SymPy writes it, split as (rational coefficient, radical
-        part); built once per class."""
-        cache = self.__dict__.setdefault("_sympy_roots", {})
-        value = cache.get(k)
+        part, its sort key) by :func:`.sympy_build.radical`; built once per class."""
+        value = self._sympy_roots.get(k)
         if value is None:
-            value = cache[k] = sympy_build.radical(self.representatives[k])
+            value = self._sympy_roots[k] = sympy_build.radical(self.representatives[k])
         return value
 
     def enclose_root(self, k: int, prec: int) -> Interval:
