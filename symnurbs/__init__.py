@@ -20,15 +20,16 @@ layers, the data flow and the number policy.
 """
 
 from . import _former_paths, errors
+from .checking.explain import Derivation, explain
 from .construction import thesis
 from .construction.basis import BasisFunction, basis_functions, u
 from .construction.build import interpolate
 from .construction.curve import Curve, SpanFunction
 from .construction.knots import knot_vector
 from .construction.parameters import parameter_vector
-from .checking.explain import Derivation, explain
 from .construction.rational_basis import RationalBasisFunction, rational_basis_functions
 from .errors import SymnurbsError
+from .io import export as _export  # noqa: F401  (registers curve.to_geomdl(), to_scipy(), to_rhino(), to_dxf())
 from .io import latex as _latex_writer  # noqa: F401  (registers the LaTeX display hooks)
 from .kernel.real import Real
 from .version import __version__ as __version__

@@ -475,12 +475,8 @@ def test_interpolate_accepts_thesis(capsys):
 
 # -- the Curve methods -----------------------------------------------------------
 
-def test_curve_methods_when_the_hook_is_in_place():
-    from symnurbs.construction import curve as curve_module
-
+def test_curve_methods():
     assert set(export.METHODS) == {"to_geomdl", "to_scipy", "to_rhino", "to_dxf"}
-    if not hasattr(curve_module, "register_export"):
-        pytest.skip("symnurbs.construction.curve has no register_export hook yet (the lead adds it)")
     curve = make("2d", "uniform", "centroid")
     assert curve.to_geomdl().ctrlptsw == export.to_geomdl(curve).ctrlptsw
     assert list(curve.to_rhino().Knots) == list(export.to_rhino(curve).Knots)

@@ -26,7 +26,7 @@ from .weights import centroid, exact_weight
 if TYPE_CHECKING:
     from .values import Numbers
 
-__all__ = ["Curve", "SpanFunction"]
+__all__ = ["Curve", "SpanFunction", "register_export"]
 
 
 @dataclass(frozen=True)
@@ -60,6 +60,22 @@ class SpanFunction(LatexDisplay):
 
 def _as_polynomial(coefficients: Sequence[Real], u: sympy.Symbol) -> sympy.Expr:
     return sympy.Add(*[c.exact * u**k for k, c in enumerate(coefficients)])
+
+
+#: Curve methods a higher layer provides: symnurbs.io.export registers to_geomdl,
+#: to_scipy, to_rhino and to_dxf when it is imported (``import symnurbs`` imports it).
+_EXPORTS: dict = {}
+
+
+def register_export(name: str, function) -> None:
+    """Make ``curve.<name>(*args)`` call ``function(curve, *args)``."""
+    _EXPORTS[name] = function
+
+
+def _export(curve, name: str, *args):
+    if name not in _EXPORTS:
+        raise UnsupportedCurveError(f"curve.{name}() is provided by symnurbs.io.export: import it first")
+    return _EXPORTS[name](curve, *args)
 
 
 @dataclass(frozen=True, eq=False)
@@ -215,6 +231,24 @@ class Curve(LatexDisplay):
             if compare(x, self.knots[j + 1]) < 0:
                 return s
         return len(spans) - 1
+
+    def to_geomdl(self):
+        """A geomdl ``NURBS.Curve`` (extra ``interop``): :func:`symnurbs.io.export.to_geomdl`."""
+        return _export(self, "to_geomdl")
+
+    def to_scipy(self):
+        """A SciPy ``BSpline`` of (w·P, w) and the division (extra ``interop``):
+        :func:`symnurbs.io.export.to_scipy`."""
+        return _export(self, "to_scipy")
+
+    def to_rhino(self):
+        """A ``rhino3dm.NurbsCurve`` (extra ``cad``): :func:`symnurbs.io.export.to_rhino`."""
+        return _export(self, "to_rhino")
+
+    def to_dxf(self, name: str = "curve"):
+        """An ezdxf document with one SPLINE entity on layer ``name`` (extra ``cad``):
+        :func:`symnurbs.io.export.to_dxf`."""
+        return _export(self, "to_dxf", name)
 
     def exact_control_points(self) -> tuple[tuple[sympy.Expr, ...], ...]:
         """The control points as exact SymPy expressions on any path.

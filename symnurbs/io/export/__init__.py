@@ -15,11 +15,20 @@ methods of :class:`~symnurbs.Curve` through ``symnurbs.construction.curve.regist
 when the construction layer offers that hook.
 """
 
-from ...construction import curve as _curve_module
+from ...construction.curve import register_export
 from .code import c_source, glsl_source, js_source, python_source
 from .drawing import csv_samples, svg_drawing
 from .formats import FORMATS, export
-from .libraries import RationalBSpline, dxf_text, geomdl_json, rhino_file, to_dxf, to_geomdl, to_rhino, to_scipy
+from .libraries import (
+    RationalBSpline,
+    dxf_text,
+    geomdl_json,
+    rhino_file,
+    to_dxf,
+    to_geomdl,
+    to_rhino,
+    to_scipy,
+)
 
 __all__ = [
     "to_geomdl", "to_scipy", "to_rhino", "to_dxf", "RationalBSpline",
@@ -31,7 +40,5 @@ __all__ = [
 #: The Curve methods this package provides: ``curve.NAME(*args)`` is ``NAME(curve, *args)``.
 METHODS = {"to_geomdl": to_geomdl, "to_scipy": to_scipy, "to_rhino": to_rhino, "to_dxf": to_dxf}
 
-_register = getattr(_curve_module, "register_export", None)
-if _register is not None:
-    for _name, _function in METHODS.items():
-        _register(_name, _function)
+for _name, _function in METHODS.items():
+    register_export(_name, _function)
