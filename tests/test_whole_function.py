@@ -160,3 +160,91 @@ def test_cli_whole_function(capsys):
     assert "(3u - 2)^2/2 on ⟨1/3, 2/3)" in capsys.readouterr().out
     assert main(["check", "--list", "--knots", ",".join(KNOTS), "--degree", "2"]) == 0
     assert "N[1,2]@[1/3,2/3]" in capsys.readouterr().out.split()
+
+
+# -- diagnosis of planted mistakes (issue 13, item 2) ------------------------------------
+
+
+THESIS_KNOTS = [sympy.sympify(k) for k in (0, 0, 0, 0, "1/6", "1/3", "1/2", "2/3", "5/6", 1, 1, 1, 1)]
+
+
+def _piece(knots, degree, i, a, b):
+    """N_{i,degree} on [a, b) from SymPy's bspline_basis_set (as a polynomial in u)."""
+    f = sympy.bspline_basis_set(degree, knots, x)[i]
+    mid = (sympy.sympify(a) + sympy.sympify(b)) / 2
+    expr = next((e for e, c in f.args if c.subs(x, mid) == sympy.true), 0) if f != 0 else 0
+    return sympy.sympify(expr).subs(x, sympy.Symbol("u"))
+
+
+def _claim(expr) -> str:
+    return sympy.sstr(sympy.expand(expr)).replace("**", "^").replace("*", "")
+
+
+def _diagnosis(qid, expr, construction=None):
+    from symnurbs.checking.verify import check
+
+    result = check(qid, _claim(expr), construction=construction, diagnosis=True)
+    assert result.verdict == "wrong"
+    return " | ".join(result.differences)
+
+
+def test_diagnosis_sign():
+    exact = _piece(THESIS_KNOTS, 2, 4, "1/3", "1/2")
+    assert "the sign is wrong" in _diagnosis("N[4,2]@[1/3,1/2]", -exact)
+
+
+def test_diagnosis_shifted_span():
+    neighbour = _piece(THESIS_KNOTS, 3, 4, "1/2", "2/3")
+    assert "the span is shifted: the claim is N_4,3 on ⟨1/2, 2/3) (@3)" in _diagnosis("N[4,3]@[1/3,1/2]", neighbour)
+
+
+def test_diagnosis_swapped_index():
+    other = _piece(THESIS_KNOTS, 2, 5, "1/3", "1/2")
+    assert "the index is swapped: the claim is N_5,2" in _diagnosis("N[4,2]@[1/3,1/2]", other)
+
+
+def test_diagnosis_wrong_knot_difference():
+    u = sympy.Symbol("u")
+    n41, n51 = (_piece(THESIS_KNOTS, 1, i, "1/3", "1/2") for i in (4, 5))
+    planted = (u - sympy.Rational(1, 6)) / sympy.Rational(1, 6) * n41 + (sympy.Rational(2, 3) - u) / sympy.Rational(1, 3) * n51
+    text = _diagnosis("N[4,2]@[1/3,1/2]", planted)  # u_6 - u_4 = 1/3 replaced by 1/6
+    assert "in N_4,2 the term (u - u_4)/(u_6 - u_4) was divided by u_5 - u_4 = 1/6 instead of u_6 - u_4 = 1/3" in text
+
+
+def test_diagnosis_zero_over_zero():
+    planted = _piece(THESIS_KNOTS, 3, 0, 0, "1/6") + 1  # the 0/0 term of N_0,3 taken as 1
+    assert "the 0/0 term (u - u_0)/(u_3 - u_0) was taken as 1 instead of 0" in _diagnosis("N[0,3]@[0,1/6]", planted)
+
+
+def test_diagnosis_forgotten_weights_in_r():
+    points = [(0, 0), (1, 2), (3, 2), (4, 0), (6, 1)]
+    weights = [1, 2, 3, 1, 1]
+    c = Construction.of(points, 2, weights=weights)
+    knots = [sympy.sympify(k) for k in ("0", "0", "0", "1/3", "2/3", "1", "1", "1")]
+    ns = {t: _piece(knots, 2, t, "1/3", "2/3") for t in (1, 2, 3)}
+    den = sum(weights[t] * ns[t] for t in ns)
+    no_weight = f"({_claim(ns[2])})/({_claim(den)})"
+    from symnurbs.checking.verify import check
+
+    result = check("R[2,2]@[1/3,2/3]", no_weight, construction=c, diagnosis=True)
+    assert result.verdict == "wrong" and "the weight w_2 is missing in the numerator of (3)" in result.differences
+    assert "the weights are missing in the denominator" in _diagnosis("R[2,2]@[1/3,2/3]", 3 * ns[2], c)
+
+
+def test_diagnosis_in_whole_function_claims():
+    c = knots_construction(KNOTS, 2)
+    result = check_function("N[1,2]", "6u-27/2u^2 on [0,1/3); -1/2(3u-2)^2 on [1/3,2/3); 0 on [2/3,1]",
+                            construction=c)
+    assert "the sign is wrong" in result.pieces[1].differences
+    assert "the sign is wrong" not in check_plain("N[4,2]@[1/3,1/2]", "36u^2-30u+11/2").differences
+
+
+def check_plain(qid, claim):
+    from symnurbs.checking.verify import check
+
+    return check(qid, claim)
+
+
+def test_cli_check_diagnoses(capsys):
+    assert main(["check", "N[4,2]@[1/3,1/2]", "36u^2-30u+11/2"]) == 1
+    assert "- the sign is wrong" in capsys.readouterr().out

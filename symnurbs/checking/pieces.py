@@ -29,6 +29,7 @@ from ..construction.knots import check_knots
 from ..errors import FormulaSyntaxError, KnotVectorError, QuantityError
 from ..kernel.order import compare
 from ..kernel.real import to_sympy
+from .claims import printed_numbers
 from .formula import parse
 from .quantities import Construction, Quantity, quantity, show_span, correct_form
 from .verdicts import EXACT, ROUNDED, WRONG, exact_sign, worst_verdict
@@ -335,14 +336,14 @@ def check_function(qid: str, claim: str, *, construction=None, decimals: int | N
                 f"{piece.interval_text} does not start and end at knots; the knots are {knots_text}",)))
             continue
         used.update(covered)
-        results.append(_judge_piece(piece, covered, by_span, decimals, _judge))
+        results.append(_judge_piece(piece, covered, by_span, decimals, _judge, construction))
     rest = [s for s in range(len(spans)) if s not in used]
     otherwise = [p for p in claimed if p.otherwise]
     differences = []
     if otherwise:
         for piece in otherwise:
             if rest:
-                results.append(_judge_piece(piece, rest, by_span, decimals, _judge))
+                results.append(_judge_piece(piece, rest, by_span, decimals, _judge, construction))
             used.update(rest)
         rest = []
     missing = [s for s in rest if not _is_zero_piece(by_span[s][1])]
@@ -378,13 +379,17 @@ def _is_zero_piece(q: Quantity) -> bool:
     return all(exact_sign(c) == 0 for c in q.pieces[0].numerator)
 
 
-def _judge_piece(piece: ClaimedPiece, covered, by_span, decimals, judge) -> PieceCheck:
+def _judge_piece(piece: ClaimedPiece, covered, by_span, decimals, judge, construction=None) -> PieceCheck:
     first = by_span[covered[0]][1]
     pieces = tuple(by_span[s][1].pieces[0] for s in covered)
     q = Quantity(first.id, "function", first.description, pieces=pieces)
     result = judge(q, parse(piece.formula), decimals)
     names = tuple(f"@{s} {show_span(by_span[s][1].pieces[0])}" for s in covered)
     differences = list(result.differences)
+    if result.verdict == WRONG and len(covered) == 1 and not printed_numbers(parse(piece.formula), decimals):
+        from .diagnose import diagnose
+
+        differences += diagnose(f"{first.id}", parse(piece.formula).expr, construction)
     if piece.interval_text != "otherwise" and len(covered) == 1:
         last = by_span[covered[-1]][1].pieces[0].closed
         if piece.closed_right and not last:

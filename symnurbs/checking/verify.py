@@ -279,6 +279,7 @@ def check(
     construction: Construction | None = None,
     decimals: int | None = None,
     alternatives: Sequence[Alternative] | None = None,
+    diagnosis: bool = False,
 ) -> Check:
     """Check ``claim`` (plain math or LaTeX) for the quantity ``qid``.
 
@@ -288,12 +289,16 @@ def check(
     ``alternatives``: constructions with rounded intermediates tried when a
     printed number is not correct; default: the thesis's own printed
     intermediates for the thesis, otherwise intermediates rounded to the claim's
-    decimals; ``()`` tries none.
+    decimals; ``()`` tries none.  ``diagnosis``: name the typical mistake
+    (:mod:`~symnurbs.checking.diagnose`) that reproduces a wrong formula.
     """
     construction = construction or Construction.thesis()
     q = quantity(qid, construction)
     formula = parse(claim)
     result = _judge(q, formula, decimals)
+    if diagnosis and result.verdict == WRONG and q.kind == "function" and not printed_numbers(formula, decimals):
+        from .diagnose import diagnose  # the typical mistake that reproduces the claim
+        result = replace(result, differences=result.differences + diagnose(qid, formula.expr, construction))
     if result.verdict in (SLIP, WRONG) and q.kind != "weight formula":
         result = _with_slip_kinds(result)
         if alternatives is None:

@@ -152,7 +152,7 @@ def _run(args) -> int:
     if claim is None:
         return _show(args, construction)
     result = check(args.id, claim, construction=construction, decimals=args.decimals,
-                   alternatives=() if args.no_explain else None)
+                   alternatives=() if args.no_explain else None, diagnosis=True)
     if args.format == "json":
         json.dump(result.to_dict(), sys.stdout, indent=1, ensure_ascii=False)
         sys.stdout.write("\n")
