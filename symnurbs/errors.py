@@ -7,6 +7,7 @@ the problem and the offending value.
 
 __all__ = [
     "SymnurbsError",
+    "MissingDependencyError",
     "InputError",
     "DegreeError",
     "MethodError",
@@ -92,3 +93,8 @@ class UnsupportedCurveError(SymnurbsError):
     """A curve that a function does not handle: not a :class:`~symnurbs.Curve` at
     all, a non-planar curve given to a planar-only measure (signed curvature,
     inflections), or certified-decimal coefficients where exact ones are needed."""
+
+
+class MissingDependencyError(SymnurbsError):
+    """An optional dependency that a function needs is not installed; the message
+    names the package and the extra that installs it (``pip install 'symnurbs[cad]'``)."""

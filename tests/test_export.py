@@ -25,7 +25,7 @@ import pytest
 import symnurbs
 from symnurbs.cli import main
 from symnurbs.construction import thesis
-from symnurbs.errors import InputError, SymnurbsError, UnsupportedCurveError
+from symnurbs.errors import InputError, MissingDependencyError, SymnurbsError, UnsupportedCurveError
 from symnurbs.io import export
 from symnurbs.io.export import numbers
 
@@ -388,7 +388,7 @@ def test_missing_dependency_names_the_extra(module, extra, call, monkeypatch):
         if name == module or name.startswith(module + "."):
             monkeypatch.delitem(sys.modules, name)
     monkeypatch.setitem(sys.modules, module, None)  # import module raises ImportError
-    with pytest.raises(SymnurbsError, match=rf"pip install 'symnurbs\[{extra}\]'") as info:
+    with pytest.raises(MissingDependencyError, match=rf"pip install 'symnurbs\[{extra}\]'") as info:
         call(make("2d", "uniform", "centroid"))
     assert module in str(info.value)
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from ..construction import thesis
 from ..construction.weights import WEIGHTINGS
-from ..errors import InputError, SymnurbsError
+from ..errors import InputError, MissingDependencyError
 from ..io.data_files import read_points
 from ..kernel.real import Real
 from ..quality.methods import (
@@ -81,7 +81,7 @@ def _plot_directory(text: str) -> Path:
     try:
         import matplotlib  # noqa: F401
     except ImportError:
-        raise SymnurbsError("--plot needs matplotlib: pip install 'symnurbs[plot]'") from None
+        raise MissingDependencyError("--plot needs matplotlib: pip install 'symnurbs[plot]'") from None
     path = Path(text)
     if path.exists() and not path.is_dir():
         raise InputError(f"--plot needs a directory, {text!r} is a file")

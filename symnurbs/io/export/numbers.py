@@ -15,7 +15,7 @@ from fractions import Fraction
 from dataclasses import dataclass
 
 from ...construction.curve import Curve
-from ...errors import CertificationError, SymnurbsError, UnsupportedCurveError
+from ...errors import CertificationError, MissingDependencyError, UnsupportedCurveError
 from ...kernel.interval import MAX_PRECISION
 from ...kernel.real import as_real
 from ..numeric import span_coefficients
@@ -133,6 +133,6 @@ def require(module: str, extra: str, what: str):
         return importlib.import_module(module)
     except ImportError:
         top = module.split(".")[0]
-        raise SymnurbsError(
+        raise MissingDependencyError(
             f"{what} needs the package {top!r}, which is not installed: pip install 'symnurbs[{extra}]'"
         ) from None
