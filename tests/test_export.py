@@ -25,7 +25,7 @@ import pytest
 import symnurbs
 from symnurbs.cli import main
 from symnurbs.construction import thesis
-from symnurbs.errors import InputError, MissingDependencyError, SymnurbsError, UnsupportedCurveError
+from symnurbs.errors import InputError, MissingDependencyError, UnsupportedCurveError
 from symnurbs.io import export
 from symnurbs.io.export import numbers
 
