@@ -102,11 +102,17 @@ def resolve(text: str) -> tuple[str, dict]:
         else:
             rows.append(row)
     named = [row.split(" &", 1) for row in rows]
-    placeholders = {name: sympy.Symbol(f"omega_{{{k}}}") for k, (name, _) in enumerate(named)}
+    # the parser reads a Greek letter with a one-character subscript (and a \cdot before u)
+    letters = [(g, c) for g in ("alpha", "beta", "delta", "eta", "theta", "kappa", "mu", "nu", "xi", "rho",
+                                "sigma", "tau", "phi", "chi", "psi", "omega")
+               for c in "0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"]
+    assert len(named) <= len(letters)
+    tex = {name: rf"\{g}_{{{c}}}" for (name, _), (g, c) in zip(named, letters)}
+    placeholders = {name: sympy.Symbol(f"{g}_{{{c}}}") for (name, _), (g, c) in zip(named, letters)}
 
     def rename(t: str) -> str:
         for name in sorted(placeholders, key=len, reverse=True):
-            t = t.replace(name, rf"\omega_{{{str(placeholders[name])[7:-1]}}}")
+            t = t.replace(f"{name} u", rf"{tex[name]} \cdot u").replace(name, tex[name])
         return t
 
     values = {}

@@ -2,6 +2,7 @@
 
     symnurbs latex thesis [-o FILE.tex] [--digits K | --exact] [--decimal-comma] ...
     symnurbs latex DATA.csv [--degree P] [--param M] [--knots M] [--weights M] [-o FILE.tex] ...
+    symnurbs latex ... --symbolic-weights     (the weights as symbols w_i, the thesis's form)
 
 The document's sections mirror the thesis's chapter 3 (see
 :func:`symnurbs.latex.document`); it compiles with pdflatex and amsmath.
@@ -56,12 +57,16 @@ def add_parser(commands) -> None:
                    help="knot spans as <a, b) with the last closed (default), <a, b> as the thesis prints, or ISO [a, b)")
     p.add_argument("--form", choices=latex.FORMS, default="factored",
                    help="polynomials factored as in the thesis (default) or expanded")
+    p.add_argument("--symbolic-weights", action="store_true",
+                   help="write R_{i,p}, the control points (as w_i P_i) and x(u), y(u) with the weights as symbols "
+                   "w_0..w_n, each defined once; curves with irrational parameters or knots keep their numbers")
     p.set_defaults(run=_run)
 
 
 def _run(args) -> int:
     digits = None if args.exact else (2 if args.digits is None else args.digits)
-    options = dict(decimal_comma=args.decimal_comma, intervals=args.intervals, form=args.form)
+    options = dict(decimal_comma=args.decimal_comma, intervals=args.intervals, form=args.form,
+                   symbolic_weights=args.symbolic_weights)
     if args.source == "thesis":
         given = [f"--{name}" for name in _DATA_OPTIONS if getattr(args, name) is not None]
         if given:

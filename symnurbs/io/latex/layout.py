@@ -34,34 +34,36 @@ _COMMANDS = {
 _TOKEN = re.compile(r"\\[A-Za-z]+|\\.|[{}^_&]|\s+|.", re.S)
 
 
-def width(tex: str) -> float:
-    """An upper estimate of the width of ``tex`` in display math, in pt."""
+def width(tex: str, inline: bool = False) -> float:
+    """An upper estimate of the width of ``tex`` in display math, in pt; with
+    ``inline`` in text style (a matrix cell, ``$…$``), where a ``\\frac``'s parts
+    are set in script size."""
     tokens = _TOKEN.findall(tex)
-    total, _ = _group(tokens, 0, len(tokens), text=False)
+    total, _ = _group(tokens, 0, len(tokens), text=False, small=0.75 if inline else 1.0)
     return total
 
 
-def _group(tokens, i, end, text):
+def _group(tokens, i, end, text, small=1.0):
     """Width of tokens[i:] up to ``end`` or the closing brace; (width, next index)."""
     total = 0.0
     while i < end:
         t = tokens[i]
         if t == "}":
             return total, i + 1
-        w, i = _item(tokens, i, end, text)
+        w, i = _item(tokens, i, end, text, small)
         total += w
     return total, i
 
 
-def _argument(tokens, i, end, text):
+def _argument(tokens, i, end, text, small=1.0):
     """One argument: a braced group or a single token."""
     while i < end and tokens[i].isspace():
         i += 1
     if i >= end:
         return 0.0, i
     if tokens[i] == "{":
-        return _group(tokens, i + 1, end, text)
-    return _item(tokens, i, end, text)
+        return _group(tokens, i + 1, end, text, small)
+    return _item(tokens, i, end, text, small)
 
 
 def _optional(tokens, i, end):
@@ -77,7 +79,7 @@ def _optional(tokens, i, end):
     return 0.0, i
 
 
-def _item(tokens, i, end, text):
+def _item(tokens, i, end, text, small=1.0):
     t = tokens[i]
     i += 1
     if t.isspace():
@@ -89,7 +91,11 @@ def _item(tokens, i, end, text):
         return 0.75 * w, i
     if t == "&":
         return 0.0, i
-    if t in (r"\frac", r"\dfrac", r"\tfrac", r"\binom"):
+    if t in (r"\frac", r"\tfrac", r"\binom"):  # the parts one style smaller, unless in display style
+        a, i = _argument(tokens, i, end, text, small)
+        b, i = _argument(tokens, i, end, text, small)
+        return small * max(a, b) + 3.0, i
+    if t == r"\dfrac":
         a, i = _argument(tokens, i, end, text)
         b, i = _argument(tokens, i, end, text)
         return max(a, b) + 3.0, i

@@ -19,7 +19,7 @@ __all__ = ["matrix", "collocation_matrix", "collocation_system", "control_point_
 
 _COLSEP = 10.0  # 2\arraycolsep
 _PARENS = 16.0  # the two delimiters of a pmatrix and their spacing
-_MAX_BLOCKS = 3
+_MAX_BLOCKS = 1  # more blocks only when naming the entries cannot make the matrix fit
 
 
 def matrix(rows: Sequence[Sequence], *, digits: int | None = None, decimal_comma: bool = False,
@@ -57,7 +57,7 @@ def _blocks(widths: list[float], room: float) -> list[list[int]]:
 def _matrix_texts(w: Writer, rows, label: str, symbol: str, room: float):
     """(texts, width, blocks): the matrix as one pmatrix, or as its blocks of columns."""
     cells = [[w.number(v) for v in row] for row in rows]
-    widths = [max(width(row[j]) for row in cells) for j in range(len(cells[0]))]
+    widths = [max(width(row[j], inline=True) for row in cells) for j in range(len(cells[0]))]
     blocks = _blocks(widths, room)
     if len(blocks) > 1:
         blocks = _blocks(widths, room - width(rf"{symbol}_{{1}} = \quad \text{{columns }} j = 10, \dots, 14"))
@@ -156,7 +156,7 @@ def fit_table(curves: Curve | Mapping[str, Curve], options: dict, start: int = 0
         lines += [" & ".join([label.format(i)] + [f"${cell}$" for cell in row]) + r" \\"
                   for i, row in enumerate(cells)]
         spec = "c|" + "c" * len(columns)
-        wide = 30.0 + sum(max(max(width(row[j]) for row in cells), 6.0 * len(name)) + 12.0
+        wide = 30.0 + sum(max(max(width(row[j], inline=True) for row in cells), 6.0 * len(name)) + 12.0
                           for j, name in enumerate(columns))
         return "\n".join([rf"\begin{{tabular}}{{{spec}}}", *lines, r"\end{tabular}"]), wide
 

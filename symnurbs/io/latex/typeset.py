@@ -109,7 +109,7 @@ def _linear_num(expr: sympy.Expr) -> _Num:
     if q > 1:
         return _Num(negative, rf"\frac{{{body}}}{{{q}}}", prefix=rf"\frac{{1}}{{{q}}}\left(", terms=tuple(parts),
                     suffix=r"\right)")
-    return _Num(negative, body, grouped=len(parts) > 1, terms=tuple(parts))
+    return _Num(negative, body, times=r" \cdot " if len(parts) > 1 else "", grouped=len(parts) > 1, terms=tuple(parts))
 
 
 def _rational_num(q: Fraction) -> _Num:
