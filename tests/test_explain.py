@@ -204,6 +204,12 @@ def test_centroid_knots_derivation():
     assert same_value(explain("N[2,2]@1", c), "N[2,2]@1", c)
 
 
+def test_thesis_with_centroid_knots():
+    c = Construction.thesis().evolve(knots="centroid")
+    for qid in ("U[5]", "N[4,3]@2", "R[4,3]@2", "matrix[4][4]", "P[1].x", "x(u)@3"):
+        assert same_value(explain(qid, c), qid, c), qid
+
+
 def test_large_systems_are_summarised():
     points = [(i, (i * i) % 7) for i in range(16)]
     c = Construction.of(points, 3, weights="unit")

@@ -8,7 +8,7 @@ import sympy
 from ..construction.basis import U, nonempty_spans
 from ..kernel.order import compare
 from .derive_data import groups, parameters_of, weight_values
-from .explain import PieceValue, Step, show, show_latex, poly_latex, poly_text
+from .explain import PieceValue, Step, from_terms, poly_latex, poly_text, show, show_latex, u_terms
 from .quantities import Construction, _spans
 from .verdicts import as_real, exact_sign
 
@@ -29,8 +29,13 @@ def _clean(x):
     """x, with an exact zero written 0 and polynomials expanded (irrational
     constants are left as they are: expanding them costs more than it shows)."""
     x = sympy.sympify(x)
-    if x.free_symbols or x.is_Rational:
-        return sympy.expand(x)
+    if x.free_symbols:
+        terms = u_terms(x)
+        if all(c.is_Rational for c in terms.values()):
+            return sympy.expand(x)
+        return from_terms({k: _clean(c) for k, c in terms.items()})
+    if x.is_Rational:
+        return x
     if _radical_sum(x):
         x = sympy.expand(x)
         return sympy.S.Zero if x == 0 else x
@@ -56,10 +61,42 @@ def span_triangle(knots, j: int, k: int) -> dict:
     """{(t, l): N_{t,l} on the span [u_j, u_{j+1})} for l = 0..k and the t with
     N_{t,l} possibly nonzero there (t = j-l..j); every other N_{t,l} is 0 there."""
     table = {(j, 0): sympy.S.One}
+    rational = all(sympy.sympify(x).is_Rational for x in knots)
     for level in range(1, k + 1):
         for t in range(j - level, j + 1):
-            table[(t, level)] = _clean(_term(knots, t, level, table)[2])
+            if rational:
+                table[(t, level)] = _clean(_term(knots, t, level, table)[2])
+            else:
+                table[(t, level)] = _flat_term(knots, t, level, table)
     return table
+
+
+def _flat_term(knots, t: int, l: int, table: dict) -> sympy.Expr:
+    """N_{t,l} by (2) on irrational knots, as Σ c_k u^k with unexpanded coefficients."""
+    out: dict[int, sympy.Expr] = {}
+    for side in (0, 1):
+        lo, hi = (t, t + l) if side == 0 else (t + 1, t + l + 1)
+        lower = table.get((t + side, l - 1), sympy.S.Zero)
+        d = knots[hi] - knots[lo]
+        if lower == 0 or is_zero(d):
+            continue
+        # side 0: (u - u_t)/d, side 1: (u_{t+l+1} - u)/d
+        a, sign = (knots[t], 1) if side == 0 else (knots[t + l + 1], -1)
+        for k, c in u_terms(lower).items():
+            out[k + 1] = out.get(k + 1, sympy.S.Zero) + sign * c / d
+            out[k] = out.get(k, sympy.S.Zero) - sign * a * c / d
+    return from_terms(out)
+
+
+def combination(pairs) -> sympy.Expr:
+    """Σ c·P for constants c and polynomials P in u, coefficient by coefficient."""
+    out: dict[int, sympy.Expr] = {}
+    for c, poly in pairs:
+        if poly == 0 or c == 0:
+            continue
+        for k, a in u_terms(poly).items():
+            out[k] = out.get(k, sympy.S.Zero) + c * a
+    return _clean(from_terms(out))
 
 
 def _term(knots, t: int, l: int, table: dict):
@@ -199,8 +236,8 @@ def rational(qid, construction):
             steps.append(Step(f"N_{t},{p} = {poly_text(n_t)} on {where} (recursion (2); explain N[{t},{p}]@{s})",
                               rf"N_{{{t},{p}}}(u) = {poly_latex(n_t)}", n_t))
             terms.append((t, n_t))
-        denominator = _clean(sum((ws[t] * n_t for t, n_t in terms), sympy.S.Zero))
-        numerator = _clean(ws[i] * table.get((i, p), sympy.S.Zero)) if j - p <= i <= j else sympy.S.Zero
+        denominator = combination((ws[t], n_t) for t, n_t in terms)
+        numerator = combination([(ws[i], table.get((i, p), sympy.S.Zero))]) if j - p <= i <= j else sympy.S.Zero
         steps.append(Step(f"numerator w_{i}·N_{i},{p} = {show(ws[i])}·({poly_text(table.get((i, p), 0))}) = "
                           f"{poly_text(numerator)}",
                           rf"w_{{{i}}} N_{{{i},{p}}}(u) = {poly_latex(numerator)}", numerator))

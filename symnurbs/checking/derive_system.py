@@ -16,10 +16,10 @@ import sympy
 from ..construction.basis import U
 from ..kernel.interval import Interval
 from ..kernel.real import Real, enclose_expr
-from .derive_basis import _clean, coefficient_step, curve_weights, is_zero, knot_spans, span_of, span_triangle
+from .derive_basis import _clean, coefficient_step, combination, curve_weights, is_zero, knot_spans, span_of, span_triangle
 from .derive_data import groups, parameters_of, points_of
 from .verdicts import as_real
-from .explain import PieceValue, Step, poly_latex, poly_text, show, show_latex
+from .explain import PieceValue, Step, poly_latex, poly_text, show, show_latex, u_terms
 from .quantities import _AXES, Construction
 
 __all__ = ["solve", "control_point", "coordinate", "MAX_FULL"]
@@ -166,7 +166,7 @@ def _certified_run(polys, hs, ws, coordinates, n: int, p: int):
             row = {}
             for t, poly in polys[r].items():
                 value = Interval.enclose(0, prec)
-                for (k,), c in sympy.Poly(poly, U).terms():
+                for k, c in u_terms(poly).items():
                     value = value + enclose_expr(c, prec) * h_iv**k
                 if not value.is_point_zero():
                     row[t] = value
@@ -214,7 +214,7 @@ def _real_polynomial(table, z, j: int, p: int) -> tuple:
         poly = table.get((t, p), sympy.S.Zero)
         if poly == 0:
             continue
-        for (k,), c in sympy.Poly(poly, U).terms():
+        for k, c in u_terms(poly).items():
             coefficients[k] = coefficients[k] + as_real(c, decide_zero=False) * z[t]
     return tuple(coefficients)
 
@@ -246,8 +246,8 @@ def coordinate(qid, construction):
         if isinstance(z[0], Real):
             numerator = _real_polynomial(table, z, j, p)
         else:
-            numerator = _clean(sum((table.get((t, p), 0) * z[t] for t in range(j - p, j + 1)), sympy.S.Zero))
-        denominator = _clean(sum((table.get((t, p), 0) * ws[t] for t in range(j - p, j + 1)), sympy.S.Zero))
+            numerator = combination((z[t], table.get((t, p), 0)) for t in range(j - p, j + 1))
+        denominator = combination((ws[t], table.get((t, p), 0)) for t in range(j - p, j + 1))
         steps.append(Step(f"numerator Σ_t N_t,{p}·w_t·P_t.{name[0]} = {poly_text(numerator)} on {where}",
                           rf"\sum_t N_{{t,{p}}}(u) w_t P_t = {poly_latex(numerator)}", numerator))
         steps.append(Step(f"denominator Σ_t N_t,{p}·w_t = {poly_text(denominator)} on {where}",

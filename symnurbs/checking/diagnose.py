@@ -96,6 +96,8 @@ def diagnose(qid: str, claim: sympy.Expr, construction: Construction | None = No
         return ()
     curve = construction.curve(param)
     knots = tuple(sympy.sympify(x) for x in curve.knots)
+    if not all(x.is_Rational for x in knots):
+        return ()  # irrational knots: exact claims are out of reach by hand anyway
     nonempty = nonempty_spans(knots)
     from .quantities import _spans
 

@@ -67,8 +67,9 @@ class PieceValue:
         expr = self.numerator if part == "num" else self.denominator
         if isinstance(expr, tuple):
             return expr
-        poly = sympy.Poly(sympy.expand(expr), U)
-        return tuple(reversed(poly.all_coeffs()))
+        terms = u_terms(expr)
+        top = max(terms, default=0)
+        return tuple(terms.get(k, sympy.S.Zero) for k in range(top + 1))
 
     def span_text(self) -> str:
         a, b = self.span
@@ -118,6 +119,27 @@ def _small(expr, limit: int = 80) -> bool:
         if count > limit:
             return False
     return True
+
+
+def u_terms(expr) -> dict[int, sympy.Expr]:
+    """{k: coefficient of u^k} of a polynomial in u.  A polynomial already written
+    as Σ c_k u^k (irrational knots build them so) is read as it is -- expanding
+    its radical coefficients would cost minutes; anything else is expanded."""
+    expr = sympy.sympify(expr)
+    out: dict[int, sympy.Expr] = {}
+    for term in sympy.Add.make_args(expr):
+        c, e = term.as_coeff_exponent(U)
+        if c.has(U) or not (e.is_Integer and e >= 0):
+            break
+        out[int(e)] = out.get(int(e), sympy.S.Zero) + c
+    else:
+        return {k: c for k, c in out.items() if not (c.is_Rational and c == 0)}
+    poly = sympy.Poly(sympy.expand(expr), U)
+    return {k: c for (k,), c in poly.terms()}
+
+
+def from_terms(terms: dict) -> sympy.Expr:
+    return sympy.Add(*[c * U**k for k, c in sorted(terms.items()) if not (c.is_Rational and c == 0)])
 
 
 def _short_exact(expr) -> str | None:
@@ -181,12 +203,11 @@ def poly_text(expr) -> str:
     """A polynomial in u, descending powers; irrational coefficients as 6-digit decimals."""
     if isinstance(expr, tuple):
         expr = coefficients_polynomial(expr)
-    expr = sympy.expand(expr)
-    if expr == 0:
+    found = u_terms(expr)
+    if not found:
         return "0"
-    poly = sympy.Poly(expr, U)
     terms = []
-    for (k,), c in sorted(poly.terms(), reverse=True):
+    for k, c in sorted(found.items(), reverse=True):
         text = sympy.sstr(c) if c.is_Rational else _decimal(c, 6) if not c.is_Float else sympy.sstr(c)
         negative = text.startswith("-")
         body = text[1:] if negative else text
@@ -203,12 +224,12 @@ def poly_text(expr) -> str:
 def poly_latex(expr) -> str:
     if isinstance(expr, tuple):
         expr = coefficients_polynomial(expr)
-    expr = sympy.expand(expr)
-    if expr == 0:
+    found = u_terms(expr)
+    if not found:
         return "0"
-    poly = sympy.Poly(expr, U)
-    if all(c.is_Rational for c in poly.coeffs()):
-        return sympy.latex(expr, order="lex")
+    if all(c.is_Rational for c in found.values()):
+        return sympy.latex(from_terms(found), order="lex")
+    expr = from_terms(found)
     text = poly_text(expr)
     return text.replace("*", r"\cdot ").replace("u^", "u^")
 
@@ -241,7 +262,7 @@ def value_json(value):
     if isinstance(value, str):
         return value
     if isinstance(value, sympy.Basic) and value.free_symbols:  # a polynomial in u
-        return {"exact": sympy.sstr(sympy.expand(value)), "decimal": poly_text(value)}
+        return {"exact": sympy.sstr(from_terms(u_terms(value))), "decimal": poly_text(value)}
     return number_json(value)
 
 
