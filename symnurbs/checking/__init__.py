@@ -5,14 +5,20 @@
 * :mod:`~symnurbs.checking.verdicts` -- exact comparisons behind the verdicts;
 * :mod:`~symnurbs.checking.claims` -- reading a claimed formula coefficient by coefficient;
 * :mod:`~symnurbs.checking.verify` -- :func:`check`, a claim against the exact value;
+* :mod:`~symnurbs.checking.pieces` -- whole-function claims, a verdict per piece;
+* :mod:`~symnurbs.checking.diagnose` -- where a wrong hand derivation went wrong;
+* :mod:`~symnurbs.checking.explain` -- :func:`explain`, a derivation step by step, with
+  :mod:`~symnurbs.checking.derive_data` (H, U, T, w), :mod:`~symnurbs.checking.derive_basis`
+  (N, R, matrix entries) and :mod:`~symnurbs.checking.derive_system` (P, x(u));
 * :mod:`~symnurbs.checking.report` -- the thesis line by line, with its errata.
 
 It builds on :mod:`symnurbs.construction` and :mod:`symnurbs.kernel`.
 """
 
+from .explain import Derivation, explain
 from .formula import parse
 from .report import Report, thesis_report
 from .verify import VERDICTS, Check, Construction, check, quantity, quantity_ids
 
-__all__ = ["parse", "check", "Check", "Construction", "quantity", "quantity_ids", "VERDICTS", "Report",
+__all__ = ["parse", "check", "explain", "Derivation", "Check", "Construction", "quantity", "quantity_ids", "VERDICTS", "Report",
            "thesis_report"]
