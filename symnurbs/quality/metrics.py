@@ -54,7 +54,8 @@ from mpmath.libmp import to_rational
 
 from ..construction.curve import Curve
 from ..kernel import polynomials
-from ..kernel.interval import Interval, ladder
+from ..errors import CertificationError
+from ..kernel.interval import Interval, PrecisionTooLow, ladder
 from ..kernel.real import Real, decimal_of_fraction, fraction_of
 from .inflections import (
     Inflections,
@@ -232,8 +233,11 @@ class _Polyline:
         self.segments = []
         for a, b in zip(points, points[1:]):
             a, e = [to_fixed(x) for x in a], [to_fixed(y - x) for x, y in zip(a, b)]
-            if any(e):  # a repeated point adds no segment; its neighbours hold the vertex
-                self.segments.append((a, e, _fx_dot(e, e)))
+            ee = _fx_dot(e, e)
+            # a repeated point, or one nearer its neighbour than the fixed-point
+            # resolution (|e|² rounds to 0), adds no segment: its neighbours hold the vertex
+            if ee > 0:
+                self.segments.append((a, e, ee))
 
     def state(self, p: list[int]) -> tuple[int, int, int]:
         """(segment j, part, side) of the nearest segment: part 0/2 when the nearest
@@ -450,12 +454,19 @@ def _certain_argmax(values: Sequence[Real]) -> int:
     """The index of a maximum, decided by enclosures at rising precision; among
     values that cannot be separated at the highest precision, the first."""
     candidates = list(range(len(values)))
+    enclosed = False
     for prec in ladder(64, 4096, factor=4):
-        boxes = [values[i].enclosure(prec) for i in candidates]
+        try:  # near-coincident data: the interval solve may need more bits than 64
+            boxes = [values[i].enclosure(prec) for i in candidates]
+        except PrecisionTooLow:
+            continue
+        enclosed = True
         top = max(b.lo for b in boxes)
         candidates = [i for i, b in zip(candidates, boxes) if b.hi >= top]
         if len(candidates) == 1:
             break
+    if not enclosed:
+        raise CertificationError("could not enclose the control-point deviations within 4096 bits")
     return candidates[0]
 
 
