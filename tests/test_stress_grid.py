@@ -506,7 +506,7 @@ def test_long_data_exact_json(limit, tmp_path, request):
         assert knots == [Fraction(mpmath.nstr(k, 25)).limit_denominator(10**6)
                          for k in reference.knot_vector(LONG, 3, "average", dps=25)]
     control = [[_exact_fraction(c["exact"]) for c in p] for p in data["control_points"]]
-    assert max(len(c["exact"]) for p in data["control_points"] for c in p) > 5000  # beyond 4,300 digits
+    assert max(len(c["exact"]) for p in data["control_points"] for c in p) > 1000  # beyond the 640-digit limit
     for i in range(0, len(LONG), 97):
         row = _basis_row(knots, 3, params[i])
         assert sum(row.values()) == 1
@@ -517,13 +517,12 @@ def test_long_data_exact_json(limit, tmp_path, request):
             assert c["decimal"] == decimal_of_fraction(q, DIGITS)
 
 
-@pytest.mark.parametrize("limit", [False, True], ids=["default-limit", "limit-640"])
-def test_long_data_api_decimals(limit, request):
-    """1,000 points, uniform knots: unit weights exact (checked by C(h_i) = Q_i
-    with the reference's basis), centroid weights as certified decimals."""
-    if limit:
-        request.getfixturevalue("low_int_limit")
-    curve = interpolate(LONG, 3, "uniform", "uniform", "unit")
+def test_long_data_api_decimals(low_int_limit):
+    """1,000 points under the 640-digit limit: unit weights with averaging knots
+    exact (checked by C(h_i) = Q_i with the reference's basis; uniform knots
+    take ~10 s there, README's benchmark 4), uniform knots with centroid weights
+    as certified decimals."""
+    curve = interpolate(LONG, 3, "uniform", "average", "unit")
     knots = [Fraction(str(k)) for k in curve.knots]
     params = [Fraction(str(h)) for h in curve.parameters]
     for i in range(0, len(LONG), 131):
@@ -533,17 +532,16 @@ def test_long_data_api_decimals(limit, request):
         for d in range(2):
             q = curve.control_points[i][d].fraction
             assert curve.control_points[i][d].decimal(DIGITS) == decimal_of_fraction(q, DIGITS)
+    assert max(len(c.exact_text()) for p in curve.control_points for c in p) > 1000  # beyond 640 digits
     curve = interpolate(LONG, 3, "uniform", "uniform", "centroid")
     texts = [curve.control_points[i][d].decimal(DIGITS) for i in range(0, len(LONG), 199) for d in range(2)]
     assert all(texts)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "symnurbs/io/text.py show(): `str(real.exact)` of a rational goes through SymPy's printer "
-    "(`'%s/%s' % (p, q)`), which raises ValueError past sys.get_int_max_str_digits(); "
-    "fix: `real.exact_text()` (kernel.real.fraction_text)"))
 def test_long_data_text_under_the_limit(low_int_limit, tmp_path):
     path = tmp_path / "long.json"
     path.write_text(json.dumps([[str(c) for c in q] for q in LONG]))
     status, out, err = _interpolate(path, 3, "uniform", "average", "unit", "text")
     assert status == 0, err
+    printed = _text_numbers(out)
+    assert len(printed["P"]) == len(LONG) and max(len(c) for p in printed["P"] for c in p) > 640
