@@ -545,3 +545,34 @@ def test_long_data_text_under_the_limit(low_int_limit, tmp_path):
     assert status == 0, err
     printed = _text_numbers(out)
     assert len(printed["P"]) == len(LONG) and max(len(c) for p in printed["P"] for c in p) > 640
+
+
+# -- hypothesis: the same axes on random small data ----------------------------------
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from strategies import point_sets  # noqa: E402
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.large_base_example])
+@given(points=point_sets(min_points=2, max_points=6), data=st.data())
+def test_random_data_on_every_axis(points, data):
+    """Random rational data, scaled by 10^-300, 1 or 10^300, on a random
+    combination of every axis: our values against the reference, or both refuse."""
+    scale = data.draw(st.sampled_from([Fraction(1, 10**300), Fraction(1), Fraction(10**300)]))
+    points = [tuple(c * scale for c in q) for q in points]
+    degree = data.draw(st.integers(1, min(4, len(points) - 1)))
+    h, u, w = (data.draw(st.sampled_from(axis)) for axis in (PARAMETRIZATIONS, KNOTS, WEIGHTS))
+    case = ("random", degree, h, u, w)
+    try:
+        ref = reference.reference_curve(points, degree, h, u, weights=_weights(w, len(points)), dps=REF_DPS)
+    except ValueError as error:
+        ref = error
+    try:
+        curve = interpolate(points, degree, h, u, _weights(w, len(points)))
+    except SymnurbsError as error:
+        _expect_refusal(error, ref, case)
+        return
+    assert not isinstance(ref, ValueError), (case, ref)
+    _check_api(curve, ref, case)
