@@ -12,7 +12,14 @@ Every function returns a LaTeX string ready to paste into a math environment
 * :func:`coordinate_function`, :func:`coordinate_functions` -- x(u), y(u) as
   ``cases`` (eq. (20)–(21));
 * :func:`document`, :func:`thesis_document` -- a standalone document whose
-  sections mirror chapter 3 (it compiles with pdflatex, needing only amsmath).
+  sections mirror chapter 3 (it compiles with pdflatex, needing only amsmath);
+* :func:`symbolic_weights` -- the construction in the symbols w_i
+  (:mod:`.symbolic`), behind the option ``symbolic_weights=True``.
+
+Fitting the page (:mod:`.layout`, :mod:`.fit`, :mod:`.matrices`): a formula is
+written out while a conservative estimate of its width fits the 16 cm text;
+otherwise its numbers are named and defined below it, sums broken across lines,
+matrices and tables split into blocks of columns.
 
 The core objects (``Curve``, ``SpanFunction``, ``BasisFunction``,
 ``RationalBasisFunction``, ``Real``) delegate their ``_latex`` printer hook and
@@ -60,6 +67,7 @@ from ...kernel.display import register_latex_writer
 from .document import document, thesis_document
 from .formulas import *  # noqa: F401,F403
 from .matrices import collocation_matrix, collocation_system, control_point_table, matrix
+from .symbolic import symbolic_weights
 from .typeset import FALLBACK_DIGITS, FORMS, INTERVALS
 
 __all__ = [
@@ -87,6 +95,7 @@ __all__ = [
     "display",
     "document",
     "thesis_document",
+    "symbolic_weights",
 ]
 
 #: Decimal places of numbers that have no exact value when ``digits=None``

@@ -19,7 +19,7 @@ from .formulas import (
     rational_build,
 )
 from .layout import width
-from .matrices import fit_system, fit_table
+from .matrices import fit_system, fit_tables
 from .symbolic import symbolic_rational_basis
 from .symbolic import symbolic_weights as symbolic_weights_of
 from .typeset import FALLBACK_DIGITS, Form, Intervals, Writer, as_real
@@ -219,8 +219,9 @@ class _Document:
                 continue
             if sym:
                 out.append(r"The homogeneous control points $w_i\mathbf{P}_i$, linear in the weights.")
-            fitted = self.shown(fit_table(part, self.opts, start=self.count, symbolic_weights=sym))
-            out += [r"\begin{center}", fitted.texts[0], r"\end{center}", *_where(fitted)]
+            for fitted in fit_tables(part, self.opts, start=self.count, symbolic_weights=sym):
+                self.shown(fitted)
+                out += [r"\begin{center}", fitted.texts[0], r"\end{center}", *_where(fitted)]
         return out
 
     def analytic(self) -> list[str]:

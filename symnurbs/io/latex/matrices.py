@@ -15,7 +15,7 @@ from .layout import LINE, width
 from .typeset import Writer
 
 __all__ = ["matrix", "collocation_matrix", "collocation_system", "control_point_table", "fit_matrix",
-           "fit_system", "fit_table"]
+           "fit_system", "fit_table", "fit_tables"]
 
 _COLSEP = 10.0  # 2\arraycolsep
 _PARENS = 16.0  # the two delimiters of a pmatrix and their spacing
@@ -163,6 +163,27 @@ def fit_table(curves: Curve | Mapping[str, Curve], options: dict, start: int = 0
     return fit_all([build], options, start=start)
 
 
+def fit_tables(curves: Curve | Mapping[str, Curve], options: dict, start: int = 0,
+               symbolic_weights: bool = False) -> list[Fitted]:
+    """Table 1 as few tables as fit the page: all the curves' columns in one, or
+    split into consecutive groups of columns."""
+    columns = {"": curves} if isinstance(curves, Curve) else dict(curves)
+    names = list(columns)
+    for size in range(len(names), 0, -1):
+        groups = [names[k:k + size] for k in range(0, len(names), size)]
+        tables, count = [], start
+        for group in groups:
+            part = {n: columns[n] for n in group}
+            fitted = fit_table(part if any(part) else part[""], options, count, symbolic_weights)
+            count = max(count, fitted.count)
+            tables.append(fitted)
+            if not fitted.fits:
+                break
+        else:
+            return tables
+    return tables
+
+
 def control_point_table(curves: Curve | Mapping[str, Curve], *, digits: int | None = None,
                         decimal_comma: bool = False, symbolic_weights: bool = False) -> str:
     r"""Table 1 of the thesis as a ``tabular``: a row per control point P_i, a
@@ -171,9 +192,12 @@ def control_point_table(curves: Curve | Mapping[str, Curve], *, digits: int | No
     are named, and their definitions follow the table as an ``align*``.
     ``symbolic_weights=True`` writes w_i·P_i as linear forms in the symbols w_j
     (rational parameters and knots only) and defines the w_j below."""
-    fitted = fit_table(curves, dict(digits=digits, decimal_comma=decimal_comma), symbolic_weights=symbolic_weights)
+    tables = fit_tables(curves, dict(digits=digits, decimal_comma=decimal_comma), symbolic_weights=symbolic_weights)
     if symbolic_weights:
         first = curves if isinstance(curves, Curve) else next(iter(dict(curves).values()))
-        fitted.extra = tuple(weight_rows(first.weights, digits, decimal_comma))
-    defs = where(fitted)
-    return fitted.texts[0] + ("\n" + defs if defs else "")
+        tables[0].extra = tuple(weight_rows(first.weights, digits, decimal_comma))
+    out = []
+    for fitted in tables:
+        defs = where(fitted)
+        out.append(fitted.texts[0] + ("\n" + defs if defs else ""))
+    return "\n\n".join(out)
