@@ -576,3 +576,14 @@ def test_random_data_on_every_axis(points, data):
         return
     assert not isinstance(ref, ValueError), (case, ref)
     _check_api(curve, ref, case)
+
+
+def test_refusals_of_long_numbers_name_them(low_int_limit):
+    """Error messages quote numbers of any length under the 640-digit limit."""
+    big = Fraction(1, 3**1500)  # 716 digits in its denominator
+    with pytest.raises(DegenerateDataError, match="all 3 points are equal"):
+        interpolate([(big, 1)] * 3, 2)
+    with pytest.raises(SymnurbsError, match="parameters"):
+        interpolate([(0, 0), (1, 2), (3, 1), (4, 0)], 2, [0, 1 - big, big, 1])
+    with pytest.raises(SymnurbsError, match="knots"):
+        interpolate([(0, 0), (1, 2), (3, 1), (4, 0)], 2, "uniform", [0, 0, 0, 1 - big, 1, 1, big])

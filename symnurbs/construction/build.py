@@ -17,7 +17,7 @@ from ..kernel.arithmetic import interval_arithmetic
 from ..kernel.interval import Interval
 from ..kernel.order import compare
 from ..kernel.radicals import RootBasis
-from ..kernel.real import Real, fraction_of, to_sympy
+from ..kernel.real import Real, fraction_of, fraction_text, to_sympy
 from .basis import nonempty_spans
 from .collocation import check_schoenberg_whitney, construct, locate_parameters
 from .curve import Curve
@@ -68,7 +68,7 @@ def interpolate(
     qs = as_points(points)
     p = _check_degree(degree, len(qs))
     if all(q == qs[0] for q in qs):
-        raise DegenerateDataError(f"all {len(qs)} points are equal to [{', '.join(map(str, qs[0]))}]")
+        raise DegenerateDataError(f"all {len(qs)} points are equal to [{', '.join(map(fraction_text, qs[0]))}]")
     n = len(qs) - 1
 
     param_name, hs = _parameters(qs, parametrization)
@@ -225,5 +225,5 @@ class _exact_cmp:
 
 def _show(value: sympy.Expr) -> str:
     if value.is_Rational:
-        return str(value)
+        return fraction_text(fraction_of(value))
     return f"≈{Real.from_expr(value).decimal(6)}"

@@ -12,7 +12,7 @@ from typing import Literal, Sequence
 
 from ..errors import DegenerateDataError, KnotVectorError, MethodError, ParameterError
 from ..kernel.arithmetic import EXACT, Arithmetic
-from ..kernel.real import to_fraction
+from ..kernel.real import fraction_text, to_fraction
 from .points import Point, as_points, as_sequence, check_degree, squared_distance
 
 __all__ = ["KnotMethod", "KNOT_METHODS", "knot_vector", "centroids", "check_knots"]
@@ -106,11 +106,11 @@ def check_knots(values: Sequence, count: int, degree: int) -> tuple[Fraction, ..
         )
     for i in range(1, len(us)):
         if us[i] < us[i - 1]:
-            raise KnotVectorError(f"knots must not decrease: u_{i - 1} = {us[i - 1]} > u_{i} = {us[i]}")
+            raise KnotVectorError(f"knots must not decrease: u_{i - 1} = {fraction_text(us[i - 1])} > u_{i} = {fraction_text(us[i])}")
     if any(u != 0 for u in us[:p + 1]) or any(u != 1 for u in us[-p - 1:]):
         raise KnotVectorError(
             f"knots must be clamped on [0, 1]: the first {p + 1} equal to 0 and the last "
-            f"{p + 1} equal to 1, got {[str(u) for u in us]}"
+            f"{p + 1} equal to 1, got {[fraction_text(u) for u in us]}"
         )
     for u in set(us[p + 1:-p - 1]):
         if u in (0, 1):

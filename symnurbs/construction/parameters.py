@@ -11,7 +11,7 @@ from typing import Literal, Sequence
 
 from ..errors import DegenerateDataError, InputError, MethodError, ParameterError
 from ..kernel.arithmetic import EXACT, Arithmetic
-from ..kernel.real import to_fraction
+from ..kernel.real import fraction_text, to_fraction
 from .points import Point, as_points, as_sequence, squared_distance
 
 __all__ = ["Parametrization", "PARAMETRIZATIONS", "parameter_vector", "check_parameters"]
@@ -83,15 +83,17 @@ def check_parameters(values: Sequence, count: int) -> tuple[Fraction, ...]:
         raise ParameterError(f"expected {count} parameter values (one per point), got {len(hs)}")
     if hs[0] != 0 or hs[-1] != 1:
         raise ParameterError(
-            f"parameters must run from h_0 = 0 to h_n = 1, got h_0 = {hs[0]} and h_n = {hs[-1]}"
+            f"parameters must run from h_0 = 0 to h_n = 1, got h_0 = {fraction_text(hs[0])} "
+            f"and h_n = {fraction_text(hs[-1])}"
         )
     for i in range(1, count):
         if hs[i] <= hs[i - 1]:
             raise ParameterError(
-                f"parameters must increase strictly: h_{i - 1} = {hs[i - 1]} >= h_{i} = {hs[i]}"
+                f"parameters must increase strictly: h_{i - 1} = {fraction_text(hs[i - 1])} "
+                f">= h_{i} = {fraction_text(hs[i])}"
             )
     return hs
 
 
 def _show(point: Point) -> str:
-    return "[" + ", ".join(str(c) for c in point) + "]"
+    return "[" + ", ".join(fraction_text(c) for c in point) + "]"

@@ -34,7 +34,7 @@ from ..errors import (
     SingularSystemError,
     SymnurbsError,
 )
-from ..kernel.real import Real, decimal_of_fraction
+from ..kernel.real import Real, decimal_of_fraction, fraction_of, fraction_text
 from .metrics import COEFFICIENT_BITS, Quality, measure, mpf_decimal
 
 __all__ = [
@@ -297,7 +297,7 @@ def comparison_to_dict(comparison: Comparison, digits: int = 6) -> dict:
     as ``error`` and ``metrics`` null; a method with one has status ``"ok"``."""
     return {
         "data": {
-            "points": [[str(c) for c in q] for q in comparison.points],
+            "points": [[_coordinate_text(c) for c in q] for q in comparison.points],
             "degree": comparison.degree,
             "weights": comparison.weights,
         },
@@ -370,3 +370,10 @@ def _agreement_dict(a: Agreement) -> dict:
         "best_possible_spearman_rho": show(a.best_rho),
         "group_ranks": {g: list(r) for g, r in a.group_ranks.items()},
     }
+
+
+def _coordinate_text(c) -> str:
+    """An exact coordinate as text of any length (no str() of a long int)."""
+    if isinstance(c, sympy.Rational):
+        c = fraction_of(c)
+    return fraction_text(Fraction(c))
