@@ -68,10 +68,12 @@ DOCUMENTS = {
                                                                  ("chord", "uniform"), ("centripetal", "uniform")]),
                                               digits=None),
     "12-points-rounded-nine-methods": lambda: latex.document(curves(POINTS_12, METHODS, "unit"), digits=2),
-    "15-points-exact": lambda: latex.document(curves(POINTS_15, [("uniform", "uniform"), ("chord", "average")]),
+    "15-points-exact": lambda: latex.document(curves(POINTS_15, [("uniform", "uniform"), ("chord", "uniform")]),
                                               digits=None),
     "15-points-exact-unit": lambda: latex.document(curves(POINTS_15, [("uniform", "average")], "unit"), digits=None),
-    "15-points-rounded-nine-methods": lambda: latex.document(curves(POINTS_15, METHODS), digits=2),
+    # centroid knots (slow to write: their basis is irrational) in the 12-point document only
+    "15-points-rounded-six-methods": lambda: latex.document(
+        curves(POINTS_15, [m for m in METHODS if m[1] != "centroid"]), digits=2),
     "15-points-symbolic": lambda: latex.document(curves(POINTS_15, [("uniform", "uniform"), ("centripetal", "uniform")]),
                                                  digits=None, symbolic_weights=True),
     "3d-exact": lambda: latex.document(curves(POINTS_3D, [("uniform", "uniform"), ("uniform", "average"),
