@@ -587,3 +587,18 @@ def test_refusals_of_long_numbers_name_them(low_int_limit):
         interpolate([(0, 0), (1, 2), (3, 1), (4, 0)], 2, [0, 1 - big, big, 1])
     with pytest.raises(SymnurbsError, match="knots"):
         interpolate([(0, 0), (1, 2), (3, 1), (4, 0)], 2, "uniform", [0, 0, 0, 1 - big, 1, 1, big])
+
+
+@pytest.mark.parametrize("name", ["decimals30", "3d"])
+def test_affine_weights_make_exact_zeros_in_denominators(name):
+    """Weights affine in i make Σ N_{i,p}(u)·w_i of lower degree on interior spans
+    of uniform knots: coefficients exactly zero on the certified (chord,
+    centripetal) paths too.  The denominator depends only on U and w, so it is
+    exact there (no zero decision in the radical field, whose factorization of
+    60-digit radicands of 30-decimal data took ~10 s per value)."""
+    points = ALL[name]
+    weights = [Fraction(k + 1, 3) for k in range(len(points))]
+    for degree, h, u in itertools.product((2, 3, 4), PARAMETRIZATIONS, ("uniform", "average")):
+        case = (name, degree, h, u, "affine")
+        ref = reference.reference_curve(points, degree, h, u, weights=weights, dps=REF_DPS)
+        _check_api(interpolate(points, degree, h, u, weights), ref, case)

@@ -18,7 +18,8 @@ from ..kernel.interval import Interval
 from ..kernel.order import compare
 from ..kernel.radicals import RootBasis
 from ..kernel.real import Real, fraction_of, fraction_text, to_sympy
-from .basis import nonempty_spans
+from ..kernel.rationals import fraction, mpq
+from .basis import nonempty_spans, span_polynomials
 from .collocation import check_schoenberg_whitney, construct, locate_parameters
 from .curve import Curve
 from .exact_solve import rational_construction, root_sum_construction
@@ -122,7 +123,11 @@ def interpolate(
         def exact_compute():
             return _field_construction(qs, p, parametrization, knots, hs, us, radicands, rows, spans, equal)
 
-        data = CertifiedNumbers(*common, compute=compute, exact_compute=exact_compute, equal_weight=equal)
+        exact_denominators = None
+        if equal is None and all(v.is_Rational for v in us):
+            exact_denominators = lambda: _root_sum_denominators(us, radicands, p, spans)  # noqa: E731
+        data = CertifiedNumbers(*common, compute=compute, exact_compute=exact_compute, equal_weight=equal,
+                                exact_denominators=exact_denominators)
         data.at(128)  # fail early on anything but precision
 
     return Curve(
@@ -221,6 +226,27 @@ class _exact_cmp:
 
     def knots(self, i: int, j: int) -> int:
         return self._decide(self.u_iv[i], self.u_iv[j], self.us[i], self.us[j])
+
+
+def _root_sum_denominators(us, radicands, p, spans):
+    """Σ N_{i,p}(u)·w_i per span, exactly, for rational knots: Q-combinations of
+    the fourth-root weights (RootSums), whatever the parameters."""
+    space = RootBasis()
+    space.classify(Fraction(1))
+    ws = [space.root(r) for r in radicands]
+    u = [mpq(fraction_of(x)) for x in us]
+    out = []
+    for j in spans:
+        polys = [[fraction(c) for c in poly] for poly in span_polynomials(u, j, p)[p]]
+        terms = []
+        for e in range(p + 1):
+            acc = ws[0] * 0
+            for poly, i in zip(polys, range(j - p, j + 1)):
+                if e < len(poly) and poly[e]:
+                    acc = acc + ws[i] * poly[e]
+            terms.append(acc)
+        out.append(tuple(terms))
+    return out
 
 
 def _show(value: sympy.Expr) -> str:

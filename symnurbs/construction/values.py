@@ -300,9 +300,11 @@ class CertifiedNumbers(Numbers):
     with unit weights (giving P directly) while returning the true weights."""
 
     def __init__(self, *args, compute, guard: Callable[[], int] | None = None,
-                 exact_compute: Callable[[], Any] | None = None, equal_weight: Fraction | None = None):
+                 exact_compute: Callable[[], Any] | None = None, equal_weight: Fraction | None = None,
+                 exact_denominators: Callable[[], Any] | None = None):
         super().__init__(*args, exact=False)
         self._compute = compute
+        self._exact_denominators_fn = exact_denominators
         self._guard_fn = guard
         self._exact_compute = exact_compute
         self._cache: dict[int, Any] = {}
@@ -333,6 +335,12 @@ class CertifiedNumbers(Numbers):
             return self._exact_compute()
         except FieldTooLarge:
             return None
+
+    @cached_property
+    def _exact_denominators(self):
+        """Per span the denominator Σ N_{i,p}(u)·w_i as RootSums: it depends only on
+        U and w, so on rational knots it is exact even where H is irrational."""
+        return self._exact_denominators_fn()
 
     @cached_property
     def _weight(self) -> Real:
@@ -378,6 +386,8 @@ class CertifiedNumbers(Numbers):
             if d is None:
                 if equal:
                     return self._weight if e == 0 else Real.rational(0)
+                if self._exact_denominators_fn is not None:
+                    return Real.from_root_sum(self._exact_denominators[s][e])
                 return self._real(lambda k, w: k.pieces[s][1][e])
             if equal:
                 return self._real(lambda k, w: k.pieces[s][0][d][e] * w[0])
