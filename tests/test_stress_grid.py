@@ -27,6 +27,7 @@ The covering subset (two shared cores; the grid stays well under 2 minutes):
   knot, a weight, a control point, a basis function, a coordinate function),
   values against the reference;
 * ``compare``: degree min(3, n) with centroid weights, json and text;
+* hypothesis properties on the same axes, and affine weights: tests/test_stress_properties.py;
 * long data: uniform parameters only, exact unit-weight JSON with averaging
   knots (uniform knots on 1,000 points print ~70 MB), the API's decimals with
   uniform knots and centroid weights, and text.
@@ -547,37 +548,6 @@ def test_long_data_text_under_the_limit(low_int_limit, tmp_path):
     assert len(printed["P"]) == len(LONG) and max(len(c) for p in printed["P"] for c in p) > 640
 
 
-# -- hypothesis: the same axes on random small data ----------------------------------
-
-from hypothesis import HealthCheck, given, settings  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
-
-from strategies import point_sets  # noqa: E402
-
-
-@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.large_base_example])
-@given(points=point_sets(min_points=2, max_points=6), data=st.data())
-def test_random_data_on_every_axis(points, data):
-    """Random rational data, scaled by 10^-300, 1 or 10^300, on a random
-    combination of every axis: our values against the reference, or both refuse."""
-    scale = data.draw(st.sampled_from([Fraction(1, 10**300), Fraction(1), Fraction(10**300)]))
-    points = [tuple(c * scale for c in q) for q in points]
-    degree = data.draw(st.integers(1, min(4, len(points) - 1)))
-    h, u, w = (data.draw(st.sampled_from(axis)) for axis in (PARAMETRIZATIONS, KNOTS, WEIGHTS))
-    case = ("random", degree, h, u, w)
-    try:
-        ref = reference.reference_curve(points, degree, h, u, weights=_weights(w, len(points)), dps=REF_DPS)
-    except ValueError as error:
-        ref = error
-    try:
-        curve = interpolate(points, degree, h, u, _weights(w, len(points)))
-    except SymnurbsError as error:
-        _expect_refusal(error, ref, case)
-        return
-    assert not isinstance(ref, ValueError), (case, ref)
-    _check_api(curve, ref, case)
-
-
 def test_refusals_of_long_numbers_name_them(low_int_limit):
     """Error messages quote numbers of any length under the 640-digit limit."""
     big = Fraction(1, 3**1500)  # 716 digits in its denominator
@@ -588,17 +558,3 @@ def test_refusals_of_long_numbers_name_them(low_int_limit):
     with pytest.raises(SymnurbsError, match="knots"):
         interpolate([(0, 0), (1, 2), (3, 1), (4, 0)], 2, "uniform", [0, 0, 0, 1 - big, 1, 1, big])
 
-
-@pytest.mark.parametrize("name", ["decimals30", "3d"])
-def test_affine_weights_make_exact_zeros_in_denominators(name):
-    """Weights affine in i make Σ N_{i,p}(u)·w_i of lower degree on interior spans
-    of uniform knots: coefficients exactly zero on the certified (chord,
-    centripetal) paths too.  The denominator depends only on U and w, so it is
-    exact there (no zero decision in the radical field, whose factorization of
-    60-digit radicands of 30-decimal data took ~10 s per value)."""
-    points = ALL[name]
-    weights = [Fraction(k + 1, 3) for k in range(len(points))]
-    for degree, h, u in itertools.product((2, 3, 4), PARAMETRIZATIONS, ("uniform", "average")):
-        case = (name, degree, h, u, "affine")
-        ref = reference.reference_curve(points, degree, h, u, weights=weights, dps=REF_DPS)
-        _check_api(interpolate(points, degree, h, u, weights), ref, case)
