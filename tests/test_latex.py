@@ -86,11 +86,12 @@ def braced(text: str, start: int) -> tuple[str, int]:
     raise AssertionError(f"unbalanced braces in {text!r}")
 
 
-def resolve(text: str) -> tuple[str, dict]:
+def resolve(text: str, only_row: int | None = None) -> tuple[str, dict]:
     r"""A fitted formula read back: (its main formula with every named constant
     replaced by a symbol the parser reads, {that symbol: the constant's value parsed
     from its definition below the formula}).  Definitions broken across rows
-    (``&\qquad …``) are joined first."""
+    (``&\qquad …``) are joined first.  With ``only_row``, only the definitions that row
+    of the ``cases`` needs are parsed (each parse takes a while)."""
     if r"\text{where}" not in text:
         return text, {}
     body = text.removeprefix(r"\begin{gathered} ").removesuffix(r" \end{gathered}")
@@ -115,8 +116,22 @@ def resolve(text: str) -> tuple[str, dict]:
             t = t.replace(f"{name} u", rf"{tex[name]} \cdot u").replace(name, tex[name])
         return t
 
+    renamed_main = rename(main)
+    needed = set(placeholders)
+    if only_row is not None:
+        bodies = {name: rename(definition) for name, definition in named}
+        wanted = cases_rows(renamed_main)[only_row][0]
+        needed, grew = set(), True
+        while grew:
+            grew = False
+            for name in placeholders:
+                if name not in needed and (tex[name] in wanted or any(tex[name] in bodies[m] for m in needed)):
+                    needed.add(name)
+                    grew = True
     values = {}
     for name, definition in named:
+        if name not in needed:
+            continue
         relation, _, value = definition.partition(" ")
         assert relation in ("=", r"\doteq"), definition
         scaled = re.fullmatch(r"\\frac\{1\}\{(\d+)\}\\(?:Bigl|left)\((.*)\\(?:Bigr|right)\)", value.strip(), re.S)
@@ -125,7 +140,7 @@ def resolve(text: str) -> tuple[str, dict]:
         values[placeholders[name]] = parse(rename(value))
     for _ in range(len(values)):  # definitions may use other constants
         values = {k: v.subs(values) for k, v in values.items()}
-    return rename(main), values
+    return renamed_main, values
 
 
 def split_dfrac(text: str) -> tuple[str, str]:
@@ -315,7 +330,7 @@ def test_coordinate_functions_parse_back_exactly(thesis_curve):
     # the first span of x(u) on the exact uniform path: every coefficient is a
     # Q-combination of the nine fourth-root weights (each parse takes seconds)
     piece = thesis_curve.coordinates()[0]
-    main, values = resolve(latex.coordinate_function(thesis_curve, 0))
+    main, values = resolve(latex.coordinate_function(thesis_curve, 0), only_row=0)
     assert values  # too wide for the page written out: its coefficients are named
     text = cases_rows(main)[0][0]
     numerator, denominator = split_dfrac(text)
