@@ -424,13 +424,9 @@ _COMPARE_TINY = pytest.mark.xfail(strict=True, reason=(
     "polynomials') round the span polynomials of 1e-300 data to 0, and fx_div (line 94) raises "
     "ZeroDivisionError in SpanForm._speed_fixed; fix: scale the curve by a power of 2 to unit size in "
     "NumericForm before the fixed-point copies (and scale lengths back), or raise a SymnurbsError"))
-_COMPARE_NEAR = pytest.mark.skip(reason=(
-    "compare on points 1e-30 apart runs for more than 10 minutes after the 64-bit enclosure fix in "
-    "quality/metrics.py (_certain_argmax); cause not yet located (the certified metrics at rising precision)"))
 
 
-@pytest.mark.parametrize("name", [pytest.param(n, marks=_COMPARE_TINY) if n == "tiny" else
-                                  pytest.param(n, marks=_COMPARE_NEAR) if n == "near" else n for n in ALL])
+@pytest.mark.parametrize("name", [pytest.param(n, marks=_COMPARE_TINY) if n == "tiny" else n for n in ALL])
 def test_cli_compare(name, tmp_path):
     path = _data_file(tmp_path, name)
     degree = min(3, len(ALL[name]) - 1)

@@ -343,6 +343,8 @@ def _bisect_state(state, t0, t1, s0) -> mpf:
     tolerance = (t1 - t0) * mpf(10) ** (-(WORKING_DIGITS // 2))
     while t1 - t0 > tolerance:
         m = (t0 + t1) / 2
+        if not t0 < m < t1:  # the bracket is at the working precision (data points 1e-30 apart)
+            break
         if state(m) == s0:
             t0 = m
         else:
