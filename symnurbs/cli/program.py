@@ -22,11 +22,12 @@ from ..construction.curve import Curve
 from ..construction.knots import KNOT_METHODS
 from ..construction.parameters import PARAMETRIZATIONS
 from ..construction.weights import WEIGHTINGS
-from ..errors import SymnurbsError
+from ..errors import InputError, SymnurbsError
 from ..io import text
 from ..io.data_files import read_points
 from ..io.json_contract import curve_to_dict
 from .args import int_in_range
+from .symbolic import symbolic_dict, symbolic_text
 
 __all__ = ["main"]
 
@@ -82,6 +83,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--exact", action="store_true",
                    help="text format: every value on a line 'ID = VALUE', exact, in the notation `symnurbs check ID "
                         "VALUE` reads (a certified-only value 'ID ≈ DECIMAL')")
+    p.add_argument("--symbolic-weights", action="store_true",
+                   help="write w_i·P_i and x(u), y(u) with the weights as symbols w_0 … w_n, each defined once "
+                        "(rational parameters and knots only)")
     p.set_defaults(run=_run_interpolate)
 
     for name in _COMMAND_MODULES:
@@ -99,9 +103,16 @@ _COMMAND_MODULES: tuple[str, ...] = ("symnurbs.cli.check", "symnurbs.cli.latex",
 def _run_interpolate(args) -> int:
     rows = thesis.POINTS if args.file == "thesis" else read_points(args.file, stdin=sys.stdin)
     curve = interpolate(rows, args.degree, parametrization=args.param, knots=args.knots, weights=args.weights)
+    if args.symbolic_weights and args.exact:
+        raise InputError("--symbolic-weights and --exact are two different text forms; choose one")
     if args.format == "json":
-        json.dump(curve_to_dict(curve, args.digits), sys.stdout, indent=1)
+        document = curve_to_dict(curve, args.digits)
+        if args.symbolic_weights:
+            document["symbolic_weights"] = symbolic_dict(curve, args.digits)
+        json.dump(document, sys.stdout, indent=1)
         sys.stdout.write("\n")
+    elif args.symbolic_weights:
+        sys.stdout.write(symbolic_text(curve, args.digits))
     else:
         sys.stdout.write(exact_values(curve, args.digits) if args.exact else describe(curve, args.digits))
     return 0
