@@ -381,6 +381,82 @@ def _check_value(record, theirs, floor, where):
         Fraction(mpmath.nstr(floor, 5)), (where, record, mpmath.nstr(theirs, 20))
 
 
+@pytest.mark.parametrize("index, name", list(enumerate(ALL)))
+def test_cli_text_grid(index, name, tmp_path):
+    path = _data_file(tmp_path, name)
+    degree = 1 + index % min(4, len(ALL[name]) - 1)
+    for h, u, w in itertools.product(PARAMETRIZATIONS, KNOTS, ("centroid", "unit")):
+        case = (name, degree, h, u, w)
+        ref = _reference(name, degree, h, u, w)
+        status, out, err = _interpolate(path, degree, h, u, w, "text")
+        if isinstance(ref, ValueError):
+            assert status == 2 and err.startswith("symnurbs: error: "), (case, status, err)
+            continue
+        assert status == 0 and err == "", (case, err)
+        printed = _text_numbers(out)
+        with mpmath.workdps(_dps(case) + 20):
+            for key in ("parameters", "knots", "weights"):
+                floor = _floor(ref[key])
+                assert len(printed[key]) == len(ref[key]), (case, key)
+                for k, (a, b) in enumerate(zip(printed[key], ref[key])):
+                    _agree_printed(a, b, floor, (case, key, k))
+            for d in range(len(ref["control_points"][0])):
+                column = [p[d] for p in ref["control_points"]]
+                floor = _floor(column)
+                for i, (row, b) in enumerate(zip(printed["P"], column)):
+                    _agree_printed(row[d], b, floor, (case, "P", i, d))
+
+
+@pytest.mark.parametrize("index, name", list(enumerate(DATA)))
+def test_cli_latex(index, name, tmp_path):
+    """A document for every data set; two of them compiled by pdflatex."""
+    path = _data_file(tmp_path, name)
+    h, u, w = list(itertools.product(PARAMETRIZATIONS, KNOTS, ("centroid", "unit")))[(5 * index) % 18]
+    degree = 2 if index % 2 else 3
+    out_file = tmp_path / "curve.tex"
+    status, out, err = _cli("latex", path, "--degree", degree, "--param", h, "--knots", u, "--weights", w,
+                            "-o", out_file)
+    ref = _reference(name, degree, h, u, w)
+    if isinstance(ref, ValueError):
+        assert status == 2 and err.startswith("symnurbs: error: "), (name, err)
+        return
+    assert status == 0, (name, h, u, w, err)
+    document = out_file.read_text()
+    assert document.startswith("\\documentclass") and document.rstrip().endswith("\\end{document}")
+    if index in (0, 5) and shutil.which("pdflatex"):
+        run = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", out_file.name],
+                             cwd=tmp_path, capture_output=True, text=True, timeout=120)
+        assert run.returncode == 0, run.stdout[-2000:]
+
+
+def _check_ids(ids: list[str], degree: int) -> list[str]:
+    """Six ids of ``check --list``: a parameter, a knot, a weight, a control
+    point, a basis function and a coordinate function."""
+    def first(prefix):
+        return next(i for i in ids if i.startswith(prefix))
+
+    return [first("H[1]"), first(f"U[{degree + 1}]"), first("w[1]"), first("P[1].x"),
+            first(f"N[1,{degree}]@"), first("x(u)@")]
+
+
+def _check_value(record, theirs, floor, where):
+    """``check ID``'s value: exact where rational, else a certified decimal with
+    15 decimal places (the quantity's documented form), against the reference;
+    a nonzero value must not print as zero."""
+    assert "value" in record, (where, record)
+    text = record["value"]
+    q = _exact_fraction(record["exact"]) if record.get("exact") is not None else None
+    if q is not None:
+        assert abs(mpmath.mpf(q.numerator) / q.denominator - theirs) <= floor + abs(theirs) * mpmath.mpf(10) ** (
+            25 - mpmath.mp.dps), (where, record)
+        return
+    if abs(theirs) > floor:
+        assert Fraction(text) != 0, ("a nonzero value printed as zero", where, record, mpmath.nstr(theirs, 20))
+    places = len(text.partition(".")[2])
+    assert abs(Fraction(text) - Fraction(mpmath.nstr(theirs, mpmath.mp.dps - 20))) <= Fraction(1, 2 * 10**places) + \
+        Fraction(mpmath.nstr(floor, 5)), (where, record, mpmath.nstr(theirs, 20))
+
+
 _CHECK_XFAIL = pytest.mark.xfail(strict=True, reason=(
     "symnurbs/checking/quantities.py Quantity.text() (line 147): a certified value is shown with 15 decimal "
     "places (round_decimals(value, 15)), so a weight of 1e-150 prints '0.000000000000000'; fix: significant "
@@ -388,8 +464,7 @@ _CHECK_XFAIL = pytest.mark.xfail(strict=True, reason=(
     "hits the int-string limit)"))
 
 
-@pytest.mark.parametrize("index, name", [pytest.param(i, n, marks=_CHECK_XFAIL) if n == "tiny" else (i, n)
-                                         for i, n in enumerate(ALL)])
+@pytest.mark.parametrize("index, name", list(enumerate(ALL)))
 def test_cli_check_ids(index, name, tmp_path):
     path = _data_file(tmp_path, name)
     h, u = list(itertools.product(PARAMETRIZATIONS, KNOTS))[index % 9]

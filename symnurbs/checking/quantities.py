@@ -25,7 +25,7 @@ from ..construction.points import as_points
 from ..construction.weights import centroid
 from ..errors import QuantityError
 from ..kernel.order import compare
-from ..kernel.real import Real, fraction_of, to_fraction, to_sympy
+from ..kernel.real import Real, fraction_of, fraction_text, to_fraction, to_sympy
 from .verdicts import as_real, decimal_text, exact_text_of, exact_sign, round_decimals
 
 __all__ = ["Construction", "Piece", "Quantity", "quantity", "quantity_ids"]
@@ -141,10 +141,16 @@ class Quantity:
     show_exact: bool = True  # print the exact SymPy form (false where it is a page long)
 
     def text(self) -> str:
-        """The value: exact where rational, else a certified decimal (15 decimals);
-        for a function its exact form on each span."""
+        """The value: exact where rational, else a certified decimal (15 decimals,
+        or 15 significant digits below 1, so that a tiny nonzero value never shows as
+        0); for a function its exact form on each span."""
         if self.value is not None:
-            return str(self.value.fraction) if self.value.fraction is not None else round_decimals(self.value, 15)
+            if self.value.fraction is not None:
+                return fraction_text(self.value.fraction)
+            box = self.value.enclosure(128)
+            if max(abs(box.lo), abs(box.hi)) < 1 and not self.value.is_zero():
+                return self.value.decimal(15)
+            return round_decimals(self.value, 15)
         return correct_form(self.pieces)
 
     def exact_text(self) -> str | None:
