@@ -41,7 +41,8 @@ class SpanFunction(LatexDisplay):
 
     @property
     def is_exact(self) -> bool:
-        return all(c.is_exact for c in self.denominator)
+        """True when every coefficient, numerators and denominator, is exact."""
+        return all(c.is_exact for c in self.denominator) and all(c.is_exact for n in self.numerators for c in n)
 
     def expressions(self, symbol: sympy.Symbol | None = None) -> tuple[sympy.Expr, ...]:
         """The exact rational functions x(u), y(u)(, z(u)) on this span, in
