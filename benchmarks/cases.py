@@ -36,11 +36,13 @@ class Sizes:
     geomdl_points: int = 400
     cold: bool = True
     boundary_points: int = 50
+    #: seconds each fast contender keeps running (see harness.alternate); 0 at toy sizes
+    min_seconds: float = 1.0
 
 
 FULL = Sizes()
 TINY = Sizes(interior_knots=6, spline_points=(5, 8), growth=(6, 12), samples=1000, geomdl_points=12, cold=False,
-             boundary_points=8)
+             boundary_points=8, min_seconds=0.0)
 
 
 # -- data ----------------------------------------------------------------------
@@ -119,11 +121,11 @@ def _agrees_with_sympy(ours, theirs) -> bool:
     return True
 
 
-def basis_case(name: str, knots: list, repeat: int) -> Result:
+def basis_case(name: str, knots: list, repeat: int, min_seconds: float) -> Result:
     times = alternate({
         "ours": lambda: symnurbs.basis_functions(knots, 3),
         "peer": lambda: sympy.bspline_basis_set(3, knots, U),
-    }, repeat)
+    }, repeat, min_seconds)
     equal = _agrees_with_sympy(symnurbs.basis_functions(knots, 3), sympy.bspline_basis_set(3, knots, U))
     result = _result(name, times["ours"], times["peer"], 100,
                      [f"equal to bspline_basis_set on every interior span: {'yes' if equal else 'NO'}"])
@@ -132,9 +134,9 @@ def basis_case(name: str, knots: list, repeat: int) -> Result:
 
 def case_1(sizes: Sizes, repeat: int) -> list[Result]:
     return [
-        basis_case("1a basis p=3, thesis U vs bspline_basis_set", thesis_knots(), repeat),
+        basis_case("1a basis p=3, thesis U vs bspline_basis_set", thesis_knots(), repeat, sizes.min_seconds),
         basis_case(f"1b basis p=3, {sizes.interior_knots} interior knots vs bspline_basis_set",
-                   clamped_uniform(sizes.interior_knots), repeat),
+                   clamped_uniform(sizes.interior_knots), repeat, sizes.min_seconds),
     ]
 
 
@@ -151,7 +153,7 @@ def case_2(sizes: Sizes, repeat: int) -> list[Result]:
             "ours": lambda: exact_objects(symnurbs.interpolate(data, 3)),
             "materialized": lambda: materialize(symnurbs.interpolate(data, 3)),
             "peer": lambda: sympy.interpolating_spline(3, U, xs, ys),
-        }, repeat)
+        }, repeat, sizes.min_seconds)
         target = 40 if n == sizes.spline_points[1] else None
         results.append(_result(f"2 interpolate {n} pts, exact objects vs interpolating_spline",
                                times["ours"], times["peer"], target))
@@ -175,7 +177,7 @@ def case_3(sizes: Sizes, repeat: int) -> list[Result]:
     times = alternate({
         "ours": nine_curves,
         "peer": lambda: sympy.bspline_basis_set(3, knots, U),
-    }, repeat)
+    }, repeat, sizes.min_seconds)
     count = nine_curves()
     return [_result("3 nine thesis curves, 30 certified digits vs bspline_basis_set, thesis U",
                     times["ours"], times["peer"], 1, [f"{count} numbers certified"])]
@@ -195,7 +197,7 @@ def case_4(sizes: Sizes, repeat: int) -> list[Result]:
         data = {n: points(n) for n in (small, large)}
         times = alternate({
             n: (lambda n=n: work(symnurbs.interpolate(data[n], 3, weights=weights))) for n in (small, large)
-        }, repeat)
+        }, repeat, sizes.min_seconds)
         growth = times[large] / times[small]
         results.append(Result(
             f"4 growth {large}/{small} pts, {label} vs itself at {small}",
@@ -247,7 +249,7 @@ def case_5(sizes: Sizes, repeat: int) -> list[Result]:
     results = []
     for label, u in [("sorted", np.linspace(0.0, 1.0, sizes.samples)),
                      ("random order", np.random.default_rng(7).random(sizes.samples))]:
-        times = alternate({"ours": lambda: f(u), "peer": lambda: peer(u)}, repeat)
+        times = alternate({"ours": lambda: f(u), "peer": lambda: peer(u)}, repeat, sizes.min_seconds)
         a, b = f(u), peer(u)
         error = float(np.max(np.max(np.abs(a - b), axis=1) / np.max(np.abs(b), axis=1)))
         r = _result(f"5 numeric.evaluator, {sizes.samples:.0e} {label} u vs scipy BSpline",
@@ -274,7 +276,7 @@ def case_6(sizes: Sizes, repeat: int) -> list[Result]:
     times = alternate({
         "ours": lambda: run(_command()),
         "peer": lambda: run([sys.executable, "-c", "import sympy"]),
-    }, repeat)
+    }, repeat, sizes.min_seconds)
     return [_result("6 `symnurbs thesis` cold vs `python -c 'import sympy'`",
                     times["ours"], times["peer"], 1 / 5)]
 
@@ -292,7 +294,7 @@ def case_7(sizes: Sizes, repeat: int) -> list[Result]:
         "ours": lambda: exact_objects(symnurbs.interpolate(data, 3)),
         "unit": lambda: exact_objects(symnurbs.interpolate(data, 3, weights="unit")),
         "peer": lambda: fitting.interpolate_curve(floats, 3),
-    }, repeat)
+    }, repeat, sizes.min_seconds)
     return [
         _result(f"7 interpolate {n} pts, exact objects vs geomdl interpolate_curve",
                 times["ours"], times["peer"], 1),
@@ -320,7 +322,7 @@ def case_8(sizes: Sizes, repeat: int) -> list[Result]:
                 for num, den in forms]
 
     times = alternate({"exact": lambda: [v.exact for v in fresh()],
-                       "text": lambda: [v.exact_text() for v in fresh()]}, repeat)
+                       "text": lambda: [v.exact_text() for v in fresh()]}, repeat, sizes.min_seconds)
     ratio = times["exact"] / times["text"]
     sample = fresh()[:: max(1, len(forms) // 25)]
     equal = all(v.exact == sympy.sympify(v.exact_text()) for v in sample)

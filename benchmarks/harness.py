@@ -50,16 +50,17 @@ MIN_SECONDS = 1.0
 MAX_ROUNDS = 25
 
 
-def alternate(contenders: dict[str, Callable[[], object]], repeat: int) -> dict[str, float]:
+def alternate(contenders: dict[str, Callable[[], object]], repeat: int,
+              min_seconds: float = MIN_SECONDS) -> dict[str, float]:
     """Median time of each contender over at least ``repeat`` rounds.  Every
     round runs each contender once, in an order rotated from round to round, so
     that none of them always runs first (on a cold machine) or last.  After
     ``repeat`` rounds, the contenders that have run for less than
-    ``MIN_SECONDS`` in all go on alone, still alternating, up to ``MAX_ROUNDS``."""
+    ``min_seconds`` in all go on alone, still alternating, up to ``MAX_ROUNDS``."""
     names = list(contenders)
     times: dict[str, list[float]] = {name: [] for name in names}
     for r in range(MAX_ROUNDS):
-        active = names if r < repeat else [n for n in names if sum(times[n]) < MIN_SECONDS]
+        active = names if r < repeat else [n for n in names if sum(times[n]) < min_seconds]
         if not active:
             break
         shift = r % len(active)
