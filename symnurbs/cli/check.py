@@ -153,7 +153,13 @@ def _run(args) -> int:
         return _show(args, construction)
     result = check(args.id, claim, construction=construction, decimals=args.decimals,
                    alternatives=() if args.no_explain else None, diagnosis=True)
-    if args.format == "json":
+    return _report(result, args.format)
+
+
+def _report(result, fmt: str) -> int:
+    """Write a verdict (a check or a whole-function check) and give the exit status:
+    0 for exact or correctly rounded, 1 otherwise."""
+    if fmt == "json":
         json.dump(result.to_dict(), sys.stdout, indent=1, ensure_ascii=False)
         sys.stdout.write("\n")
     else:
@@ -173,12 +179,7 @@ def _whole_function(args, construction, claim) -> int:
             sys.stdout.write(f"{args.id}: {description}\n  {form}\n")
         return 0
     result = check_function(args.id, claim, construction=construction, decimals=args.decimals)
-    if args.format == "json":
-        json.dump(result.to_dict(), sys.stdout, indent=1, ensure_ascii=False)
-        sys.stdout.write("\n")
-    else:
-        sys.stdout.write(str(result) + "\n")
-    return 0 if result.verdict in (EXACT, ROUNDED) else 1
+    return _report(result, args.format)
 
 
 def _show(args, construction: Construction) -> int:

@@ -43,6 +43,21 @@ _RESERVED = {
 }
 
 
+def _span_search(name: str) -> list[str]:
+    """The binary search for the span of u, the same in C and GLSL: the last
+    ``lo`` with ``NAME_starts[lo] <= u``."""
+    return [
+        "    while (lo < hi) {",
+        "        int mid = (lo + hi + 1) / 2;",
+        f"        if ({name}_starts[mid] <= u) {{",
+        "            lo = mid;",
+        "        } else {",
+        "            hi = mid - 1;",
+        "        }",
+        "    }",
+    ]
+
+
 def check_name(name: str) -> str:
     """``name`` if it can prefix identifiers in C, GLSL and JavaScript."""
     if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]{0,62}", name) or "__" in name:
@@ -113,14 +128,7 @@ def c_source(curve, name: str = "curve") -> str:
         f"    if (!(u >= {ccode(_number(data.low))} && u <= {ccode(_number(data.high))})) {{",
         "        return 1;",
         "    }",
-        "    while (lo < hi) {",
-        "        int mid = (lo + hi + 1) / 2;",
-        f"        if ({name}_starts[mid] <= u) {{",
-        "            lo = mid;",
-        "        } else {",
-        "            hi = mid - 1;",
-        "        }",
-        "    }",
+        *_span_search(name),
         f"    t = u - {name}_starts[lo];",
         "    switch (lo) {",
     ]
@@ -201,14 +209,7 @@ def glsl_source(curve, name: str = "curve") -> str:
         f"    u = clamp(u, {glsl_code(_number(data.low))}, {glsl_code(_number(data.high))});",
         f"    int lo = 0;",
         f"    int hi = {count - 1};",
-        "    while (lo < hi) {",
-        "        int mid = (lo + hi + 1) / 2;",
-        f"        if ({name}_starts[mid] <= u) {{",
-        "            lo = mid;",
-        "        } else {",
-        "            hi = mid - 1;",
-        "        }",
-        "    }",
+        *_span_search(name),
         f"    float t = u - {name}_starts[lo];",
         "    float den;",
         "    switch (lo) {",
