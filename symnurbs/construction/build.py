@@ -26,11 +26,11 @@ from .exact_solve import rational_construction, root_sum_construction
 from .knots import KNOT_METHODS, check_knots, knot_vector
 from .parameters import PARAMETRIZATIONS, check_parameters, parameter_vector
 from .points import as_points, check_degree
+from ..kernel.radical_field import RadicalField
 from .values import (
     CertifiedNumbers,
     DeferredNumbers,
     ExactNumbers,
-    RadicalField,
     forecast_guard,
     over_rationals,
     rational_band,

@@ -6,6 +6,8 @@
   (SymPy's ground type: gmpy2, python-flint or pure Python);
 * :mod:`~symnurbs.kernel.radicals` -- exact Q-combinations of fourth roots
   (:class:`RootBasis`, :class:`RootSum`), the field of the centroid weights;
+* :mod:`~symnurbs.kernel.radical_field` -- exact arithmetic in the field of the fourth
+  roots of the radicands' primes, for zero decisions on irrational paths;
 * :mod:`~symnurbs.kernel.sympy_build` -- SymPy values of canonical fourth-root sums,
   assembled from their parts (equal to SymPy's own construction, several times faster);
 * :mod:`~symnurbs.kernel.polynomials` -- dense univariate polynomials over any ring;
