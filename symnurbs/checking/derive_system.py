@@ -151,30 +151,61 @@ def _eliminate(rows, rhs, n: int, p: int, ops) -> dict:
     return {"elim": elim, "back": back, "z": z}
 
 
+def enclosure(expr, prec: int, memo: dict) -> Interval:
+    """:func:`~symnurbs.kernel.real.enclose_expr` of ``expr``, each distinct
+    subexpression enclosed once per ``memo`` (the coefficients of N_{t,p} on
+    irrational knots repeat their knots' radicals many times over)."""
+    hit = memo.get(expr)
+    if hit is not None:
+        return hit
+    if expr.is_Add:
+        value = Interval.enclose(0, prec)
+        for term in expr.args:
+            value = value + enclosure(term, prec, memo)
+    elif expr.is_Mul:
+        value = Interval.enclose(1, prec)
+        for factor in expr.args:
+            value = value * enclosure(factor, prec, memo)
+    elif expr.is_Pow and expr.exp.is_Rational and expr.exp.q & (expr.exp.q - 1) == 0:  # a root of index 2^k
+        value = enclosure(expr.base, prec, memo)
+        q = int(expr.exp.q)
+        while q > 1:
+            value = value.sqrt()
+            q //= 2
+        value = value ** int(expr.exp.p)
+    else:
+        value = enclose_expr(expr, prec)
+    memo[expr] = value
+    return value
+
+
 def _certified_run(polys, hs, ws, coordinates, n: int, p: int):
     """The system and its elimination on enclosures (one interval run per
     precision, shared by all values), its values certified :class:`Real`\\ s."""
     ops = _Ops(lambda x: x, None)
 
+    terms = [{t: u_terms(poly) for t, poly in row.items()} for row in polys]  # once, not per precision
+
     @lru_cache(maxsize=16)
     def run(prec: int) -> dict:
         ops.zero = lambda: Interval.enclose(0, prec)
-        w_iv = [enclose_expr(sympy.sympify(w), prec) for w in ws]
+        memo: dict = {}
+        w_iv = [enclosure(sympy.sympify(w), prec, memo) for w in ws]
         rows, rhs = [], []
         for r, h in enumerate(hs):
-            h_iv = enclose_expr(sympy.sympify(h), prec)
+            h_iv = enclosure(sympy.sympify(h), prec, memo)
             row = {}
-            for t, poly in polys[r].items():
+            for t, poly in terms[r].items():
                 value = Interval.enclose(0, prec)
-                for k, c in u_terms(poly).items():
-                    value = value + enclose_expr(c, prec) * h_iv**k
+                for k, c in poly.items():
+                    value = value + enclosure(c, prec, memo) * h_iv**k
                 if not value.is_point_zero():
                     row[t] = value
             total = Interval.enclose(0, prec)
             for t, v in row.items():
                 total = total + w_iv[t] * v
             rows.append(row)
-            rhs.append(total * enclose_expr(coordinates[r], prec))
+            rhs.append(total * enclosure(sympy.sympify(coordinates[r]), prec, memo))
         return {"rows": rows, "rhs": rhs, **_eliminate(rows, rhs, n, p, ops)}
 
     def real(path):

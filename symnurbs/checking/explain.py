@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any, Sequence
 
 import sympy
@@ -123,19 +124,46 @@ def _small(expr, limit: int = 80) -> bool:
 
 def u_terms(expr) -> dict[int, sympy.Expr]:
     """{k: coefficient of u^k} of a polynomial in u.  A polynomial already written
-    as Σ c_k u^k (irrational knots build them so) is read as it is -- expanding
-    its radical coefficients would cost minutes; anything else is expanded."""
+    as Σ c_k u^k (irrational knots build them so) is read as it is, term by term
+    from its factors -- expanding its radical coefficients, or SymPy's
+    ``as_coeff_exponent`` (which collects), would cost seconds; anything else is
+    expanded."""
     expr = sympy.sympify(expr)
     out: dict[int, sympy.Expr] = {}
     for term in sympy.Add.make_args(expr):
-        c, e = term.as_coeff_exponent(U)
-        if c.has(U) or not (e.is_Integer and e >= 0):
+        power = _u_power(term)
+        if power is None:
             break
-        out[int(e)] = out.get(int(e), sympy.S.Zero) + c
+        k, c = power
+        out[k] = out.get(k, sympy.S.Zero) + c
     else:
         return {k: c for k, c in out.items() if not (c.is_Rational and c == 0)}
     poly = sympy.Poly(sympy.expand(expr), U)
     return {k: c for (k,), c in poly.terms()}
+
+
+def _u_power(term) -> tuple[int, sympy.Expr] | None:
+    """(k, c) of a term c·u^k with c free of u, or ``None`` for any other term."""
+    if not _has_u(term):
+        return 0, term
+    k, rest = 0, []
+    for f in sympy.Mul.make_args(term):
+        if f == U:
+            k += 1
+        elif f.is_Pow and f.base == U and f.exp.is_Integer and f.exp > 0:
+            k += int(f.exp)
+        elif _has_u(f):
+            return None
+        else:
+            rest.append(f)
+    return k, sympy.Mul(*rest)
+
+
+@lru_cache(maxsize=1 << 16)
+def _has_u(expr) -> bool:
+    """Whether u occurs in ``expr`` (cached per subexpression: the coefficients of
+    irrational knots share their knots' radicals)."""
+    return expr == U or any(_has_u(a) for a in expr.args)
 
 
 def from_terms(terms: dict) -> sympy.Expr:
