@@ -141,6 +141,57 @@ def test_root_sum_text_is_read_back_by_sympy_and_by_the_claim_grammar():
         assert parse(text.replace("**", "^")).expr == value.to_sympy()
 
 
+def _every_value(curve):
+    for point in curve.control_points:
+        yield from point
+    for point in curve.homogeneous_control_points:
+        yield from point
+    for piece in curve.coordinates():
+        for numerator in piece.numerators:
+            yield from numerator
+        yield from piece.denominator
+
+
+def test_curve_text_equals_sympys_exact_value_and_is_deterministic():
+    """exact_text() of a centroid-weight curve (written from the canonical
+    integers over one denominator per value) is the value SymPy builds, read
+    back by sympify, on a sample of every kind of value; and the same text
+    comes from a second, independent construction."""
+    from symnurbs import interpolate
+
+    data = [(i, Fraction((7 * i * i) % 13, 3)) for i in range(14)]
+    first = list(_every_value(interpolate(data, 3)))
+    second = [v.exact_text() for v in _every_value(interpolate(data, 3))]
+    texts = [v.exact_text() for v in first]
+    assert texts == second and texts == [v.exact_text() for v in first]
+    irrational = [i for i, v in enumerate(first) if not v.is_rational]
+    assert len(irrational) > 100
+    sample = irrational[::7] + [i for i, v in enumerate(first) if v.is_rational]
+    for i in sample:
+        assert sympy.sympify(texts[i]) == first[i].exact, i
+    shared = [t for t in texts if t.startswith("(") and ")/" in t]
+    assert shared  # multi-term values carry their common denominator once
+
+
+def test_root_sum_text_beyond_the_int_string_limit():
+    """Numerators longer than sys.get_int_max_str_digits() are written in pieces."""
+    import sys
+
+    basis = RootBasis()
+    big = 10**2000 // 7 + 3
+    value = basis.root(Fraction(2)) * big + basis.root(Fraction(3, 5)) * Fraction(-1, 3**900)
+    old = sys.get_int_max_str_digits()
+    sys.set_int_max_str_digits(640)
+    try:
+        text = value.to_text()
+    finally:
+        sys.set_int_max_str_digits(0)
+        try:
+            assert sympy.sympify(text) == value.to_sympy()
+        finally:
+            sys.set_int_max_str_digits(old)
+
+
 # -- symnurbs thesis -------------------------------------------------------------------
 
 

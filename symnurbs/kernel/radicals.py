@@ -25,7 +25,7 @@ from sympy import integer_nthroot
 from . import sympy_build
 from .interval import Interval
 from .rationals import coprime
-from .real import fraction_text
+from .real import fraction_text, int_text
 
 __all__ = ["RootBasis", "RootSum"]
 
@@ -78,6 +78,8 @@ class RootBasis:
         self._buckets: dict[tuple[int, ...], list[int]] = {}
         self._roots: dict[int, list[Interval]] = {}
         self._sympy_roots: dict[int, tuple] = {}
+        self._plain: list[str] = []
+        self._times: list[str] = []
 
     def classify(self, r: Fraction) -> tuple[int, Fraction]:
         """``(k, t)`` with r = t^4 · s_k, adding a class if r starts a new one."""
@@ -111,6 +113,21 @@ class RootBasis:
         if value is None:
             value = self._sympy_roots[k] = sympy_build.radical(self.representatives[k])
         return value
+
+    def root_texts(self) -> tuple[list[str], list[str]]:
+        """Per class k, s_k^(1/4) as text alone (``5**(1/4)``, ``(5/3)**(1/4)``, ``1``)
+        and as a factor after a coefficient (``*5**(1/4)``, empty for the class of 1)."""
+        plain, times = self._plain, self._times
+        while len(plain) < len(self.representatives):
+            s = self.representatives[len(plain)]
+            if s == 1:
+                plain.append("1")
+                times.append("")
+            else:
+                root = f"{fraction_text(s)}**(1/4)" if s.denominator == 1 else f"({fraction_text(s)})**(1/4)"
+                plain.append(root)
+                times.append("*" + root)
+        return plain, times
 
     def enclose_root(self, k: int, prec: int) -> Interval:
         roots = self._roots.setdefault(prec, [])
@@ -253,26 +270,19 @@ class RootSum:
 
     def to_text(self) -> str:
         """The exact value as a string that ``sympy.sympify`` parses back to it,
-        built without SymPy (its printer is slow on long radical sums):
-        ``3/5*(1234/7)**(1/4) - 2*5**(1/4) + 1/2``.  With ``**`` written ``^`` it is
-        also a claim the grammar of ``symnurbs check`` reads."""
-        if not self.terms:
+        written straight from the canonical integers, without SymPy (its printer
+        is slow on long radical sums) and without a gcd: the common denominator
+        is written once, ``(3*(1234/7)**(1/4) - 10*5**(1/4) + 7)/5``, a single term
+        as ``3/5*(1234/7)**(1/4)`` (canonical: coprime already).  With ``**``
+        written ``^`` it is also a claim the grammar of ``symnurbs check`` reads."""
+        numerators = self.numerators
+        if not numerators:
             return "0"
-        reps = self.basis.representatives
-        out = []
-        for k, c in sorted(self.terms.items()):
-            s = reps[k]
-            size = fraction_text(abs(c))
-            if s == 1:
-                body = size
-            else:
-                root = f"{fraction_text(s)}**(1/4)" if s.denominator == 1 else f"({fraction_text(s)})**(1/4)"
-                body = root if abs(c) == 1 else f"{size}*{root}"
-            if not out:
-                out.append(f"-{body}" if c < 0 else body)
-            else:
-                out.append(f" - {body}" if c < 0 else f" + {body}")
-        return "".join(out)
+        d = self.denominator
+        try:
+            return _text(self.basis, numerators, d, str)
+        except ValueError:  # an int beyond sys.get_int_max_str_digits(): in pieces
+            return _text(self.basis, numerators, d, int_text)
 
     def enclose(self, prec: int) -> Interval:
         total = Interval.enclose(0, prec)
@@ -282,3 +292,19 @@ class RootSum:
 
     def __repr__(self) -> str:
         return f"RootSum({self.to_sympy()})"
+
+
+def _text(basis: RootBasis, numerators: dict[int, int], d: int, digits) -> str:
+    """:meth:`RootSum.to_text`, with ``digits`` writing an int."""
+    plain, times = basis.root_texts()
+    if len(numerators) == 1:
+        (k, n), = numerators.items()
+        if d == 1:
+            if n == 1 or n == -1:
+                return ("" if n == 1 else "-") + plain[k]
+            return digits(n) + times[k]
+        return f"{digits(n)}/{digits(d)}{times[k]}"
+    terms = [plain[k] if n == 1 else "-" + plain[k] if n == -1 else digits(n) + times[k]
+             for k, n in sorted(numerators.items())]
+    body = " + ".join(terms).replace(" + -", " - ")
+    return body if d == 1 else f"({body})/{digits(d)}"
