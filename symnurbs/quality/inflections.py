@@ -25,7 +25,8 @@ from ..kernel.order import compare
 from ..kernel.real import enclose_expr, fraction_of
 from .numeric_form import determinant_polynomial, speed_polynomial
 
-__all__ = ["Inflections", "inflections", "polygon_turning_changes", "curvature_numerators", "curvature_expressions"]
+__all__ = ["Inflections", "inflections", "polygon_turning_changes", "curvature_numerators", "curvature_expressions",
+           "traverses_polygon"]
 
 
 
@@ -389,3 +390,135 @@ def _subdivide(d, c: Fraction, e: Fraction, prec: int, depth: int):
     left = _subdivide(d, c, m, prec, depth + 1)
     right = _subdivide(d, m, e, prec, depth + 1)
     return left[0], right[1], left[2] + right[2], left[3] + right[3]
+
+
+# -- does the curve run along its data polygon? ------------------------------------------
+
+#: Subdivision depth of the certified proof that the speed along the line keeps its sign.
+_TRAVERSE_DEPTH = 16
+
+
+def traverses_polygon(curve: Curve) -> bool | None:
+    """Whether the curve runs along its data polygon: on every [h_i, h_{i+1}] the
+    straight segment Q_i Q_{i+1}, traversed monotonically.  Then, and only then,
+    L_curve = L_polygon (a path from Q_i to Q_{i+1} is at least as long as the
+    segment, equally long only when it is the segment run once), so the arc-length
+    excess and the distance from the polygon are exactly 0, and so is the bending
+    energy (D ≡ 0 on every span).  ``True`` or ``False`` proven, ``None`` undecided.
+
+    With rational coefficients and parameters this is exact: on each piece of a span
+    between two data parameters, (N − Q_i W) × e ≡ 0 (e = Q_{i+1} − Q_i) and
+    M = Σ_d (N_d'W − N_dW') e_d, the speed along e times W², has no root of odd
+    multiplicity inside and is positive (SymPy's real-root counting over QQ).
+    Degree 1 with the knots at the parameters is the polygon itself, whatever the
+    number type.  Otherwise only collinear data whose polygon runs one way are decided (the curve
+    is straight by affine invariance): M > 0 on every span is proven by Bernstein
+    coefficients in interval arithmetic, a certainly negative value of M inside a
+    span disproves it."""
+    require_curve(curve, "traverses_polygon")
+    if _polygon_itself(curve):
+        return True
+    data = [tuple(fraction_of(c) for c in q) for q in curve.points]
+    functions = curve.coordinates()
+    values = [c for f in functions for c in f.denominator + tuple(x for n in f.numerators for x in n)]
+    if all(c.is_rational for c in values) and all(h.is_Rational for h in curve.parameters):
+        return _traverses_exactly(data, [fraction_of(h) for h in curve.parameters], functions)
+    chords = [tuple(y - x for x, y in zip(a, b)) for a, b in zip(data, data[1:])]
+    if not _collinear(data) or any(_dot(e, chords[0]) <= 0 for e in chords):
+        return None  # zero chords or a polygon turning back: not decided here
+    for prec in _INFLECTION_BITS:
+        try:
+            results = [_positive_along(f, chords[0], prec) for f in functions]
+        except PrecisionTooLow:
+            continue
+        if False in results:
+            return False
+        if all(results):
+            return True
+    return None
+
+
+def _polygon_itself(curve: Curve) -> bool:
+    """Degree 1 with the interior knots at the interior parameters and positive
+    weights: N_{i,1}(h_j) = δ_ij, so P_i = Q_i and each span [h_i, h_{i+1}] is
+    (w_i(1 − t)Q_i + w_{i+1}t Q_{i+1}) / (w_i(1 − t) + w_{i+1}t), the segment run
+    once.  Decided exactly (kernel.order.compare), whatever the number type."""
+    if curve.degree != 1 or any(enclose_expr(sympy.sympify(w), 64).sign() != 1 for w in curve.weights):
+        return False
+    return all(compare(u, h) == 0 for u, h in zip(curve.knots[2:-2], curve.parameters[1:-1]))
+
+
+def _dot(a, b):
+    return sum(x * y for x, y in zip(a, b))
+
+
+def _along(nums, den, e):
+    """M = Σ_d (N_d'W − N_dW') e_d (any coefficient type)."""
+    mul, der = polynomials.mul, polynomials.derivative
+    total = None
+    for n, ed in zip(nums, e):
+        g = polynomials.sub(mul(der(n), den), mul(n, der(den)))
+        term = tuple(c * ed for c in g)
+        total = term if total is None else polynomials.add(total, term)
+    return total
+
+
+def _traverses_exactly(data, h, functions) -> bool:
+    for f in functions:
+        a, b = (fraction_of(x) for x in f.span)
+        nums = [tuple(c.fraction for c in num) for num in f.numerators]
+        den = tuple(c.fraction for c in f.denominator)
+        for i in range(len(h) - 1):
+            lo, hi = max(a, h[i]), min(b, h[i + 1])
+            if lo >= hi:
+                continue
+            q, e = data[i], tuple(y - x for x, y in zip(data[i], data[i + 1]))
+            rel = [polynomials.sub(n, tuple(c * qd for c in den)) for n, qd in zip(nums, q)]  # W·(C − Q_i)
+            if not any(e):  # a repeated point: the curve must stay at it
+                if any(any(c) for c in rel):
+                    return False
+                continue
+            for j in range(len(e)):
+                for k in range(j + 1, len(e)):
+                    cross = polynomials.sub(tuple(c * e[k] for c in rel[j]), tuple(c * e[j] for c in rel[k]))
+                    if any(cross):
+                        return False  # not on the segment's line: longer than the chord
+            m = _along(nums, den, e)
+            if not any(m):
+                continue  # standing still
+            poly = sympy.Poly([sympy.Rational(c.numerator, c.denominator) for c in reversed(m)], U, domain="QQ")
+            qlo, qhi = sympy.Rational(lo.numerator, lo.denominator), sympy.Rational(hi.numerator, hi.denominator)
+            if _side_sign(poly, qlo, +1) < 0:
+                return False  # moving backwards along e
+            for factor, multiplicity in poly.sqf_list()[1]:
+                if multiplicity % 2:
+                    inside = factor.count_roots(qlo, qhi) - int(factor.eval(qlo) == 0) - int(factor.eval(qhi) == 0)
+                    if inside:
+                        return False  # turns back inside
+    return True
+
+
+def _positive_along(f, e, prec: int) -> bool | None:
+    """M > 0 on the whole span of ``f`` (True), certainly negative somewhere inside
+    it (False), or undecided (None)."""
+    nums = [tuple(c.enclosure(prec) for c in num) for num in f.numerators]
+    m = _along(nums, tuple(c.enclosure(prec) for c in f.denominator), e)
+    a_iv, b_iv = (enclose_expr(sympy.sympify(x), prec) for x in f.span)
+    return _positive_on(m, a_iv.lo, b_iv.hi, (a_iv.hi, b_iv.lo), 0)
+
+
+def _positive_on(m, c: Fraction, e: Fraction, inside, depth: int) -> bool | None:
+    if all(x.sign() == 1 for x in _bernstein(m, c, e)):
+        return True
+    mid = (c + e) / 2
+    if inside[0] < mid < inside[1] and polynomials.evaluate(m, Interval.enclose(mid, m[0].prec)).sign() == -1:
+        return False
+    if depth >= _TRAVERSE_DEPTH:
+        return None
+    left = _positive_on(m, c, mid, inside, depth + 1)
+    if left is False:
+        return False
+    right = _positive_on(m, mid, e, inside, depth + 1)
+    if right is False:
+        return False
+    return True if left and right else None

@@ -223,8 +223,16 @@ def _ranks(methods, key: str) -> dict[int, int]:
 
 
 def _tied(a, b) -> bool:
+    """Equal integers; equal values (proven zeros are exact 0, infinities equal only
+    to themselves); otherwise nonzero finite values within the relative _TIE.  The
+    rule is relative, so it does not change when the data are scaled; an estimate
+    that is truly 0 is made exact 0 where that is proven (traverses_polygon)."""
     if isinstance(a, int) and isinstance(b, int):
         return a == b
+    if a == b:
+        return True
+    if not (mpmath.isfinite(a) and mpmath.isfinite(b)) or a == 0 or b == 0:
+        return False
     return abs(a - b) <= _TIE * max(abs(a), abs(b))
 
 

@@ -38,7 +38,13 @@ What is proven and what is estimated
   speed ratio (sign changes of the critical-point polynomial on a grid, bisected).
 
 The numeric work runs on ``mpf`` midpoints of :data:`COEFFICIENT_BITS`-bit
-enclosures of the exact coefficients, at :data:`WORKING_DIGITS` decimal digits.
+enclosures of the exact coefficients, at :data:`WORKING_DIGITS` decimal digits,
+on the curve scaled to unit size by an exact power of two 2^k
+(:class:`~symnurbs.quality.numeric_form.NumericForm`); each result is scaled back
+exactly by its dimension: lengths, distances and speeds by 2^k, the bending
+energy ∫ κ² ds by 2^-k; the ratios (arc-length excess, speed ratio) are
+dimensionless.  So data of 1e-300 or 1e300 are measured as data of size 1 are,
+and scaling the data by 2^j scales every metric by exactly 2^(j·dimension).
 """
 
 from __future__ import annotations
@@ -64,6 +70,7 @@ from .inflections import (
     inflections,
     polygon_turning_changes,
     require_curve,
+    traverses_polygon,
 )
 from .numeric_form import (
     COEFFICIENT_BITS,
@@ -103,6 +110,7 @@ __all__ = [
     "curvature_numerators",
     "curvature_expressions",
     "curve_samples",
+    "traverses_polygon",
     "mpf_decimal",
     "COEFFICIENT_BITS",
     "WORKING_DIGITS",
@@ -184,13 +192,27 @@ class Quality:
 # -- lengths and bending ---------------------------------------------------------------
 
 
+#: The method of a metric that :func:`traverses_polygon` makes exact.
+_ALONG = "exact: the curve runs along the data polygon (traverses_polygon)"
+
+
+def _along_polygon(data: NumericForm) -> bool:
+    """Is it proven that the curve runs along its data polygon (computed once per curve)?"""
+    if "traverses" not in data.facts:
+        data.facts["traverses"] = traverses_polygon(data.curve)
+    return data.facts["traverses"] is True
+
+
 def arc_length(curve) -> Estimate:
-    """L_curve = ∫_0^1 |C'(u)| du, span by span (tanh–sinh quadrature, error estimated)."""
+    """L_curve = ∫_0^1 |C'(u)| du, span by span (tanh–sinh quadrature, error estimated);
+    L_polygon itself where the curve is proven to run along the data polygon."""
     require_curve(curve, "arc_length", also=(NumericForm,))
     data = numeric(curve)
+    if _along_polygon(data):
+        return Estimate(data.unscale(data.polygon_length), mpf(0), _ALONG + ", so L_curve = L_polygon")
     with mp.workdps(WORKING_DIGITS):
         value, error = _sum(integrate(p.speed, mpf(0), mpf(1)) for p in data.pieces)
-    return Estimate(value, error, quadrature_method())
+    return Estimate(data.unscale(value), data.unscale(error), quadrature_method())
 
 
 def _sum(pairs) -> tuple[mpf, mpf]:
@@ -202,24 +224,37 @@ def _sum(pairs) -> tuple[mpf, mpf]:
 
 def arc_length_excess(curve, length: Estimate | None = None) -> Estimate:
     """L_curve / L_polygon − 1.  Never negative: a curve through Q_0, …, Q_n in that
-    order is at least as long as the polygon (triangle inequality)."""
+    order is at least as long as the polygon (triangle inequality), and exactly 0
+    where the curve is proven to run along the polygon (:func:`traverses_polygon`)."""
     require_curve(curve, "arc_length_excess", also=(NumericForm,))
     data = numeric(curve)
+    if _along_polygon(data):
+        return Estimate(mpf(0), mpf(0), _ALONG)
     length = length or arc_length(data)
     with mp.workdps(WORKING_DIGITS):
-        lp = data.polygon_length
+        lp = data.unscale(data.polygon_length)
         return Estimate(length.value / lp - 1, length.error / lp, length.method + ", over the certified L_polygon")
 
 
 def bending_energy(curve) -> Estimate:
     """E = ∫ κ² ds = ∫_0^1 κ(u)²|C'(u)| du (tanh–sinh quadrature, error estimated).
 
-    It scales as 1/length: compare curves through the same data only."""
+    It scales as 1/length: compare curves through the same data only.  Exactly 0
+    where the curve is proven to run along its data polygon (straight on every span)."""
     require_curve(curve, "bending_energy", also=(NumericForm,))
     data = numeric(curve)
+    if _along_polygon(data):
+        return Estimate(mpf(0), mpf(0), _ALONG + ", straight on every span")
     with mp.workdps(WORKING_DIGITS):
-        value, error = _sum(integrate(p.curvature_squared_speed, mpf(0), mpf(1)) for p in data.pieces)
-    return Estimate(value, error, quadrature_method())
+        # split at the extrema of the speed: κ peaks where the curve nearly stops
+        # (near-coincident data), and quadrature resolves a peak at an end of its interval
+        value, error = _sum(
+            integrate(p.curvature_squared_speed, lo, hi)
+            for p in data.pieces
+            for cuts in [[mpf(0)] + [from_fixed(t) for t in _speed_critical(p)] + [mpf(1)]]
+            for lo, hi in zip(cuts, cuts[1:])
+        )
+    return Estimate(data.unscale(value, -1), data.unscale(error, -1), quadrature_method())
 
 
 # -- distance from the data polygon -------------------------------------------------
@@ -292,6 +327,8 @@ def polygon_distance(curve, length: Estimate | None = None) -> tuple[Estimate, E
     """
     require_curve(curve, "polygon_distance", also=(NumericForm,))
     data = numeric(curve)
+    if _along_polygon(data):
+        return Estimate(mpf(0), None, _ALONG), Estimate(mpf(0), mpf(0), _ALONG)
     length = length or arc_length(data)
     with mp.workdps(WORKING_DIGITS):
         polyline = _Polyline(data.points)
@@ -302,17 +339,18 @@ def polygon_distance(curve, length: Estimate | None = None) -> tuple[Estimate, E
                 v, e = integrate(lambda t, p=piece, s=state: _distance_speed(p, polyline, s, t), lo, hi)
                 total, error = total + v, error + e
                 best = max(best, _maximize(d, lo, hi))
+        # ∫ d ds has dimension length², L_curve length: the mean is a length
         mean = Estimate(
-            total / length.value, error / length.value,
+            data.unscale(total, 2) / length.value, data.unscale(error, 2) / length.value,
             f"{quadrature_method()}, between kinks located by {SAMPLES_PER_SPAN} samples per span",
         )
-        maximum = Estimate(best, None, f"{SAMPLES_PER_SPAN} samples per span, golden-section refinement")
+        maximum = Estimate(data.unscale(best), None, f"{SAMPLES_PER_SPAN} samples per span, golden-section refinement")
     return maximum, mean
 
 
 def _distance_speed(piece: SpanForm, polyline: _Polyline, state, t: mpf) -> mpf:
     x = to_fixed(t)
-    return from_fixed(fx_mul(polyline.distance(piece.point_fixed(x), state), piece._speed_fixed(x)))
+    return piece.unshift_speed(from_fixed(fx_mul(polyline.distance(piece.point_fixed(x), state), piece.speed_fixed(x))))
 
 
 def _smooth_pieces(piece: SpanForm, polyline: _Polyline, parameters) -> list:
@@ -393,20 +431,29 @@ def speed_range(curve) -> SpeedRange:
     values = []
     with mp.workdps(WORKING_DIGITS):
         for piece in data.pieces:
-            w, a = piece.denominator, piece.a_poly
-            critical = tuple(to_fixed(c) for c in polynomials.sub(polynomials.mul(polynomials.derivative(a), w), polynomials.mul(polynomials.mul(a, polynomials.derivative(w)), (mpf(4),))))
             grid = [(1 << FIX) * k // _SPEED_GRID for k in range(_SPEED_GRID + 1)]
-            signs = [fx_eval(critical, t) for t in grid]
-            candidates = list(grid)
-            for k in range(_SPEED_GRID):
-                if (signs[k] < 0) != (signs[k + 1] < 0):
-                    candidates.append(_fx_bisect(critical, grid[k], grid[k + 1]))
+            candidates = grid + _speed_critical(piece)
             # |dC/du| = |dC/dt| / width
-            values += [from_fixed(piece._speed_fixed(t)) / piece.width for t in candidates]
+            values += [piece.unshift_speed(from_fixed(piece.speed_fixed(t))) / piece.width for t in candidates]
         return SpeedRange(
-            min(values), max(values),
+            data.unscale(min(values)), data.unscale(max(values)),
             f"span ends and sign changes of A'W - 4AW' on {_SPEED_GRID} grid points per span, bisected",
         )
+
+
+def _speed_critical(piece: SpanForm) -> list[int]:
+    """The located sign changes of S = A'W − 4AW' (where |C'|² = A/W⁴ has an
+    extremum) inside the span, in fixed point, in increasing order; computed once."""
+    if piece.critical is None:
+        w, a = piece.denominator, piece.a_poly
+        der, mul = polynomials.derivative, polynomials.mul
+        critical = tuple(to_fixed(c) for c in polynomials.sub(mul(der(a), w), mul(mul(a, der(w)), (mpf(4),))))
+        grid = [(1 << FIX) * k // _SPEED_GRID for k in range(_SPEED_GRID + 1)]
+        signs = [fx_eval(critical, t) for t in grid]
+        piece.critical = [_fx_bisect(critical, grid[k], grid[k + 1])
+                          for k in range(_SPEED_GRID) if (signs[k] < 0) != (signs[k + 1] < 0)]
+        piece.critical = [t for t in piece.critical if 0 < t < 1 << FIX]
+    return piece.critical
 
 
 def _fx_bisect(poly, lo: int, hi: int) -> int:

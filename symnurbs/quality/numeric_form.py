@@ -5,6 +5,15 @@ with fixed-point copies for the integrands and adaptive tanh–sinh quadrature.
 This is where the metrics leave exact arithmetic, on purpose and with a stated
 accuracy: the coefficients start as :data:`COEFFICIENT_BITS`-bit enclosures of
 the exact values and the work runs at :data:`WORKING_DIGITS` digits.
+
+**Unit size.**  The fixed-point integrands resolve 2^-FIX absolutely, so the form
+is made unit-sized first, by exact powers of two: lengths are measured in units
+of 2^k with 2^k ≤ (the largest extent of the data's bounding box) < 2^(k+1)
+(:func:`length_exponent`), and each span's denominator W is divided by a power
+of two near its largest coefficient (x = N/W does not change when N and W are
+divided alike).  ``ldexp`` is exact, so nothing inexact enters; a metric of
+dimension length^m is the unit-size value times 2^(m·k) (:meth:`NumericForm.unscale`).
+Data of 1e-300 or 1e300 then runs exactly as data of size 1 does.
 """
 
 from __future__ import annotations
@@ -24,6 +33,7 @@ from ..kernel.interval import Interval
 from ..kernel.real import Real, enclose_expr, fraction_of
 
 __all__ = ["COEFFICIENT_BITS", "WORKING_DIGITS", "FIX", "NumericForm", "SpanForm", "numeric", "span_form",
+           "length_exponent", "exponent2",
            "polygon_length", "speed_polynomial", "determinant_polynomial", "integrate", "quadrature_method",
            "to_mpf", "midpoint", "jet", "float_jet", "dot", "to_fixed", "from_fixed", "fx_eval", "fx_mul",
            "fx_div", "fx_sqrt"]
@@ -101,20 +111,34 @@ def fx_sqrt(a: int) -> int:
 class SpanForm:
     """One span ⟨a, b) of eq. (20)–(21) in its local parameter t = (u − a)/(b − a):
     x_d = N_d(t)/W(t), with the derived polynomials A (|dC/dt|² = A/W⁴) and, on
-    planar curves, D (x_t y_tt − y_t x_tt = D/W³); mpf and fixed-point copies."""
+    planar curves, D (x_t y_tt − y_t x_tt = D/W³); mpf and fixed-point copies.
+
+    A and D are those of the span with its lengths divided by 2^``length_shift``,
+    a power of two near the span's own size |dC/dt| (a span of near-coincident
+    data points can be 1e-30 long, below the fixed-point resolution at the data's
+    size); :meth:`speed` and :meth:`curvature_squared_speed` scale back exactly.
+    The points (``numerators``, :meth:`point_fixed`) keep the data's unit."""
 
     def __init__(self, a: mpf, b: mpf, numerators, denominator):
         self.a, self.b, self.width = a, b, b - a
         self.numerators = tuple(polynomials.local(n, a, self.width) for n in numerators)
         self.denominator = polynomials.local(denominator, a, self.width)
-        self.a_poly = speed_polynomial(self.numerators, self.denominator)
+        mul, der = polynomials.mul, polynomials.derivative
+        g = [c for n in self.numerators
+             for c in polynomials.sub(mul(der(n), self.denominator), mul(n, der(self.denominator)))]
+        top = max((abs(c) for c in g), default=mpf(0))
+        self.length_shift = mpmath.frexp(top)[1] if top else 0
+        shift = lambda cs, k: tuple(mpmath.ldexp(c, k) for c in cs)  # noqa: E731  exact
+        self.a_poly = shift(speed_polynomial(self.numerators, self.denominator), -2 * self.length_shift)
         self.d_poly = (
-            determinant_polynomial(self.numerators, self.denominator) if len(numerators) == 2 else None
+            shift(determinant_polynomial(self.numerators, self.denominator), -2 * self.length_shift)
+            if len(numerators) == 2 else None
         )
         fixed = lambda cs: tuple(to_fixed(c) for c in cs)  # noqa: E731
         self._num = tuple(fixed(n) for n in self.numerators)
         self._den, self._a = fixed(self.denominator), fixed(self.a_poly)
         self._d = None if self.d_poly is None else fixed(self.d_poly)
+        self.critical: list[int] | None = None  # extrema of the speed (quality.metrics)
 
     def u(self, t: mpf) -> mpf:
         return self.a + self.width * t
@@ -126,24 +150,33 @@ class SpanForm:
     def point(self, t: mpf) -> list[mpf]:
         return [from_fixed(x) for x in self.point_fixed(to_fixed(t))]
 
-    def _speed_fixed(self, t: int) -> int:
+    def speed_fixed(self, t: int) -> int:
+        """|dC/dt|·2^-length_shift in fixed point (see :meth:`unshift_speed`)."""
         w = fx_eval(self._den, t)
         return fx_div(fx_sqrt(fx_eval(self._a, t)), fx_mul(w, w))
 
+    def unshift_speed(self, x: mpf) -> mpf:
+        """A value of the dimension of :meth:`speed_fixed` in the data's unit (exact)."""
+        return mpmath.ldexp(x, self.length_shift)
+
     def speed(self, t: mpf) -> mpf:
         """|dC/dt| = sqrt(A)/W² (divide by the width for |dC/du|)."""
-        return from_fixed(self._speed_fixed(to_fixed(t)))
+        return self.unshift_speed(from_fixed(self.speed_fixed(to_fixed(t))))
 
     def curvature_squared_speed(self, t: mpf) -> mpf:
         """κ²·|dC/dt|: D²W⁴/A^(5/2) on planar curves, else (|C'|²|C''|² − (C'·C'')²)/|C'|⁵."""
         if self._d is not None:
             x = to_fixed(t)
             a, d, w = fx_eval(self._a, x), fx_eval(self._d, x), fx_eval(self._den, x)
-            w2 = fx_mul(w, w)
-            denominator = fx_mul(fx_mul(a, a), fx_sqrt(a))
+            # whole-integer products, one rounding: near a stop A is far below 1
+            # and A^(5/2) below the fixed-point resolution
+            denominator = a * a * fx_sqrt(a)  # scale 2^(3·FIX)
             if denominator <= 0:
                 return mpmath.inf  # a cusp: the curve stops, κ is unbounded
-            return from_fixed(fx_div(fx_mul(fx_mul(d, d), fx_mul(w2, w2)), denominator))
+            w2 = w * w  # scale 2^(2·FIX)
+            value = (d * d * w2 * w2) // denominator  # scale 2^(6·FIX) / 2^(3·FIX)
+            # κ²|dC/dt| has dimension 1/length: the shifted form's value times 2^-shift
+            return mpmath.ldexp(mpf((value, -3 * FIX)), -self.length_shift)
         _, d1, d2 = self.jet(t)
         s2 = dot(d1, d1)
         return max(s2 * dot(d2, d2) - dot(d1, d2) ** 2, mpf(0)) / (s2 * s2 * mpmath.sqrt(s2))
@@ -155,21 +188,58 @@ class SpanForm:
 
 class NumericForm:
     """A curve's spans and data as mpf numbers, converted once from
-    :data:`COEFFICIENT_BITS`-bit enclosures."""
+    :data:`COEFFICIENT_BITS`-bit enclosures, at unit size: every length (the
+    points, the pieces' coordinates, ``polygon_length``) in units of
+    2^``scale`` (:func:`length_exponent`); the parameters as they are."""
 
     def __init__(self, curve: Curve):
         self.curve = curve
+        self.facts: dict = {}  # proven properties the metrics share (quality.metrics)
+        data = [tuple(fraction_of(c) for c in q) for q in curve.points]
+        self.scale = length_exponent(data)
+        unit = Fraction(2) ** self.scale
         with mp.workdps(WORKING_DIGITS + 40):
-            self.pieces = tuple(span_form(f) for f in curve.coordinates())
-            self.points = tuple(tuple(to_mpf(fraction_of(c)) for c in q) for q in curve.points)
+            self.pieces = tuple(span_form(f, self.scale) for f in curve.coordinates())
+            self.points = tuple(tuple(to_mpf(c / unit) for c in q) for q in data)
             self.parameters = tuple(midpoint(enclose_expr(h, COEFFICIENT_BITS)) for h in curve.parameters)
-            self.polygon_length = midpoint(polygon_length(curve).enclosure(COEFFICIENT_BITS))
+            self.polygon_length = mpmath.ldexp(midpoint(polygon_length(curve).enclosure(COEFFICIENT_BITS)),
+                                               -self.scale)
+
+    def unscale(self, x: mpf, power: int = 1) -> mpf:
+        """A unit-size value of dimension length^power in the data's own units:
+        x·2^(power·scale), exactly (lengths 1, bending energy and curvature −1)."""
+        return x if x is None or not mpmath.isfinite(x) else mpmath.ldexp(x, power * self.scale)
+
+    def rescale(self, x: mpf, power: int = 1) -> mpf:
+        """The inverse of :meth:`unscale`: a value in the data's units at unit size."""
+        return x if x is None or not mpmath.isfinite(x) else mpmath.ldexp(x, -power * self.scale)
 
 
-def span_form(f) -> SpanForm:
+def exponent2(x: Fraction) -> int:
+    """floor(log2 x) of a positive rational, exactly (bit lengths, no float)."""
+    k = x.numerator.bit_length() - x.denominator.bit_length()
+    # 2^(k-1) < x < 2^(k+1); settle which side of 2^k
+    return k if (x.numerator >= x.denominator << k if k >= 0 else x.numerator << -k >= x.denominator) else k - 1
+
+
+def length_exponent(points) -> int:
+    """k with 2^k ≤ E < 2^(k+1), E the largest extent (max − min of one coordinate)
+    of the points' bounding box; 0 when all points are equal."""
+    extent = max((max(column) - min(column) for column in zip(*points)), default=Fraction(0))
+    return exponent2(Fraction(extent)) if extent > 0 else 0
+
+
+def span_form(f, scale: int = 0) -> SpanForm:
+    """The :class:`SpanForm` of one coordinate function, its lengths in units of
+    2^scale and its denominator divided by the power of two nearest below its
+    largest coefficient (both exact)."""
     a, b = (midpoint(enclose_expr(sympy.sympify(x), COEFFICIENT_BITS)) for x in f.span)
     convert = lambda cs: tuple(midpoint(c.enclosure(COEFFICIENT_BITS)) for c in cs)  # noqa: E731
-    return SpanForm(a, b, tuple(convert(num) for num in f.numerators), convert(f.denominator))
+    numerators, denominator = tuple(convert(num) for num in f.numerators), convert(f.denominator)
+    top = max(abs(c) for c in denominator)
+    shift = mpmath.frexp(top)[1] - 1 if top else 0
+    shifted = lambda cs, k: tuple(mpmath.ldexp(c, -k) for c in cs)  # noqa: E731
+    return SpanForm(a, b, tuple(shifted(n, shift + scale) for n in numerators), shifted(denominator, shift))
 
 
 #: The numeric form of each live curve, made once (a curve is immutable).

@@ -8,7 +8,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from fractions import Fraction
 
+from ..errors import InputError
+from ..kernel.real import to_fraction
 from .numeric_form import float_jet, numeric
 
 __all__ = ["Sample", "curve_samples"]
@@ -26,11 +29,22 @@ class Sample:
     curvature: float | None
 
 
-def curve_samples(curve, per_span: int = 40) -> tuple[Sample, ...]:
+def curve_samples(curve, per_span: int = 40, unit=1) -> tuple[Sample, ...]:
     """Evenly spaced samples of every span, in floats: for figures only, never for
-    metrics (the local span polynomials are rounded to floats once)."""
+    metrics (the local span polynomials are rounded to floats once).
+
+    Points are in units of ``unit`` (a positive exact number: 10**300 draws data of
+    size 1e300 at size 1) and the curvature in 1/unit.  The samples are taken on
+    the unit-size numeric form and scaled once, by the float nearest the exact
+    ratio of its length unit to ``unit``, so that data of 1e300 or 1e-300 neither
+    overflow nor underflow on the way (|C'|³ of the form is about 1)."""
+    unit = to_fraction(unit, what="unit")
+    if unit <= 0:
+        raise InputError(f"unit must be a positive number, got {unit}")
+    data = numeric(curve)
+    factor = float(Fraction(2) ** data.scale / unit)  # exact ratio, rounded once
     out = []
-    pieces = numeric(curve).pieces
+    pieces = data.pieces
     for s, piece in enumerate(pieces):
         nums = [[float(c) for c in n] for n in piece.numerators]
         den = [float(c) for c in piece.denominator]
@@ -43,6 +57,6 @@ def curve_samples(curve, per_span: int = 40) -> tuple[Sample, ...]:
                 speed = math.hypot(*c1)
                 if speed:
                     normal = (-c1[1] / speed, c1[0] / speed)
-                    kappa = (c1[0] * c2[1] - c1[1] * c2[0]) / speed**3
-            out.append(Sample(a + width * t, tuple(c0), normal, kappa))
+                    kappa = (c1[0] * c2[1] - c1[1] * c2[0]) / speed**3 / factor
+            out.append(Sample(a + width * t, tuple(x * factor for x in c0), normal, kappa))
     return tuple(out)
