@@ -15,6 +15,7 @@ import sympy
 
 from ..construction.basis import U
 from ..kernel.interval import Interval
+from ..kernel.order import compare
 from ..kernel.real import Real, enclose_expr
 from .derive_basis import _clean, coefficient_step, combination, curve_weights, is_zero, knot_spans, span_of, span_triangle
 from .derive_data import groups, parameters_of, points_of
@@ -55,13 +56,13 @@ def solve(construction: Construction, param: str | None, d: int, steps: list, ta
                       rf"U = \left({', '.join(sympy.latex(u) for u in knots)}\right)", knots))
     ws = curve_weights(construction, steps)
     exact = all(sympy.sympify(h).is_Rational for h in hs) and all(k.is_Rational for k in knots)
-    polys, band = [], []
-    for r, h in enumerate(hs):
-        j, _, _ = span_of(knots, h)
-        table = span_triangle(knots, j, p)
-        polys.append({t: table[(t, p)] for t in range(j - p, j + 1) if table.get((t, p), 0) != 0})
-        band.append((j - p, j))
+    spans = [span_of(knots, h)[0] for h in hs]
+    band = [(j - p, j) for j in spans]
     if exact:
+        polys = []
+        for j in spans:
+            table = span_triangle(knots, j, p)
+            polys.append({t: table[(t, p)] for t in range(j - p, j + 1) if table.get((t, p), 0) != 0})
         rows, rhs = [], []
         for r, h in enumerate(hs):
             row = {t: v for t, poly in polys[r].items() if (v := _clean(poly.subs(U, h))) != 0}
@@ -70,7 +71,7 @@ def solve(construction: Construction, param: str | None, d: int, steps: list, ta
             rhs.append(_clean(total * qs[r][d]))
         result = _eliminate(rows, rhs, n, p, _EXACT)
     else:
-        result, rows, rhs = _certified_run(polys, hs, ws, [q[d] for q in qs], n, p)
+        result, rows, rhs = _certified_run(knots, spans, hs, ws, [q[d] for q in qs], n, p)
     axis = _AXES[d]
     steps.append(Step(f"system (5): R(H)·P = Q, R_r,c = w_c·N_c,{p}(h_r)/W(h_r), W(h_r) = Σ_t w_t·N_t,{p}(h_r); "
                       f"row r times W(h_r): N·Z = b with N_r,c = N_c,{p}(h_r), Z_c = w_c·P_c.{axis}, "
@@ -179,12 +180,51 @@ def enclosure(expr, prec: int, memo: dict) -> Interval:
     return value
 
 
-def _certified_run(polys, hs, ws, coordinates, n: int, p: int):
+def _certified_run(knots, spans, hs, ws, coordinates, n: int, p: int):
     """The system and its elimination on enclosures (one interval run per
-    precision, shared by all values), its values certified :class:`Real`\\ s."""
-    ops = _Ops(lambda x: x, None)
+    precision, shared by all values), its values certified :class:`Real`\\ s.
 
-    terms = [{t: u_terms(poly) for t, poly in row.items()} for row in polys]  # once, not per precision
+    N_{t,p}(h_r) is evaluated at the point by the recursion (2) with every
+    difference h_r - u_t that encloses 0 decided exactly (:func:`~symnurbs.kernel.order.compare`),
+    so that an entry which is zero (N_{t,p}(1) = 0 for t < n) is exactly 0, not a
+    decimal that cannot be told from 0."""
+    ops = _Ops(lambda x: x, None)
+    decided: dict = {}
+
+    def vanishes(a, b, interval) -> bool:
+        """Whether a - b = 0 (decided once, exactly, where ``interval`` encloses 0)."""
+        if not interval.contains_zero():
+            return False
+        if (a, b) not in decided:
+            decided[(a, b)] = compare(a, b) == 0
+        return decided[(a, b)]
+
+    def difference(a, b, prec, memo):
+        """The enclosure of a - b, or ``None`` when it is exactly 0."""
+        value = enclosure(a, prec, memo) - enclosure(b, prec, memo)
+        return None if value.is_point_zero() or vanishes(a, b, value) else value
+
+    def row_at(j: int, h, prec: int, memo: dict) -> dict:
+        """{t: N_{t,p}(h)} for the t whose value is not exactly 0 (h in the span j)."""
+        values = {j: Interval.enclose(1, prec)}
+        for level in range(1, p + 1):
+            new = {}
+            for t in range(j - level, j + 1):
+                total = None
+                for lower, a, b, lo, hi in ((values.get(t), h, knots[t], t, t + level),
+                                            (values.get(t + 1), knots[t + level + 1], h, t + 1, t + level + 1)):
+                    if lower is None:
+                        continue
+                    width_ = difference(knots[hi], knots[lo], prec, memo)
+                    factor = difference(a, b, prec, memo) if width_ is not None else None
+                    if factor is None:  # 0/0 := 0, or the factor vanishes at h
+                        continue
+                    term = factor / width_ * lower
+                    total = term if total is None else total + term
+                if total is not None:
+                    new[t] = total
+            values = new
+        return values
 
     @lru_cache(maxsize=16)
     def run(prec: int) -> dict:
@@ -193,14 +233,7 @@ def _certified_run(polys, hs, ws, coordinates, n: int, p: int):
         w_iv = [enclosure(sympy.sympify(w), prec, memo) for w in ws]
         rows, rhs = [], []
         for r, h in enumerate(hs):
-            h_iv = enclosure(sympy.sympify(h), prec, memo)
-            row = {}
-            for t, poly in terms[r].items():
-                value = Interval.enclose(0, prec)
-                for k, c in poly.items():
-                    value = value + enclosure(c, prec, memo) * h_iv**k
-                if not value.is_point_zero():
-                    row[t] = value
+            row = row_at(spans[r], sympy.sympify(h), prec, memo)
             total = Interval.enclose(0, prec)
             for t, v in row.items():
                 total = total + w_iv[t] * v

@@ -23,6 +23,7 @@ the last value with :func:`symnurbs.checking.quantities.quantity`.
 from __future__ import annotations
 
 import json
+from fractions import Fraction
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any, Sequence
@@ -31,7 +32,7 @@ import sympy
 
 from ..construction.basis import U
 from ..errors import CertificationError, InputError, QuantityError
-from ..kernel.real import Real
+from ..kernel.real import Real, decimal_of_fraction
 from .quantities import Construction, quantity
 from .verdicts import as_real
 
@@ -101,7 +102,9 @@ def _real_decimal(x: Real, digits: int) -> str:
     try:
         return x.decimal(digits)
     except CertificationError as error:  # an exact zero that intervals cannot prove
-        return f"0 (|x| <= {getattr(error, 'bound', '?')}, not separated from zero)" if digits > 6 else "0"
+        bound = getattr(error, "bound", None)
+        bound = "?" if bound is None else decimal_of_fraction(Fraction(bound), 3)
+        return f"0 (|x| <= {bound}, not separated from zero)" if digits > 6 else "0"
 
 
 def coefficients_polynomial(coefficients) -> sympy.Expr:
