@@ -16,19 +16,23 @@ from __future__ import annotations
 
 import math
 import textwrap
+from fractions import Fraction
 from pathlib import Path
+
+import mpmath
 
 from ..construction.basis import BasisFunction
 from ..construction.curve import Curve
 from ..construction.knots import KNOT_METHODS
 from ..construction.rational_basis import RationalBasisFunction
 from ..errors import InputError
+from ..kernel.real import fraction_of
 from ..quality.methods import GROUP_ORDER, METRICS, THESIS_GROUPS, Comparison, MethodResult
 from ..quality.metrics import curve_samples
 
 __all__ = [
     "WIDTH", "HEIGHT", "DPI", "COLORS",
-    "curves_figure", "combs_figure", "metrics_figure", "write_figures",
+    "curves_figure", "combs_figure", "metrics_figure", "write_figures", "display_exponent",
     "span_samples", "markdown_table",
 ]
 
@@ -42,6 +46,39 @@ _GROUP_COLORS = {"very precise": "#1b7837", "medium": "#dfc27d", "imprecise": "#
 #: Metrics whose values span orders of magnitude (all positive): drawn on a log scale.
 _LOG_SCALE = {"bending_energy", "speed_ratio"}
 _KNOT_NAMES = {"uniform": "uniform", "average": "averaging", "centroid": "centroid"}
+#: The dimension (a power of length) of each ranked metric, for the unit of its panel.
+_DIMENSION = {"max_distance": 1, "mean_distance": 1, "max_control_deviation": 1, "bending_energy": -1}
+
+
+def display_exponent(comparison: Comparison) -> int:
+    """e such that the figures draw lengths in units of 10^e: 0 for data whose
+    bounding box's largest extent E is within [10^-3, 10^4), else floor(log10 E)
+    (exactly, on the rational data), so that data of 1e300 or 1e-300 are drawn at
+    size 1 and labelled ×10^e; floats never hold the data's own magnitudes."""
+    columns = list(zip(*[[fraction_of(c) for c in q] for q in comparison.points]))
+    extent = max((max(c) - min(c) for c in columns), default=Fraction(0))
+    if extent == 0 or Fraction(1, 1000) <= extent < 10**4:
+        return 0
+    e = math.floor((extent.numerator.bit_length() - extent.denominator.bit_length()) * math.log10(2))
+    while Fraction(10) ** (e + 1) <= extent:
+        e += 1
+    while Fraction(10) ** e > extent:
+        e -= 1
+    return e
+
+
+def _unit_text(e: int) -> str:
+    return "" if e == 0 else f" (×10^{e})"
+
+
+def _float_in(value, unit: Fraction) -> float:
+    """An exact coordinate or a certified value divided by ``unit``, as a float."""
+    if hasattr(value, "enclosure"):
+        box = value.enclosure(64)
+        value = (box.lo + box.hi) / 2
+    elif not isinstance(value, (int, Fraction)):
+        value = fraction_of(value)
+    return float(Fraction(value) / unit)
 
 
 def _figure():
@@ -57,12 +94,12 @@ def _methods_with(comparison: Comparison, knots: str):
     return [m for m in comparison.methods if m.knots == knots]
 
 
-def _xy(points):
-    return [float(p[0]) for p in points], [float(p[1]) for p in points]
+def _xy(points, unit: Fraction = Fraction(1)):
+    return [_float_in(p[0], unit) for p in points], [_float_in(p[1], unit) for p in points]
 
 
-def _data_polygon(ax, comparison: Comparison) -> None:
-    xs, ys = _xy(comparison.points)
+def _data_polygon(ax, comparison: Comparison, unit: Fraction) -> None:
+    xs, ys = _xy(comparison.points, unit)
     ax.plot(xs, ys, linestyle=":", color="black", linewidth=1.2, label="data polygon Q_i")
     ax.plot(xs, ys, "o", color="black", markersize=4)
 
@@ -73,20 +110,25 @@ def curves_figure(comparison: Comparison, knots: str):
     (dashed), as the thesis's Figures 7–10.  Planar data; 3-D data is drawn in x–y."""
     figure = _figure()
     ax = figure.add_subplot()
-    _data_polygon(ax, comparison)
+    e = display_exponent(comparison)
+    unit = Fraction(10) ** e
+    _data_polygon(ax, comparison, unit)
     notes = []
     for m in _methods_with(comparison, knots):
         color = COLORS[m.parametrization]
         if m.curve is None:
             notes.append(f"method {m.number} ({m.parametrization} parameters): {_failure(m)}")
             continue
-        samples = curve_samples(m.curve)
+        samples = curve_samples(m.curve, unit=unit)
         ax.plot([s.point[0] for s in samples], [s.point[1] for s in samples], color=color, linewidth=1.8,
                 label=f"{m.number}: {m.parametrization} parameters")
-        ax.plot(*_xy([[float(c) for c in p[:2]] for p in m.curve.control_points]), linestyle="--",
+        ax.plot(*_xy(m.curve.control_points, unit), linestyle="--",
                 color=color, linewidth=0.8, alpha=0.7, marker="s", markersize=3)
     ax.set_title(f"Degree {comparison.degree} interpolating NURBS curves, {_KNOT_NAMES[knots]} knot vector "
                  "(control polygons dashed)")
+    if e:
+        ax.set_xlabel(f"x{_unit_text(e)}")
+        ax.set_ylabel(f"y{_unit_text(e)}")
     _finish(figure, ax, notes)
     return figure
 
@@ -116,7 +158,9 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
     that are clipped (the title says how many).  Compare magnitudes in the
     bending-energy chart, shapes here."""
     figure = _figure()
-    xs, ys = _xy(comparison.points)
+    e = display_exponent(comparison)
+    unit = Fraction(10) ** e
+    xs, ys = _xy(comparison.points, unit)
     diagonal = ((max(xs) - min(xs)) ** 2 + (max(ys) - min(ys)) ** 2) ** 0.5
     methods = _methods_with(comparison, knots)
     for k, m in enumerate(methods):
@@ -131,7 +175,7 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
                     va="center", fontsize=9, color="dimgray",
                     bbox={"facecolor": "white", "edgecolor": "lightgray", "alpha": 0.9})
             continue
-        samples = curve_samples(m.curve, 60)
+        samples = curve_samples(m.curve, 60, unit=unit)
         kappas = sorted(abs(s.curvature) for s in samples if s.curvature is not None)
         typical = kappas[int(0.9 * (len(kappas) - 1))] if kappas else 0.0
         scale = length * diagonal / typical if typical else 0.0
@@ -143,7 +187,8 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
     note.text(0.05, 0.5, "Teeth point away from the centre of curvature;\n"
               "an inflection is where the comb changes side.\n"
               "Each panel has its own scale.", fontsize=11, va="center")
-    figure.suptitle(f"Curvature combs, {_KNOT_NAMES[knots]} knot vector, degree {comparison.degree}")
+    figure.suptitle(f"Curvature combs, {_KNOT_NAMES[knots]} knot vector, degree {comparison.degree}"
+                    + ("" if not e else f"; lengths in units of 10^{e}, κ in units of 10^{-e}"))
     figure.subplots_adjust(hspace=0.3, wspace=0.15, left=0.05, right=0.98)
     return figure
 
@@ -177,6 +222,7 @@ def metrics_figure(comparison: Comparison):
     from matplotlib.transforms import blended_transform_factory
 
     figure = _figure()
+    e = display_exponent(comparison)
     columns = 4
     rows = -(-len(METRICS) // columns)
     for k, metric in enumerate(METRICS):
@@ -185,7 +231,8 @@ def metrics_figure(comparison: Comparison):
         mark = lambda x, y, text, **kw: ax.text(x, y, text, transform=foot, ha="center", clip_on=False,  # noqa: E731
                                                 **{"fontsize": 9, "color": "black", **kw})
         ranks = comparison.ranks[metric.key]
-        values = {m.number: m.value(metric.key) for m in comparison.methods}
+        power = e * _DIMENSION.get(metric.key, 0)  # the panel's unit: 10^power
+        values = {m.number: _in_unit(m.value(metric.key), power) for m in comparison.methods}
         finite = [float(v) for v in values.values() if v is not None and math.isfinite(float(v))]
         log = metric.key in _LOG_SCALE and any(v > 0 for v in finite)
         for m in comparison.methods:
@@ -217,7 +264,7 @@ def metrics_figure(comparison: Comparison):
             ax.set_yticks([])  # no values at all: only the marks at the foot
         elif max(finite) == min(finite) == 0:
             ax.set_ylim(-0.05, 1)  # all zero: flat bars on a readable axis
-        ax.set_title(metric.label + (" (log scale)" if log else ""), fontsize=10)
+        ax.set_title(metric.label + _unit_text(power) + (" (log scale)" if log else ""), fontsize=10)
         ax.set_xlim(0.4, 9.6)
         ax.set_xticks(range(1, 10))
         ax.tick_params(labelsize=8)
@@ -238,6 +285,14 @@ def metrics_figure(comparison: Comparison):
     figure.suptitle("Metrics of the nine methods of Table 2 (lower is better; number on a bar: rank; × no curve)")
     figure.subplots_adjust(hspace=0.35, wspace=0.3)
     return figure
+
+
+def _in_unit(value, power: int):
+    """A metric's value (an mpf or int, or None) in units of 10^power."""
+    if value is None or power == 0 or isinstance(value, int):
+        return value
+    with mpmath.workdps(20):
+        return value / mpmath.mpf(10) ** power
 
 
 def write_figures(comparison: Comparison, directory) -> list[Path]:
