@@ -418,14 +418,7 @@ def test_cli_check_ids(index, name, tmp_path):
                 assert record.get("value") or record.get("exact"), (quantity, record)
 
 
-_COMPARE_TINY = pytest.mark.xfail(strict=True, reason=(
-    "symnurbs/quality/numeric_form.py: the fixed-point integrands (to_fixed, FIX bits, 'well-scaled "
-    "polynomials') round the span polynomials of 1e-300 data to 0, and fx_div (line 94) raises "
-    "ZeroDivisionError in SpanForm._speed_fixed; fix: scale the curve by a power of 2 to unit size in "
-    "NumericForm before the fixed-point copies (and scale lengths back), or raise a SymnurbsError"))
-
-
-@pytest.mark.parametrize("name", [pytest.param(n, marks=_COMPARE_TINY) if n == "tiny" else n for n in ALL])
+@pytest.mark.parametrize("name", list(ALL))
 def test_cli_compare(name, tmp_path):
     path = _data_file(tmp_path, name)
     degree = min(3, len(ALL[name]) - 1)
