@@ -144,3 +144,70 @@ def test_exact_closed_form_on_an_irrational_path():
     for p, q in zip(exact, curve.control_points):
         for e, c in zip(p, q):
             assert abs(Fraction(str(sympy.N(e, 40))) - Fraction(c.decimal(35))) < Fraction(1, 10**33) * (1 + abs(Fraction(c.decimal(35))))
+
+
+# -- H and U as forms: exact order and rationality without SymPy (issue 15, target 1) ----------
+
+FORM_DATA = [
+    [(0, 0), (3, 4), (3, 5), (7, 8), (8, 8)],
+    [(0, 0), (1, 1), (2, 0), (3, 1), (4, 0), (5, 2), (6, 0)],  # equal chords: averaging knots equal parameters
+    [(0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (5, 1), (6, 0), (7, 0), (8, 0)],  # zero centroid distances
+    [(i, Fraction((7 * i * i) % 13, 30)) for i in range(30)],
+]
+
+
+@pytest.mark.parametrize("points", FORM_DATA, ids=range(len(FORM_DATA)))
+@pytest.mark.parametrize("parametrization", ["uniform", "chord", "centripetal"])
+@pytest.mark.parametrize("knots", ["uniform", "average", "centroid"])
+def test_forms_order_parameters_and_knots_as_sympy_does(points, parametrization, knots):
+    """FormOrder (the construction's exact comparisons, no SymPy) agrees with
+    kernel.order.compare on SymPy's exact values for every pair of H and U, equal
+    pairs included; rational_values is exactly SymPy's rationality of the vectors."""
+    from symnurbs.construction.knots import knot_vector
+    from symnurbs.construction.parameters import parameter_vector
+    from symnurbs.kernel.order import compare
+    from symnurbs.kernel.root_forms import FORMS, FormOrder, rational_values
+
+    p = 2
+    qs = [tuple(map(Fraction, q)) for q in points]
+    hs = parameter_vector(qs, parametrization)
+    us = knot_vector(qs, p, knots, parameters=hs)
+    hf = parameter_vector(qs, parametrization, arithmetic=FORMS)
+    uf = knot_vector(qs, p, knots, parameters=hf, arithmetic=FORMS)
+    for exact, forms in ((hs, hf), (us, uf)):
+        values = rational_values(forms)
+        assert (values is not None) == all(v.is_Rational for v in exact)
+        if values is not None:
+            assert [sympy.Rational(q.numerator, q.denominator) for q in values] == list(exact)
+    order = FormOrder()
+    values = list(zip(hf + uf, hs + us))
+    step = max(1, len(values) // 12)
+    equal = 0
+    for i, (fa, a) in enumerate(values):
+        for fb, b in values[i % step::step]:
+            expected = compare(a, b)
+            assert order.compare(fa, fb) == expected
+            equal += expected == 0 and fa is not fb
+    if parametrization != "uniform" and knots == "average" and points is FORM_DATA[1]:
+        assert equal > 0  # the case the exact decision exists for: a knot equal to a parameter
+
+
+def test_parameters_and_knots_are_exact_sympy_built_on_first_use():
+    """curve.parameters and curve.knots are SymPy's exact values, the same as
+    parameter_vector and knot_vector give; the construction does not build them."""
+    from symnurbs.construction.knots import knot_vector
+    from symnurbs.construction.parameters import parameter_vector
+
+    points = [(i, Fraction((7 * i * i) % 13, 3)) for i in range(12)]
+    curve = symnurbs.interpolate(points, 3, "chord", "average")
+    assert "parameters" not in curve._vectors.__dict__ and "knots" not in curve._vectors.__dict__
+    [c.decimal(15) for p in curve.control_points for c in p]
+    pieces = curve.coordinates()
+    [c.decimal(15) for piece in pieces for c in piece.denominator]
+    assert "parameters" not in curve._vectors.__dict__ and "knots" not in curve._vectors.__dict__
+    qs = [tuple(map(Fraction, q)) for q in points]
+    hs = parameter_vector(qs, "chord")
+    assert curve.parameters == hs
+    assert curve.knots == knot_vector(qs, 3, "average", parameters=hs)
+    assert pieces[1].span == (curve.knots[4], curve.knots[5])
+    assert curve.spans == tuple(piece.span for piece in pieces)

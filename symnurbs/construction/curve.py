@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import TYPE_CHECKING, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Sequence
 
 import sympy
 
@@ -29,15 +29,35 @@ if TYPE_CHECKING:
 __all__ = ["Curve", "SpanFunction", "register_export"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class SpanFunction(LatexDisplay):
     """The coordinate functions on one nonempty span, in the thesis's form (3)–(4):
     x_d(u) = numerators[d](u) / denominator(u), with denominator Σ N_{i,p}(u)·w_i
-    and numerators Σ N_{i,p}(u)·w_i·P_i; coefficients in ascending powers of u."""
+    and numerators Σ N_{i,p}(u)·w_i·P_i; coefficients in ascending powers of u.
 
-    span: tuple[sympy.Expr, sympy.Expr]
+    ``span`` is the pair of knots (exact SymPy numbers); it may be given as a
+    function that returns it, called on first use (irrational knots are long
+    SymPy expressions that certified coefficients never need)."""
+
+    _span: tuple[sympy.Expr, sympy.Expr] | Callable[[], tuple[sympy.Expr, sympy.Expr]]
     numerators: tuple[tuple[Real, ...], ...]
     denominator: tuple[Real, ...]
+
+    @property
+    def span(self) -> tuple[sympy.Expr, sympy.Expr]:
+        span = self._span
+        if callable(span):
+            span = tuple(span())
+            object.__setattr__(self, "_span", span)
+        return span
+
+    def __eq__(self, other) -> bool:
+        if not isinstance(other, SpanFunction):
+            return NotImplemented
+        return (self.span, self.numerators, self.denominator) == (other.span, other.numerators, other.denominator)
+
+    def __hash__(self) -> int:
+        return hash((self.span, self.numerators, self.denominator))
 
     @property
     def is_exact(self) -> bool:
@@ -84,7 +104,8 @@ class Curve(LatexDisplay):
     """A simple clamped interpolating NURBS curve through ``points`` (immutable).
 
     Build it with :func:`interpolate`.  ``parameters``, ``knots`` and ``weights``
-    are exact SymPy numbers; derived values (``control_points``, the collocation
+    are exact SymPy numbers, built on first use (the construction decides orders
+    and spans without them); derived values (``control_points``, the collocation
     matrices, the coefficients of :meth:`coordinates`) are :class:`Real`\\ s, exact
     where the path is rational and certified decimals otherwise.
     """
@@ -94,9 +115,19 @@ class Curve(LatexDisplay):
     parametrization: str
     knot_vector: str
     weighting: str
-    parameters: tuple[sympy.Expr, ...]
-    knots: tuple[sympy.Expr, ...]
+    #: gives ``parameters`` and ``knots`` (attributes computed on first use)
+    _vectors: Any = field(repr=False)
     _data: "Numbers" = field(repr=False)
+
+    @property
+    def parameters(self) -> tuple[sympy.Expr, ...]:
+        """H as exact SymPy numbers."""
+        return self._vectors.parameters
+
+    @property
+    def knots(self) -> tuple[sympy.Expr, ...]:
+        """U as exact SymPy numbers."""
+        return self._vectors.knots
 
     @cached_property
     def weights(self) -> tuple[sympy.Expr, ...]:
@@ -156,7 +187,8 @@ class Curve(LatexDisplay):
     def coordinates(self) -> tuple[SpanFunction, ...]:
         """Per nonempty span, the coordinate functions as numerator and denominator
         polynomials (eq. (20)–(21))."""
-        return self._data.coordinates(self.spans)
+        knots = lambda j: (self.knots[j], self.knots[j + 1])  # noqa: E731
+        return self._data.coordinates(tuple((lambda j=j: knots(j)) for j in self._data.spans))
 
     def basis(self, degree: int | None = None):
         """The B-spline basis N_{i,k} on this curve's knots (k = the curve's degree
