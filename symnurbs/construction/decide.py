@@ -1,19 +1,90 @@
-"""Exact decisions for certified values: a value whose enclosures cannot be
-separated from zero is decided exactly, never left as a bound (the number policy)."""
+"""Exact decisions for derived values: a value whose enclosures cannot be
+separated from zero is decided exactly, never left as a bound (the number policy).
+
+The decision costs in proportion to the one value decided wherever the
+construction itself fixes the value, without solving anything:
+
+* the first span starts at u = 0, where C(0) = Q_0: the constant coefficients of
+  its numerators are w_0·Q_0 and of its denominator w_0;
+* data that an isometry maps onto themselves reversed fix the values of the
+  self-mirrored objects (:mod:`~symnurbs.construction.symmetry`): the zeros of
+  symmetric data, the middle control point on the mirror line.
+
+Only a value neither fixes goes to the exact construction of the curve in
+:class:`~symnurbs.kernel.radical_field.RadicalField` arithmetic.
+"""
 
 from __future__ import annotations
 
 from fractions import Fraction
 from typing import TYPE_CHECKING, Callable
 
+import sympy
+
 from ..errors import CertificationError
 from ..kernel.interval import Interval, PrecisionTooLow
-from ..kernel.real import MAX_PRECISION, Real, certified_decimal, precisions
+from ..kernel.real import MAX_PRECISION, Real, certified_decimal, precisions, to_sympy
+from .symmetry import Reversal, find_reversal, symmetric_path
+from .weights import exact_weight
 
 if TYPE_CHECKING:
-    from .values import CertifiedNumbers
+    from .values import Numbers
 
-__all__ = ["CertifiedValue"]
+__all__ = ["CertifiedValue", "forced_value", "reversal_of"]
+
+
+def reversal_of(points, degree: int, radicands, parameters=None, knots=None) -> Callable[[], Reversal | None]:
+    """A function giving the curve's reversal symmetry once asked (then cached),
+    or None: the data mirrored by an isometry, explicit ``parameters`` and
+    ``knots`` (None for a method of chapter 2) and the weights mirrored exactly."""
+    found: list = []
+
+    def reversal() -> Reversal | None:
+        if not found:
+            mirrored = symmetric_path(parameters, knots, radicands)
+            found.append(find_reversal(points, degree) if mirrored else None)
+        return found[0]
+
+    return reversal
+
+
+def forced_value(numbers: Numbers, where: tuple) -> Real | None:
+    """The exact value at ``where`` when the construction fixes it without a
+    solve, else None.  ``where`` is ("homogeneous" | "control point", i, d),
+    ("numerator", s, d, e), ("denominator", s, None, e) or ("derivative", s, d, x,
+    order), as the number back-ends name their values."""
+    kind = where[0]
+    if kind in ("numerator", "denominator"):
+        _, s, d, e = where
+        if s == 0 and e == 0:  # C(0) = Q_0 and the first span starts at u = 0
+            w0 = exact_weight(numbers.radicands[0])
+            return _exact(w0 if d is None else w0 * to_sympy(numbers.points[0][d]))
+    reversal = getattr(numbers, "reversal", None)
+    symmetry = reversal() if reversal is not None else None
+    if symmetry is None:
+        return None
+    if kind in ("control point", "homogeneous"):
+        _, i, d = where
+        value = symmetry.control_point(i, d)
+        if value is None:
+            return None
+        if kind == "control point" or value == 0:
+            return Real.rational(value)
+        return _exact(exact_weight(numbers.radicands[i]) * to_sympy(value))
+    if kind in ("numerator", "denominator"):
+        _, s, d, e = where
+        if symmetry.coefficient_is_zero(s, len(numbers.spans), d, e):
+            return Real.rational(0)
+        return None
+    if kind == "derivative":
+        _, s, d, x, order = where
+        if order >= 1 and x == sympy.Rational(1, 2) and symmetry.derivative_is_zero(d, order):
+            return Real.rational(0)
+    return None
+
+
+def _exact(expr) -> Real:
+    return Real.from_expr(sympy.sympify(expr))
 
 
 class CertifiedValue(Real):
@@ -27,7 +98,7 @@ class CertifiedValue(Real):
 
     __slots__ = ("_numbers", "_exact_extract")
 
-    def __init__(self, numbers: CertifiedNumbers, enclose: Callable[[int], Interval], exact_extract):
+    def __init__(self, numbers: Numbers, enclose: Callable[[int], Interval], exact_extract):
         super().__init__(enclose=enclose)
         self._numbers = numbers
         self._exact_extract = exact_extract

@@ -36,7 +36,7 @@ from .collocation import (
     solve_and_combine,
 )
 from .curve import SpanFunction
-from .decide import CertifiedValue
+from .decide import CertifiedValue, forced_value
 from .points import Point
 
 __all__ = ["Numbers", "ExactNumbers", "DeferredNumbers", "CertifiedNumbers", "DeferredValue",
@@ -68,6 +68,15 @@ class Numbers:
         if i in (0, len(self.points) - 1):  # clamped: P_0 = Q_0, P_n = Q_n
             return Real.rational(self.points[i][d])
         return self._control_point(i, d)
+
+    #: The curve's reversal symmetry, or None (:func:`~symnurbs.construction.decide.reversal_of`).
+    reversal: Callable[[], Any] | None = None
+
+    def _forced(self, where: tuple, make: Callable[[], Real]) -> Real:
+        """The value at ``where`` exactly where the construction fixes it
+        (:func:`~symnurbs.construction.decide.forced_value`), else ``make()``."""
+        forced = forced_value(self, where)
+        return forced if forced is not None else make()
 
 
 class ExactNumbers(Numbers):
@@ -158,18 +167,20 @@ class DeferredNumbers(ExactNumbers):
         return Real.quotient(self.w[c] * self._value(r, c), self._at_h[r])
 
     def homogeneous(self, i, d):
-        return DeferredValue(self, "homogeneous", i, d)
+        return self._forced(("homogeneous", i, d), lambda: DeferredValue(self, "homogeneous", i, d))
 
     def _control_point(self, i, d):
-        return DeferredValue(self, "control point", i, d)
+        return self._forced(("control point", i, d), lambda: DeferredValue(self, "control point", i, d))
 
     def coordinates(self, spans):
         order, dimension = self.degree + 1, len(self.points[0])
         return tuple(
             SpanFunction(
                 span,
-                tuple(tuple(DeferredValue(self, "numerator", s, d, e) for e in range(order)) for d in range(dimension)),
-                tuple(DeferredValue(self, "denominator", s, None, e) for e in range(order)),
+                tuple(tuple(self._forced(("numerator", s, d, e), lambda s=s, d=d, e=e: DeferredValue(
+                    self, "numerator", s, d, e)) for e in range(order)) for d in range(dimension)),
+                tuple(self._forced(("denominator", s, None, e), lambda s=s, e=e: DeferredValue(
+                    self, "denominator", s, None, e)) for e in range(order)),
             )
             for s, span in enumerate(spans)
         )
@@ -346,9 +357,13 @@ class CertifiedNumbers(Numbers):
 
         return Real.from_expr(exact_weight(r))
 
-    def _real(self, extract, exact_extract=None) -> Real:
+    def _real(self, extract, exact_extract=None, where: tuple | None = None) -> Real:
         """A value from ``extract(k, w)`` (or ``extract(prec, k, w)`` with
         ``exact_extract(k, w)`` given), on interval and on exact constructions."""
+        if where is not None:
+            forced = forced_value(self, where)
+            if forced is not None:
+                return forced
         if exact_extract is None:
             return CertifiedValue(self, lambda prec: extract(*self.at(prec)), extract)
         return CertifiedValue(self, lambda prec: extract(prec, *self.at(prec)), exact_extract)
@@ -367,13 +382,13 @@ class CertifiedNumbers(Numbers):
 
     def homogeneous(self, i, d):
         if self.equal_weight is not None:
-            return self._real(lambda k, w: k.homogeneous[i][d] * w[i])
-        return self._real(lambda k, w: k.homogeneous[i][d])
+            return self._real(lambda k, w: k.homogeneous[i][d] * w[i], where=("homogeneous", i, d))
+        return self._real(lambda k, w: k.homogeneous[i][d], where=("homogeneous", i, d))
 
     def _control_point(self, i, d):
         if self.equal_weight is not None:
-            return self._real(lambda k, w: k.homogeneous[i][d])
-        return self._real(lambda k, w: k.homogeneous[i][d] / w[i])
+            return self._real(lambda k, w: k.homogeneous[i][d], where=("control point", i, d))
+        return self._real(lambda k, w: k.homogeneous[i][d] / w[i], where=("control point", i, d))
 
     def coordinates(self, spans):
         p = self.degree
@@ -385,10 +400,10 @@ class CertifiedNumbers(Numbers):
                     return self._weight if e == 0 else Real.rational(0)
                 if self._exact_denominators_fn is not None:
                     return Real.from_root_sum(self._exact_denominators[s][e])
-                return self._real(lambda k, w: k.pieces[s][1][e])
+                return self._real(lambda k, w: k.pieces[s][1][e], where=("denominator", s, None, e))
             if equal:
-                return self._real(lambda k, w: k.pieces[s][0][d][e] * w[0])
-            return self._real(lambda k, w: k.pieces[s][0][d][e])
+                return self._real(lambda k, w: k.pieces[s][0][d][e] * w[0], where=("numerator", s, d, e))
+            return self._real(lambda k, w: k.pieces[s][0][d][e], where=("numerator", s, d, e))
 
         return tuple(
             SpanFunction(
@@ -415,6 +430,7 @@ class CertifiedNumbers(Numbers):
             lambda prec, k, w: derivative_enclosure(
                 k.pieces[s][0][d], self._denominator(k, s), enclose_expr(x, prec), order),
             exact,
+            where=("derivative", s, d, x, order),
         )
 
 

@@ -12,7 +12,7 @@ from typing import Sequence
 
 import sympy
 
-from ..kernel.real import Real, as_real
+from ..kernel.real import DeferredReal, Real, as_real
 
 __all__ = ["show", "exact", "vector", "point", "polynomial", "matrix"]
 
@@ -28,8 +28,16 @@ def exact(value) -> str | None:
 
 
 def show(value, digits: int) -> str:
-    """Exact where the value is rational, else its certified decimal."""
+    """Exact where the value is rational, else its certified decimal.
+
+    A deferred value whose exact form is not built yet is written as its
+    certified decimal (or ``0`` when proven zero): asking whether it is rational
+    would build the exact form of the whole curve (Θ(n²) terms), which a
+    readable account of a long curve must not cost.  ``--exact`` and
+    :func:`exact` write the exact forms."""
     real = value if isinstance(value, Real) else Real.from_expr(value)
+    if isinstance(real, DeferredReal) and not real.is_built:
+        return real.decimal(digits)
     if real.is_rational:
         return str(real.exact)
     return real.decimal(digits)

@@ -543,13 +543,19 @@ class DeferredReal(Real):
     def fraction(self) -> Fraction | None:
         return self._value().fraction
 
+    @property
+    def is_built(self) -> bool:
+        """Whether the exact form exists yet (asking for it builds it)."""
+        return self._made is not None
+
     def is_zero(self) -> bool | None:
         if self._made is None:
-            try:
-                if not self._enclose_at(64).contains_zero():
-                    return False
-            except PrecisionTooLow:
-                pass
+            for prec in list(precisions(15))[:_DEFERRED_TRIES]:
+                try:
+                    if not self._enclose_at(prec).contains_zero():
+                        return False
+                except PrecisionTooLow:
+                    continue
         return self._value().is_zero()
 
     def enclosure(self, prec: int) -> Interval:
