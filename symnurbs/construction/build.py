@@ -8,16 +8,18 @@ number back-end of :mod:`symnurbs.construction.values` that the path allows.
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import cached_property
 from typing import Literal, Sequence
 
 import sympy
 
 from ..errors import DegenerateDataError, MethodError
 from ..kernel.arithmetic import interval_arithmetic
-from ..kernel.interval import Interval
+from ..kernel.root_forms import FORMS, Const, FormOrder, Undecided, enclose_forms, rational_values
+from ..kernel.interval import Interval, PrecisionTooLow
 from ..kernel.order import compare
 from ..kernel.radicals import RootBasis
-from ..kernel.real import Real, fraction_of, fraction_text, to_sympy
+from ..kernel.real import Real, fraction_of, fraction_text, precisions, to_sympy
 from ..kernel.rationals import fraction, mpq
 from .basis import nonempty_spans, span_polynomials
 from .collocation import check_schoenberg_whitney, construct, locate_parameters
@@ -73,21 +75,25 @@ def interpolate(
         raise DegenerateDataError(f"all {len(qs)} points are equal to [{', '.join(map(fraction_text, qs[0]))}]")
     n = len(qs) - 1
 
-    param_name, hs = _parameters(qs, parametrization)
-    knot_name, us = _knots(qs, p, knots, hs)
+    param_name, h_forms = _parameters(qs, parametrization)
+    knot_name, u_forms = _knots(qs, p, knots, h_forms)
     weight_name, radicands = _weights(qs, weights)
+    # the exact values as Fractions where a vector is rational (all its roots in one class)
+    hq, uq = rational_values(h_forms), rational_values(u_forms)
+    exact = _ExactVectors(qs, p, parametrization, knots, hq, uq)
 
-    rational = all(v.is_Rational for v in hs + us)
+    rational = hq is not None and uq is not None
     if rational:
-        spans = nonempty_spans(us)
-        hq = [fraction_of(v) for v in hs]
-        uq = [fraction_of(v) for v in us]
-        rows = locate_parameters(n + 1, len(us), p, spans, lambda r, j: (hq[r] > uq[j]) - (hq[r] < uq[j]))
+        spans = nonempty_spans(uq)
+        rows = locate_parameters(n + 1, len(uq), p, spans, lambda r, j: (hq[r] > uq[j]) - (hq[r] < uq[j]))
+        show = lambda i: (fraction_text(hq[i]), fraction_text(uq[i]), fraction_text(uq[i + p + 1]))  # noqa: E731
     else:
-        cmp = _exact_cmp(qs, p, parametrization, knots, hs, us)
-        spans = tuple(j for j in range(len(us) - 1) if cmp.knots(j, j + 1) < 0)
-        rows = locate_parameters(n + 1, len(us), p, spans, cmp)
-    check_schoenberg_whitney(rows, p, lambda i: (_show(hs[i]), _show(us[i]), _show(us[i + p + 1])))
+        cmp = _FormCompare(qs, p, parametrization, knots, h_forms, u_forms, hq, uq, exact)
+        spans = tuple(j for j in range(len(u_forms) - 1) if cmp.knots(j, j + 1) < 0)
+        rows = locate_parameters(n + 1, len(u_forms), p, spans, cmp)
+        show = lambda i: (cmp.show(cmp.h_iv[i], h_forms[i]), cmp.show(cmp.u_iv[i], u_forms[i]),  # noqa: E731
+                          cmp.show(cmp.u_iv[i + p + 1], u_forms[i + p + 1]))
+    check_schoenberg_whitney(rows, p, show)
 
     common = (qs, p, rows, spans, radicands)
     if rational:
@@ -114,7 +120,7 @@ def interpolate(
         equal = radicands[0] if all(r == radicands[0] for r in radicands) else None
 
         def compute(prec):
-            h_iv, u_iv = _enclosures(qs, p, parametrization, knots, hs, us, prec)
+            h_iv, u_iv = _enclosures(qs, p, parametrization, knots, hq, uq, prec)
             w_iv = [Interval.enclose(r, prec).sqrt().sqrt() for r in radicands]
             if equal is None:
                 return construct(h_iv, u_iv, w_iv, qs, p, rows, spans), w_iv
@@ -122,18 +128,23 @@ def interpolate(
             return construct(h_iv, u_iv, [one] * len(w_iv), qs, p, rows, spans), w_iv
 
         def exact_compute():
+            hs = None if isinstance(parametrization, str) else tuple(to_sympy(h) for h in hq)
+            us = None if isinstance(knots, str) else tuple(to_sympy(u) for u in uq)
             return _field_construction(qs, p, parametrization, knots, hs, us, radicands, rows, spans, equal)
 
         exact_denominators = None
-        if equal is None and all(v.is_Rational for v in us):
-            exact_denominators = lambda: _root_sum_denominators(us, radicands, p, spans)  # noqa: E731
+        if equal is None and uq is not None:
+            exact_denominators = lambda: _root_sum_denominators(uq, radicands, p, spans)  # noqa: E731
         data = CertifiedNumbers(*common, compute=compute, exact_compute=exact_compute, equal_weight=equal,
                                 exact_denominators=exact_denominators)
-        data.at(128)  # fail early on anything but precision
+        try:  # fail early on anything but precision, at the precision 15 digits try first (kept for them)
+            data.at(precisions(15)[0])
+        except PrecisionTooLow:
+            pass  # the decimals raise the precision themselves
     data.reversal = reversal_of(
         qs, p, radicands,
-        parameters=None if isinstance(parametrization, str) else hs,
-        knots=None if isinstance(knots, str) else us,
+        parameters=None if isinstance(parametrization, str) else hq,
+        knots=None if isinstance(knots, str) else uq,
     )
 
     return Curve(
@@ -142,8 +153,7 @@ def interpolate(
         parametrization=param_name,
         knot_vector=knot_name,
         weighting=weight_name,
-        parameters=hs,
-        knots=us,
+        _vectors=exact,
         _data=data,
     )
 
@@ -153,13 +163,15 @@ def _check_degree(degree, count: int) -> int:
 
 
 def _parameters(qs, method):
+    """H as forms (:mod:`symnurbs.kernel.root_forms`): O(n) nodes, expanded
+    only where an exact question needs it."""
     if isinstance(method, str):
         if method not in PARAMETRIZATIONS:
             raise MethodError(
                 f"unknown parametrization {method!r}; expected one of {', '.join(PARAMETRIZATIONS)}"
             )
-        return method, parameter_vector(qs, method)
-    return "explicit", tuple(to_sympy(h) for h in check_parameters(method, len(qs)))
+        return method, parameter_vector(qs, method, arithmetic=FORMS)
+    return "explicit", tuple(Const(h) for h in check_parameters(method, len(qs)))
 
 
 def _knots(qs, p, method, hs):
@@ -167,8 +179,8 @@ def _knots(qs, p, method, hs):
     if isinstance(method, str):
         if method not in KNOT_METHODS:
             raise MethodError(f"unknown knot vector {method!r}; expected one of {', '.join(KNOT_METHODS)}")
-        return method, knot_vector(qs, p, method, parameters=hs)
-    return "explicit", tuple(to_sympy(u) for u in check_knots(method, n + p + 2, p))
+        return method, knot_vector(qs, p, method, parameters=hs, arithmetic=FORMS)
+    return "explicit", tuple(Const(u) for u in check_knots(method, n + p + 2, p))
 
 
 def _weights(qs, method):
@@ -176,18 +188,19 @@ def _weights(qs, method):
     return name, weight_radicands(qs, method)
 
 
-def _enclosures(qs, p, parametrization, knots, hs, us, prec):
+def _enclosures(qs, p, parametrization, knots, hq, uq, prec):
     """Intervals around H and U at ``prec`` bits, computed by the same formulas as
-    the exact values (explicit vectors are rational and enclosed directly)."""
+    the exact values (explicit vectors are rational, ``hq`` and ``uq``, and
+    enclosed directly)."""
     arithmetic = interval_arithmetic(prec)
     if isinstance(parametrization, str):
         h_iv = parameter_vector(qs, parametrization, arithmetic=arithmetic)
     else:
-        h_iv = tuple(Interval.enclose(fraction_of(h), prec) for h in hs)
+        h_iv = tuple(Interval.enclose(h, prec) for h in hq)
     if isinstance(knots, str):
         u_iv = knot_vector(qs, p, knots, parameters=h_iv, arithmetic=arithmetic)
     else:
-        u_iv = tuple(Interval.enclose(fraction_of(u), prec) for u in us)
+        u_iv = tuple(Interval.enclose(u, prec) for u in uq)
     return h_iv, u_iv
 
 
@@ -210,28 +223,68 @@ def _field_construction(qs, p, parametrization, knots, hs, us, radicands, rows, 
     return construct(h, u, unit, qs, p, rows, spans), w
 
 
-class _exact_cmp:
+class _ExactVectors:
+    """H and U as exact SymPy values, built on first use (``curve.parameters``,
+    ``curve.knots``): on irrational paths they have Θ(n²) terms, which the
+    construction itself never needs."""
+
+    def __init__(self, qs, p, parametrization, knots, hq, uq):
+        self._args = (qs, p, parametrization, knots)
+        self._hq, self._uq = hq, uq
+
+    @cached_property
+    def parameters(self) -> tuple[sympy.Expr, ...]:
+        qs, _, method, _ = self._args
+        if self._hq is not None:
+            return tuple(to_sympy(h) for h in self._hq)
+        return parameter_vector(qs, method)
+
+    @cached_property
+    def knots(self) -> tuple[sympy.Expr, ...]:
+        qs, p, _, method = self._args
+        if self._uq is not None:
+            return tuple(to_sympy(u) for u in self._uq)
+        return knot_vector(qs, p, method, parameters=self.parameters)
+
+
+class _FormCompare:
     """Compare h_r with u_j (a call) or u_i with u_j (:meth:`knots`) exactly:
     128-bit enclosures, computed once, decide nearly every pair; only pairs whose
-    enclosures overlap (equal values, mostly) go to the exact comparison."""
+    enclosures overlap (equal values, mostly) go to the exact comparison of the
+    forms (:class:`FormOrder`, no SymPy), and only what that cannot decide to
+    SymPy on the exact vectors."""
 
-    def __init__(self, qs, p, parametrization, knots, hs, us):
-        self.hs, self.us = hs, us
-        self.h_iv, self.u_iv = _enclosures(qs, p, parametrization, knots, hs, us, 128)
+    def __init__(self, qs, p, parametrization, knots, h_forms, u_forms, hq, uq, exact: _ExactVectors):
+        self.h, self.u = h_forms, u_forms
+        self.exact = exact
+        self.order = FormOrder()
+        self.h_iv, self.u_iv = _enclosures(qs, p, parametrization, knots, hq, uq, 128)
 
-    @staticmethod
-    def _decide(a: Interval, b: Interval, exact_a, exact_b) -> int:
+    def _decide(self, a: Interval, b: Interval, form_a, form_b, exact_a, exact_b) -> int:
         if a < b:
             return -1
         if a > b:
             return 1
-        return compare(exact_a, exact_b)
+        try:
+            return self.order.compare(form_a, form_b)
+        except Undecided:
+            return compare(exact_a(), exact_b())
 
     def __call__(self, r: int, j: int) -> int:
-        return self._decide(self.h_iv[r], self.u_iv[j], self.hs[r], self.us[j])
+        return self._decide(self.h_iv[r], self.u_iv[j], self.h[r], self.u[j],
+                            lambda: self.exact.parameters[r], lambda: self.exact.knots[j])
 
     def knots(self, i: int, j: int) -> int:
-        return self._decide(self.u_iv[i], self.u_iv[j], self.us[i], self.us[j])
+        return self._decide(self.u_iv[i], self.u_iv[j], self.u[i], self.u[j],
+                            lambda: self.exact.knots[i], lambda: self.exact.knots[j])
+
+    def show(self, enclosure: Interval, form) -> str:
+        """A value for a message: exact when rational, else 6 certified digits."""
+        q = form.rational()
+        if q is not None:
+            return fraction_text(q)
+        low = enclosure.prec
+        return "≈" + Real.certified(lambda prec: enclose_forms([form], max(prec, low))[0]).decimal(6)
 
 
 def _root_sum_denominators(us, radicands, p, spans):
@@ -240,7 +293,7 @@ def _root_sum_denominators(us, radicands, p, spans):
     space = RootBasis()
     space.classify(Fraction(1))
     ws = [space.root(r) for r in radicands]
-    u = [mpq(fraction_of(x)) for x in us]
+    u = [mpq(x) for x in us]
     out = []
     for j in spans:
         polys = [[fraction(c) for c in poly] for poly in span_polynomials(u, j, p)[p]]
@@ -253,9 +306,3 @@ def _root_sum_denominators(us, radicands, p, spans):
             terms.append(acc)
         out.append(tuple(terms))
     return out
-
-
-def _show(value: sympy.Expr) -> str:
-    if value.is_Rational:
-        return fraction_text(fraction_of(value))
-    return f"≈{Real.from_expr(value).decimal(6)}"
