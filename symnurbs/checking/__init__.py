@@ -10,15 +10,18 @@
 * :mod:`~symnurbs.checking.explain` -- :func:`explain`, a derivation step by step, with
   :mod:`~symnurbs.checking.derive_data` (H, U, T, w), :mod:`~symnurbs.checking.derive_basis`
   (N, R, matrix entries) and :mod:`~symnurbs.checking.derive_system` (P, x(u));
-* :mod:`~symnurbs.checking.report` -- the thesis line by line, with its errata.
+* :mod:`~symnurbs.checking.report` -- the thesis line by line, with its errata, and
+  :mod:`~symnurbs.checking.prose_claims` (computed by :mod:`~symnurbs.checking.prose_checks`)
+  -- its statements beyond numbers and formulas: matrix structure, terms of sums, clamped ends.
 
 It builds on :mod:`symnurbs.construction` and :mod:`symnurbs.kernel`.
 """
 
 from .explain import Derivation, explain
 from .formula import parse
+from .prose_claims import ProseClaim, prose_claims
 from .report import Report, thesis_report
 from .verify import VERDICTS, Check, Construction, check, quantity, quantity_ids
 
 __all__ = ["parse", "check", "explain", "Derivation", "Check", "Construction", "quantity", "quantity_ids", "VERDICTS", "Report",
-           "thesis_report"]
+           "thesis_report", "ProseClaim", "prose_claims"]

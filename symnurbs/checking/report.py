@@ -6,7 +6,9 @@ The items are the transcription ``symnurbs/data/thesis_printed.json`` (chapters
 :func:`symnurbs.verify.check` against the exact construction, the index ranges of
 Def. 3-13 are evaluated for the thesis example (n = 8, p = 3, m = 12) and compared
 with what the construction uses, and chapter 4's "chyba" is ``undefined``.
-Totals are counted from the items.
+Totals are counted from the items. The statements beyond numbers and formulas
+(:mod:`symnurbs.checking.prose_claims`: a tridiagonal matrix, the terms listed in a
+sum, clamped ends, ...) are the report's ``claims``, with verdicts of their own.
 
     symnurbs thesis --report [--format markdown|json]
 
@@ -15,6 +17,8 @@ Totals are counted from the items.
 True
 >>> report.item("w[8]").verdict
 'last-digit slip'
+>>> report.claim("claim[1.2].tridiagonal").verdict
+'erratum'
 """
 
 from __future__ import annotations
@@ -39,6 +43,15 @@ from ..errors import SymnurbsError
 from ..kernel.order import compare
 from ..kernel.real import to_sympy
 from ..version import __version__
+from .prose_claims import (
+    CLAIM_VERDICTS,
+    ERRATUM,
+    ProseClaim,
+    claim_totals,
+    markdown_claims,
+    markdown_errata,
+    prose_claims,
+)
 from .verify import (
     EXACT,
     ROUNDED,
@@ -107,16 +120,28 @@ def _section(place: str) -> str:
 
 @dataclass(frozen=True)
 class Report:
-    """The reproduction report: items in the order the thesis prints them."""
+    """The reproduction report: items in the order the thesis prints them, and the
+    claims of chapters 1-3 beyond numbers and formulas."""
 
     source: str
     items: tuple[Item, ...]
+    claims: tuple[ProseClaim, ...] = ()
     _by_id: dict = field(default_factory=dict, repr=False, compare=False)
 
     def item(self, item_id: str) -> Item:
         if not self._by_id:
             self._by_id.update({i.id: i for i in self.items})
         return self._by_id[item_id]
+
+    def claim(self, claim_id: str) -> ProseClaim:
+        return next(c for c in self.claims if c.id == claim_id)
+
+    def claim_totals(self) -> dict[str, int]:
+        """How many claims have each verdict (holds, holds with a qualification, erratum)."""
+        return claim_totals(self.claims)
+
+    def claim_errata(self) -> tuple[ProseClaim, ...]:
+        return tuple(c for c in self.claims if c.verdict == ERRATUM)
 
     def totals(self) -> dict[str, int]:
         """How many items have each verdict (counted from the items)."""
@@ -152,6 +177,10 @@ class Report:
             "sections": self.sections(),
             "errata": [i.id for i in self.errata()],
             "items": [i.to_dict() for i in self.items],
+            "claim_verdicts": list(CLAIM_VERDICTS),
+            "claim_totals": self.claim_totals(),
+            "claim_errata": [c.id for c in self.claim_errata()],
+            "claims": [c.to_dict() for c in self.claims],
         }
 
     def to_markdown(self) -> str:
@@ -166,7 +195,7 @@ def thesis_report() -> Report:
     """Every transcribed item of the thesis, judged (cached: about a few seconds)."""
     data = load_transcription()
     items = tuple(_item(raw) for raw in data["items"])
-    return Report(data["source"], items)
+    return Report(data["source"], items, prose_claims())
 
 
 def _item(raw: dict) -> Item:
@@ -480,7 +509,9 @@ def _markdown(report: Report) -> str:
         "compared with the exact construction. A number printed with k decimals is *exact*, *correctly rounded* "
         "(|exact − printed| ≤ ½·10⁻ᵏ), a *last-digit slip* (within 10⁻ᵏ) or *wrong*, decided from exact values "
         "or interval enclosures. Where a list drops trailing zeros (1,3 for 1,30) a number is read with the "
-        "list's decimals. Formulas with printed decimals are judged number by number.",
+        "list's decimals. Formulas with printed decimals are judged number by number. The statements beyond "
+        "numbers and formulas (the structure of a matrix, the terms listed in a sum, what a definition says a "
+        "vector contains) are claims, each *holds*, *holds with a qualification* or an *erratum*.",
         "",
         "## Totals",
         "",
@@ -494,6 +525,11 @@ def _markdown(report: Report) -> str:
         *[f"| {name} | " + " | ".join(str(counts[v]) for v in VERDICTS) + " |"
           for name, counts in report.sections().items()],
         "",
+        "| claims | " + " | ".join(CLAIM_VERDICTS) + " | all |",
+        "|---|" + "---:|" * (len(CLAIM_VERDICTS) + 1),
+        "| statements of chapters 1–3 | " + " | ".join(str(n) for n in report.claim_totals().values())
+        + f" | {len(report.claims)} |",
+        "",
         f"## Errata ({len(errata)} items)",
         "",
         "| # | place | id | printed | correct | verdict | why |",
@@ -502,14 +538,14 @@ def _markdown(report: Report) -> str:
     for k, item in enumerate(errata, 1):
         out.append(f"| {k} | {_cell(item.place)} | `{_cell(item.id)}` | `{_cell(item.printed)}` | "
                    f"{_cell(item.correction or item.computed)} | {item.verdict} | {_cell(item.why)} |")
-    out += ["", "## All items", ""]
+    out += ["", *markdown_errata(report.claims), "", "## All items", ""]
     current = None
     for item in report.items:
         if item.section != current:
             current = item.section
             out += ["", f"### {current}", "", "| id | printed | computed | verdict |", "|---|---|---|---|"]
         out.append(f"| `{_cell(item.id)}` | `{_cell(item.printed)}` | {_cell(item.computed)} | {item.verdict} |")
-    out.append("")
+    out += ["", *markdown_claims(report.claims), ""]
     return "\n".join(out)
 
 
