@@ -389,3 +389,172 @@ def test_why_names_every_incorrect_printed_number_and_the_notes(report):
     # the incorrect printed numbers come first, then the notes
     slip = report.item("R[0,3]@[0,1/6]")
     assert slip.why.startswith("denominator u^3: 22.74 for ") and slip.why.endswith(slip.notes[-1])
+
+
+# -- statements beyond numbers and formulas (symnurbs.checking.prose_claims) -------------
+
+
+def _claim(report, claim_id):
+    return report.claim(claim_id)
+
+
+def _reference_matrix(curve):
+    with mp.workdps(60):
+        return [[ref.rational_basis_function(j, P, curve["knots"], curve["weights"], h) for j in range(N + 1)]
+                for h in curve["parameters"]]
+
+
+def test_the_matrix_of_the_system_is_not_tridiagonal(report, curves):
+    """1.2: 'vznikne třídiagonální matice'. The reference matrices have nonzeros two
+    places off the diagonal (p+1 = 4 in a row), so the claim is an erratum."""
+    for name, curve in curves.items():
+        matrix = _reference_matrix(curve)
+        nonzero = [(i, j) for i in range(N + 1) for j in range(N + 1) if matrix[i][j] != 0]
+        lower, upper = max(i - j for i, j in nonzero), max(j - i for i, j in nonzero)
+        assert (lower, upper) == (2, 2)
+        assert max(sum(1 for i, _ in nonzero if i == r) for r in range(N + 1)) == P + 1
+        claim = _claim(report, "claim[1.2].tridiagonal")
+        assert f"{name} H: nonzeros at -{lower} <= j - i <= {upper}, up to {P + 1} in a row" in claim.holds
+    assert claim.verdict == "erratum" and claim in report.claim_errata()
+    assert "třídiagonální" in claim.quote and "tridiagonal" in claim.claim
+
+
+def test_equation_5_sums_over_its_own_row_index(report, curves):
+    """Def. 6, (5): Σ_{i=0}^n R_{i,p}(h_i) P_i = Q_i. Read as printed the sum is one
+    point for every row (the diagonal times P_i) and equals no Q_i."""
+    curve = curves["uniform"]
+    matrix = _reference_matrix(curve)
+    with mp.workdps(60):
+        literal = [mp.fsum(matrix[i][i] * curve["control_points"][i][d] for i in range(N + 1)) for d in range(2)]
+        for q in POINTS:
+            assert max(abs(literal[d] - mpf(q[d].numerator) / q[d].denominator) for d in range(2)) > 1
+        # row i with a second index j is what holds
+        for i, q in enumerate(POINTS):
+            for d in range(2):
+                row = mp.fsum(matrix[i][j] * curve["control_points"][j][d] for j in range(N + 1))
+                assert abs(row - mpf(q[d].numerator) / q[d].denominator) < mpf(10) ** -40
+    claim = _claim(report, "claim[Def.6].eq5-index")
+    assert claim.verdict == "erratum"
+    assert f"[{mp.nstr(literal[0], 6)}; {mp.nstr(literal[1], 6)}]" in claim.holds
+    assert "none of the 9 points Q_i" in claim.holds and "Σ_{j=0}^n R_{j,p}(h_i)·P_j = Q_i" in claim.holds
+
+
+def test_the_sum_of_the_centroid_lists_q5_misprinted(report):
+    """3.4: T = 1/9([1; 2] + ... + [9; 5, 3, 5] + ...): the sixth listed term is not
+    Q_5 = [9,5; 3,5], though the printed T is the centroid of the true points."""
+    claim = _claim(report, "claim[3.4].T-sum")
+    terms = re.findall(r"\[([^\]]*)\]", claim.quote.split("1/9 (", 1)[1].split(")", 1)[0])
+    assert len(terms) == 9
+
+    def read(term):
+        x, y = term.split(";")
+        return F(x.strip().replace(", ", ".")), F(y.strip().replace(", ", "."))
+
+    wrong = []
+    for k, term in enumerate(terms):
+        try:
+            if read(term) != tuple(POINTS[k]):
+                wrong.append(k)
+        except ValueError:
+            wrong.append(k)
+    assert wrong == [5] and terms[5] == "9; 5, 3, 5"
+    t = [sum(q[d] for q in POINTS) / 9 for d in range(2)]
+    assert [round(float(c), 2) for c in t] == [7.28, 3.33]  # the printed ≐ [7, 28; 3, 33]
+    assert claim.verdict == "erratum"
+    assert any("printed [9; 5, 3, 5]" in n and "Q_5 = [9,5; 3,5]" in n for n in claim.notes)
+    assert "[7.28; 3.33]" in claim.holds
+
+
+def test_the_rows_do_not_hold_functions_of_segments(report):
+    """3.5: the rows hold 'R_{0,3} až po R_{8,3}' of 'the individual segments': 9
+    functions for the 6 segments (nonempty spans) of the curve."""
+    segments = len({(a, b) for a, b in zip(KNOTS, KNOTS[1:]) if a < b})
+    assert segments == 6 != N + 1
+    claim = _claim(report, "claim[3.5].rows")
+    assert claim.verdict == "erratum" and f"the curve has {segments} segments" in claim.holds
+    # each R_{j,3} is nonzero on the spans of its support ⟨u_j, u_{j+4})
+    on = [sum(1 for a, b in zip(KNOTS, KNOTS[1:]) if a < b and KNOTS[j] <= a and b <= KNOTS[j + P + 1])
+          for j in range(N + 1)]
+    assert ", ".join(map(str, on)) in claim.holds
+
+
+def test_claims_that_hold_against_the_reference(report, curves):
+    with mp.workdps(60):
+        for curve in curves.values():  # 3.5: P_0 = Q_0, P_8 = Q_8
+            for k in (0, N):
+                assert all(abs(curve["control_points"][k][d] - POINTS[k][d]) < mpf(10) ** -40 for d in range(2))
+        samples = [F(k, 60) for k in range(61)]  # Note 1: Σ N_{i,3} = 1 on ⟨0, 1⟩
+        assert all(abs(mp.fsum(ref.basis_function(i, P, KNOTS, x) for i in range(N + 1)) - 1) < mpf(10) ** -40
+                   for x in samples)
+        for name in ("uniform", "chord", "centripetal"):  # Def. 1: n+1 increasing values in ⟨0, 1⟩
+            hs = ref.parameters(POINTS, name)
+            assert len(hs) == N + 1 and hs[0] == 0 and hs[-1] == 1 and all(a < b for a, b in zip(hs, hs[1:]))
+    for claim_id in ("claim[3.5].P0-P8", "claim[Note 1].partition", "claim[Def.1].H", "claim[Def.2].U",
+                     "claim[Def.7-9].clamped", "claim[Def.7-9].m", "claim[3.3].lists", "claim[3.6].eq19",
+                     "claim[3.5].right-hand-side", "claim[1].clamped", "claim[2.2].steps"):
+        assert _claim(report, claim_id).verdict == "holds", claim_id
+
+
+def test_qualified_claims(report):
+    """2.1.1: 'all knot spans have the same length' holds for the 6 nonempty spans,
+    not for the 6 zero-length ones at the clamped ends (Def. 2 counts them)."""
+    lengths = [b - a for a, b in zip(KNOTS, KNOTS[1:])]
+    assert sorted(set(lengths)) == [0, F(1, 6)] and lengths.count(0) == 2 * P
+    spans = _claim(report, "claim[2.1.1].spans")
+    assert spans.verdict == "holds with a qualification" and f"the other {2 * P} spans" in spans.holds
+    # Def. 6 needs positive weights; Def. 13 gives 0 for a point at the centroid
+    witness = [(0, 0), (1, 1), (4, 0), (-1, 3)]
+    assert tuple(F(sum(q[d] for q in witness), 4) for d in range(2)) == (1, 1)
+    weights = _claim(report, "claim[Def.4,6,13].weights")
+    assert weights.verdict == "holds with a qualification" and "Q_1 = [1, 1] is the centroid" in weights.holds
+    assert all(w > 0 for w in ref.weights(POINTS))
+
+
+def test_a_growing_weight_moves_the_control_point_to_a_limit_not_to_q(report):
+    """2.3: 'Se zvyšováním váhy w_i se … P_i přibližuje k … Q_i'. With w_i a
+    million times larger (reference, mpmath) P_i is at the limit the report gives,
+    which is not Q_i."""
+    claim = _claim(report, "claim[2.3].weight")
+    assert claim.verdict == "holds with a qualification"
+    base = ref.weights(POINTS)
+    for i in (1, 4, 7):
+        m = re.search(rf"P_{i} -> \[([\d/]+); ([\d/]+)\]", claim.holds)
+        limit = (F(m[1]), F(m[2]))
+        with mp.workdps(60):
+            ws = list(base)
+            ws[i] = base[i] * 10**12
+            big = ref.reference_curve(POINTS, P, "uniform", "uniform", weights=ws)["control_points"][i]
+            assert all(abs(big[d] - mpf(limit[d].numerator) / limit[d].denominator) < mpf(10) ** -9 for d in range(2))
+            assert (limit[0] - POINTS[i][0]) ** 2 + (limit[1] - POINTS[i][1]) ** 2 > F(1, 100)
+
+
+def test_verdicts_are_computed_from_what_is_printed(monkeypatch):
+    """Corrected printing turns an erratum into 'holds' (and a broken list into one):
+    the verdicts come from the checks, not from the text."""
+    from symnurbs.checking import prose_checks
+
+    corrected = prose_checks.T_SUM.replace("[9; 5, 3, 5]", "[9, 5; 3, 5]")
+    monkeypatch.setattr(prose_checks, "T_SUM", corrected)
+    assert prose_checks.check_t_sum()[0] == "holds"
+    monkeypatch.setattr(prose_checks, "EQ19_TERMS", prose_checks.EQ19_TERMS.replace("R_{8,3}(u)P_8", "R_{8,3}(u)P_7"))
+    assert prose_checks.check_eq19()[0] == "erratum"
+    assert prose_checks.parse_listed_points("[9, 5; 3, 5] [9; 5, 3, 5]") == [(F(19, 2), F(7, 2)), None]
+
+
+def test_claims_in_every_format(capsys, report):
+    verdicts = ["holds", "holds with a qualification", "erratum"]
+    assert report.claims and all(c.verdict in verdicts for c in report.claims)
+    assert report.claim_totals() == {v: sum(1 for c in report.claims if c.verdict == v) for v in verdicts}
+    assert {"claim[1.2].tridiagonal", "claim[Def.6].eq5-index", "claim[3.4].T-sum"} <= {
+        c.id for c in report.claim_errata()}
+    assert cli.main(["thesis", "--report", "--format", "json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert [c["id"] for c in data["claims"]] == [c.id for c in report.claims]
+    assert data["claim_errata"] == [c.id for c in report.claim_errata()]
+    for entry in data["claims"]:
+        assert {"id", "place", "quote", "gloss", "claim", "verdict", "holds"} <= set(entry)
+    text = report.to_markdown()
+    errata = text.split("## Errata in the statements", 1)[1].split("## All items", 1)[0]
+    for claim in report.claim_errata():
+        assert f"`{claim.id}`" in errata and claim.claim.replace("|", "\\|") in errata
+    assert all(f"`{c.id}`" in text.split("## Statements of chapters 1–3", 1)[1] for c in report.claims)

@@ -208,3 +208,26 @@ def test_control_point_p1_uniform_is_exact():
     exact_value = Fraction(str(sympy.N(p1x.exact, 50)))
     assert abs(exact_value - reference_value) < Fraction(1, 10**45)
     assert abs(Fraction(p1x.decimal(40)) - reference_value) < Fraction(1, 10**38)
+
+
+# -- statements of the thesis (the report's claims), against SymPy's B-splines -------------
+
+
+def test_tridiagonal_claim_of_1_2_against_sympy_bsplines():
+    """1.2 says the matrix of (5) is tridiagonal. SymPy's bspline_basis_set at
+    h_1 = 1/8 (inside a span, where SymPy's closed intervals do not matter) has four
+    nonzero B-splines, N_{0..3,3}: R_{3,3}(h_1) ≠ 0 sits two places off the
+    diagonal, so the report must call the claim an erratum; and Σ N_{i,3} = 1."""
+    knots = [0, 0, 0, 0] + [sympy.Rational(k, 6) for k in range(1, 6)] + [1, 1, 1, 1]
+    basis = sympy.bspline_basis_set(3, knots, U)
+    for h in (sympy.Rational(1, 8), sympy.Rational(3, 8), sympy.Rational(5, 8), sympy.Rational(7, 8)):
+        values = [b.subs(U, h) for b in basis]
+        assert sum(values) == 1
+        row = int(h * 8)
+        nonzero = [j for j, v in enumerate(values) if v != 0]
+        assert len(nonzero) == 4 and max(abs(j - row) for j in nonzero) == 2
+    from symnurbs.checking import prose_claims
+
+    claims = {c.id: c for c in prose_claims()}
+    assert claims["claim[1.2].tridiagonal"].verdict == "erratum"
+    assert claims["claim[Note 1].partition"].verdict == "holds"
