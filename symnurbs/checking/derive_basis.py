@@ -126,11 +126,56 @@ def _lat(x) -> str:
     return sympy.latex(x)
 
 
+def _value(x) -> str:
+    """``= x`` in LaTeX, or ``\\approx`` its decimal when the exact form is long."""
+    if len(_s(x)) <= KNOT_LIMIT:
+        return f"= {_lat(x)}"
+    return r"\approx " + show(x).split("≈ ")[-1]
+
+
+#: Longest exact knot written in a formula; longer ones (centroid knots) are written
+#: by name, u_t, and defined once in the knot vector's step.
+KNOT_LIMIT = 24
+
+
+def _long(u) -> bool:
+    return len(_s(u)) > KNOT_LIMIT
+
+
+def knots_latex(knots) -> str:
+    """``U = (…)`` in LaTeX; a long knot as u_t in the vector, then defined."""
+    entries = [rf"u_{{{t}}}" if _long(u) else _lat(u) for t, u in enumerate(knots)]
+    text = rf"U = \left({', '.join(entries)}\right)"
+    for t, u in enumerate(knots):
+        if _long(u):
+            text += rf",\quad u_{{{t}}} = {show_latex(u)}"
+    return text
+
+
+def _knot(knots, t: int) -> str:
+    """The knot u_t in a formula: its exact value, or its name when that is long."""
+    return rf"u_{{{t}}}" if _long(knots[t]) else _lat(knots[t])
+
+
+def _width_latex(knots, hi: int, lo: int, d) -> str:
+    """u_hi - u_lo in a formula: its exact value, or by names when long."""
+    return rf"(u_{{{hi}}} - u_{{{lo}}})" if _long(knots[hi]) or _long(knots[lo]) or _long(d) else _lat(d)
+
+
+def span_words(knots, j: int, closed: bool) -> str:
+    """The span ⟨u_j, u_(j+1)) in words: by its ends, or by name and decimals
+    where an end's exact form is long (centroid knots)."""
+    a, b = knots[j], knots[j + 1]
+    close = "⟩" if closed else ")"
+    if len(_s(a)) + len(_s(b)) <= 40:
+        return f"⟨{_s(a)}, {_s(b)}{close}"
+    return f"⟨u_{j}, u_{j + 1}{close} ≈ ⟨{show(a).split('≈ ')[-1]}, {show(b).split('≈ ')[-1]}{close}"
+
+
 def recursion_steps(knots, i: int, k: int, j: int, closed: bool) -> tuple[list[Step], sympy.Expr]:
     """The steps of N_{i,k} on the span [u_j, u_{j+1}) by eq. (1)–(2), level by level."""
     table = span_triangle(knots, j, k)
-    a, b = knots[j], knots[j + 1]
-    where = f"⟨{_s(a)}, {_s(b)}{'⟩' if closed else ')'}"
+    where = span_words(knots, j, closed)
     steps = []
     needed = {(t, l) for l in range(k + 1) for t in range(i, i + k - l + 1)}
     zero_note = []
@@ -140,7 +185,7 @@ def recursion_steps(knots, i: int, k: int, j: int, closed: bool) -> tuple[list[S
             f"level 0 (eq. (1)) on {where}: N_{t},0 = {1 if one else 0} "
             f"(u_{t} = {_s(knots[t])}, u_{t + 1} = {_s(knots[t + 1])}: the span {'is' if one else 'is not'} "
             f"⟨u_{t}, u_{t + 1}))",
-            rf"N_{{{t},0}}(u) = {1 if one else 0}\quad (u_{{{t}}} = {_lat(knots[t])},\ u_{{{t + 1}}} = {_lat(knots[t + 1])})",
+            rf"N_{{{t},0}}(u) = {1 if one else 0}\quad (u_{{{t}}} {_value(knots[t])},\ u_{{{t + 1}}} {_value(knots[t + 1])})",
             sympy.S.One if one else sympy.S.Zero))
     for l in range(1, k + 1):
         for t in range(i, i + k - l + 1):
@@ -150,20 +195,21 @@ def recursion_steps(knots, i: int, k: int, j: int, closed: bool) -> tuple[list[S
             for side, (f, lower, d, lo, hi, below) in enumerate((
                     (f1, n1, d1, t, t + l, t), (f2, n2, d2, t + 1, t + l + 1, t + 1))):
                 diff = f"u_{hi} - u_{lo} = {_s(knots[hi])} - {_s(knots[lo])} = {_s(d)}"
-                diff_latex = rf"u_{{{hi}}} - u_{{{lo}}} = {_lat(d)}"
+                diff_latex = rf"u_{{{hi}}} - u_{{{lo}}} {_value(d)}"
                 if f is None:
                     parts.append(f"[{diff}: 0/0 := 0]")
                     latex_parts.append(rf"\underbrace{{0}}_{{{diff_latex}:\ 0/0 := 0}}")
                     zero_note.append((t, l))
                     continue
                 num = f"(u - {_s(knots[t])})" if side == 0 else f"({_s(knots[t + l + 1])} - u)"
-                num_latex = rf"(u - {_lat(knots[t])})" if side == 0 else rf"({_lat(knots[t + l + 1])} - u)"
+                num_latex = rf"(u - {_knot(knots, t)})" if side == 0 else rf"({_knot(knots, t + l + 1)} - u)"
+                d_latex = _width_latex(knots, hi, lo, d)
                 if is_zero(lower):
                     parts.append(f"{num}/{_p(d)}·0 [{diff}, N_{below},{l - 1} = 0 here]")
-                    latex_parts.append(rf"\frac{{{num_latex}}}{{{_lat(d)}}}\cdot 0")
+                    latex_parts.append(rf"\frac{{{num_latex}}}{{{d_latex}}}\cdot 0")
                 else:
                     parts.append(f"{num}/{_p(d)}·({poly_text(lower)}) [{diff}]")
-                    latex_parts.append(rf"\frac{{{num_latex}}}{{{_lat(d)}}}\left({poly_latex(lower)}\right)")
+                    latex_parts.append(rf"\frac{{{num_latex}}}{{{d_latex}}}\left({poly_latex(lower)}\right)")
             steps.append(Step(
                 f"level {l} (eq. (2)) on {where}: N_{t},{l} = (u - u_{t})/(u_{t + l} - u_{t})·N_{t},{l - 1} "
                 f"+ (u_{t + l + 1} - u)/(u_{t + l + 1} - u_{t + 1})·N_{t + 1},{l - 1} = "
@@ -178,12 +224,12 @@ def basis(qid, construction):
     i, k = int(g["i"]), int(g["k"])
     knots, spans = knot_spans(construction, qid, param, g)
     steps = [Step(f"knot vector U = ({', '.join(_s(u) for u in knots)})",
-                  rf"U = \left({', '.join(_lat(u) for u in knots)}\right)", knots)]
+                  knots_latex(knots), knots)]
     pieces = []
     for j, s, closed in spans:
         more, value = recursion_steps(knots, i, k, j, closed)
         steps += more
-        piece = PieceValue((knots[j], knots[j + 1]), closed, value)
+        piece = PieceValue((knots[j], knots[j + 1]), closed, value, index=j)
         pieces.append(piece)
         steps.append(Step(f"N_{i},{k} = {poly_text(value)} on {piece.span_text()}",
                           rf"N_{{{i},{k}}}(u) = {poly_latex(value)},\quad u \in {piece.span_latex()}", piece))
@@ -220,7 +266,7 @@ def rational(qid, construction):
     i, p = int(g["i"]), int(g["p"])
     knots, spans = knot_spans(construction, qid, param, g)
     steps = [Step(f"knot vector U = ({', '.join(_s(u) for u in knots)})",
-                  rf"U = \left({', '.join(_lat(u) for u in knots)}\right)", knots)]
+                  knots_latex(knots), knots)]
     ws = curve_weights(construction, steps)
     steps.append(Step(f"eq. (3): R_{i},{p}(u) = w_{i}·N_{i},{p}(u) / Σ_j w_j·N_j,{p}(u); on the span ⟨u_s, u_(s+1)) "
                       f"only N_(s-{p}),{p} … N_s,{p} are nonzero",
@@ -228,7 +274,7 @@ def rational(qid, construction):
     pieces = []
     for j, s, closed in spans:
         table = span_triangle(knots, j, p)
-        piece_span = PieceValue((knots[j], knots[j + 1]), closed, sympy.S.Zero)
+        piece_span = PieceValue((knots[j], knots[j + 1]), closed, sympy.S.Zero, index=j)
         where = piece_span.span_text()
         terms = []
         for t in range(j - p, j + 1):
@@ -243,7 +289,7 @@ def rational(qid, construction):
                           rf"w_{{{i}}} N_{{{i},{p}}}(u) = {poly_latex(numerator)}", numerator))
         steps.append(Step(f"denominator Σ_(t={j - p}..{j}) w_t·N_t,{p} = {poly_text(denominator)}",
                           rf"\sum_{{t={j - p}}}^{{{j}}} w_t N_{{t,{p}}}(u) = {poly_latex(denominator)}", denominator))
-        piece = PieceValue(piece_span.span, closed, numerator, sympy.S.One if numerator == 0 else denominator)
+        piece = PieceValue(piece_span.span, closed, numerator, sympy.S.One if numerator == 0 else denominator, j)
         pieces.append(piece)
         steps.append(Step(f"R_{i},{p} = {piece.text()} on {where}",
                           rf"R_{{{i},{p}}}(u) = {piece.latex()},\quad u \in {piece.span_latex()}", piece))
@@ -292,7 +338,7 @@ def matrix(qid, construction):
     steps.append(Step(f"h_{r} = {show(h)} ({name} parametrization, explain H[{name}][{r}])",
                       rf"h_{{{r}}} = {show_latex(h)}", h))
     steps.append(Step(f"knot vector U = ({', '.join(_s(u) for u in knots)})",
-                      rf"U = \left({', '.join(_lat(u) for u in knots)}\right)", knots))
+                      knots_latex(knots), knots))
     ws = curve_weights(construction, steps)
     j, s, last = span_of(knots, h)
     steps.append(Step(f"h_{r} lies in the span ⟨u_{j}, u_{j + 1}{'⟩' if last else ')'} = ⟨{_s(knots[j])}, "

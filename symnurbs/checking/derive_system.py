@@ -17,7 +17,8 @@ from ..construction.basis import U
 from ..kernel.interval import Interval
 from ..kernel.order import compare
 from ..kernel.real import Real, enclose_expr
-from .derive_basis import _clean, coefficient_step, combination, curve_weights, is_zero, knot_spans, span_of, span_triangle
+from .derive_basis import (_clean, coefficient_step, combination, curve_weights, is_zero, knot_spans, knots_latex, span_of,
+                           span_triangle)
 from .derive_data import groups, parameters_of, points_of
 from .verdicts import as_real
 from .explain import PieceValue, Step, poly_latex, poly_text, show, show_latex, u_terms
@@ -53,7 +54,7 @@ def solve(construction: Construction, param: str | None, d: int, steps: list, ta
     steps.append(Step(f"parameters H ({name}, Def. 10–12; explain H[{name}][i]) = ({', '.join(show(h) for h in hs)})",
                       rf"H = {show_latex(hs)}", hs))
     steps.append(Step(f"knot vector U (Def. 7–9; explain U[i]) = ({', '.join(sympy.sstr(u) for u in knots)})",
-                      rf"U = \left({', '.join(sympy.latex(u) for u in knots)}\right)", knots))
+                      knots_latex(knots), knots))
     ws = curve_weights(construction, steps)
     exact = all(sympy.sympify(h).is_Rational for h in hs) and all(k.is_Rational for k in knots)
     spans = [span_of(knots, h)[0] for h in hs]
@@ -316,7 +317,7 @@ def coordinate(qid, construction):
                           rf"\sum_t N_{{t,{p}}}(u) w_t P_t = {poly_latex(numerator)}", numerator))
         steps.append(Step(f"denominator Σ_t N_t,{p}·w_t = {poly_text(denominator)} on {where}",
                           rf"\sum_t N_{{t,{p}}}(u) w_t = {poly_latex(denominator)}", denominator))
-        piece = PieceValue((knots[j], knots[j + 1]), closed, numerator, denominator)
+        piece = PieceValue((knots[j], knots[j + 1]), closed, numerator, denominator, j)
         pieces.append(piece)
         steps.append(Step(f"{name} = {piece.text()} on {where}",
                           rf"{name} = {piece.latex()},\quad u \in {piece.span_latex()}", piece))

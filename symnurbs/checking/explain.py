@@ -62,6 +62,8 @@ class PieceValue:
     closed: bool
     numerator: sympy.Expr
     denominator: sympy.Expr = sympy.S.One
+    #: the index j of the span's first knot u_j; LaTeX then names long ends u_j, u_(j+1)
+    index: int | None = None
 
     def coefficients(self, part: str = "num") -> tuple:
         """Ascending coefficients of the numerator (``"den"``: the denominator);
@@ -80,6 +82,8 @@ class PieceValue:
     def span_latex(self) -> str:
         a, b = self.span
         close = r"\rangle" if self.closed else ")"
+        if self.index is not None and len(sympy.sstr(a)) + len(sympy.sstr(b)) > 40:
+            return rf"\langle u_{{{self.index}}}, u_{{{self.index + 1}}} {close}"
         return rf"\langle {sympy.latex(a)}, {sympy.latex(b)} {close}"
 
     def text(self) -> str:

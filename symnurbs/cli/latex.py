@@ -3,6 +3,7 @@
     symnurbs latex thesis [-o FILE.tex] [--digits K | --exact] [--decimal-comma] ...
     symnurbs latex DATA.csv [--degree P] [--param M] [--knots M] [--weights M] [-o FILE.tex] ...
     symnurbs latex ... --symbolic-weights     (the weights as symbols w_i, the thesis's form)
+    symnurbs latex SOURCE ... --derivations ID [ID ...]   (a last section: symnurbs explain ID, fitted)
 
 The document's sections mirror the thesis's chapter 3 (see
 :func:`symnurbs.latex.document`); it compiles with pdflatex and amsmath.
@@ -17,7 +18,7 @@ from ..construction.build import interpolate
 from ..construction.knots import KNOT_METHODS
 from ..construction.parameters import PARAMETRIZATIONS
 from ..construction.weights import WEIGHTINGS
-from ..errors import LatexError
+from ..errors import LatexError, QuantityError
 from ..io import latex
 from ..io.data_files import read_points
 from .args import int_in_range
@@ -60,7 +61,27 @@ def add_parser(commands) -> None:
     p.add_argument("--symbolic-weights", action="store_true",
                    help="write R_{i,p}, the control points (as w_i P_i) and x(u), y(u) with the weights as symbols "
                    "w_0..w_n, each defined once; curves with irrational parameters or knots keep their numbers")
+    p.add_argument("--derivations", nargs="+", action="extend", default=[], metavar="ID",
+                   help="append the step-by-step derivations of these ids (any id of 'symnurbs check --list', "
+                   "as 'symnurbs explain ID' gives them) as a last section; ids without [param] use the uniform "
+                   "parametrization for 'thesis', the --param of a data file")
     p.set_defaults(run=_run)
+
+
+def _derivations(ids, construction) -> list:
+    """The derivations of ``ids``; every id is checked before any is derived."""
+    from ..checking.explain import explain
+    from ..checking.quantities import quantity
+
+    for qid in ids:
+        if not qid.strip():
+            raise QuantityError("--derivations: give quantity ids such as 'N[4,2]@[1/3,1/2]' "
+                                "(symnurbs check --list shows them all)")
+        try:
+            quantity(qid, construction)
+        except QuantityError as error:
+            raise QuantityError(f"--derivations: {error}") from None
+    return [explain(qid, construction) for qid in ids]
 
 
 def _run(args) -> int:
@@ -75,16 +96,20 @@ def _run(args) -> int:
                 "all three parametrizations); give a data file instead"
             )
         matrix_digits = args.matrix_digits if args.matrix_digits is not None else (3 if args.digits is None and not args.exact else digits)
+        if args.derivations:
+            from ..checking.quantities import Construction
+
+            options["derivations"] = _derivations(args.derivations, Construction.thesis())
         text = latex.thesis_document(digits=digits, matrix_digits=matrix_digits, **options)
     else:
         rows = read_points(args.source, stdin=sys.stdin)
-        curve = interpolate(
-            rows,
-            3 if args.degree is None else args.degree,
-            parametrization=args.param or "uniform",
-            knots=args.knots or "uniform",
-            weights=args.weights or "centroid",
-        )
+        methods = (3 if args.degree is None else args.degree, args.param or "uniform", args.knots or "uniform",
+                   args.weights or "centroid")
+        curve = interpolate(rows, methods[0], parametrization=methods[1], knots=methods[2], weights=methods[3])
+        if args.derivations:
+            from ..checking.quantities import Construction
+
+            options["derivations"] = _derivations(args.derivations, Construction.of(rows, *methods))
         text = latex.document(curve, digits=digits, matrix_digits=args.matrix_digits, **options)
     _write(args.output, text)
     return 0

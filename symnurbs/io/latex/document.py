@@ -4,12 +4,13 @@ chapter 3."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Mapping
+from typing import Mapping, Sequence
 
 from ...construction.basis import basis_functions
 from ...construction.curve import Curve
 from ...errors import LatexError
 from ...kernel.real import Real
+from .derivations import derivations_section
 from .fit import Fitted, fit_all, fit_vector, where
 from .formulas import (
     basis_build,
@@ -46,7 +47,8 @@ _THESIS_LABELS = {"uniform": "u", "chord": "t", "centripetal": "d"}
 
 def document(curves: Curve | Mapping[str, Curve], *, title: str = "Simple clamped interpolating NURBS curve",
              digits: int | None = 2, matrix_digits: int | None = None, decimal_comma: bool = False,
-             intervals: Intervals = "half-open", form: Form = "factored", symbolic_weights: bool = False) -> str:
+             intervals: Intervals = "half-open", form: Form = "factored", symbolic_weights: bool = False,
+             derivations: Sequence = ()) -> str:
     r"""A standalone LaTeX document of the whole construction, its sections
     mirroring the thesis's chapter 3: parameter vectors (3.1), knot vector (3.2),
     basis functions (3.3), weights and rational basis (3.4), collocation matrices
@@ -64,6 +66,10 @@ def document(curves: Curve | Mapping[str, Curve], *, title: str = "Simple clampe
     weights section (exactly and to ``digits`` places).  Curves with irrational
     parameters or knots keep their numbers (the document says which): their
     coefficients would not be rational (:mod:`~symnurbs.io.latex.symbolic`).
+
+    ``derivations`` (:class:`~symnurbs.checking.explain.Derivation`\ s, from
+    :func:`symnurbs.explain` of the same construction) are appended as a last
+    section, their formulas broken to fit the page (:mod:`.derivations`).
     """
     named = {"": curves} if isinstance(curves, Curve) else dict(curves)
     if not named:
@@ -86,6 +92,8 @@ def document(curves: Curve | Mapping[str, Curve], *, title: str = "Simple clampe
         *doc.collocation(),
         *doc.control_points(),
         *doc.analytic(),
+        *derivations_section(list(derivations), decimal_comma=decimal_comma, notes=_derivation_notes(
+            digits, matrix_digits, intervals, form, symbolic_weights) if derivations else ()),
         r"\end{document}",
         "",
     ]
@@ -300,8 +308,24 @@ def _places_text(digits) -> str:
     return "exact values where they exist" if digits is None else f"{digits} decimal places"
 
 
+def _derivation_notes(digits, matrix_digits, intervals, form, symbolic) -> list[str]:
+    """What the derivations write otherwise than the sections above."""
+    notes = []
+    if digits is not None or matrix_digits is not None:
+        notes.append("The sections above round irrational numbers; the derivations do not.")
+    if intervals != "half-open":
+        notes.append(r"The sections above write the spans " + (r"$\langle a, b\rangle$" if intervals == "thesis"
+                                                                 else "$[a, b)$") + ".")
+    if form == "factored":
+        notes.append("The derivations expand every polynomial.")
+    if symbolic:
+        notes.append("They use the weights' values, not the symbols $w_i$.")
+    return notes
+
+
 def thesis_document(*, digits: int | None = 2, matrix_digits: int | None = 3, decimal_comma: bool = False,
-                    intervals: Intervals = "half-open", form: Form = "factored", symbolic_weights: bool = False) -> str:
+                    intervals: Intervals = "half-open", form: Form = "factored", symbolic_weights: bool = False,
+                    derivations: Sequence = ()) -> str:
     """The thesis's chapter 3 as a standalone document: nine points, degree 3,
     uniform knots, centroid weights, the uniform, chord-length and centripetal
     parametrizations; 2 decimal places, 3 in the matrices, as the thesis prints."""
@@ -309,4 +333,4 @@ def thesis_document(*, digits: int | None = 2, matrix_digits: int | None = 3, de
 
     return document(thesis.curves(), title="Construction of a simple interpolating NURBS curve (thesis, chapter 3)",
                     digits=digits, matrix_digits=matrix_digits, decimal_comma=decimal_comma,
-                    intervals=intervals, form=form, symbolic_weights=symbolic_weights)
+                    intervals=intervals, form=form, symbolic_weights=symbolic_weights, derivations=derivations)
