@@ -7,6 +7,7 @@ number back-end of :mod:`symnurbs.construction.values` that the path allows.
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 from functools import cached_property
 from typing import Literal, Sequence
@@ -14,7 +15,6 @@ from typing import Literal, Sequence
 import sympy
 
 from ..errors import DegenerateDataError, MethodError
-from ..kernel.arithmetic import interval_arithmetic
 from ..kernel.root_forms import FORMS, Const, FormOrder, Undecided, enclose_forms, rational_values
 from ..kernel.interval import Interval, PrecisionTooLow
 from ..kernel.order import compare
@@ -88,7 +88,7 @@ def interpolate(
         rows = locate_parameters(n + 1, len(uq), p, spans, lambda r, j: (hq[r] > uq[j]) - (hq[r] < uq[j]))
         show = lambda i: (fraction_text(hq[i]), fraction_text(uq[i]), fraction_text(uq[i + p + 1]))  # noqa: E731
     else:
-        cmp = _FormCompare(qs, p, parametrization, knots, h_forms, u_forms, hq, uq, exact)
+        cmp = _FormCompare(h_forms, u_forms, exact)
         spans = tuple(j for j in range(len(u_forms) - 1) if cmp.knots(j, j + 1) < 0)
         rows = locate_parameters(n + 1, len(u_forms), p, spans, cmp)
         show = lambda i: (cmp.show(cmp.h_iv[i], h_forms[i]), cmp.show(cmp.u_iv[i], u_forms[i]),  # noqa: E731
@@ -120,7 +120,7 @@ def interpolate(
         equal = radicands[0] if all(r == radicands[0] for r in radicands) else None
 
         def compute(prec):
-            h_iv, u_iv = _enclosures(qs, p, parametrization, knots, hq, uq, prec)
+            h_iv, u_iv = _enclosures(h_forms, u_forms, prec)
             w_iv = [Interval.enclose(r, prec).sqrt().sqrt() for r in radicands]
             if equal is None:
                 return construct(h_iv, u_iv, w_iv, qs, p, rows, spans), w_iv
@@ -188,20 +188,11 @@ def _weights(qs, method):
     return name, weight_radicands(qs, method)
 
 
-def _enclosures(qs, p, parametrization, knots, hq, uq, prec):
-    """Intervals around H and U at ``prec`` bits, computed by the same formulas as
-    the exact values (explicit vectors are rational, ``hq`` and ``uq``, and
-    enclosed directly)."""
-    arithmetic = interval_arithmetic(prec)
-    if isinstance(parametrization, str):
-        h_iv = parameter_vector(qs, parametrization, arithmetic=arithmetic)
-    else:
-        h_iv = tuple(Interval.enclose(h, prec) for h in hq)
-    if isinstance(knots, str):
-        u_iv = knot_vector(qs, p, knots, parameters=h_iv, arithmetic=arithmetic)
-    else:
-        u_iv = tuple(Interval.enclose(u, prec) for u in uq)
-    return h_iv, u_iv
+def _enclosures(h_forms, u_forms, prec):
+    """Intervals around H and U at ``prec`` bits, from their forms (the formulas
+    of the exact values, each partial sum and total evaluated once)."""
+    values = enclose_forms(tuple(h_forms) + tuple(u_forms), prec)
+    return tuple(values[:len(h_forms)]), tuple(values[len(h_forms):])
 
 
 def _field_construction(qs, p, parametrization, knots, hs, us, radicands, rows, spans, equal):
@@ -254,13 +245,18 @@ class _FormCompare:
     forms (:class:`FormOrder`, no SymPy), and only what that cannot decide to
     SymPy on the exact vectors."""
 
-    def __init__(self, qs, p, parametrization, knots, h_forms, u_forms, hq, uq, exact: _ExactVectors):
+    def __init__(self, h_forms, u_forms, exact: _ExactVectors):
         self.h, self.u = h_forms, u_forms
         self.exact = exact
         self.order = FormOrder()
-        self.h_iv, self.u_iv = _enclosures(qs, p, parametrization, knots, hq, uq, 128)
+        self.h_iv, self.u_iv = _enclosures(h_forms, u_forms, 128)
+        self.h_f, self.u_f = _float_bounds(self.h_iv), _float_bounds(self.u_iv)
 
-    def _decide(self, a: Interval, b: Interval, form_a, form_b, exact_a, exact_b) -> int:
+    def _decide(self, a: Interval, b: Interval, form_a, form_b, exact_a, exact_b, fa, fb) -> int:
+        if fa[1] < fb[0]:  # floats bounding the enclosures decide the bisection's many easy pairs
+            return -1
+        if fa[0] > fb[1]:
+            return 1
         if a < b:
             return -1
         if a > b:
@@ -272,11 +268,11 @@ class _FormCompare:
 
     def __call__(self, r: int, j: int) -> int:
         return self._decide(self.h_iv[r], self.u_iv[j], self.h[r], self.u[j],
-                            lambda: self.exact.parameters[r], lambda: self.exact.knots[j])
+                            lambda: self.exact.parameters[r], lambda: self.exact.knots[j], self.h_f[r], self.u_f[j])
 
     def knots(self, i: int, j: int) -> int:
         return self._decide(self.u_iv[i], self.u_iv[j], self.u[i], self.u[j],
-                            lambda: self.exact.knots[i], lambda: self.exact.knots[j])
+                            lambda: self.exact.knots[i], lambda: self.exact.knots[j], self.u_f[i], self.u_f[j])
 
     def show(self, enclosure: Interval, form) -> str:
         """A value for a message: exact when rational, else 6 certified digits."""
@@ -285,6 +281,12 @@ class _FormCompare:
             return fraction_text(q)
         low = enclosure.prec
         return "≈" + Real.certified(lambda prec: enclose_forms([form], max(prec, low))[0]).decimal(6)
+
+
+def _float_bounds(intervals) -> list[tuple[float, float]]:
+    """Floats below and above each interval: its rational ends rounded to
+    nearest, then moved one unit outward."""
+    return [(math.nextafter(float(iv.lo), -math.inf), math.nextafter(float(iv.hi), math.inf)) for iv in intervals]
 
 
 def _root_sum_denominators(us, radicands, p, spans):

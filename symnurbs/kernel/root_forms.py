@@ -218,8 +218,10 @@ def _evaluate(forms: Sequence[Form], leaf: Callable[[Form], object]) -> list:
                 memo[id(node)] = _prefix_value(node, memo)
             elif t is _Add:
                 memo[id(node)] = memo[id(node.a)] + memo[id(node.b)]
-            elif t is _Scale:
-                memo[id(node)] = memo[id(node.a)] * node.q
+            elif t is _Scale:  # by integers: exact in any number type, no enclosure of 1/3
+                q = node.q
+                value = memo[id(node.a)] * q.numerator
+                memo[id(node)] = value / q.denominator if q.denominator != 1 else value
             else:
                 memo[id(node)] = memo[id(node.a)] / memo[id(node.b)]
     return [memo[id(f)] for f in forms]
@@ -279,6 +281,8 @@ class _Graded:
         return _Graded(self.c * q, self.e)
 
     def __truediv__(self, other):
+        if isinstance(other, int):
+            return _Graded(self.c / other, self.e)
         return _Graded(self.c / other.c, self.e - other.e)
 
 
@@ -352,6 +356,7 @@ class FormOrder:
         self._roots: dict[int, RootSum] = {}  # by the id of the Root node ...
         self._keep: list[Root] = []  # ... kept alive here
         self._denominators: dict[int, tuple[Form, RootSum]] = {}
+        self._signs: dict[int, int] = {}
 
     def compare(self, a: Form, b: Form) -> int:
         """-1, 0 or +1 as a < b, a = b or a > b; :class:`Undecided` when it cannot tell."""
@@ -363,11 +368,10 @@ class FormOrder:
             return self._sign_of_sum(plain)
         if len(groups) == 1:
             (key, numerator), = groups.items()
-            denominator = self._denominator(key)
-            sign = self._sign_of_sum(denominator)
             q = plain.rational_value()
             if q is not None:  # (q·D + N) / D
-                return sign * self._sign_of_sum(denominator * q + numerator)
+                sign = self._denominator_sign(key)
+                return sign * self._sign_of_sum(self._denominator(key) * q + numerator if q else numerator)
         return self._sign_in_field(plain, groups)
 
     # expansion into {denominator: numerator}
@@ -448,6 +452,17 @@ class FormOrder:
                 raise ZeroDivisionError("a denominator of the vector is zero")
             self._denominators[key] = (node, value)
         return value
+
+    def _denominator_sign(self, key: int) -> int:
+        """The sign of a denominator (a total: one enclosure of its graph tells,
+        without expanding it)."""
+        sign = self._signs.get(key)
+        if sign is None:
+            sign = enclose_forms([self._denominators[key][0]], 128)[0].sign()
+            if not sign:
+                sign = self._sign_of_sum(self._denominator(key))
+            self._signs[key] = sign
+        return sign
 
     @staticmethod
     def _refine(enclose: Callable[[int], Interval]) -> int:
