@@ -37,6 +37,7 @@ DATA = {
     "huge": [(F(a) * 10**300, F(b) * 10**300) for a, b in BASE],
     "tiny": [(F(a, 10**300), F(b, 10**300)) for a, b in BASE],
     "near": NEAR,
+    "far": [(a + 10**300, b - 10**300) for a, b in BASE],
 }
 #: metric -> (how to read it from a Quality, its dimension as a power of length)
 DIMENSIONS = {
@@ -91,6 +92,27 @@ def test_huge_and_tiny_data_scale_by_the_decimal_factor():
     with mpmath.workdps(40):
         for name, (read, dimension) in DIMENSIONS.items():
             assert mpf_decimal(read(huge), 12) == mpf_decimal(read(tiny) * mpmath.mpf(10) ** (600 * dimension), 12), name
+
+
+@pytest.mark.parametrize("offset", [10**300, F(-1, 3) * 10**40])
+def test_metrics_do_not_change_under_translation(unscaled, offset):
+    # data 1e300 away from 0 but 5 wide: every metric as at the origin (translation
+    # invariance), and the certified ones too
+    (parametrization, knots, weights), q0 = unscaled
+    moved = [(x + offset, y - 2 * offset) for x, y in BASE]
+    curve = symnurbs.interpolate(moved, 3, parametrization=parametrization, knots=knots, weights=weights)
+    q = quality.measure(curve)
+    for name, (read, _) in DIMENSIONS.items():
+        assert mpf_decimal(read(q), 15) == mpf_decimal(read(q0), 15), name
+    assert q.polygon_length.decimal(15) == q0.polygon_length.decimal(15)
+    assert q.max_control_deviation.value.decimal(15) == q0.max_control_deviation.value.decimal(15)
+    assert q.max_control_deviation.index == q0.max_control_deviation.index
+    assert (q.inflections.curve, q.inflections.polygon) == (q0.inflections.curve, q0.inflections.polygon)
+
+
+def test_far_data_rank_as_at_the_origin():
+    moved = [(x + 10**300, y + 10**300) for x, y in BASE]
+    assert quality.compare_methods(moved).ranks == quality.compare_methods(BASE).ranks
 
 
 # -- near-coincident points ------------------------------------------------------------
@@ -234,7 +256,7 @@ def test_cli_compare_at_every_size(tmp_path, name):
         for key in ("arc_length_excess", "max_distance", "mean_distance", "bending_energy", "speed_ratio"):
             value = m["metrics"][key]["value"]
             assert value not in ("inf", "+inf", "nan") and not value.startswith("-"), (key, value)
-    if name != "near":  # the two differ by 10^600 exactly, so every length by that factor
+    if name in ("huge", "tiny"):  # the two differ by 10^600 exactly, so every length by that factor
         other = "tiny" if name == "huge" else "huge"
         status, out2, _ = _run(["compare", _write(tmp_path, other), "--format", "json", "--digits", "12"])
         mantissa = lambda v: v.split("e")[0]  # noqa: E731

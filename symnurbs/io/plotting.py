@@ -26,13 +26,13 @@ from ..construction.curve import Curve
 from ..construction.knots import KNOT_METHODS
 from ..construction.rational_basis import RationalBasisFunction
 from ..errors import InputError
-from ..kernel.real import fraction_of
+from ..kernel.real import decimal_of_fraction, fraction_of, fraction_text, to_fraction
 from ..quality.methods import GROUP_ORDER, METRICS, THESIS_GROUPS, Comparison, MethodResult
 from ..quality.metrics import curve_samples
 
 __all__ = [
     "WIDTH", "HEIGHT", "DPI", "COLORS",
-    "curves_figure", "combs_figure", "metrics_figure", "write_figures", "display_exponent",
+    "curves_figure", "combs_figure", "metrics_figure", "write_figures", "display_exponent", "display_origin",
     "span_samples", "markdown_table",
 ]
 
@@ -71,14 +71,50 @@ def _unit_text(e: int) -> str:
     return "" if e == 0 else f" (×10^{e})"
 
 
-def _float_in(value, unit: Fraction) -> float:
-    """An exact coordinate or a certified value divided by ``unit``, as a float."""
+def display_origin(comparison: Comparison) -> tuple[Fraction, ...]:
+    """The point the figures draw from: 0, unless the data lie more than 10^4 times
+    their own size away from it (floats would not tell the points apart); then the
+    lower corner of their bounding box, rounded down to a multiple of the
+    display unit 10^e (:func:`display_exponent`), exactly."""
+    columns = list(zip(*[[fraction_of(c) for c in q] for q in comparison.points]))
+    extent = max((max(c) - min(c) for c in columns), default=Fraction(0))
+    if extent == 0 or all(max(abs(x) for x in c) <= 10**4 * extent for c in columns):
+        return tuple(Fraction(0) for _ in columns)
+    unit = Fraction(10) ** display_exponent(comparison)
+    return tuple(math.floor(min(c) / unit) * unit for c in columns)
+
+
+def _number_text(x: Fraction) -> str:
+    """A short text of x: exact when it is short, else 12 digits marked ≈."""
+    if x < 0:
+        return "-" + _number_text(-x)
+    exact = fraction_text(x)
+    if len(exact) <= 24:
+        return exact
+    text = decimal_of_fraction(x, 12)
+    mantissa, _, exponent = text.partition("e")
+    if to_fraction(text) == x:
+        mantissa = mantissa.rstrip("0").rstrip(".")
+        return mantissa + ("e" + exponent if exponent else "")
+    return "≈" + text
+
+
+def _axis_text(name: str, origin: Fraction, e: int) -> str:
+    if origin == 0:
+        return name + _unit_text(e)
+    sign = "−" if origin > 0 else "+"
+    return f"{name} {sign} {_number_text(abs(origin))}" + _unit_text(e)
+
+
+def _float_in(value, unit: Fraction, origin: Fraction = Fraction(0)) -> float:
+    """An exact coordinate or a certified value minus ``origin``, divided by
+    ``unit``, as a float."""
     if hasattr(value, "enclosure"):
-        box = value.enclosure(64)
+        box = value.enclosure(64 + max(0, abs(origin).numerator.bit_length()))
         value = (box.lo + box.hi) / 2
     elif not isinstance(value, (int, Fraction)):
         value = fraction_of(value)
-    return float(Fraction(value) / unit)
+    return float((Fraction(value) - origin) / unit)
 
 
 def _figure():
@@ -94,12 +130,13 @@ def _methods_with(comparison: Comparison, knots: str):
     return [m for m in comparison.methods if m.knots == knots]
 
 
-def _xy(points, unit: Fraction = Fraction(1)):
-    return [_float_in(p[0], unit) for p in points], [_float_in(p[1], unit) for p in points]
+def _xy(points, unit: Fraction = Fraction(1), origin=(Fraction(0), Fraction(0))):
+    return ([_float_in(p[0], unit, origin[0]) for p in points],
+            [_float_in(p[1], unit, origin[1]) for p in points])
 
 
-def _data_polygon(ax, comparison: Comparison, unit: Fraction) -> None:
-    xs, ys = _xy(comparison.points, unit)
+def _data_polygon(ax, comparison: Comparison, unit: Fraction, origin) -> None:
+    xs, ys = _xy(comparison.points, unit, origin)
     ax.plot(xs, ys, linestyle=":", color="black", linewidth=1.2, label="data polygon Q_i")
     ax.plot(xs, ys, "o", color="black", markersize=4)
 
@@ -110,25 +147,25 @@ def curves_figure(comparison: Comparison, knots: str):
     (dashed), as the thesis's Figures 7–10.  Planar data; 3-D data is drawn in x–y."""
     figure = _figure()
     ax = figure.add_subplot()
-    e = display_exponent(comparison)
+    e, origin = display_exponent(comparison), display_origin(comparison)
     unit = Fraction(10) ** e
-    _data_polygon(ax, comparison, unit)
+    _data_polygon(ax, comparison, unit, origin)
     notes = []
     for m in _methods_with(comparison, knots):
         color = COLORS[m.parametrization]
         if m.curve is None:
             notes.append(f"method {m.number} ({m.parametrization} parameters): {_failure(m)}")
             continue
-        samples = curve_samples(m.curve, unit=unit)
+        samples = curve_samples(m.curve, unit=unit, origin=origin)
         ax.plot([s.point[0] for s in samples], [s.point[1] for s in samples], color=color, linewidth=1.8,
                 label=f"{m.number}: {m.parametrization} parameters")
-        ax.plot(*_xy(m.curve.control_points, unit), linestyle="--",
+        ax.plot(*_xy(m.curve.control_points, unit, origin), linestyle="--",
                 color=color, linewidth=0.8, alpha=0.7, marker="s", markersize=3)
     ax.set_title(f"Degree {comparison.degree} interpolating NURBS curves, {_KNOT_NAMES[knots]} knot vector "
                  "(control polygons dashed)")
-    if e:
-        ax.set_xlabel(f"x{_unit_text(e)}")
-        ax.set_ylabel(f"y{_unit_text(e)}")
+    if e or any(origin):
+        ax.set_xlabel(_axis_text("x", origin[0], e))
+        ax.set_ylabel(_axis_text("y", origin[1], e))
     _finish(figure, ax, notes)
     return figure
 
@@ -158,9 +195,9 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
     that are clipped (the title says how many).  Compare magnitudes in the
     bending-energy chart, shapes here."""
     figure = _figure()
-    e = display_exponent(comparison)
+    e, origin = display_exponent(comparison), display_origin(comparison)
     unit = Fraction(10) ** e
-    xs, ys = _xy(comparison.points, unit)
+    xs, ys = _xy(comparison.points, unit, origin)
     diagonal = ((max(xs) - min(xs)) ** 2 + (max(ys) - min(ys)) ** 2) ** 0.5
     methods = _methods_with(comparison, knots)
     for k, m in enumerate(methods):
@@ -175,7 +212,7 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
                     va="center", fontsize=9, color="dimgray",
                     bbox={"facecolor": "white", "edgecolor": "lightgray", "alpha": 0.9})
             continue
-        samples = curve_samples(m.curve, 60, unit=unit)
+        samples = curve_samples(m.curve, 60, unit=unit, origin=origin)
         kappas = sorted(abs(s.curvature) for s in samples if s.curvature is not None)
         typical = kappas[int(0.9 * (len(kappas) - 1))] if kappas else 0.0
         scale = length * diagonal / typical if typical else 0.0
@@ -188,7 +225,9 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
               "an inflection is where the comb changes side.\n"
               "Each panel has its own scale.", fontsize=11, va="center")
     figure.suptitle(f"Curvature combs, {_KNOT_NAMES[knots]} knot vector, degree {comparison.degree}"
-                    + ("" if not e else f"; lengths in units of 10^{e}, κ in units of 10^{-e}"))
+                    + ("" if not e else f"; lengths in units of 10^{e}, κ in units of 10^{-e}")
+                    + ("" if not any(origin) else
+                       f"; drawn from ({_number_text(origin[0])}, {_number_text(origin[1])})"))
     figure.subplots_adjust(hspace=0.3, wspace=0.15, left=0.05, right=0.98)
     return figure
 

@@ -23,7 +23,7 @@ from ..kernel import polynomials
 from ..kernel.interval import Interval, PrecisionTooLow, ladder
 from ..kernel.order import compare
 from ..kernel.real import enclose_expr, fraction_of
-from .numeric_form import determinant_polynomial, speed_polynomial
+from .numeric_form import determinant_polynomial, exponent2, length_exponent, speed_polynomial
 
 __all__ = ["Inflections", "inflections", "polygon_turning_changes", "curvature_numerators", "curvature_expressions",
            "traverses_polygon"]
@@ -203,10 +203,15 @@ def inflections(curve: Curve) -> Inflections | None:
     if all(c.is_rational for c in coefficients):
         spans = [_exact_signs(f) for f in functions]
         return _combine(spans, smooth, polygon, "exact: SymPy real-root counting over QQ")
+    # D is invariant under translation, det(N − oW, W) = det(N, W): move to the data's
+    # lower corner first, at the extra bits the subtraction cancels (data far from 0)
+    origin = tuple(min(column) for column in zip(*data))
+    far = max((exponent2(abs(o)) for o in origin if o), default=None)
+    extra = 0 if far is None else max(0, far - length_exponent(data))
     reason = None
     for prec in _INFLECTION_BITS:
         try:
-            spans = [_certified_signs(f, prec) for f in functions]
+            spans = [_certified_signs(f, prec + extra, origin) for f in functions]
             return _combine(spans, smooth, polygon, f"certified: interval Bernstein subdivision at {prec} bits")
         except (_Undecided, PrecisionTooLow) as error:
             reason = str(error)
@@ -322,9 +327,10 @@ def _side_sign(poly: sympy.Poly, x, direction: int) -> int:
     return sign * (direction**k)
 
 
-def _certified_signs(f, prec: int):
-    nums = [tuple(c.enclosure(prec) for c in num) for num in f.numerators]
-    d = determinant_polynomial(nums, tuple(c.enclosure(prec) for c in f.denominator))
+def _certified_signs(f, prec: int, origin):
+    den = tuple(c.enclosure(prec) for c in f.denominator)
+    nums = [tuple(c.enclosure(prec) - w * o for c, w in zip(num, den)) for num, o in zip(f.numerators, origin)]
+    d = determinant_polynomial(nums, den)
     if all(c.is_point_zero() for c in d):
         return None
     if all(c.contains_zero() for c in d):

@@ -29,11 +29,13 @@ from ..construction import thesis
 from ..construction.build import interpolate
 from ..construction.curve import Curve
 from ..errors import (
+    CertificationError,
     DegenerateDataError,
     DegreeError,
     SingularSystemError,
     SymnurbsError,
 )
+from ..kernel.interval import MAX_PRECISION, PrecisionTooLow, ladder
 from ..kernel.real import Real, decimal_of_fraction, fraction_of, fraction_text
 from .metrics import COEFFICIENT_BITS, Quality, measure, mpf_decimal
 
@@ -116,7 +118,18 @@ class MethodResult:
 
 
 def _mid(x: Real) -> mpmath.mpf:
-    box = x.enclosure(COEFFICIENT_BITS)
+    """The midpoint of an enclosure of x whose width is at most 2^-100 of |x|, at
+    rising precision (x = |P_i − Q_i| of data far from 0 cancels many bits)."""
+    box = None
+    for prec in ladder(COEFFICIENT_BITS, MAX_PRECISION):
+        try:
+            box = x.enclosure(prec)
+        except PrecisionTooLow:
+            continue
+        if box.hi - box.lo <= max(abs(box.lo), abs(box.hi)) / 2**100:
+            break
+    if box is None:
+        raise CertificationError(f"could not enclose a control-point deviation within {MAX_PRECISION} bits")
     mid = (box.lo + box.hi) / 2
     return mpmath.mpf(mid.numerator) / mid.denominator
 

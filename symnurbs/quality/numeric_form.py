@@ -7,7 +7,9 @@ accuracy: the coefficients start as :data:`COEFFICIENT_BITS`-bit enclosures of
 the exact values and the work runs at :data:`WORKING_DIGITS` digits.
 
 **Unit size.**  The fixed-point integrands resolve 2^-FIX absolutely, so the form
-is made unit-sized first, by exact powers of two: lengths are measured in units
+is made unit-sized first: moved to the lower corner of the data's bounding box
+(exactly, on enclosures precise enough for what the subtraction cancels: data
+1e300 away from the origin but 1 wide), then scaled by exact powers of two: lengths are measured in units
 of 2^k with 2^k ≤ (the largest extent of the data's bounding box) < 2^(k+1)
 (:func:`length_exponent`), and each span's denominator W is divided by a power
 of two near its largest coefficient (x = N/W does not change when N and W are
@@ -188,8 +190,9 @@ class SpanForm:
 
 class NumericForm:
     """A curve's spans and data as mpf numbers, converted once from
-    :data:`COEFFICIENT_BITS`-bit enclosures, at unit size: every length (the
-    points, the pieces' coordinates, ``polygon_length``) in units of
+    :data:`COEFFICIENT_BITS`-bit enclosures, at unit size: the points and the
+    pieces' coordinates relative to ``origin`` (the exact lower corner of the data's
+    bounding box), every length (those, ``polygon_length``) in units of
     2^``scale`` (:func:`length_exponent`); the parameters as they are."""
 
     def __init__(self, curve: Curve):
@@ -197,10 +200,11 @@ class NumericForm:
         self.facts: dict = {}  # proven properties the metrics share (quality.metrics)
         data = [tuple(fraction_of(c) for c in q) for q in curve.points]
         self.scale = length_exponent(data)
+        self.origin = tuple(min(column) for column in zip(*data))
         unit = Fraction(2) ** self.scale
         with mp.workdps(WORKING_DIGITS + 40):
-            self.pieces = tuple(span_form(f, self.scale) for f in curve.coordinates())
-            self.points = tuple(tuple(to_mpf(c / unit) for c in q) for q in data)
+            self.pieces = tuple(span_form(f, self.scale, self.origin) for f in curve.coordinates())
+            self.points = tuple(tuple((to_mpf((c - o) / unit)) for c, o in zip(q, self.origin)) for q in data)
             self.parameters = tuple(midpoint(enclose_expr(h, COEFFICIENT_BITS)) for h in curve.parameters)
             self.polygon_length = mpmath.ldexp(midpoint(polygon_length(curve).enclosure(COEFFICIENT_BITS)),
                                                -self.scale)
@@ -229,13 +233,22 @@ def length_exponent(points) -> int:
     return exponent2(Fraction(extent)) if extent > 0 else 0
 
 
-def span_form(f, scale: int = 0) -> SpanForm:
-    """The :class:`SpanForm` of one coordinate function, its lengths in units of
-    2^scale and its denominator divided by the power of two nearest below its
-    largest coefficient (both exact)."""
+def span_form(f, scale: int = 0, origin: Sequence[Fraction] | None = None) -> SpanForm:
+    """The :class:`SpanForm` of one coordinate function, moved to ``origin`` (an
+    exact point; x_d − o_d = (N_d − o_d·W)/W, enclosed at enough bits that the
+    difference keeps :data:`COEFFICIENT_BITS`), its lengths in units of 2^scale
+    and its denominator divided by the power of two nearest below its largest
+    coefficient (both exact)."""
+    origin = origin or (Fraction(0),) * len(f.numerators)
+    far = max((exponent2(abs(o)) for o in origin if o), default=scale)
+    bits = COEFFICIENT_BITS + max(0, far - scale)  # the bits the subtraction cancels
     a, b = (midpoint(enclose_expr(sympy.sympify(x), COEFFICIENT_BITS)) for x in f.span)
-    convert = lambda cs: tuple(midpoint(c.enclosure(COEFFICIENT_BITS)) for c in cs)  # noqa: E731
-    numerators, denominator = tuple(convert(num) for num in f.numerators), convert(f.denominator)
+    den = tuple(c.enclosure(bits) for c in f.denominator)
+    numerators = tuple(
+        tuple(midpoint(c.enclosure(bits) - w * o if o else c.enclosure(bits)) for c, w in zip(num, den))
+        for num, o in zip(f.numerators, origin)
+    )
+    denominator = tuple(midpoint(w) for w in den)
     top = max(abs(c) for c in denominator)
     shift = mpmath.frexp(top)[1] - 1 if top else 0
     shifted = lambda cs, k: tuple(mpmath.ldexp(c, -k) for c in cs)  # noqa: E731
