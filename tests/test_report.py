@@ -558,3 +558,25 @@ def test_claims_in_every_format(capsys, report):
     for claim in report.claim_errata():
         assert f"`{claim.id}`" in errata and claim.claim.replace("|", "\\|") in errata
     assert all(f"`{c.id}`" in text.split("## Statements of chapters 1–3", 1)[1] for c in report.claims)
+
+
+def test_the_knot_span_notation_is_closed_in_the_list_of_symbols(report):
+    """Def. 2 calls ⟨u_i, u_{i+1}⟩ half-open, the list of symbols calls ⟨a, b⟩ closed.
+    Half-open, one N_{i,0} is 1 at an interior knot (the reference); closed, two are."""
+    for knot in sorted(set(KNOTS[P + 1:-P - 1])):
+        assert sum(ref.basis_function(i, 0, KNOTS, knot) for i in range(len(KNOTS) - 1)) == 1
+        closed = [i for i in range(len(KNOTS) - 1) if KNOTS[i] < KNOTS[i + 1] and KNOTS[i] <= knot <= KNOTS[i + 1]]
+        assert len(closed) == 2
+    claim = _claim(report, "claim[Def.2].span")
+    assert claim.verdict == "erratum" and "Σ_i N_{i,0}(u_k) = 2" in claim.holds
+    assert "polootevřený" in claim.quote and "uzavřený interval" in claim.quote
+    assert "N_{3,0}(1/6) = 1 and 0" in claim.holds  # 3.3: 1 on ⟨0, 1/6⟩ and 0 on ⟨1/6, 1⟩
+
+
+def test_coordinates_are_rational_of_degree_p(report, curves):
+    """Introduction: 'racionálními funkcemi p-tého stupně'; the reference pieces have
+    cubic numerators and denominators (leading coefficients far from 0)."""
+    for piece in curves["uniform"]["coordinates"]:
+        assert len(piece["denominator"]) == P + 1 and abs(piece["denominator"][P]) > 1
+        assert all(len(num) == P + 1 and abs(num[P]) > 1 for num in piece["numerators"])
+    assert _claim(report, "claim[intro].rational").verdict == "holds"

@@ -11,7 +11,7 @@ from functools import lru_cache
 import sympy
 
 from ..construction import thesis
-from ..construction.basis import basis_functions
+from ..construction.basis import U, basis_functions
 from ..construction.build import interpolate
 from ..construction.knots import knot_vector
 from ..construction.parameters import parameter_vector
@@ -20,7 +20,8 @@ from ..construction.rational_basis import rational_basis_functions
 from ..construction.weights import centroid, weight_radicands
 from ..errors import DegenerateDataError
 from ..kernel.order import compare
-from ..kernel.real import Real, to_sympy
+from ..kernel.real import Real, certified_places, to_sympy
+from .formula import parse
 from .verdicts import difference, exact_sign, round_decimals
 
 __all__ = ["HOLDS", "QUALIFIED", "ERRATUM", "CLAIM_VERDICTS", "T_SUM", "RIGHT_HAND_SIDE", "EQ19_TERMS",
@@ -29,7 +30,8 @@ __all__ = ["HOLDS", "QUALIFIED", "ERRATUM", "CLAIM_VERDICTS", "T_SUM", "RIGHT_HA
            "check_dependencies", "check_eq19", "check_eq5_index", "check_equal_spans", "check_equal_weights",
            "check_knot_vectors", "check_legs", "check_parameter_steps", "check_parameter_vectors",
            "check_partition", "check_positive_weights", "check_right_hand_side", "check_segment_count",
-           "check_segments", "check_span_count", "check_t_sum", "check_tridiagonal", "check_weight_increase"]
+           "check_segments", "check_span_count", "check_rational_degree", "check_span_notation", "check_t_sum",
+           "check_tridiagonal", "check_weight_increase"]
 
 HOLDS, QUALIFIED, ERRATUM = "holds", "holds with a qualification", "erratum"
 CLAIM_VERDICTS = (HOLDS, QUALIFIED, ERRATUM)
@@ -352,7 +354,8 @@ def check_dependencies():
 def check_parameter_steps():
     chords = [sympy.sqrt(to_sympy(squared_distance(a, b))) for a, b in zip(POINTS, POINTS[1:])]
     ok = True
-    for name, legs in (("uniform", [sympy.S.One] * N), ("chord", chords), ("centripetal", [sympy.sqrt(c) for c in chords])):
+    roots = [sympy.sqrt(c) for c in chords]
+    for name, legs in (("uniform", [sympy.S.One] * N), ("chord", chords), ("centripetal", roots)):
         hs = _curve(name).parameters
         total = sum(legs, sympy.S.Zero)
         ok &= all(compare(b - a, leg / total) == 0 for a, b, leg in zip(hs, hs[1:], legs))
@@ -391,8 +394,67 @@ def check_positive_weights():
 def check_legs():
     c = _curve("uniform")
     legs = len(c.control_points) - 1, len(c.points) - 1
-    holds = f"{legs[0] + 1} control points and {legs[1] + 1} data points: {legs[0]} and {legs[1]} legs"
-    return (HOLDS if legs[0] == legs[1] else ERRATUM), holds, []
+    holds = (f"{legs[0] + 1} control points and {legs[1] + 1} data points: {legs[0]} and {legs[1]} legs, "
+             f"n = {N} of each")
+    return (HOLDS if legs[0] == legs[1] == N else ERRATUM), holds, []
+
+
+def _degree(coefficients) -> int:
+    return max((k for k, x in enumerate(coefficients) if not _zero(x)), default=-1)
+
+
+def check_rational_degree():
+    pieces = _curve("uniform").coordinates()
+    degrees = {(max(_degree(n) for n in f.numerators), _degree(f.denominator)) for f in pieces}
+    holds = (f"on each of the {len(pieces)} segments x(u) and y(u) are quotients of polynomials of degree "
+             + ", ".join(f"{a} over {b}" for a, b in sorted(degrees)) + f" (p = {P}) with the common denominator "
+             "Σ N_{i,3}(u)·w_i, as (20)-(21) print them")
+    return (HOLDS if degrees == {(P, P)} else QUALIFIED if all(max(d) <= P for d in degrees) else ERRATUM), holds, []
+
+
+def _sum_at(functions, x) -> int:
+    return sum(1 for f in functions if f(x) == 1)
+
+
+def _printed_double_values() -> list[str]:
+    """Adjacent printed pieces of one N_{i,k} in 3.3 that differ at their shared end."""
+    from .verify import load_transcription
+
+    pieces: dict[tuple[int, int], list] = {}
+    for item in load_transcription()["items"]:
+        m = re.fullmatch(r"N\[(\d+),(\d)\]@\[([\d/]+),([\d/]+)\]", item["id"])
+        if m:
+            pieces.setdefault((int(m[1]), int(m[2])), []).append((Fraction(m[3]), Fraction(m[4]), item["printed"]))
+    out = []
+    for (i, k), parts in sorted(pieces.items()):
+        parts.sort()
+        for (a, b, left), (c, _, right) in zip(parts, parts[1:]):
+            values = [parse(text).expr.subs(U, to_sympy(b)) for text in (left, right)]
+            if b == c and values[0] != values[1]:
+                out.append(f"N_{{{i},{k}}}({to_sympy(b)}) = {values[0]} and {values[1]}")
+                break
+    return out
+
+
+def check_span_notation():
+    """Def. 2 calls ⟨u_i, u_{i+1}⟩ half-open; the list of symbols makes ⟨a, b⟩ closed
+    and names ⟨u_i, u_{i+1}⟩ the knot span. Read closed, (1) is 1 on both ends."""
+    us = _curve("uniform").knots
+    interior = sorted(set(us[P + 1:-P - 1]))
+    half_open = basis_functions(us, 0)
+    closed = [[i for i in range(len(us) - 1) if us[i] < us[i + 1] and us[i] <= x <= us[i + 1]] for x in interior]
+    sums = [_sum_at(half_open, x) for x in interior]
+    conflicts = _printed_double_values()
+    holds = (f"(1) with half-open spans ⟨u_i, u_{{i+1}}) (Def. 2, the last span closed), as symnurbs reads it: "
+             f"Σ_i N_{{i,0}}(u) = {', '.join(map(str, sorted(set(sums))))} at the interior knots "
+             f"{', '.join(map(str, interior))}; read as closed intervals (the list of symbols), N_{{i,0}}(u_k) = 1 "
+             f"for the {len(closed[0])} spans meeting at each interior knot u_k, Σ_i N_{{i,0}}(u_k) = "
+             f"{', '.join(map(str, sorted({len(c) for c in closed})))}, against Σ N = 1 of Note 1; read closed, the "
+             f"pieces printed in 3.3 give {len(conflicts)} basis functions two values at a shared end"
+             + (f" ({conflicts[0]})" if conflicts else ""))
+    verdict = ERRATUM if any(len(c) != 1 for c in closed) else HOLDS
+    return verdict, holds, ["as the text prints it: the same bracket ⟩ closes the half-open span of Def. 2 and (1) "
+                            "and the closed interval ⟨a, b⟩ of the list of symbols"]
 
 
 def check_basis_lists():
@@ -439,8 +501,8 @@ def check_weight_increase():
                   Real.rational(0))
         closer = exact_sign(difference(now, Fraction(limit))) > 0
         ok &= closer and limit > 0
-        lines.append(f"P_{i} -> [{sympy.nsimplify(b[0])}; {sympy.nsimplify(b[1])}] at distance "
-                     f"{sympy.sqrt(limit).evalf(4)} from Q_{i} (now {sympy.sqrt(sympy.Float(now.decimal(8))).evalf(4)})")
+        lines.append(f"P_{i} -> [{b[0]}; {b[1]}] at distance {round_decimals(sympy.sqrt(limit), 3)} from Q_{i} "
+                     f"(now {certified_places(now.enclosure(128).sqrt(), 3)})")
     holds = ("with the other weights fixed and w_i -> oo, P_i tends to an affine combination of the data points "
              "near Q_i (the limit solves N·b = (N_{k,i}(h_k)·Q_k)_k, exact): " + "; ".join(lines)
              + "; at the centroid weights every P_i is farther from Q_i than its limit, so a growing w_i can "

@@ -46,10 +46,12 @@ from .prose_checks import (
     check_parameter_vectors,
     check_partition,
     check_positive_weights,
+    check_rational_degree,
     check_right_hand_side,
     check_segment_count,
     check_segments,
     check_span_count,
+    check_span_notation,
     check_t_sum,
     check_tridiagonal,
     check_weight_increase,
@@ -97,11 +99,16 @@ class _Spec:
 
 
 _SPECS = (
-    _Spec("claim[1].legs", "1 (introduction), paragraph 1",
+    _Spec("claim[intro].rational", "Introduction (Úvod), paragraph 2",
+          "Díky váhám je NURBS křivka analyticky vyjádřena racionálními funkcemi p-tého stupně.",
+          "Thanks to the weights the NURBS curve is expressed analytically by rational functions of degree p.",
+          "x(u), y(u) are rational functions of degree p on each segment", check_rational_degree),
+    _Spec("claim[1].legs", "1 (introduction), paragraph 1; list of symbols",
           "Prostou interpolaci si vybíráme, pokud chceme, aby počet ramen řídicího polygonu byl roven počtu ramen "
-          "definičního polygonu.",
-          "Simple interpolation is chosen when the control polygon is to have as many legs as the data polygon.",
-          "the control polygon has as many legs as the data polygon", check_legs),
+          "definičního polygonu. … n — počet ramen řídicího nebo definičního polygonu",
+          "Simple interpolation is chosen when the control polygon is to have as many legs as the data polygon; "
+          "n is the number of legs of the control or the data polygon.",
+          "the control polygon has as many legs as the data polygon, n", check_legs),
     _Spec("claim[1].clamped", "1 (introduction, Figure 1)",
           "Jedná se o ukotvenou křivku, protože prochází počátečním a koncovým řídicím bodem.",
           "It is a clamped curve, as it passes through the first and the last control point.",
@@ -116,6 +123,13 @@ _SPECS = (
           "Nechť U je neklesající posloupnost (m+1) reálných čísel u_0 ≤ u_1 ≤ … ≤ u_m.",
           "U is a non-decreasing sequence of m+1 reals u_0 <= ... <= u_m.",
           "each knot vector of Def. 7-9 has m+1 knots, non-decreasing", check_knot_vectors),
+    _Spec("claim[Def.2].span", "Def. 2; eq. (1); list of symbols",
+          "polootevřený interval ⟨u_i, u_{i+1}⟩ nazýváme i-tou uzlovou roztečí (Def. 2) … N_{i,0}(u) = 1, "
+          "u ∈ ⟨u_i, u_{i+1}⟩ (1) … ⟨a, b⟩ uzavřený interval; ⟨u_i, u_{i+1}⟩ i-tá uzlová rozteč (list of symbols)",
+          "the half-open interval ⟨u_i, u_{i+1}⟩ is the i-th knot span; N_{i,0} = 1 on it; the list of symbols "
+          "reads ⟨a, b⟩ as a closed interval and ⟨u_i, u_{i+1}⟩ as the i-th knot span.",
+          "the knot span ⟨u_i, u_{i+1}⟩ of (1) is half-open, in a notation the thesis defines as closed",
+          check_span_notation),
     _Spec("claim[Note 1].partition", "Note 1 (after Def. 5)",
           "… díky vlastnosti Σ_{i=0}^n N_{i,p}(u) = 1 pro ∀u ∈ ⟨0, 1⟩.",
           "… thanks to the property Σ_{i=0}^n N_{i,p}(u) = 1 for all u in ⟨0, 1⟩.",
