@@ -78,6 +78,16 @@ H_chord = parameter_vector(Q, "chord")
 Math(latex.vector(H_chord, name="H_t"))
 
 # %% [markdown]
+# How one of these values comes about: `symnurbs.explain` takes the name of any
+# quantity (the ids of `symnurbs check --list`, here `H[chord][2]`, the parameter
+# $h_2$ of the chord-length parametrization) and derives it from the definition, one
+# step at a time, each step with its exact value. Follow it with pencil and paper:
+# the chord lengths, their partial sums, the quotient.
+
+# %%
+symnurbs.explain("H[chord][2]", data=Q, degree=p)
+
+# %% [markdown]
 # ### Definition 12 — centripetal (*dostředivý*)
 #
 # The square roots of the side lengths, which damp the overshoots at sharp corners of
@@ -92,6 +102,14 @@ Math(latex.vector(H_chord, name="H_t"))
 H_centripetal = parameter_vector(Q, "centripetal")
 display(Math(latex.vector(H_centripetal, name="H_d")))
 Math(latex.vector(H_centripetal, name="H_d", digits=6))
+
+# %% [markdown]
+# The same steps with square roots of the side lengths: $\sqrt{5}$ and $\sqrt{13}$
+# stay exact, and the quotient is a sum of roots, written exactly and as a decimal
+# whose every digit is proven ($pprox$).
+
+# %%
+symnurbs.explain("H[centripetal][2]", data=Q, degree=p)
 
 # %% [markdown]
 # The three side by side:
@@ -132,6 +150,13 @@ for name, H in parameters.items():
         display(Math(latex.vector(U, name=symbol, digits=6)))
 
 # %% [markdown]
+# The knot $u_3$ of the averaging vector over the chord-length parameters, derived:
+# first the clamped ends ($m = n + p + 1$), then the mean (7) of $h_1$ and $h_2$.
+
+# %%
+symnurbs.explain("U[3]", data=Q, degree=p, parametrization="chord", knots="average")
+
+# %% [markdown]
 # ### Definition 9 — centroid (*těžišťový*)
 #
 # The knots follow the distances between the centroids $\mathbf{T}_i$ (*těžiště*) of
@@ -152,6 +177,14 @@ markdown_table(["$i$", "$\\mathbf{T}_i$"], [(i, f"${latex.point(t)}$") for i, t 
 U_centroid = knot_vector(Q, p, "centroid")
 display(Math(latex.vector(U_centroid, name=r"U_{\text{centroid}}")))
 Math(latex.vector(U_centroid, name=r"U_{\text{centroid}}", digits=6))
+
+# %% [markdown]
+# The derivation of $u_4$ goes through all of (8) and (9): the centroids
+# $\mathbf{T}_i$, the distances $l_j$ between them, their sum $L$ and the partial sum
+# over $L$.
+
+# %%
+symnurbs.explain("U[4]", data=Q, degree=p, knots="centroid")
 
 # %% [markdown]
 # Equation (8) defines $n - p + 2 = 4$ centroids, hence $n - p + 1 = 3$ distances
@@ -200,6 +233,14 @@ Math(r"\mathbf{T} = " + latex.point(centroid(Q)))
 curve = symnurbs.interpolate(Q, degree=p, weights="centroid")
 display(Math(latex.weights(curve)))
 Math(latex.weights(curve, digits=6))
+
+# %% [markdown]
+# Where the fourth roots come from, for $w_1$: the centroid (13), the squared
+# distance $|\mathbf{Q}_1\mathbf{T}|^2$ (rational, since the data are), its square
+# root, and the square root of that.
+
+# %%
+symnurbs.explain("w[1]", data=Q, degree=p)
 
 # %% [markdown]
 # ### Other weights

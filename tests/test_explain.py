@@ -262,7 +262,9 @@ def test_json_contract():
 def test_markdown_and_jupyter():
     d = explain("U[4]")
     assert d._repr_markdown_() == d.render("markdown")
-    assert "$u_{4} = \\frac{4 - 3}{6} = \\frac{1}{6}$" in d.markdown()
+    assert "uniform knots (Def. 7, eq. (6)):  $\\displaystyle u_i = " in d.markdown()
+    assert "$\\displaystyle u_{4} = \\frac{4 - 3}{6} = \\frac{1}{6}$" in d.markdown()
+    assert "**value**: $\\displaystyle \\frac{1}{6}$" in d.markdown()
 
 
 def test_python_api():

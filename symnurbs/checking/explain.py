@@ -23,6 +23,7 @@ the last value with :func:`symnurbs.checking.quantities.quantity`.
 from __future__ import annotations
 
 import json
+import re
 from fractions import Fraction
 from dataclasses import dataclass
 from functools import lru_cache
@@ -220,6 +221,8 @@ def show_latex(value) -> str:
         return ""
     if isinstance(value, PieceValue):
         return value.latex()
+    if isinstance(value, (tuple, list)) and value and all(isinstance(v, PieceValue) for v in value):
+        return r";\quad ".join(rf"{v.latex()},\ u \in {v.span_latex()}" for v in value)
     if isinstance(value, (tuple, list)):
         return r"\left(" + ",\\ ".join(show_latex(v) for v in value) + r"\right)"
     if isinstance(value, Real):
@@ -341,9 +344,13 @@ class Derivation:
         return "\n".join(lines)
 
     def markdown(self) -> str:
+        """Each step as its words (the text before the formula) and its formula
+        in LaTeX, for Jupyter; :meth:`text` has the formulas in plain text."""
         lines = [f"**{self.id}**: {self.quantity}", ""]
-        lines += [f"{j}. {s.text}  \n   ${s.latex}$" for j, s in enumerate(self.steps, start=1)]
-        lines += ["", f"**value**: ${show_latex(self.value)}$"]
+        for j, s in enumerate(self.steps, start=1):
+            words = _words(s.text)
+            lines.append(f"{j}. {words + ':  ' if words else ''}$\\displaystyle {s.latex}$")
+        lines += ["", f"**value**: $\\displaystyle {show_latex(self.value)}$"]
         return "\n".join(lines)
 
     def latex(self) -> str:
@@ -375,9 +382,16 @@ class Derivation:
 
 
 def _words(text: str) -> str:
-    """The words of a step (before its first ':'), for LaTeX prose; the formula follows."""
+    """The words of a step without its formula, for prose beside the formula: the
+    text before its first ``': '``, or before ``' = '`` when that holds a word
+    (``partial sum S_1``, not a bare ``h_3``); else empty."""
     head, sep, _ = text.partition(": ")
-    return head if sep else text
+    if sep:
+        return head
+    head, sep, _ = text.partition(" = ")
+    if sep and len(head) <= 100 and re.search(r"[a-z]{3}", re.sub(r"[A-Za-z]+_[^ ]*", "", head)):
+        return head
+    return ""
 
 
 _LATEX_SPECIAL = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
