@@ -134,23 +134,36 @@ def test_fast_paths_keep_the_thesis_numbers(weights):
             assert curve.homogeneous_control_points[i][d].exact == value.to_sympy()
 
 
-def test_forecast_loss_chooses_one_working_precision():
-    """On a long curve the interval solve loses tens of bits; the forecast adds
-    them to the first precision tried, so 15 certified digits come from one
-    interval construction instead of two, and they are the same digits."""
-    from symnurbs.interpolation import forecast_loss
+def test_measured_guard_chooses_one_working_precision():
+    """On a long curve the verified interval solve loses tens of bits; the guard
+    adds them to the first precision tried, so 15 certified digits come from one
+    construction.  Without a first guess the first construction measures the
+    loss and is redone once at the precision it asks for; the digits are the
+    same, and later precisions start from the measured guard."""
+    from symnurbs.construction.values import first_guess
 
     points = [(Fraction(i), Fraction((7 * i * i) % 13, 3)) for i in range(300)]
-    curve = symnurbs.interpolate(points, 3)
-    data = curve._data
-    assert forecast_loss(data._band, points) > 20
     sample = [(i, d) for i in (0, 1, 150, 298, 299) for d in (0, 1)]
-    digits = [curve.control_points[i][d].decimal(15) for i, d in sample]
-    assert len(data._certified._cache) == 1
-    unguarded = symnurbs.interpolate(points, 3)
-    unguarded._data._certified._guard_fn = None  # plain doubling from 89 bits
-    assert digits == [unguarded.control_points[i][d].decimal(15) for i, d in sample]
-    assert len(unguarded._data._certified._cache) == 2
+
+    def run(first_guess):
+        curve = symnurbs.interpolate(points, 3)
+        certified = curve._data._certified
+        if first_guess is not None:
+            certified._guard_fn = lambda: first_guess
+        precisions = []
+        compute = certified._compute
+        certified._compute = lambda prec: precisions.append(prec) or compute(prec)
+        return [curve.control_points[i][d].decimal(15) for i, d in sample], certified, precisions
+
+    digits, guessed, runs = run(None)
+    assert len(runs) == 1 and len(guessed._cache) == 1
+    unguessed_digits, unguessed, unguessed_runs = run(0)
+    assert unguessed_digits == digits
+    assert len(unguessed_runs) == 2 and unguessed_runs[1] > unguessed_runs[0] == 89
+    assert unguessed._guard == unguessed_runs[1] - 89 > 20
+    assert guessed._guard < first_guess(300)  # measured: the first guess was generous
+    unguessed.at(178)
+    assert unguessed_runs[2] == 178 + unguessed._guard
 
 
 def test_forecast_loss_is_zero_without_coupling():
@@ -160,11 +173,12 @@ def test_forecast_loss_is_zero_without_coupling():
     assert forecast_loss(rows, [[Fraction(r + 1)] for r in range(5)]) <= 1  # one rounding per division
 
 
-def test_forecast_ignores_exact_zeros():
-    """Symmetric data: the middle control point has x = 0 exactly, which floating
-    point sees as rounding noise; the forecast must not take it for a loss of
-    all precision."""
+def test_measured_guard_ignores_exact_zeros():
+    """Symmetric data: the middle control point has x = 0 exactly, an enclosure
+    containing zero at every precision; the measured loss must not take it for
+    a loss of all precision, and the value is decided exactly."""
     points = [(i - 10, (i - 10) ** 2) for i in range(21)]
     curve = symnurbs.interpolate(points, 3)
-    assert curve._data._certified._guard < 20
     assert curve.control_points[10][0] == 0
+    assert [c.decimal(15) for row in curve.control_points for c in row]
+    assert curve._data._certified._guard < 30  # the measured loss: a few bits, not the zero's "all"

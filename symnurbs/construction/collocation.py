@@ -13,8 +13,12 @@ zero pivot (de Boor, A Practical Guide to Splines, XIII).
 
 The construction below is generic in its number type: ``Fraction`` with
 :class:`~symnurbs.kernel.radicals.RootSum` weights on rational parameter and knot
-vectors, :class:`~symnurbs.kernel.interval.Interval` everywhere for certified decimals,
-and :class:`~symnurbs.kernel.radical_field.RadicalNumber` (exact arithmetic in the field of the fourth roots of the
+vectors, :class:`~symnurbs.kernel.interval.Interval` everywhere for certified decimals
+(where the solve is not interval elimination, whose widths grow along the band on
+long curves, but :func:`~symnurbs.kernel.verified_band.verified_solve`: a point
+solve, an interval residual and a bound on |N⁻¹| from the checkerboard sign pattern
+of the inverse of the totally positive N, so that the working precision grows only
+with the system's componentwise condition), and :class:`~symnurbs.kernel.radical_field.RadicalNumber` (exact arithmetic in the field of the fourth roots of the
 primes of the radicands) for the values on an irrational path that intervals
 cannot separate from zero.
 """
@@ -23,16 +27,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Callable, Sequence
+from collections.abc import Sequence
+from typing import Any, Callable
 
 
 from ..errors import SingularSystemError
 from ..kernel import polynomials as _poly
+from ..kernel.interval import Interval
+from ..kernel.verified_band import verified_solve
 from .basis import basis_values, span_polynomials
 
 __all__ = [
     "Row", "locate_parameters", "check_schoenberg_whitney", "solve_banded", "forecast_loss", "collocation",
-    "construct", "solve_and_combine",
+    "construct", "solve_and_combine", "Lazy",
 ]
 
 
@@ -168,7 +175,9 @@ class _Forecast:
 
 def forecast_loss(rows: Sequence[tuple[int, Sequence]], rhs: Sequence[Sequence]) -> int:
     """A floating-point forecast of how many bits :func:`solve_banded` loses in
-    interval arithmetic, for choosing its working precision (never for a result).
+    interval arithmetic (never used for a result; the construction's interval
+    solve is :func:`~symnurbs.kernel.verified_band.verified_solve`, whose loss is
+    measured instead, see :class:`~symnurbs.construction.values.CertifiedNumbers`).
 
     Interval elimination cannot cancel: every update b_r − f·b_k adds |f| times
     the width of b_k, and on the long collocation systems of unevenly placed
@@ -229,26 +238,64 @@ def collocation(hs, us, ws, points, degree: int, rows: Sequence[Row]) -> tuple[l
 
 
 def construct(hs, us, ws, points, degree: int, rows: Sequence[Row], spans: Sequence[int]) -> Construction:
-    """Collocation matrix, solution and coordinate functions for one number type."""
+    """Collocation matrix, solution and coordinate functions for one number type
+    (in intervals the coordinate functions are formed span by span on first use)."""
     band, at_h, rhs = collocation(hs, us, ws, points, degree, rows)
-    polys = [span_polynomials(us, j, degree)[degree] for j in spans]
+    if _is_interval(rhs):
+        polys: Sequence = Lazy(len(spans), lambda s: span_polynomials(us, spans[s], degree)[degree])
+    else:
+        polys = [span_polynomials(us, j, degree)[degree] for j in spans]
     return solve_and_combine(band, at_h, rhs, polys, ws, degree, spans)
 
 
-def solve_and_combine(band, at_h, rhs, polys, ws, degree: int, spans: Sequence[int]) -> Construction:
+def solve_and_combine(band, at_h, rhs, polys: Sequence, ws, degree: int, spans: Sequence[int]) -> Construction:
     """Solve N·(D·P) = diag(W(h))·Q and form the coordinate functions (20)–(21)
-    on each span from its basis polynomials ``polys`` (N_{j-p,p}..N_{j,p})."""
+    on each span from its basis polynomials ``polys[s]`` (N_{j-p,p}..N_{j,p} for
+    the span j = spans[s]).  In intervals the solve is verified
+    (:func:`~symnurbs.kernel.verified_band.verified_solve`: N is totally
+    positive) and the coordinate functions are formed span by span on first
+    use, since decimals of control points need none of them."""
     p = degree
     zero = ws[0] * 0
-    homogeneous = solve_banded(band, rhs)
-    dimension = len(rhs[0])
-    pieces = []
-    for j, local_polys in zip(spans, polys):
+    interval = _is_interval(rhs)
+    homogeneous = verified_solve(band, rhs) if interval else solve_banded(band, rhs)
+    dimension = len(rhs[0]) if rhs else 0
+
+    def piece(s: int):
+        j, local_polys = spans[s], polys[s]
         local = range(j - p, j + 1)
         denominator = _poly.linear_combination(local_polys, [ws[i] for i in local], zero)
         numerators = tuple(
             _poly.linear_combination(local_polys, [homogeneous[i][d] for i in local], zero)
             for d in range(dimension)
         )
-        pieces.append((numerators, denominator))
-    return Construction(tuple(band), tuple(at_h), tuple(tuple(x) for x in homogeneous), tuple(pieces))
+        return numerators, denominator
+
+    pieces = Lazy(len(spans), piece) if interval else tuple(piece(s) for s in range(len(spans)))
+    return Construction(tuple(band), tuple(at_h), tuple(tuple(x) for x in homogeneous), pieces)
+
+
+def _is_interval(rhs) -> bool:
+    return bool(rhs) and bool(rhs[0]) and isinstance(rhs[0][0], Interval)
+
+
+class Lazy(Sequence):
+    """A read-only sequence of ``count`` items, item s made by ``make(s)`` on first use."""
+
+    def __init__(self, count: int, make: Callable[[int], Any]):
+        self._items: list = [_UNMADE] * count
+        self._make = make
+
+    def __len__(self) -> int:
+        return len(self._items)
+
+    def __getitem__(self, index):
+        if isinstance(index, slice):
+            return tuple(self[s] for s in range(*index.indices(len(self))))
+        item = self._items[index]
+        if item is _UNMADE:
+            item = self._items[index] = self._make(index if index >= 0 else index + len(self))
+        return item
+
+
+_UNMADE = object()

@@ -20,7 +20,8 @@ from typing import Any, Callable
 import sympy
 
 from ..kernel import polynomials as _poly
-from ..kernel.interval import Interval
+from ..kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow
+from ..kernel.verified_band import relative_bits
 from ..kernel.radicals import RootBasis, RootSum
 from ..kernel.rationals import MPQ, fraction, mpq
 from ..kernel.real import (
@@ -30,9 +31,10 @@ from .basis import U, span_polynomials
 from ..kernel.radical_field import FieldTooLarge
 from .collocation import (
     Construction,
+    Lazy,
     Row,
     collocation,
-    forecast_loss,
+    MAX_GUARD,
     solve_and_combine,
 )
 from .curve import SpanFunction
@@ -252,31 +254,38 @@ def rational_band(hq, uq, count: int, p: int, rows) -> list[tuple[int, tuple[Fra
 
 
 def forecast_guard(band_q, radicands, qs) -> int:
-    """:func:`forecast_loss` for the system N·(D·P) = diag(W(h))·Q that
-    :func:`rational_enclosures` solves, with floating weights."""
-    try:
-        w = [float(r) ** 0.25 for r in radicands]
-        rhs = [[sum(float(v) * w[lo + k] for k, v in enumerate(values)) * float(x) for x in q]
-               for (lo, values), q in zip(band_q, qs)]
-    except (ArithmeticError, ValueError):
-        return 0
-    return forecast_loss(band_q, rhs)
+    """A first guess of the bits the verified interval solve of N·(D·P) =
+    diag(W(h))·Q loses on a rational band of this size (its componentwise
+    condition, which grows slowly with the length of the curve).
+    :meth:`CertifiedNumbers.at` measures the loss on the first construction
+    and corrects the guess; a good guess only saves that construction a retry."""
+    return first_guess(len(band_q))
+
+
+def first_guess(size: int) -> int:
+    """The guard :class:`CertifiedNumbers` starts from on a system of ``size``
+    rows when none is given: a little more than the long benchmark curves
+    lose (points (i, (7i² mod 13)/3), uniform H and U: 52, 74 and 163 bits at
+    800, 3200 and 12,800 points), so that they need one construction."""
+    return min(_FIRST_GUESS + _GUESS_PER_BIT * size.bit_length(), MAX_GUARD)
+
+
+#: The first guess of :func:`first_guess`: bits, and bits per bit of the size.
+_FIRST_GUESS, _GUESS_PER_BIT = 32, 10
 
 
 def rational_enclosures(band_q, uq, radicands, qs, p, spans):
     """The construction in interval arithmetic for rational H and U: the
     collocation band and the basis polynomials are rational, computed exactly
-    once (the polynomials on first use) and only enclosed at each precision;
-    the weights and the solve are intervals."""
-    polys_q: list = []
+    once (each span's polynomials on first use) and only enclosed at each
+    precision; the weights and the solve are intervals."""
+    u = [mpq(x) for x in uq]
+    polys_q = Lazy(len(spans), lambda s: [tuple(fraction(c) for c in poly) for poly in span_polynomials(u, spans[s], p)[p]])
 
     def compute(prec):
         def enclose(values):
             return tuple(Interval.enclose(v, prec) for v in values)
 
-        if not polys_q:
-            u = [mpq(x) for x in uq]
-            polys_q.extend([tuple(fraction(c) for c in poly) for poly in span_polynomials(u, j, p)[p]] for j in spans)
         w_iv = [Interval.enclose(r, prec).sqrt().sqrt() for r in radicands]
         band = [(lo, enclose(values)) for lo, values in band_q]
         at_h, rhs = [], []
@@ -284,7 +293,7 @@ def rational_enclosures(band_q, uq, radicands, qs, p, spans):
             w_h = sum((w_iv[lo + k] * v for k, v in enumerate(values[1:], 1)), w_iv[lo] * values[0])
             at_h.append(w_h)
             rhs.append([w_h * x for x in q])
-        polys = [[enclose(poly) for poly in local] for local in polys_q]
+        polys = Lazy(len(spans), lambda s: [enclose(poly) for poly in polys_q[s]])
         return solve_and_combine(band, at_h, rhs, polys, w_iv, p, spans), w_iv
 
     return compute
@@ -292,11 +301,15 @@ def rational_enclosures(band_q, uq, radicands, qs, p, spans):
 
 class CertifiedNumbers(Numbers):
     """Values delivered through enclosures: ``compute(prec)`` runs the
-    construction in interval arithmetic.  ``guard()``, if given, forecasts the
-    bits the interval solve loses; a request for ``prec`` bits then computes
-    at prec + guard, so that the first precision a decimal tries usually
-    suffices (the enclosures are rigorous at any precision; the guard only
-    saves retries).
+    construction in interval arithmetic at ``prec`` bits.  ``at(prec)`` gives a
+    construction whose homogeneous control points carry about ``prec`` correct
+    bits: it computes at prec + guard, where the guard is the loss of the
+    verified solve (:mod:`symnurbs.kernel.verified_band`) measured on the last
+    construction (``guard()``, if given, is the first guess; else
+    :func:`first_guess`), and recomputes once at prec + the measured loss when
+    that leaves fewer than ``prec`` bits.
+    The enclosures are rigorous at any precision; the guard only makes the
+    first precision a decimal tries usually suffice.
 
     ``exact_compute()``, if given, runs the same construction once in exact
     :class:`RadicalField` arithmetic; a value whose enclosures cannot be
@@ -316,21 +329,48 @@ class CertifiedNumbers(Numbers):
         self._guard_fn = guard
         self._exact_compute = exact_compute
         self._cache: dict[int, Any] = {}
+        self._measured: int | None = None
         self.equal_weight = equal_weight
 
-    @cached_property
+    @property
     def _guard(self) -> int:
-        return self._guard_fn() if self._guard_fn is not None else 0
+        """The extra bits a construction is computed with (measured, or the first guess)."""
+        if self._measured is None:
+            self._measured = self._guard_fn() if self._guard_fn is not None else first_guess(len(self.points))
+        return self._measured
 
     def at(self, prec: int) -> tuple[Construction, list[Interval]]:
         if prec not in self._cache:
-            try:
-                self._cache[prec] = self._compute(prec + self._guard)
-            except ArithmeticError as error:
-                self._cache[prec] = error
+            finer = [q for q, r in self._cache.items() if q > prec and not isinstance(r, ArithmeticError)]
+            self._cache[prec] = self._cache[min(finer)] if finer else self._construct(prec)
         result = self._cache[prec]
         if isinstance(result, ArithmeticError):
             raise result
+        return result
+
+    def _construct(self, prec: int):
+        """``compute`` at prec + guard, with the precision raised while the
+        verified solve cannot bound its error (``PrecisionTooLow``) or the
+        measured loss leaves fewer than ``prec`` bits."""
+        working = prec + self._guard
+        result: Any = None
+        for _ in range(_RAISES):
+            try:
+                result = self._compute(working)
+            except PrecisionTooLow as error:
+                result, working = error, 2 * working
+                if working > MAX_PRECISION + MAX_GUARD:
+                    break
+                continue
+            except ArithmeticError as error:
+                return error
+            bits = relative_bits(v for row in result[0].homogeneous for v in row)
+            if bits is None:
+                break
+            self._measured = min(math.ceil(working - bits) + _SLACK, MAX_GUARD)  # the loss, measured
+            if bits >= prec - _SLACK or working >= prec + MAX_GUARD:
+                break
+            working = prec + self._measured
         return result
 
     @cached_property
@@ -432,6 +472,12 @@ class CertifiedNumbers(Numbers):
             exact,
             where=("derivative", s, d, x, order),
         )
+
+
+#: Constructions :meth:`CertifiedNumbers.at` runs at most for one precision, and
+#: the bits below the target it accepts (the next precision of a decimal's ladder
+#: covers them).
+_RAISES, _SLACK = 4, 8
 
 
 def derivative_enclosure(num, den, x, order):

@@ -12,9 +12,12 @@
   assembled from their parts (equal to SymPy's own construction, several times faster);
 * :mod:`~symnurbs.kernel.polynomials` -- dense univariate polynomials over any ring;
 * :mod:`~symnurbs.kernel.fraction_free` -- Bareiss elimination of banded integer systems;
+* :mod:`~symnurbs.kernel.verified_band` -- verified enclosures of the solution of banded
+  totally nonnegative systems (point solve, interval residual, bound on |A⁻¹|);
 * :mod:`~symnurbs.kernel.arithmetic` -- the operations that differ between number types;
 * :mod:`~symnurbs.kernel.real` -- exact input numbers, certified decimals and
   :class:`Real`, the value type of every derived number;
+* :mod:`~symnurbs.kernel.decimal_text` -- correctly rounded decimal text of exact rationals;
 * :mod:`~symnurbs.kernel.real_protocol` -- what makes :class:`Real` a number: exact
   and certified arithmetic, proven order, ``hash`` consistent with ``==``, ``_sympy_``;
 * :mod:`~symnurbs.kernel.order` -- the exact sign of a − b for radical expressions;

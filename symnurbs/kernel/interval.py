@@ -140,6 +140,11 @@ class Interval:
 
     # -- inspection -------------------------------------------------------
     @property
+    def mpi(self) -> tuple:
+        """The endpoints as mpmath's raw ``(lo, hi)`` pair (for kernels that work on them directly)."""
+        return self._mpi
+
+    @property
     def lo(self) -> Fraction:
         return _to_fraction(self._mpi[0])
 

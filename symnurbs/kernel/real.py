@@ -17,6 +17,9 @@ from typing import Callable
 import sympy
 
 from ..errors import CertificationError, InputError
+from .decimal_text import (  # noqa: F401  (re-exported: the decimal text of exact rationals)
+    _floor_log10, decimal_of_fraction, format_decimal, fraction_text, int_text, round_places, round_significant,
+)
 from .display import LatexDisplay
 from .interval import MAX_PRECISION, Interval, PrecisionTooLow, ladder
 from .real_protocol import _UNDECIDED, CertifiedOnlyError, RealProtocol, register
@@ -89,131 +92,6 @@ def to_sympy(value: Fraction | int) -> sympy.Rational:
     if isinstance(value, int):
         return sympy.Integer(value)
     return sympy.Rational(value.numerator, value.denominator)
-
-
-# -- correct rounding ------------------------------------------------------------
-
-
-# Decimal text of integers never goes through one ``str(int)`` of more than
-# _SAFE_BITS bits: Python >= 3.11 refuses int <-> str conversions longer than
-# ``sys.get_int_max_str_digits()`` digits (at least 640, by default 4300).  Rather
-# than lift that process-wide limit (``sys.set_int_max_str_digits`` is global:
-# lifting and restoring it races with other threads, and could leave it lifted),
-# long integers are converted by divide and conquer, in pieces of fewer than 640
-# digits, which is correct whatever the limit and on every Python version.
-_SAFE_BITS = 2000  # 2^2000 < 10^603: under the lowest limit Python allows (640 digits)
-_LOG10_2 = math.log10(2)
-
-
-def _decimal_digits(n: int) -> int:
-    """The number of decimal digits of an integer n > 0, exactly (from its bit
-    length, corrected by exact comparisons; no decimal text)."""
-    d = max(1, int((n.bit_length() - 1) * _LOG10_2))
-    while d > 1 and n < 10 ** (d - 1):
-        d -= 1
-    while n >= 10**d:
-        d += 1
-    return d
-
-
-def int_text(n: int) -> str:
-    """``str(n)`` for an int of any length, whatever ``sys.get_int_max_str_digits()``.
-
-    >>> int_text(-12345), int_text(10**700) == "1" + "0" * 700
-    ('-12345', True)
-    """
-    if n < 0:
-        return "-" + int_text(-n)
-    if n.bit_length() <= _SAFE_BITS:
-        return str(n)
-    k = _decimal_digits(n) // 2
-    high, low = divmod(n, 10**k)
-    return int_text(high) + int_text(low).rjust(k, "0")
-
-
-def fraction_text(q: Fraction) -> str:
-    """``str(q)`` (``"7"``, ``"-1/6"``) for a Fraction of any length, whatever the
-    int-string limit."""
-    if q.denominator == 1:
-        return int_text(q.numerator)
-    return f"{int_text(q.numerator)}/{int_text(q.denominator)}"
-
-
-def _floor_log10(x: Fraction) -> int:
-    """floor(log10(x)) for x > 0, exactly (from bit lengths, no decimal text)."""
-    e = int((x.numerator.bit_length() - x.denominator.bit_length()) * _LOG10_2)
-    while x < Fraction(10) ** e:
-        e -= 1
-    while x >= Fraction(10) ** (e + 1):
-        e += 1
-    return e
-
-
-def round_significant(x: Fraction, digits: int) -> tuple[int, int, int]:
-    """Round ``x`` to ``digits`` significant digits, to nearest, ties to even.
-
-    Returns ``(sign, mantissa, exponent)`` with ``x ≈ sign·mantissa·10^exponent``
-    and ``10^(digits-1) <= mantissa < 10^digits`` (mantissa 0 for x = 0).
-    """
-    if digits < 1:
-        raise ValueError(f"digits must be at least 1, got {digits}")
-    if x == 0:
-        return (1, 0, 0)
-    sign = -1 if x < 0 else 1
-    a = abs(x)
-    e = _floor_log10(a) - digits + 1
-    mantissa = round(a / Fraction(10) ** e)  # Fraction.__round__ is exact, half-even
-    if mantissa == 10**digits:
-        mantissa //= 10
-        e += 1
-    return (sign, mantissa, e)
-
-
-def format_decimal(rounded: tuple[int, int, int], digits: int) -> str:
-    """Format ``round_significant``'s result: positional for moderate exponents,
-    scientific (``1.25e-9``) otherwise; trailing zeros kept, they are significant."""
-    sign, mantissa, e = rounded
-    if mantissa == 0:
-        return "0"
-    text = int_text(mantissa)
-    point = len(text) + e  # position of the decimal point from the left
-    lead = "-" if sign < 0 else ""
-    if -6 < point <= digits:
-        if point <= 0:
-            return f"{lead}0.{'0' * -point}{text}"
-        if point >= len(text):
-            return f"{lead}{text}{'0' * (point - len(text))}"
-        return f"{lead}{text[:point]}.{text[point:]}"
-    body = text[0] + ("." + text[1:] if len(text) > 1 else "")
-    return f"{lead}{body}e{point - 1}"
-
-
-def decimal_of_fraction(x: Fraction, digits: int) -> str:
-    """The correctly rounded decimal of an exact rational."""
-    return format_decimal(round_significant(x, digits), digits)
-
-
-def round_places(x: Fraction, places: int) -> str:
-    """``x`` correctly rounded to ``places`` digits after the decimal point (to
-    nearest, ties to even), as a positional decimal keeping trailing zeros; a
-    value that rounds to zero is ``"0"`` followed by its places, without sign.
-
-    This is how the thesis prints its numbers ("0,125", "2,53"), so a printed
-    value can be compared with the same rounding of the computed one.
-
-    >>> round_places(Fraction(1, 8), 2), round_places(Fraction(-7, 3), 3), round_places(Fraction(-1, 1000), 2)
-    ('0.12', '-2.333', '0.00')
-    >>> round_places(Fraction(5, 2), 0)
-    '2'
-    """
-    if places < 0:
-        raise ValueError(f"places must be at least 0, got {places}")
-    scaled = round(x * 10**places)  # Fraction.__round__ is exact, half-even
-    sign = "-" if scaled < 0 else ""
-    text = int_text(abs(scaled)).rjust(places + 1, "0")
-    if places == 0:
-        return sign + text
-    return f"{sign}{text[:-places]}.{text[-places:]}"
 
 
 def certified_places(interval: Interval, places: int) -> str | None:
@@ -494,17 +372,29 @@ def as_real(value, *, decide_zero: bool = True) -> Real:
     return Real(exact=value, enclose=lambda prec: enclose_expr(value, prec))
 
 
-#: Precisions tried on a deferred value's enclosures before its exact form is
-#: built (an exact zero or a rounding tie is never certified by intervals alone).
+#: Precisions of a deferred value's enclosures tried before its exact zero test.
 _DEFERRED_TRIES = 2
+
+
+def _tight(box: Interval, bits: int) -> bool:
+    """Is the enclosure narrower than 2^-bits relative to its magnitude?  A tight
+    enclosure that does not certify a rounding sits on (or extremely near) a
+    rounding tie: an exact question, which more precision may never answer."""
+    if box.is_point_zero():
+        return True
+    lo, hi = box.lo, box.hi
+    return (hi - lo) * 2**bits <= max(abs(lo), abs(hi))
 
 
 class DeferredReal(Real):
     """A :class:`Real` known exactly but built lazily (see :meth:`Real.deferred`).
 
     Everything that needs the exact form (``exact``, ``exact_text``, equality,
-    ``is_rational``) builds it once; decimals and zero tests try the enclosures first and fall
-    back to the exact form only when those cannot decide.
+    ``is_rational``) builds it once.  Decimals come from the enclosures, with the
+    precision raised as for any certified value; the exact form decides only
+    the exact questions enclosures cannot: a value whose enclosures keep
+    containing zero (it may be zero), or one whose tight enclosure straddles a
+    rounding tie (it may be the tie).  Need of precision alone never builds it.
     """
 
     __slots__ = ("_make", "_made")
@@ -562,15 +452,26 @@ class DeferredReal(Real):
         return self._enclose_at(prec) if self._made is None else self._made.enclosure(prec)
 
     def _from_enclosures(self, certify: Callable[[Interval], str | None], digits: int) -> str | None:
+        """The certified text from enclosures along the whole precision ladder, or
+        None for the exact form to decide: after ``_ZERO_PATIENCE`` enclosures
+        containing zero (an exact zero?), or at an enclosure tighter than twice
+        the ladder's first precision that still does not certify (a tie?)."""
         if self._made is not None:
             return None
-        for prec in list(precisions(digits))[:_DEFERRED_TRIES]:
+        tried = precisions(digits)
+        for count, prec in enumerate(tried):
             try:
-                text = certify(self._enclose_at(prec))
+                box = self._enclose_at(prec)
             except PrecisionTooLow:
                 continue
+            text = certify(box)
             if text is not None:
                 return text
+            if box.contains_zero():
+                if count >= _ZERO_PATIENCE:
+                    return None
+            elif _tight(box, 2 * tried[0]):
+                return None
         return None
 
     def decimal(self, digits: int = 15) -> str:
