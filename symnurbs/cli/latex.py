@@ -62,7 +62,7 @@ def add_parser(commands) -> None:
                    help="write R_{i,p}, the control points (as w_i P_i) and x(u), y(u) with the weights as symbols "
                    "w_0..w_n, each defined once; curves with irrational parameters or knots keep their numbers")
     p.add_argument("--derivations", nargs="+", action="extend", default=[], metavar="ID",
-                   help="append the step-by-step derivations of these ids (any id of 'symnurbs check --list', "
+                   help="after SOURCE: append the step-by-step derivations of these ids (any id of 'symnurbs check --list', "
                    "as 'symnurbs explain ID' gives them) as a last section; ids without [param] use the uniform "
                    "parametrization for 'thesis', the --param of a data file")
     p.set_defaults(run=_run)
