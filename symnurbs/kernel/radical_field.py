@@ -1,44 +1,145 @@
 """Exact arithmetic in the field of the fourth roots of the radicands, for the
-values on an irrational path that interval enclosures cannot separate from zero."""
+values on an irrational path that interval enclosures cannot separate from zero.
+
+The field is Q(b_1^(1/4), …, b_k^(1/4)) over a *coprime base*: integers b_j > 1,
+pairwise coprime, none a perfect square, such that every radicand met so far is
+a product of their powers (a gcd-free basis, Bach–Driscoll–Shallit).  Then no
+product Π b_j^(e_j) with 0 <= e_j < 4, not all zero, is a fourth power, so by
+Mordell's theorem (1953, on real radicals) the monomials Π b_j^(e_j/4) are a
+basis of the field over Q: an element Σ c_m·m is canonical and its zero test
+exact.  The base is refined by gcds alone as radicands arrive, never by factoring
+(which is unbounded on the 60-digit radicands of near-coincident data); a refined
+base rewrites the elements made before it on their next use.
+
+The cost is bounded by a budget of term products, counted the same on every
+machine, so whether a decision is reached never depends on the machine's speed.
+"""
 
 from __future__ import annotations
 
-import time
 from fractions import Fraction
-
-import sympy
+from math import gcd, isqrt
 
 from .rationals import MPQ, fraction
 
-__all__ = ["RadicalField", "RadicalNumber", "FieldTooLarge"]
-
+__all__ = ["RadicalField", "RadicalNumber", "FieldTooLarge", "coprime_base"]
 
 
 class FieldTooLarge(ArithmeticError):
-    """The exact construction in a :class:`RadicalField` would take too long (its
-    dimension is exponential in the number of primes of the radicands)."""
+    """The exact arithmetic in a :class:`RadicalField` went beyond its budget of
+    term products (the dimension is exponential in the size of the base)."""
+
+
+def coprime_base(numbers) -> list[int]:
+    """Pairwise coprime integers > 1, none a perfect square, of which every one
+    of ``numbers`` (positive integers) is a product of powers."""
+    base: list[int] = []
+    todo = [x for x in numbers if x > 1]
+    while todo:
+        y = todo.pop()
+        if y == 1:
+            continue
+        root = isqrt(y)
+        if root * root == y:
+            todo.append(root)
+            continue
+        for i, b in enumerate(base):
+            g = gcd(y, b)
+            if g > 1:
+                if g == y == b:
+                    break
+                base.pop(i)
+                todo.extend((g, b // g, y // g))
+                break
+        else:
+            base.append(y)
+    return base
+
+
+def _valuations(n: int, base: list[int]) -> dict[int, int] | None:
+    """{index: exponent} with n = Π base[index]^exponent, or None if n has a
+    factor outside the base."""
+    out = {}
+    for j, b in enumerate(base):
+        e = 0
+        while n % b == 0:
+            n //= b
+            e += 1
+        if e:
+            out[j] = e
+        if n == 1:
+            break
+    return out if n == 1 else None
 
 
 class RadicalField:
-    """Exact arithmetic in Q(p_1^(1/4), ..., p_m^(1/4)) for the primes p_j met so
-    far: every number of the construction (chord and centripetal parameters,
-    centroid knots, fourth-root weights, and the field operations on them) lies
-    in it.  An element is Σ c_k · Π p_j^(e_kj/4) with 0 <= e_kj < 4; these
-    monomials are linearly independent over Q (Besicovitch), so the form is
-    canonical and the zero test exact.  Used only for the values whose
-    enclosures cannot be separated from zero."""
+    """Exact arithmetic over the fourth roots of a coprime base (module docstring):
+    every number of the construction (chord and centripetal parameters, centroid
+    knots, fourth-root weights, and the field operations on them) lies in it.
+    Used only for the values whose enclosures cannot be separated from zero."""
 
-    def __init__(self, budget: int = 4_000_000, seconds: float = 5.0):
-        self.primes: list[int] = []
-        self._index: dict[int, int] = {}
-        # term products left, and the time, before the arithmetic gives up
-        self.budget, self.deadline = budget, time.monotonic() + seconds
+    def __init__(self, budget: int = 4_000_000):
+        self.base: list[int] = []  # the base integer of each slot (retired slots keep theirs)
+        self._live: dict[int, int] = {}  # base integer -> its slot, for the current base
+        self._rules: dict[int, tuple[tuple[int, int], ...]] = {}  # retired slot -> ((slot, multiplicity), ...)
+        self.version = 0
+        self.budget = budget  # term products left before the arithmetic gives up
 
-    def _slot(self, p: int) -> int:
-        if p not in self._index:
-            self._index[p] = len(self.primes)
-            self.primes.append(p)
-        return self._index[p]
+    @property
+    def primes(self) -> list[int]:
+        """The base integers by slot (the name of the former prime base)."""
+        return self.base
+
+    def _refine(self, n: int) -> None:
+        """Make the base cover n, splitting base elements by gcds where needed."""
+        live = list(self._live)
+        if _valuations(n, live) is not None:
+            return
+        refined = coprime_base(live + [n])
+        changed = False
+        for b in refined:
+            if b not in self._live:
+                self._live[b] = len(self.base)
+                self.base.append(b)
+        for b in live:
+            if b in refined:
+                continue
+            slot = self._live.pop(b)
+            parts = _valuations(b, refined)
+            self._rules[slot] = tuple((self._live[refined[j]], e) for j, e in parts.items())
+            changed = True
+        if changed:
+            self.version += 1
+
+    def rewrite(self, terms: dict, version: int) -> dict:
+        """``terms`` of an element made at ``version``, over the current base."""
+        if version == self.version:
+            return terms
+        out: dict = {}
+        for key, c in terms.items():
+            exponents: dict[int, int] = {}
+            stack = list(key)
+            while stack:
+                slot, e = stack.pop()
+                rule = self._rules.get(slot)
+                if rule is None:
+                    exponents[slot] = exponents.get(slot, 0) + e
+                else:
+                    stack.extend((s, e * m) for s, m in rule)
+            factor, new_key = MPQ(1), []
+            for slot, e in exponents.items():
+                whole, rest = divmod(e, 4)
+                if whole:
+                    factor *= MPQ(self.base[slot]) ** whole
+                if rest:
+                    new_key.append((slot, rest))
+            new_key = tuple(sorted(new_key))
+            value = out.get(new_key, 0) + c * factor
+            if value:
+                out[new_key] = value
+            else:
+                out.pop(new_key, None)
+        return out
 
     def constant(self, q) -> "RadicalNumber":
         q = MPQ(int(q.numerator), int(q.denominator)) if not isinstance(q, int) else MPQ(q, 1)
@@ -46,18 +147,21 @@ class RadicalField:
 
     def root(self, q: Fraction, index: int) -> "RadicalNumber":
         """q^(1/index) for q > 0 and index 1, 2 or 4."""
+        q = Fraction(q)
         if q <= 0:
             raise ValueError(f"radicand must be positive, got {q}")
-        step = 4 // index  # exponent units of 1/4 per prime power
+        step = 4 // index  # exponent units of 1/4 per power of a base element
+        for n in (q.numerator, q.denominator):
+            self._refine(int(n))
+        live = list(self._live)
         coefficient = MPQ(1)
         key = []
         for n, sign in ((q.numerator, 1), (q.denominator, -1)):
-            for p, e in sympy.factorint(int(n)).items():
-                total = sign * e * step  # p^(total/4)
-                whole, rest = divmod(total, 4)
-                coefficient *= MPQ(p) ** whole
+            for j, e in _valuations(int(n), live).items():
+                whole, rest = divmod(sign * e * step, 4)  # b^(total/4)
+                coefficient *= MPQ(live[j]) ** whole
                 if rest:
-                    key.append((self._slot(p), rest))
+                    key.append((self._live[live[j]], rest))
         return RadicalNumber(self, {tuple(sorted(key)): coefficient})
 
     def arithmetic(self):
@@ -93,11 +197,20 @@ def _merge(field: RadicalField, a: tuple, b: tuple):
 class RadicalNumber:
     """An element of a :class:`RadicalField`: {monomial: rational coefficient}."""
 
-    __slots__ = ("field", "terms")
+    __slots__ = ("field", "_terms", "_version")
 
     def __init__(self, field: RadicalField, terms: dict):
         self.field = field
-        self.terms = terms
+        self._terms = terms
+        self._version = field.version
+
+    @property
+    def terms(self) -> dict:
+        """{monomial: coefficient} over the field's current base."""
+        if self._version != self.field.version:
+            self._terms = self.field.rewrite(self._terms, self._version)
+            self._version = self.field.version
+        return self._terms
 
     def _lift(self, other) -> "RadicalNumber":
         if isinstance(other, RadicalNumber):
@@ -136,9 +249,10 @@ class RadicalNumber:
         other = self._lift(other)
         field, terms = self.field, {}
         field.budget -= len(self.terms) * len(other.terms)
-        if field.budget < 0 or time.monotonic() > field.deadline:
+        if field.budget < 0:
             raise FieldTooLarge(
-                f"exact arithmetic over the fourth roots of {len(field.primes)} primes exceeds its budget"
+                f"exact arithmetic over the fourth roots of {len(field._live)} coprime base numbers "
+                "exceeds its budget of term products"
             )
         for ka, ca in self.terms.items():
             for kb, cb in other.terms.items():
