@@ -1,6 +1,7 @@
 # symnurbs: `make thesis` runs the main job, `make test` the whole test suite,
 # `make notebooks` opens the teaching notebooks in JupyterLab, `make bench` runs
-# the side-by-side benchmarks against SymPy, SciPy and geomdl.
+# the side-by-side benchmarks against SymPy, SciPy and geomdl and rewrites the
+# README's table of them.
 # All create a local virtual environment in .venv and install the project into it,
 # once for each set of extras, and again only when pyproject.toml changes.
 PYTHON ?= python3
@@ -42,7 +43,7 @@ notebooks: $$(STAMP)
 
 bench: EXTRAS = test,bench
 bench: $$(STAMP)
-	$(BIN)/python -m benchmarks
+	$(BIN)/python -m benchmarks --write-readme
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis notebooks/*.ipynb notebooks/.ipynb_checkpoints

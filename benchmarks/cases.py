@@ -38,11 +38,19 @@ class Sizes:
     boundary_points: int = 50
     #: seconds each fast contender keeps running (see harness.alternate); 0 at toy sizes
     min_seconds: float = 1.0
+    #: issue 15: irrational H and U against geomdl, growth in processes of their own, exact text
+    irrational_points: int = 400
+    uniform_growth: tuple[int, int] = (3_200, 12_800)
+    chord_growth: tuple[int, int] = (800, 3_200)
+    text_points: int = 50
+    #: seconds a size measured in a process of its own may take (benchmarks.growth)
+    timeout: float = 600.0
 
 
 FULL = Sizes()
 TINY = Sizes(interior_knots=6, spline_points=(5, 8), growth=(6, 12), samples=1000, geomdl_points=12, cold=False,
-             boundary_points=8, min_seconds=0.0)
+             boundary_points=8, min_seconds=0.0, irrational_points=12, uniform_growth=(6, 24),
+             chord_growth=(6, 24), text_points=8, timeout=120.0)
 
 
 # -- data ----------------------------------------------------------------------
@@ -52,6 +60,13 @@ def points(n: int) -> list[tuple[Fraction, Fraction]]:
     """n rational points with increasing x (so that ``interpolating_spline``
     takes them too): x_i = i, y_i = (7 i^2 mod 13) / 3."""
     return [(Fraction(i), Fraction((7 * i * i) % 13, 3)) for i in range(n)]
+
+
+def flat_points(n: int) -> list[tuple[Fraction, Fraction]]:
+    """The same points ten times flatter, y_i = (7 i^2 mod 13) / 30: centroid knots
+    with chord-length parameters satisfy Schoenberg–Whitney on them (on
+    :func:`points` they do not at 50 and 400 points)."""
+    return [(x, y / 10) for x, y in points(n)]
 
 
 def thesis_knots() -> list:
@@ -313,9 +328,10 @@ def case_8(sizes: Sizes, repeat: int) -> list[Result]:
     (new Real objects, so nothing is cached but the one SymPy radical per class)."""
     n = sizes.boundary_points
     curve = symnurbs.interpolate(points(n), 3)
-    # the values' canonical forms (RootSum numerator, denominator or None): internals, read here only
+    # the values' canonical forms (RootSum numerator, denominator or None): internals, read here only;
+    # values the construction fixes without a solve (C(0) = Q_0, symmetries) have none and are left out
     made = [v._value() if hasattr(v, "_value") else v for v in every_value(curve)]
-    forms = [m._ratio for m in made if not m.is_rational]
+    forms = [m._ratio for m in made if not m.is_rational and m._ratio is not None]
 
     def fresh():
         return [symnurbs.Real.from_root_sum(num) if den is None else symnurbs.Real.quotient(num, den)
@@ -332,4 +348,58 @@ def case_8(sizes: Sizes, repeat: int) -> list[Result]:
                    (f"equal to sympify(exact_text()) on {len(sample)} values: {'yes' if equal else 'NO'}",))]
 
 
-CASES = (case_1, case_2, case_3, case_4, case_5, case_6, case_7, case_8)
+# -- 9. irrational H and U, every value certified, vs geomdl (issue 15, target 1) ------------------
+
+
+def case_9(sizes: Sizes, repeat: int) -> list[Result]:
+    """Chord-length and centripetal parameters, averaging and centroid knots:
+    every control point and coordinate-function coefficient certified to 15
+    digits, against geomdl's float ``interpolate_curve`` with the same
+    parametrization (geomdl's knots are always averaging)."""
+    from geomdl import fitting
+
+    n = sizes.irrational_points
+    results = []
+    for parametrization, knots, make in [("chord", "average", points), ("chord", "centroid", flat_points),
+                                          ("centripetal", "average", points)]:
+        data = make(n)
+        floats = [[float(x), float(y)] for x, y in data]
+        centripetal = parametrization == "centripetal"
+        times = alternate({
+            "ours": lambda: certify(symnurbs.interpolate(data, 3, parametrization, knots), 15),
+            "peer": lambda: fitting.interpolate_curve(floats, 3, centripetal=centripetal),
+        }, repeat, sizes.min_seconds)
+        count = len(certify(symnurbs.interpolate(data, 3, parametrization, knots), 15))
+        notes = [f"{count:,} values certified"] + (
+            ["points (i, (7i² mod 13)/30): on (i, (7i² mod 13)/3) chord H and centroid U break "
+             "Schoenberg–Whitney at 400 points"] if make is flat_points else [])
+        results.append(_result(f"9 {n} pts, {parametrization} H, {knots} U, 15 digits of all vs geomdl "
+                               f"interpolate_curve ({parametrization})", times["ours"], times["peer"], 1, notes))
+    return results
+
+
+# -- 11. the written exact answer vs interpolating_spline (issue 15, target 3) ------------------------
+
+
+def case_11(sizes: Sizes, repeat: int) -> list[Result]:
+    """``exact_text()`` of every control point and coefficient of a centroid-weight
+    curve, from the points to the strings, against ``interpolating_spline``."""
+    n = sizes.text_points
+    data = points(n)
+    xs = [sympy.Rational(x.numerator, x.denominator) for x, _ in data]
+    ys = [sympy.Rational(y.numerator, y.denominator) for _, y in data]
+
+    def ours():
+        return [v.exact_text() for v in every_value(symnurbs.interpolate(data, 3))]
+
+    times = alternate({"ours": ours, "peer": lambda: sympy.interpolating_spline(3, U, xs, ys)},
+                      repeat, sizes.min_seconds)
+    text = ours()
+    return [_result(f"11 interpolate {n} pts, exact_text() of every value vs interpolating_spline",
+                    times["ours"], times["peer"], 40,
+                    [f"{len(text):,} values, {sum(map(len, text)):,} characters"])]
+
+
+from .growth import case_10, case_12  # noqa: E402  (growth measures in processes of its own)
+
+CASES = (case_1, case_2, case_3, case_4, case_5, case_6, case_7, case_8, case_9, case_10, case_11, case_12)

@@ -16,12 +16,13 @@ class Result:
     """One row of the table: the median times and how they compare with the target."""
 
     case: str
-    ours: float
-    peer: float
+    ours: float | None  # None: no measurement (the ratio says why)
+    peer: float | None
     ratio: str
     target: str
     met: bool | None  # None: reported for information, no target
     notes: tuple[str, ...] = field(default=())
+    cells: tuple[str, str] | None = None  # shown instead of ours and peer as times (e.g. memory)
 
 
 def _clear_caches() -> None:
@@ -92,7 +93,9 @@ def machine() -> dict[str, str]:
     }
 
 
-def seconds(t: float) -> str:
+def seconds(t: float | None) -> str:
+    if t is None:
+        return "—"
     if t >= 1:
         return f"{t:.2f} s"
     if t >= 1e-3:
@@ -103,7 +106,7 @@ def seconds(t: float) -> str:
 def table(results: list[Result]) -> str:
     head = ("case", "symnurbs", "peer", "ratio", "target", "met")
     rows = [
-        (r.case, seconds(r.ours), seconds(r.peer), r.ratio, r.target,
+        (r.case, *(r.cells or (seconds(r.ours), seconds(r.peer))), r.ratio, r.target,
          "—" if r.met is None else ("yes" if r.met else "NO"))
         for r in results
     ]
