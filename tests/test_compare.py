@@ -284,3 +284,39 @@ def test_every_method_failing_is_a_table_not_an_error(tmp_path, points, degree, 
     assert all(a["methods_ranked"] == 0 for a in data["agreement"].values())
     status, out, err = run(["compare", str(path), "--degree", str(degree)])
     assert status == 0 and out.count(f"no curve ({cause}): ") == 9
+
+
+# -- ranks where values are 0, huge or infinite -----------------------------------------------
+
+_NEAR = [(0, 0), (1, 1), (1 + Fraction(1, 10**30), 1 + Fraction(1, 10**30)), (2, 0), (3, 1)]
+
+
+def _same_value(a, b):
+    """Equal, or nonzero finite and within 1e-12 relatively (the documented tie rule)."""
+    if isinstance(a, int) or a == b:
+        return a == b
+    if not (mpmath.isfinite(a) and mpmath.isfinite(b)) or a == 0 or b == 0:
+        return False
+    return abs(a - b) <= mpmath.mpf(10) ** -12 * max(abs(a), abs(b))
+
+
+@pytest.mark.parametrize("points,degree", [(_NEAR, 3), ([(0, 0), (1, 2), (3, 6), (4, 8), (6, 12)], 2),
+                                           ([(0, 0), (1, 2), (3, 1), (4, 0), (5, 3)], 1)],
+                         ids=["near-coincident", "collinear", "degree-1"])
+def test_ranks_order_zero_huge_and_equal_values(points, degree):
+    comparison = compare_methods(points, degree)
+    for metric in METRICS:
+        values = {m.number: m.value(metric.key) for m in comparison.methods}
+        ranks = comparison.ranks[metric.key]
+        for n, v in values.items():
+            assert ranks[n] == 1 + sum(1 for w in values.values() if w < v and not _same_value(w, v)), (metric.key, n)
+    if points is _NEAR:
+        # the centripetal curves nearly stop between the two points 1e-30 apart: κ² ds
+        # is about 1e30 there, finite (tests/test_quality_scale.py checks it against the reference)
+        energies = {m.number: m.quality.bending_energy.value for m in comparison.methods}
+        assert all(mpmath.isfinite(e) for e in energies.values())
+        assert all(energies[n] > mpmath.mpf(10) ** 29 for n in (3, 6, 9))
+        assert all(energies[n] < 1000 for n in (1, 2, 4, 5, 7, 8))
+    else:  # some methods run along the polygon: exact zeros, tied first
+        zeros = [n for n, m in enumerate(comparison.methods, 1) if m.quality.arc_length_excess.value == 0]
+        assert zeros and {comparison.ranks["arc_length_excess"][n] for n in zeros} == {1}
