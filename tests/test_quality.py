@@ -140,11 +140,13 @@ def test_collinear_control_points_are_the_greville_points():
 def test_collinear_centroid_weights_straight_with_zero_bending(parametrization, knots):
     curve = symnurbs.interpolate(LINE, 3, parametrization=parametrization, knots=knots, weights="centroid")
     q = quality.measure(curve)
-    tiny = mpmath.mpf(10) ** -25
-    assert q.bending_energy.value < tiny
-    assert q.max_distance.value < tiny and q.mean_distance.value < tiny
-    assert q.arc_length_excess.value > -tiny  # monotone along the line here: no excess either
-    assert q.arc_length_excess.value < tiny
+    # straight (affine invariance) and proven monotone along the line: the curve is the
+    # polygon run once, so these are exactly 0, not merely small
+    assert quality.traverses_polygon(curve) is True
+    assert q.bending_energy.value == 0
+    assert q.max_distance.value == 0 and q.mean_distance.value == 0
+    assert q.arc_length_excess.value == 0 and q.arc_length_excess.method.startswith("exact")
+    assert q.arc_length.value == 35
     assert q.inflections.curve == 0 and q.inflections.method.startswith("exact: collinear")
     assert q.speed.ratio >= 1
 

@@ -205,9 +205,7 @@ def inflections(curve: Curve) -> Inflections | None:
         return _combine(spans, smooth, polygon, "exact: SymPy real-root counting over QQ")
     # D is invariant under translation, det(N − oW, W) = det(N, W): move to the data's
     # lower corner first, at the extra bits the subtraction cancels (data far from 0)
-    origin = tuple(min(column) for column in zip(*data))
-    far = max((exponent2(abs(o)) for o in origin if o), default=None)
-    extra = 0 if far is None else max(0, far - length_exponent(data))
+    origin, extra = _origin(data)
     reason = None
     for prec in _INFLECTION_BITS:
         try:
@@ -216,6 +214,14 @@ def inflections(curve: Curve) -> Inflections | None:
         except (_Undecided, PrecisionTooLow) as error:
             reason = str(error)
     return Inflections(None, polygon, "undecided", reason=f"{reason} (up to {_INFLECTION_BITS[-1]} bits)")
+
+
+def _origin(data) -> tuple[tuple[Fraction, ...], int]:
+    """The lower corner of the data's bounding box, and the bits that moving there
+    cancels (how many times farther from 0 than wide the data lie, in bits)."""
+    origin = tuple(min(column) for column in zip(*data))
+    far = max((exponent2(abs(o)) for o in origin if o), default=None)
+    return origin, 0 if far is None else max(0, far - length_exponent(data))
 
 
 def _collinear(points) -> bool:
@@ -432,9 +438,10 @@ def traverses_polygon(curve: Curve) -> bool | None:
     chords = [tuple(y - x for x, y in zip(a, b)) for a, b in zip(data, data[1:])]
     if not _collinear(data) or any(_dot(e, chords[0]) <= 0 for e in chords):
         return None  # zero chords or a polygon turning back: not decided here
+    origin, extra = _origin(data)
     for prec in _INFLECTION_BITS:
         try:
-            results = [_positive_along(f, chords[0], prec) for f in functions]
+            results = [_positive_along(f, chords[0], prec + extra, origin) for f in functions]
         except PrecisionTooLow:
             continue
         if False in results:
@@ -504,11 +511,12 @@ def _traverses_exactly(data, h, functions) -> bool:
     return True
 
 
-def _positive_along(f, e, prec: int) -> bool | None:
+def _positive_along(f, e, prec: int, origin) -> bool | None:
     """M > 0 on the whole span of ``f`` (True), certainly negative somewhere inside
-    it (False), or undecided (None)."""
-    nums = [tuple(c.enclosure(prec) for c in num) for num in f.numerators]
-    m = _along(nums, tuple(c.enclosure(prec) for c in f.denominator), e)
+    it (False), or undecided (None).  M does not change when N becomes N − oW."""
+    den = tuple(c.enclosure(prec) for c in f.denominator)
+    nums = [tuple(c.enclosure(prec) - w * o for c, w in zip(num, den)) for num, o in zip(f.numerators, origin)]
+    m = _along(nums, den, e)
     a_iv, b_iv = (enclose_expr(sympy.sympify(x), prec) for x in f.span)
     return _positive_on(m, a_iv.lo, b_iv.hi, (a_iv.hi, b_iv.lo), 0)
 

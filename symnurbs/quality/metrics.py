@@ -25,7 +25,10 @@ What is proven and what is estimated
 ------------------------------------
 - **exact**: the turning-sign changes of the data polygon; the inflection count
   of a curve whose span polynomials have rational coefficients (unit weights on
-  rational H and U), by SymPy's exact real-root counting over QQ;
+  rational H and U), by SymPy's exact real-root counting over QQ; the zeros of
+  the arc-length excess, the distances and the bending energy of a curve proven
+  to run along its data polygon (:func:`traverses_polygon`: then L_curve =
+  L_polygon), so that zero metrics tie exactly in a ranking;
 - **certified** (every digit proven by interval arithmetic): ``max |P_i − Q_i|``;
   the inflection count of every other curve (a Bernstein subdivision in interval
   arithmetic that proves each sign change; if it cannot, the count is ``None``
