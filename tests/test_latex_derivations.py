@@ -193,3 +193,24 @@ def test_prose_puts_names_in_math():
     assert prose("level 0 (eq. (1)) on ⟨1/3, 1/2)") == r"level 0 (eq. (1)) on $\langle$1/\allowbreak{}3, 1/\allowbreak{}2)"
     assert prose("chord lengths d_j = |Q_{j-1}Q_j|") == r"chord lengths $d_{j}$ = $|$$Q_{j-1}$$Q_{j}$$|$"
     assert prose("coefficient of u^2 in N_4,2") == r"coefficient of $u^{2}$ in $N_{4,2}$"
+
+
+def test_a_wide_cases_is_written_one_case_a_row():
+    pieces = " \\\\ ".join(rf"{k}u^3 - \frac{{{k}}}{{7}}u^2 + \frac{{1}}{{{k + 3}}} & u \in \langle \frac{{{k}}}{{9}}, "
+                           rf"\frac{{{k + 1}}}{{9}} )" for k in range(1, 9))
+    tex = rf"N_{{2,3}}(u) = \begin{{cases}} {pieces} \end{{cases}}"
+    rows = break_formula(tex, ROOM)
+    assert not any(r"\begin{cases}" in r for r in rows)
+    assert width(rows[0]) <= ROOM and all(width(r) <= ROOM - INDENT for r in rows[1:])
+    assert sum(r.count(r"u\in") + r.count(r"u \in") for r in rows) == 8
+
+
+def test_standard_input(tmp_path, capsys, monkeypatch):
+    import io
+
+    monkeypatch.setattr("sys.stdin", io.StringIO("x,y\n" + "\n".join(f"{x},{y}" for x, y in POINTS_6) + "\n"))
+    text = _cli_document(tmp_path, capsys, ["-", "--degree", "2", "--derivations", "P[1].x"])
+    construction = Construction.of(POINTS_6, 2, "uniform", "uniform", "centroid")
+    value = quantity("P[1].x", construction).value
+    assert same_value(explain("P[1].x", construction), "P[1].x", construction)
+    assert value.decimal(15) in text
