@@ -60,13 +60,20 @@ def fraction_text(q: Fraction) -> str:
 
 
 def _floor_log10(x: Fraction) -> int:
-    """floor(log10(x)) for x > 0, exactly (from bit lengths, no decimal text)."""
-    e = int((x.numerator.bit_length() - x.denominator.bit_length()) * _LOG10_2)
-    while x < Fraction(10) ** e:
+    """floor(log10(x)) for x > 0, exactly (from bit lengths, corrected by integer
+    comparisons; no decimal text, no gcd)."""
+    p, q = x.numerator, x.denominator
+    e = int((p.bit_length() - q.bit_length()) * _LOG10_2)
+    while not _at_least(p, q, e):  # x < 10^e
         e -= 1
-    while x >= Fraction(10) ** (e + 1):
+    while _at_least(p, q, e + 1):  # x >= 10^(e+1)
         e += 1
     return e
+
+
+def _at_least(p: int, q: int, e: int) -> bool:
+    """p/q >= 10^e, in integers."""
+    return p >= q * 10**e if e >= 0 else p * 10**-e >= q
 
 
 def round_significant(x: Fraction, digits: int) -> tuple[int, int, int]:
@@ -74,6 +81,8 @@ def round_significant(x: Fraction, digits: int) -> tuple[int, int, int]:
 
     Returns ``(sign, mantissa, exponent)`` with ``x ≈ sign·mantissa·10^exponent``
     and ``10^(digits-1) <= mantissa < 10^digits`` (mantissa 0 for x = 0).
+    Integer arithmetic throughout (the long exact values of long curves would
+    make Fraction's normalising gcds the cost).
     """
     if digits < 1:
         raise ValueError(f"digits must be at least 1, got {digits}")
@@ -82,7 +91,15 @@ def round_significant(x: Fraction, digits: int) -> tuple[int, int, int]:
     sign = -1 if x < 0 else 1
     a = abs(x)
     e = _floor_log10(a) - digits + 1
-    mantissa = round(a / Fraction(10) ** e)  # Fraction.__round__ is exact, half-even
+    p, q = a.numerator, a.denominator
+    if e >= 0:
+        q *= 10**e
+    else:
+        p *= 10**-e
+    mantissa, remainder = divmod(p, q)  # a / 10^e = mantissa + remainder / q
+    twice = 2 * remainder
+    if twice > q or (twice == q and mantissa % 2 == 1):  # to nearest, ties to even
+        mantissa += 1
     if mantissa == 10**digits:
         mantissa //= 10
         e += 1
