@@ -22,9 +22,10 @@ from ..kernel.radicals import RootBasis
 from ..kernel.real import Real, fraction_of, fraction_text, precisions, to_sympy
 from ..kernel.rationals import fraction, mpq
 from .basis import nonempty_spans, span_polynomials
-from .collocation import check_schoenberg_whitney, construct, locate_parameters
+from .collocation import check_schoenberg_whitney, collocation, construct, locate_parameters
 from .curve import Curve
 from .decide import reversal_of
+from .exact_decision import ExactInputs
 from .exact_solve import rational_construction, root_sum_construction
 from .knots import KNOT_METHODS, check_knots, knot_vector
 from .parameters import PARAMETRIZATIONS, check_parameters, parameter_vector
@@ -146,6 +147,10 @@ def interpolate(
         parameters=None if isinstance(parametrization, str) else hq,
         knots=None if isinstance(knots, str) else uq,
     )
+    if isinstance(data, DeferredNumbers):  # RootSum weights on the rational band
+        data.exact_inputs = _once(lambda: ExactInputs(band, uq, ws, qs, p, spans))
+    elif not rational:
+        data.exact_inputs = _once(lambda: _field_inputs(qs, p, parametrization, knots, hq, uq, radicands, rows, spans))
 
     return Curve(
         points=tuple(tuple(to_sympy(c) for c in q) for q in qs),
@@ -195,23 +200,49 @@ def _enclosures(h_forms, u_forms, prec):
     return tuple(values[:len(h_forms)]), tuple(values[len(h_forms):])
 
 
-def _field_construction(qs, p, parametrization, knots, hs, us, radicands, rows, spans, equal):
-    """The construction once in exact :class:`RadicalField` arithmetic, by the
-    same formulas as the enclosures, for the values intervals cannot decide
-    (with unit weights when all weights are equal, as the enclosures run)."""
+def _field_vectors(qs, p, parametrization, knots, hs, us, radicands):
+    """H, U and w in exact :class:`RadicalField` arithmetic, by the same formulas
+    as the enclosures (explicit vectors ``hs``, ``us`` are rational)."""
     field = RadicalField()
     arithmetic = field.arithmetic()
     if isinstance(parametrization, str):
         h = parameter_vector(qs, parametrization, arithmetic=arithmetic)
     else:
-        h = tuple(field.constant(fraction_of(x)) for x in hs)
+        h = tuple(field.constant(x if isinstance(x, Fraction) else fraction_of(x)) for x in hs)
     if isinstance(knots, str):
         u = knot_vector(qs, p, knots, parameters=h, arithmetic=arithmetic)
     else:
-        u = tuple(field.constant(fraction_of(x)) for x in us)
-    w = [field.root(r, 4) for r in radicands]
+        u = tuple(field.constant(x if isinstance(x, Fraction) else fraction_of(x)) for x in us)
+    return field, h, u, [field.root(r, 4) for r in radicands]
+
+
+def _field_construction(qs, p, parametrization, knots, hs, us, radicands, rows, spans, equal):
+    """The construction once in exact :class:`RadicalField` arithmetic, for the
+    values that have no zero test of their own (with unit weights when all
+    weights are equal, as the enclosures run)."""
+    field, h, u, w = _field_vectors(qs, p, parametrization, knots, hs, us, radicands)
     unit = w if equal is None else [field.constant(Fraction(1))] * len(w)
     return construct(h, u, unit, qs, p, rows, spans), w
+
+
+def _field_inputs(qs, p, parametrization, knots, hq, uq, radicands, rows, spans) -> ExactInputs:
+    """The exact inputs of one value's zero test on an irrational path: N(H), U
+    and w in :class:`RadicalField` arithmetic (no solve)."""
+    field, h, u, w = _field_vectors(qs, p, parametrization, knots, hq, uq, radicands)
+    band, _, _ = collocation(h, u, [field.constant(Fraction(1))] * len(w), [()] * len(w), p, rows)
+    return ExactInputs(band, u, w, qs, p, spans)
+
+
+def _once(make):
+    """``make`` called on first use only."""
+    made: list = []
+
+    def once():
+        if not made:
+            made.append(make())
+        return made[0]
+
+    return once
 
 
 class _ExactVectors:

@@ -10,8 +10,12 @@ construction itself fixes the value, without solving anything:
   self-mirrored objects (:mod:`~symnurbs.construction.symmetry`): the zeros of
   symmetric data, the middle control point on the mirror line.
 
-Only a value neither fixes goes to the exact construction of the curve in
-:class:`~symnurbs.kernel.radical_field.RadicalField` arithmetic.
+A value neither fixes is decided by its own exact zero test
+(:mod:`~symnurbs.construction.exact_decision`: one banded solve with Nᵀ, in
+RootSums on rational paths and in
+:class:`~symnurbs.kernel.radical_field.RadicalField` arithmetic on irrational
+ones); only a value that has none (a derivative) goes to the exact construction
+of the whole curve.
 """
 
 from __future__ import annotations
@@ -24,6 +28,8 @@ import sympy
 from ..errors import CertificationError
 from ..kernel.interval import Interval, PrecisionTooLow
 from ..kernel.real import MAX_PRECISION, Real, certified_decimal, precisions, to_sympy
+from ..kernel.radical_field import FieldTooLarge
+from .exact_decision import is_zero_exactly
 from .symmetry import Reversal, find_reversal, symmetric_path
 from .weights import exact_weight
 
@@ -96,17 +102,30 @@ class CertifiedValue(Real):
     ``is_zero``, ``"0"`` everywhere); a value proven nonzero is refined until
     its digits separate."""
 
-    __slots__ = ("_numbers", "_exact_extract")
+    __slots__ = ("_numbers", "_exact_extract", "_where")
 
-    def __init__(self, numbers: Numbers, enclose: Callable[[int], Interval], exact_extract):
+    def __init__(self, numbers: Numbers, enclose: Callable[[int], Interval], exact_extract,
+                 where: tuple | None = None):
         super().__init__(enclose=enclose)
         self._numbers = numbers
         self._exact_extract = exact_extract
+        self._where = where
 
     def _decide(self) -> bool | None:
         """Zero exactly?  None when there is no exact construction to ask."""
         if self._zero is not None:
             return self._zero
+        inputs = self._numbers.exact_inputs
+        if inputs is not None and self._where is not None:
+            try:
+                zero = is_zero_exactly(inputs(), self._where)
+            except FieldTooLarge:
+                zero = None
+            if zero is not None:
+                if zero:
+                    self._rational = Fraction(0)
+                self._zero = zero
+                return zero
         exact = self._numbers.exact_construction
         if exact is None:
             return None

@@ -39,6 +39,7 @@ from .collocation import (
 )
 from .curve import SpanFunction
 from .decide import CertifiedValue, forced_value
+from .exact_decision import is_zero_exactly
 from .points import Point
 
 __all__ = ["Numbers", "ExactNumbers", "DeferredNumbers", "CertifiedNumbers", "DeferredValue",
@@ -73,6 +74,9 @@ class Numbers:
 
     #: The curve's reversal symmetry, or None (:func:`~symnurbs.construction.decide.reversal_of`).
     reversal: Callable[[], Any] | None = None
+    #: The exact inputs of one value's zero test, or None
+    #: (:class:`~symnurbs.construction.exact_decision.ExactInputs`).
+    exact_inputs: Callable[[], Any] | None = None
 
     def _forced(self, where: tuple, make: Callable[[], Real]) -> Real:
         """The value at ``where`` exactly where the construction fixes it
@@ -215,6 +219,10 @@ class DeferredValue(DeferredReal):
         s, d, e = where
         nums, den = numbers.c.pieces[s]
         return Real.from_root_sum(den[e] if d is None else nums[d][e])
+
+    def _decide_zero(self) -> bool | None:
+        inputs = self._numbers.exact_inputs
+        return None if inputs is None else is_zero_exactly(inputs(), (self._kind, *self._where))
 
     def _enclose_at(self, prec: int) -> Interval:
         k, w = self._numbers._certified.at(prec)
@@ -405,20 +413,21 @@ class CertifiedNumbers(Numbers):
             if forced is not None:
                 return forced
         if exact_extract is None:
-            return CertifiedValue(self, lambda prec: extract(*self.at(prec)), extract)
-        return CertifiedValue(self, lambda prec: extract(prec, *self.at(prec)), exact_extract)
+            return CertifiedValue(self, lambda prec: extract(*self.at(prec)), extract, where)
+        return CertifiedValue(self, lambda prec: extract(prec, *self.at(prec)), exact_extract, where)
 
     def _basis_entry(self, r, c):
         if r in (0, len(self.points) - 1):
             return Real.rational(1)  # the only nonzero entry of the first and last rows
-        return self._real(lambda k, w: k.band[r][1][c - k.band[r][0]])
+        return self._real(lambda k, w: k.band[r][1][c - k.band[r][0]], where=("basis", r, c))
 
     def _rational_entry(self, r, c):
         if self.equal_weight is not None:
             return self._basis_entry(r, c)  # R_{c,p} = N_{c,p} w / (w Σ N) = N_{c,p}
         if r in (0, len(self.points) - 1):
             return Real.rational(1)
-        return self._real(lambda k, w: k.band[r][1][c - k.band[r][0]] * w[c] / k.denominators_at_h[r])
+        return self._real(lambda k, w: k.band[r][1][c - k.band[r][0]] * w[c] / k.denominators_at_h[r],
+                          where=("rational", r, c))
 
     def homogeneous(self, i, d):
         if self.equal_weight is not None:

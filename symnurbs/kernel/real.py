@@ -438,6 +438,18 @@ class DeferredReal(Real):
         """Whether the exact form exists yet (asking for it builds it)."""
         return self._made is not None
 
+    def _decide_zero(self) -> bool | None:
+        """Hook: the exact zero test of this value alone, without the exact form
+        (which for a deferred curve is built for all its values at once); None
+        where a subclass has none, and then the exact form decides."""
+        return None
+
+    def _zero_decided(self) -> bool | None:
+        zero = self._decide_zero()
+        if zero:
+            self._made = Real.rational(0)
+        return zero
+
     def is_zero(self) -> bool | None:
         if self._made is None:
             for prec in list(precisions(15))[:_DEFERRED_TRIES]:
@@ -446,6 +458,9 @@ class DeferredReal(Real):
                         return False
                 except PrecisionTooLow:
                     continue
+            zero = self._zero_decided()
+            if zero is not None:
+                return zero
         return self._value().is_zero()
 
     def enclosure(self, prec: int) -> Interval:
@@ -475,12 +490,30 @@ class DeferredReal(Real):
         return None
 
     def decimal(self, digits: int = 15) -> str:
-        text = self._from_enclosures(lambda box: certified_decimal(box, digits), digits)
-        return text if text is not None else self._value().decimal(digits)
+        return self._certify(lambda box: certified_decimal(box, digits), digits,
+                             lambda value: value.decimal(digits))
 
     def decimal_places(self, places: int) -> str:
-        text = self._from_enclosures(lambda box: certified_places(box, places), places + 20)
-        return text if text is not None else self._value().decimal_places(places)
+        return self._certify(lambda box: certified_places(box, places), places + 20,
+                             lambda value: value.decimal_places(places))
+
+    def _certify(self, certify, digits: int, exact_text) -> str:
+        """Enclosures first; where they keep containing zero, this value's own
+        exact zero test (:meth:`_decide_zero`): a zero is exact, a nonzero value
+        is refined along the whole ladder; only a tie, or a value without its own
+        test, builds the exact form."""
+        text = self._from_enclosures(certify, digits)
+        if text is not None:
+            return text
+        if self._made is None and self._zero_decided() is False:
+            for prec in precisions(digits):
+                try:
+                    text = certify(self._enclose_at(prec))
+                except PrecisionTooLow:
+                    continue
+                if text is not None:
+                    return text
+        return exact_text(self._value())
 
     def exact_text(self) -> str | None:
         return self._value().exact_text()

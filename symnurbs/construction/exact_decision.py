@@ -1,0 +1,124 @@
+"""The exact zero test of one derived value, at the cost of that value.
+
+A homogeneous control point is X_i = Σ_r (N⁻¹)_{ir}·W(h_r)·Q_r with W(h) = Σ_k
+N_k(h)·w_k (the system N·(D·P) = diag(W(h))·Q, section 3.5), so it needs one row
+of N⁻¹, not all of the solution: y with Nᵀ·y = e_i, one banded solve (Nᵀ is
+totally positive like N, so elimination without pivoting never meets a zero
+pivot), and then
+
+    X_i = Σ_k w_k · (Σ_r y_r·N_k(h_r)·Q_r),
+
+a combination of the weights whose zero test is exact in their canonical form
+(:class:`~symnurbs.kernel.radicals.RootSum` on rational paths,
+:class:`~symnurbs.kernel.radical_field.RadicalNumber` on irrational ones).  A
+numerator coefficient of span s is Σ_i c_i·X_i with c_i the coefficients of
+N_{i,p} on the span: one solve with right-hand side c.  A control point P_i =
+X_i / w_i vanishes with X_i, a denominator coefficient is Σ_i c_i·w_i (no solve),
+and a matrix entry is zero exactly when N_c(h_r) is.
+
+The number of operations is that of one banded solve, O(n·p²), whatever the
+value; the whole curve's exact form (Θ(n²) terms with fourth-root weights) is
+never built for a zero test.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Sequence
+
+from .basis import span_polynomials
+from .collocation import solve_banded
+
+__all__ = ["ExactInputs", "transposed_solve", "is_zero_exactly"]
+
+
+@dataclass(frozen=True)
+class ExactInputs:
+    """The exact inputs of the value formulas: the band of N(H) as (first
+    column, values) per row, the knots, the weights, the data points and the
+    spans, in one exact number type (Fractions and RootSums, or RadicalNumbers)."""
+
+    band: Sequence[tuple[int, Sequence[Any]]]
+    knots: Sequence[Any]
+    weights: Sequence[Any]
+    points: Sequence[Sequence]
+    degree: int
+    spans: Sequence[int]
+
+
+def transposed_solve(band: Sequence[tuple[int, Sequence[Any]]], rhs: dict[int, Any], zero: Any) -> list:
+    """y with Nᵀ·y = g for N given by its band rows and g by its nonzero entries."""
+    size = len(band)
+    columns: list[list] = [[] for _ in range(size)]
+    firsts = [size] * size
+    for r, (lo, values) in enumerate(band):
+        for k, v in enumerate(values):
+            c = lo + k
+            if not columns[c]:
+                firsts[c] = r
+            while firsts[c] + len(columns[c]) < r:  # a zero inside the column (at a repeated knot)
+                columns[c].append(zero)
+            columns[c].append(v)
+    rows = [(firsts[c], tuple(columns[c])) for c in range(size)]
+    solution = solve_banded(rows, [[rhs.get(c, zero)] for c in range(size)])
+    return [row[0] for row in solution]
+
+
+def _span_coefficients(inputs: ExactInputs, s: int, e: int) -> dict[int, Any]:
+    """{i: coefficient of u^e of N_{i,p} on span s}."""
+    p, j = inputs.degree, inputs.spans[s]
+    polys = span_polynomials(inputs.knots, j, p)[p]
+    out = {}
+    for i, poly in zip(range(j - p, j + 1), polys):
+        if e < len(poly):
+            out[i] = poly[e]
+    return out
+
+
+def is_zero_exactly(inputs: ExactInputs, where: tuple) -> bool | None:
+    """Whether the value at ``where`` is zero, exactly; None for a kind this
+    cannot decide.  ``where`` as in :func:`~symnurbs.construction.decide.forced_value`,
+    plus ("basis" | "rational", r, c) for the matrix entries."""
+    kind = where[0]
+    band, w = inputs.band, inputs.weights
+    zero = w[0] * 0
+    if kind in ("basis", "rational"):
+        _, r, c = where
+        lo, values = band[r]
+        return not (lo <= c < lo + len(values)) or _zero(values[c - lo])
+    if kind == "denominator":
+        _, s, _, e = where
+        total = zero
+        for i, c in _span_coefficients(inputs, s, e).items():
+            total = total + w[i] * c
+        return _zero(total)
+    if kind in ("homogeneous", "control point"):
+        _, i, d = where
+        g = {i: band[0][1][0] / band[0][1][0]}  # the exact 1 of the band's number type
+    elif kind == "numerator":
+        _, s, d, e = where
+        g = _span_coefficients(inputs, s, e)
+    else:
+        return None
+    band_zero = band[0][1][0] * 0
+    y = transposed_solve(band, g, band_zero)
+    total = zero
+    for r, (lo, values) in enumerate(band):
+        if _zero(y[r]):
+            continue
+        q = inputs.points[r][d]
+        if not q:
+            continue
+        at_h = zero
+        for k, v in enumerate(values):
+            if not _zero(v):
+                at_h = at_h + w[lo + k] * v
+        total = total + at_h * (y[r] * q)
+    return _zero(total)
+
+
+def _zero(x) -> bool:
+    check = getattr(x, "is_zero", None)
+    if check is not None:
+        return bool(check())
+    return x == 0
