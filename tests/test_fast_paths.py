@@ -117,6 +117,24 @@ def test_deferred_zero_and_tie_fall_back_to_the_exact_value():
     assert tie.is_rational and tie.fraction == Fraction(1, 8)
 
 
+def test_deferred_decimal_raises_the_precision_instead_of_building():
+    """A deferred value whose enclosures need many precisions (here 2^-(prec/8)
+    wide around 1/3) gets its decimal from them; the exact form, the whole
+    curve's on a deferred curve, is never built for precision."""
+
+    def loose(prec):
+        eps = Fraction(1, 2 ** (prec // 8))
+        lo, hi = Interval.enclose(Fraction(1, 3) - eps, prec), Interval.enclose(Fraction(1, 3) + eps, prec)
+        return Interval((lo.mpi[0], hi.mpi[1]), prec)
+
+    def never():
+        raise AssertionError("the exact form was built")
+
+    value = Real.deferred(never, loose)
+    assert value.decimal(15) == "0.333333333333333"
+    assert value.decimal_places(20) == "0.33333333333333333333"
+
+
 def test_deferred_values_compare_exactly():
     points = [(0, 0), (1, 2), (3, 2), (4, 0), (6, 1)]
     curve = symnurbs.interpolate(points, 3)
