@@ -11,7 +11,10 @@ In the order of the data flow:
 * :mod:`~symnurbs.construction.collocation` -- the system (5) and its generic solution;
 * :mod:`~symnurbs.construction.exact_solve` -- its fast exact solution on rational paths;
 * :mod:`~symnurbs.construction.values` -- the three back-ends of a curve's numbers;
-* :mod:`~symnurbs.construction.decide` -- exact decisions where enclosures cannot separate a value from zero;
+* :mod:`~symnurbs.construction.decide` -- the values the construction fixes, and exact decisions where
+  enclosures cannot separate a value from zero;
+* :mod:`~symnurbs.construction.symmetry` -- reversal symmetries of the data and the values they fix;
+* :mod:`~symnurbs.construction.exact_decision` -- one value's exact zero test (a transposed banded solve);
 * :mod:`~symnurbs.construction.curve` -- :class:`Curve` and its coordinate functions;
 * :mod:`~symnurbs.construction.build` -- :func:`interpolate`, the entry point;
 * :mod:`~symnurbs.construction.thesis` -- the worked example of chapter 3.
