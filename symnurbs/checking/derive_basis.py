@@ -8,7 +8,7 @@ import sympy
 from ..construction.basis import U, nonempty_spans
 from ..kernel.order import compare
 from .derive_data import groups, parameters_of, weight_values
-from .explain import PieceValue, Step, from_terms, poly_latex, poly_text, show, show_latex, u_terms
+from .explain import PieceValue, Step, from_terms, poly_latex, poly_text, relation, show, show_latex, u_terms
 from .quantities import Construction, _spans
 from .verdicts import as_real, exact_sign
 
@@ -214,7 +214,7 @@ def recursion_steps(knots, i: int, k: int, j: int, closed: bool) -> tuple[list[S
                 f"level {l} (eq. (2)) on {where}: N_{t},{l} = (u - u_{t})/(u_{t + l} - u_{t})·N_{t},{l - 1} "
                 f"+ (u_{t + l + 1} - u)/(u_{t + l + 1} - u_{t + 1})·N_{t + 1},{l - 1} = "
                 f"{' + '.join(parts)} = {poly_text(value)}",
-                rf"N_{{{t},{l}}}(u) = {' + '.join(latex_parts)} = {poly_latex(value)}",
+                rf"N_{{{t},{l}}}(u) = {' + '.join(latex_parts)} {relation(value)} {poly_latex(value)}",
                 value))
     return steps, table.get((i, k), sympy.S.Zero)
 
@@ -232,7 +232,7 @@ def basis(qid, construction):
         piece = PieceValue((knots[j], knots[j + 1]), closed, value, index=j)
         pieces.append(piece)
         steps.append(Step(f"N_{i},{k} = {poly_text(value)} on {piece.span_text()}",
-                          rf"N_{{{i},{k}}}(u) = {poly_latex(value)},\quad u \in {piece.span_latex()}", piece))
+                          rf"N_{{{i},{k}}}(u) {relation(value)} {poly_latex(value)},\quad u \in {piece.span_latex()}", piece))
     value = tuple(pieces)
     if len(pieces) > 1:
         steps.append(Step(f"N_{i},{k}: " + "; ".join(f"{p.text()} on {p.span_text()}" for p in pieces),
@@ -280,19 +280,19 @@ def rational(qid, construction):
         for t in range(j - p, j + 1):
             n_t = table.get((t, p), sympy.S.Zero)
             steps.append(Step(f"N_{t},{p} = {poly_text(n_t)} on {where} (recursion (2); explain N[{t},{p}]@{s})",
-                              rf"N_{{{t},{p}}}(u) = {poly_latex(n_t)}", n_t))
+                              rf"N_{{{t},{p}}}(u) {relation(n_t)} {poly_latex(n_t)}", n_t))
             terms.append((t, n_t))
         denominator = combination((ws[t], n_t) for t, n_t in terms)
         numerator = combination([(ws[i], table.get((i, p), sympy.S.Zero))]) if j - p <= i <= j else sympy.S.Zero
         steps.append(Step(f"numerator w_{i}·N_{i},{p} = {show(ws[i])}·({poly_text(table.get((i, p), 0))}) = "
                           f"{poly_text(numerator)}",
-                          rf"w_{{{i}}} N_{{{i},{p}}}(u) = {poly_latex(numerator)}", numerator))
+                          rf"w_{{{i}}} N_{{{i},{p}}}(u) {relation(numerator)} {poly_latex(numerator)}", numerator))
         steps.append(Step(f"denominator Σ_(t={j - p}..{j}) w_t·N_t,{p} = {poly_text(denominator)}",
-                          rf"\sum_{{t={j - p}}}^{{{j}}} w_t N_{{t,{p}}}(u) = {poly_latex(denominator)}", denominator))
+                          rf"\sum_{{t={j - p}}}^{{{j}}} w_t N_{{t,{p}}}(u) {relation(denominator)} {poly_latex(denominator)}", denominator))
         piece = PieceValue(piece_span.span, closed, numerator, sympy.S.One if numerator == 0 else denominator, j)
         pieces.append(piece)
         steps.append(Step(f"R_{i},{p} = {piece.text()} on {where}",
-                          rf"R_{{{i},{p}}}(u) = {piece.latex()},\quad u \in {piece.span_latex()}", piece))
+                          rf"R_{{{i},{p}}}(u) {relation(piece)} {piece.latex()},\quad u \in {piece.span_latex()}", piece))
     value = tuple(pieces)
     if "e" in g:
         return coefficient_step(steps, pieces, g, f"R_{i},{p}")

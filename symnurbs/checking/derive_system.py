@@ -21,7 +21,7 @@ from .derive_basis import (_clean, coefficient_step, combination, curve_weights,
                            span_triangle)
 from .derive_data import groups, parameters_of, points_of
 from .verdicts import as_real
-from .explain import PieceValue, Step, poly_latex, poly_text, show, show_latex, u_terms
+from .explain import PieceValue, Step, poly_latex, poly_text, relation, show, show_latex, u_terms
 from .quantities import _AXES, Construction
 
 __all__ = ["solve", "control_point", "coordinate", "MAX_FULL"]
@@ -307,20 +307,20 @@ def coordinate(qid, construction):
         for t in range(j - p, j + 1):
             poly = table.get((t, p), sympy.S.Zero)
             steps.append(Step(f"N_{t},{p} = {poly_text(poly)} on {where} (explain N[{t},{p}]@{s})",
-                              rf"N_{{{t},{p}}}(u) = {poly_latex(poly)}", poly))
+                              rf"N_{{{t},{p}}}(u) {relation(poly)} {poly_latex(poly)}", poly))
         if isinstance(z[0], Real):
             numerator = _real_polynomial(table, z, j, p)
         else:
             numerator = combination((z[t], table.get((t, p), 0)) for t in range(j - p, j + 1))
         denominator = combination((ws[t], table.get((t, p), 0)) for t in range(j - p, j + 1))
         steps.append(Step(f"numerator Σ_t N_t,{p}·w_t·P_t.{name[0]} = {poly_text(numerator)} on {where}",
-                          rf"\sum_t N_{{t,{p}}}(u) w_t P_t = {poly_latex(numerator)}", numerator))
+                          rf"\sum_t N_{{t,{p}}}(u) w_t P_t {relation(numerator)} {poly_latex(numerator)}", numerator))
         steps.append(Step(f"denominator Σ_t N_t,{p}·w_t = {poly_text(denominator)} on {where}",
-                          rf"\sum_t N_{{t,{p}}}(u) w_t = {poly_latex(denominator)}", denominator))
+                          rf"\sum_t N_{{t,{p}}}(u) w_t {relation(denominator)} {poly_latex(denominator)}", denominator))
         piece = PieceValue((knots[j], knots[j + 1]), closed, numerator, denominator, j)
         pieces.append(piece)
         steps.append(Step(f"{name} = {piece.text()} on {where}",
-                          rf"{name} = {piece.latex()},\quad u \in {piece.span_latex()}", piece))
+                          rf"{name} {relation(piece)} {piece.latex()},\quad u \in {piece.span_latex()}", piece))
     if "k" in g:
         return coefficient_step(steps, pieces, {"e": g["k"], "part": g.get("part", "num")}, name)
     return steps, tuple(pieces)

@@ -38,7 +38,7 @@ from .quantities import Construction, quantity
 from .verdicts import as_real
 
 __all__ = ["Step", "Derivation", "PieceValue", "explain", "FORMATS", "number_json", "show", "show_latex",
-           "poly_text", "poly_latex"]
+           "poly_text", "poly_latex", "relation"]
 
 #: The output formats of :meth:`Derivation.render`.
 FORMATS = ("text", "markdown", "latex", "json")
@@ -257,6 +257,17 @@ def poly_text(expr) -> str:
         terms.append(("-" if negative else "+", (body + power) or "1"))
     out = ("-" if terms[0][0] == "-" else "") + terms[0][1]
     return out + "".join(f" {sign} {body}" for sign, body in terms[1:])
+
+
+def relation(*values) -> str:
+    """``=`` before the LaTeX of polynomials (or pieces) whose coefficients are all
+    shown exactly, ``\\approx`` when some are shown as 6-digit decimals."""
+    for value in values:
+        parts = (value.numerator, value.denominator) if isinstance(value, PieceValue) else (value,)
+        for part in parts:
+            if isinstance(part, tuple) or not all(c.is_Rational for c in u_terms(part).values()):
+                return r"\approx"
+    return "="
 
 
 def poly_latex(expr) -> str:

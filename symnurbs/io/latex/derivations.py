@@ -41,7 +41,7 @@ def derivations_section(derivations: Sequence[Derivation], *, decimal_comma: boo
     out = [r"\section{Derivations}", r"\sloppy",  # long names and exact forms in the words of a step
            r"Step by step from the thesis's definitions, as \texttt{symnurbs explain ID} writes them. "
            r"A number is exact where it is rational or short, otherwise $\approx$ a decimal of 15 significant "
-           r"digits, each digit certified by interval arithmetic; a knot span is half-open "
+           r"digits (6 in the coefficients of a polynomial), each digit certified by interval arithmetic; a knot span is half-open "
            r"$\langle a, b)$, the last one closed. The last step is the value \texttt{symnurbs check ID} holds."
            + "".join(" " + note for note in notes)]
     for derivation in derivations:
