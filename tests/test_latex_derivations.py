@@ -214,3 +214,18 @@ def test_standard_input(tmp_path, capsys, monkeypatch):
     value = quantity("P[1].x", construction).value
     assert same_value(explain("P[1].x", construction), "P[1].x", construction)
     assert value.decimal(15) in text
+
+
+def test_explain_latex_is_the_fitted_fragment(tmp_path, capsys):
+    """``symnurbs explain ID --format latex`` writes the same fitted steps, a
+    fragment that fits a 16 cm line (here in the document's own preamble)."""
+    data = _csv(tmp_path, POINTS_6)
+    fragments = []
+    for qid in ("U[4]", "P[1].y", "x(u)@1"):
+        assert main(["explain", qid, "--data", data, "--knots", "centroid", "--format", "latex"]) == 0
+        fragments.append(capsys.readouterr().out)
+    assert all(f.startswith(r"\begin{sloppypar}") for f in fragments)
+    assert r"\begin{align*}" in "".join(fragments)
+    curve = symnurbs.interpolate(POINTS_6, 3, knots="centroid")
+    text = latex.document(curve).replace(r"\end{document}", "\n".join(fragments) + r"\end{document}")
+    _fits(tmp_path, "fragments", text)

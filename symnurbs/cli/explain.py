@@ -3,7 +3,9 @@
     symnurbs explain ID [--data FILE] [--degree P] [--param M] [--knots M|u_0,...,u_m]
                         [--weights M] [--format text|markdown|latex|json]
 
-ID is any id of ``symnurbs check --list``.  The construction is the thesis example
+ID is any id of ``symnurbs check --list``.  ``--format latex`` writes a fragment for any
+amsmath document, its formulas broken to fit a 16 cm line as in ``symnurbs latex
+--derivations`` (:mod:`symnurbs.io.latex.derivations`).  The construction is the thesis example
 unless ``--data`` gives points; ``--knots u_0,…,u_m --degree p`` alone (no data)
 explains the basis functions N_{i,k} of that knot vector.  Bad input prints one
 line on stderr and exits 2.
@@ -77,5 +79,10 @@ def _run(args) -> int:
     if not args.id.strip():
         raise InputError("give a quantity id such as 'N[4,2]@[1/3,1/2]' (symnurbs check --list shows them all)")
     derivation = explain(args.id, construction_of(args))
-    sys.stdout.write(derivation.render(args.format) + "\n")
+    if args.format == "latex":  # fitted to the page as in `symnurbs latex --derivations`
+        from ..io.latex.derivations import derivation_latex
+
+        sys.stdout.write(derivation_latex(derivation) + "\n")
+    else:
+        sys.stdout.write(derivation.render(args.format) + "\n")
     return 0

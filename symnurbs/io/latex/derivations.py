@@ -20,7 +20,7 @@ from .breaking import display
 from .layout import LINE, width
 from .formulas import escape
 
-__all__ = ["derivations_section", "ROOM", "prose"]
+__all__ = ["derivations_section", "derivation_latex", "ROOM", "prose"]
 
 #: The width of a display in an ``enumerate`` item (the text width less the
 #: list's 2.5em indent at 11 pt, with a margin), in pt.
@@ -49,9 +49,20 @@ def derivations_section(derivations: Sequence[Derivation], *, decimal_comma: boo
     return out
 
 
-def _derivation(d: Derivation, decimal_comma: bool) -> list[str]:
-    out = [rf"\subsection*{{\texttt{{{escape(d.id)}}}}}", prose(d.quantity[:1].upper() + d.quantity[1:]) + ".",
-           r"\begin{enumerate}"]
+def derivation_latex(derivation: Derivation, *, decimal_comma: bool = False) -> str:
+    """One derivation as a fragment for any amsmath document, fitted to a 16 cm
+    text width as in the document (``symnurbs explain ID --format latex``)."""
+    return "\n".join([r"\begin{sloppypar}", *_derivation(derivation, decimal_comma, heading=False),
+                      r"\end{sloppypar}"])
+
+
+def _derivation(d: Derivation, decimal_comma: bool, heading: bool = True) -> list[str]:
+    what = prose(d.quantity[:1].upper() + d.quantity[1:]) + "."
+    if heading:
+        out = [rf"\subsection*{{\texttt{{{escape(d.id)}}}}}", what]
+    else:
+        out = [rf"\noindent\texttt{{{escape(d.id)}}}: {what}"]
+    out.append(r"\begin{enumerate}")
     for step in d.steps:
         words = _words(step.text)
         tex = _numbers(step.latex, decimal_comma)
