@@ -12,7 +12,9 @@ The method: a point solve, an interval residual, and a rigorous bound on
 
 1. x̃ ≈ A⁻¹b: Gaussian elimination without pivoting on the midpoint matrix, in
    floating point at the working precision (for TN matrices it needs no
-   pivoting and is backward stable: |b − A·x̃| ≲ u·A·|x̃|, de Boor & Pinkus).
+   pivoting and is backward stable, |b − A·x̃| ≲ u·A·|x̃|: de Boor & Pinkus,
+   "Backward error analysis for totally positive linear systems", Numer. Math.
+   27 (1977) 485–490; this only makes the bound small, never valid).
 2. [r] ⊇ {b − A·x̃ : A ∈ [A], b ∈ [b]} in outward-rounded interval
    arithmetic (x̃ is a vector of exact binary numbers); m = |[r]| (the
    componentwise magnitudes, exact).
@@ -51,8 +53,9 @@ caller raises the precision.
 
 The precondition is the caller's: the true A is nonsingular and TN (a B-spline
 collocation matrix at increasing sites satisfying the Schoenberg–Whitney
-condition is, by Karlin's theorem), and the rows are sorted by first column
-with non-decreasing last columns (fill-in stays inside each row).
+condition is: Karlin, *Total Positivity*, Stanford 1968; de Boor 1976), and
+the rows are sorted by first column with non-decreasing last columns (the
+fill-in of the elimination stays inside each row).
 """
 
 from __future__ import annotations
