@@ -8,6 +8,7 @@ import pytest
 import sympy
 from hypothesis import given, settings, strategies as st
 
+from symnurbs.kernel.banded_sweep import solve_banded_sweep
 from symnurbs.kernel.fraction_free import integral_rows, solve_banded_integral, without_content
 from symnurbs.kernel.radicals import RootBasis, RootSum
 from symnurbs.errors import SingularSystemError
@@ -87,6 +88,75 @@ def test_integral_rows_scale_each_equation():
     rhs = [[Fraction(1, 9)], [Fraction(7, 2)]]
     rows, right = integral_rows(band, rhs)
     assert rows == [(0, [3, 12]), (0, [5, 12])] and right == [[2], [70]]
+
+
+# -- the sweep (kernel.banded_sweep) --------------------------------------------------
+
+
+def _sweep_checks(rows, rhs):
+    size = len(rows)
+    a, b = dense(rows, size), sympy.Matrix(rhs)
+    if a.det() == 0:
+        with pytest.raises(SingularSystemError):
+            solve_banded_sweep(rows, rhs)
+        return
+    d, y = solve_banded_sweep(rows, rhs)
+    x = a.LUsolve(b)
+    assert sympy.Matrix(y) / d == x
+    # d is the least common denominator of the solution
+    assert d == math.lcm(*(int(v.q) for v in x)) and math.gcd(d, *(v for row in y for v in row)) == 1
+
+
+@settings(max_examples=400, deadline=None)
+@given(banded_systems())
+def test_sweep_equals_sympy_dense_solve(system):
+    """Any nonsingular banded system, also those whose leading minors vanish
+    (elimination without pivoting stops there; the sweep does not)."""
+    _sweep_checks(*system)
+
+
+@st.composite
+def spline_like_systems(draw):
+    """Clamped-spline shapes: first row (1, 0, …), then rows of width p+1 whose
+    first column advances by 0 or 1, the last row (…, 0, 1); entries may vanish
+    inside a row (a parameter at a knot), which moves the pivot of the sweep."""
+    p = draw(st.integers(1, 4))
+    size = draw(st.integers(p + 2, 14))
+    rows = [(0, [draw(st.integers(1, 9))] + [0] * p)]
+    lo = 0
+    for r in range(1, size - 1):
+        lo = min(draw(st.integers(lo, lo + 1)), size - p - 1, r)
+        rows.append((lo, draw(st.lists(st.integers(0, 40), min_size=p + 1, max_size=p + 1))))
+    rows.append((size - p - 1, [0] * p + [draw(st.integers(1, 9))]))
+    rhs = draw(st.lists(st.lists(st.integers(-10**6, 10**6), min_size=2, max_size=2), min_size=size, max_size=size))
+    return rows, rhs
+
+
+@settings(max_examples=300, deadline=None)
+@given(spline_like_systems())
+def test_sweep_on_spline_shapes(system):
+    _sweep_checks(*system)
+
+
+def test_sweep_agrees_with_bareiss_on_a_long_system_and_keeps_numbers_small():
+    """A long tridiagonal system: the same least-terms solution as Bareiss's,
+    and the numerators no longer than the denominator's size allows."""
+    size = 300
+    rows = [(max(0, r - 1), ([1, 4, 1] if 0 < r < size - 1 else [4, 1] if r == 0 else [1, 4]))
+            for r in range(size)]
+    rhs = [[r % 7 - 3, 1] for r in range(size)]
+    d, y = solve_banded_sweep(rows, rhs)
+    assert (d, y) == without_content(*solve_banded_integral(rows, rhs))
+    assert max(abs(v).bit_length() for row in y for v in row) <= d.bit_length() + 4
+
+
+def test_sweep_refuses_zero_rows_and_columns():
+    with pytest.raises(SingularSystemError, match="row 1"):
+        solve_banded_sweep([(0, [1, 2]), (0, [0, 0])], [[1], [1]])
+    with pytest.raises(SingularSystemError, match="column 1"):
+        solve_banded_sweep([(0, [1, 0]), (0, [2, 0])], [[1], [1]])
+    with pytest.raises(ValueError, match="band's shape"):
+        solve_banded_sweep([(0, [1, 1, 1]), (0, [1, 2]), (0, [1, 3, 7])], [[1], [2], [4]])
 
 
 # -- RootSum ----------------------------------------------------------------------

@@ -7,26 +7,27 @@ weights (the exact form of a curve's deferred values).
 The numbers are the same as :func:`symnurbs.interpolation.construct` gives; only
 the arithmetic differs.  The exact solution of the banded system (5) has
 Θ(n)-bit entries (the denominators grow with det N), so the cost is in the size
-of the numbers, and each path keeps the greatest common divisors few:
+of the numbers.  Both paths scale the rows to integers and solve by the sweep of
+:mod:`symnurbs.kernel.banded_sweep`, which multiplies Θ(n)-bit numbers only by
+small ones and returns the solution over its least common denominator d;
+elimination (rational, or fraction-free Bareiss) instead multiplies and divides
+Θ(n)-bit numbers by one another, Θ(n) times, quadratic each in CPython:
 
-- rational weights: two or three right-hand sides, solved in SymPy's ground-type
-  rationals (:mod:`symnurbs._qq`); the coordinate functions are formed over one
-  common denominator per coordinate, with a single normalisation per
-  coefficient;
+- rational weights: two or three right-hand sides; each control point and each
+  coefficient of the coordinate functions, an integer combination over s·d (s
+  the span's polynomial denominator, less its common factor with the
+  coefficients), is brought to lowest terms with one gcd;
 - fourth-root weights: one right-hand side per coordinate and weight class
-  (about 2n of them), solved fraction-free (:mod:`symnurbs._fraction_free`) over
-  one common denominator (the determinant of N with its rows scaled to
-  integers, less the content of the solution); each value, a Q-combination of
-  the weights, is
-  brought to the canonical form of a :class:`~symnurbs._radicals.RootSum` (one
-  common denominator for all its radical terms) with one full-size gcd.
+  (about 2n of them); each value, a Q-combination of the weights, is brought to
+  the canonical form of a :class:`~symnurbs._radicals.RootSum` (one common
+  denominator for all its radical terms) with one gcd.
 
 Measured on the benchmark data (points (i, (7i² mod 13)/3), degree 3, uniform
-H and U): fraction-free elimination solves the 96 right-hand sides of 50 points
-4.7× faster than ground-type rationals; on the two of unit weights it gains
-little (1.4× at 200 points, nothing at 800), and normalising over that one
-denominator then costs more than the per-coordinate denominators of the
-rational path.
+H and U): the sweep solves the 96 right-hand sides of 50 points about 4× faster
+than Bareiss's elimination (and its least common denominator spares the
+content's removal); with unit weights at 800 points it takes 0.18 s where the
+ground-type rationals took 6.7 s and Bareiss 11 s, and the one gcd per value
+is then most of the cost.
 """
 
 from __future__ import annotations
@@ -36,19 +37,13 @@ from fractions import Fraction
 from typing import Sequence
 
 from ..kernel import polynomials as _poly
-from ..kernel.fraction_free import integral_rows, solve_banded_integral, without_content
-from ..kernel.rationals import MPQ, fraction, mpq
+from ..kernel.banded_sweep import solve_banded_sweep
+from ..kernel.fraction_free import integral_rows
+from ..kernel.rationals import MPQ, coprime, fraction, mpq
 from .basis import span_polynomials
-from .collocation import Construction, Row, collocation, solve_banded
+from .collocation import Construction, Row, collocation
 
 __all__ = ["rational_construction", "root_sum_construction"]
-
-
-def _over_common_denominator(values: Sequence) -> tuple[int, list[int]]:
-    """(D, [y_i]) with values[i] = y_i / D, D the lcm of the denominators."""
-    denominators = [int(v.denominator) for v in values]
-    common = math.lcm(*denominators)
-    return common, [int(v.numerator) * (common // d) for v, d in zip(values, denominators)]
 
 
 def _integral_polynomials(polys) -> tuple[int, list[list[int]]]:
@@ -58,19 +53,31 @@ def _integral_polynomials(polys) -> tuple[int, list[list[int]]]:
     return scale, [[int(c.numerator) * (scale // int(c.denominator)) for c in poly] for poly in polys]
 
 
-def _combinations(integral, solution, local, degree: int) -> list[list[int]]:
-    """For each power e: Σ_i s·N_i[e] · Y_i per solution column, over span rows ``local``."""
+def _combinations(scale: int, integral, solution, local, degree: int) -> list[tuple[int, list[int]]]:
+    """For each power e: (s_e, [Σ_i c_i · Y_i per solution column]) with
+    c_i / s_e = N_i[e] / scale in the span's rows ``local``, s_e = scale less its
+    common factor with the c_i (a small gcd that spares dividing every big
+    combination by it)."""
     out = []
     for e in range(degree + 1):
+        column = [poly[e] for poly in integral]
+        g = math.gcd(scale, *column)
         acc = None
-        for poly, i in zip(integral, local):
-            c = poly[e]
+        for c, i in zip(column, local):
             if not c:
                 continue
+            if g != 1:
+                c //= g
             row = solution[i]
             acc = [c * x for x in row] if acc is None else [a + c * x for a, x in zip(acc, row)]
-        out.append(acc if acc is not None else [0] * len(solution[local[0]]))
+        out.append((scale // g, acc if acc is not None else [0] * len(solution[local[0]])))
     return out
+
+
+def _lowest(n: int, d: int) -> Fraction:
+    """n/d in lowest terms (d > 0): one gcd."""
+    g = math.gcd(n, d)
+    return coprime(n // g, d // g) if g != 1 else coprime(n, d)
 
 
 def rational_construction(
@@ -83,9 +90,7 @@ def rational_construction(
     h, u, w = [mpq(x) for x in hs], [mpq(x) for x in us], [mpq(x) for x in ws]
     q = [tuple(mpq(c) for c in point) for point in points]
     band, at_h, rhs = collocation(h, u, w, q, p, rows)
-    homogeneous = solve_banded(band, rhs)
-    dimension = len(points[0])
-    columns = [_over_common_denominator([x[d] for x in homogeneous]) for d in range(dimension)]
+    d, solution = solve_banded_sweep(*integral_rows(band, rhs))
     zero = MPQ(0)
     pieces = []
     for j in spans:
@@ -93,17 +98,15 @@ def rational_construction(
         local = range(j - p, j + 1)
         denominator = _poly.linear_combination(polys, [w[i] for i in local], zero)
         scale, integral = _integral_polynomials(polys)
-        numerators = []
-        for common, ys in columns:
-            numerators.append(tuple(
-                fraction(MPQ(sum(poly[e] * ys[i] for poly, i in zip(integral, local)), scale * common))
-                for e in range(p + 1)
-            ))
-        pieces.append((tuple(numerators), tuple(fraction(c) for c in denominator)))
+        by_power = [(s_e * d, values) for s_e, values in _combinations(scale, integral, solution, local, p)]
+        numerators = tuple(
+            tuple(_lowest(values[k], common) for common, values in by_power) for k in range(len(points[0]))
+        )
+        pieces.append((numerators, tuple(fraction(c) for c in denominator)))
     return Construction(
         tuple((lo, tuple(fraction(v) for v in values)) for lo, values in band),
         tuple(fraction(x) for x in at_h),
-        tuple(tuple(fraction(x) for x in row) for row in homogeneous),
+        tuple(tuple(_lowest(y, d) for y in row) for row in solution),
         tuple(pieces),
     )
 
@@ -138,10 +141,10 @@ def root_sum_construction(
         at = _class_sums(values, lo, cls, factor, width, zero)
         at_h.append(at)
         rhs.append([a * x if a else zero for x in map(mpq, point) for a in at])
-    det, solution = without_content(*solve_banded_integral(*integral_rows(band, rhs)))
+    det, solution = solve_banded_sweep(*integral_rows(band, rhs))
 
     def over(values, denominator: int) -> RootSum:
-        return RootSum.over(space, {classes[c]: y for c, y in enumerate(values) if y}, denominator)
+        return RootSum.over_columns(space, classes, values, denominator)
 
     def root_sum(coefficients) -> RootSum:
         return RootSum(space, {classes[c]: fraction(x) for c, x in enumerate(coefficients) if x})
@@ -155,10 +158,9 @@ def root_sum_construction(
         polys = span_polynomials(u, j, p)[p]
         local = range(j - p, j + 1)
         scale, integral = _integral_polynomials(polys)
-        common = scale * det
-        by_power = _combinations(integral, solution, local, p)
+        by_power = [(s_e * det, values) for s_e, values in _combinations(scale, integral, solution, local, p)]
         numerators = tuple(
-            tuple(over(by_power[e][d * width:(d + 1) * width], common) for e in range(p + 1))
+            tuple(over(values[d * width:(d + 1) * width], common) for common, values in by_power)
             for d in range(dimension)
         )
         denominator = tuple(

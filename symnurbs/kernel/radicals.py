@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from fractions import Fraction
+from typing import Sequence
 
 import sympy
 from sympy import integer_nthroot
@@ -173,6 +174,22 @@ class RootSum:
         if g != 1:
             nums, denominator = {k: n // g for k, n in nums.items()}, denominator // g
         return cls._canonical(basis, nums, denominator)
+
+    @classmethod
+    def over_columns(cls, basis: RootBasis, keys: Sequence[int], values: Sequence[int], denominator: int) -> RootSum:
+        """Σ values[c] · s_(keys[c])^(1/4) / denominator for distinct class keys
+        (integers, denominator != 0; zeros allowed), brought to canonical form
+        in one pass: one gcd call over all of them, one division by it."""
+        g = math.gcd(denominator, *values)
+        if g == abs(denominator) and not any(values):
+            return cls._canonical(basis, {}, 1)
+        if denominator < 0:
+            g = -g
+        if g == 1:
+            nums = {k: v for k, v in zip(keys, values) if v}
+        else:
+            nums = {k: v // g for k, v in zip(keys, values) if v}
+        return cls._canonical(basis, nums, denominator // g)
 
     @classmethod
     def _canonical(cls, basis: RootBasis, numerators: dict[int, int], denominator: int) -> RootSum:
