@@ -39,7 +39,7 @@ from typing import Sequence
 from ..kernel import polynomials as _poly
 from ..kernel.banded_sweep import solve_banded_sweep
 from ..kernel.fraction_free import integral_rows
-from ..kernel.rationals import MPQ, coprime, fraction, mpq
+from ..kernel.rationals import MPQ, coprime, fraction, gcd, mpq
 from .basis import span_polynomials
 from .collocation import Construction, Row, collocation
 
@@ -76,7 +76,7 @@ def _combinations(scale: int, integral, solution, local, degree: int) -> list[tu
 
 def _lowest(n: int, d: int) -> Fraction:
     """n/d in lowest terms (d > 0): one gcd."""
-    g = math.gcd(n, d)
+    g = gcd(n, d)
     return coprime(n // g, d // g) if g != 1 else coprime(n, d)
 
 

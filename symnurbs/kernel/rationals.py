@@ -10,14 +10,35 @@ second normalisation (every type here keeps its values in lowest terms).
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 
 import sympy
 from sympy.polys.domains import QQ as _QQ
 
-__all__ = ["MPQ", "mpq", "coprime", "fraction", "rational"]
+__all__ = ["MPQ", "mpq", "coprime", "fraction", "rational", "gcd"]
 
 MPQ = _QQ.dtype
+
+
+def _integer_gcd():
+    """The gcd of two Python ints by the library behind SymPy's ground types
+    (GMP's through gmpy2, FLINT's through python-flint: about 2× CPython's at
+    20,000 bits), as a Python int; CPython's own otherwise."""
+    name = _QQ.dtype.__module__
+    if name.startswith("gmpy2"):
+        import gmpy2
+
+        return lambda a, b: int(gmpy2.gcd(a, b))
+    if name.startswith("flint"):
+        import flint
+
+        return lambda a, b: int(flint.fmpz(a).gcd(flint.fmpz(b)))
+    return math.gcd
+
+
+#: gcd(a, b) of two ints, an int (see :func:`_integer_gcd`).
+gcd = _integer_gcd()
 
 
 def mpq(value: Fraction | int) -> MPQ:
