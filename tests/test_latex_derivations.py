@@ -195,9 +195,13 @@ def test_prose_puts_names_in_math():
     assert prose("coefficient of u^2 in N_4,2") == r"coefficient of $u^{2}$ in $N_{4,2}$"
 
 
-def test_a_wide_cases_is_written_one_case_a_row():
-    pieces = " \\\\ ".join(rf"{k}u^3 - \frac{{{k}}}{{7}}u^2 + \frac{{1}}{{{k + 3}}} & u \in \langle \frac{{{k}}}{{9}}, "
-                           rf"\frac{{{k + 1}}}{{9}} )" for k in range(1, 9))
+def test_cases_stay_cases_while_they_fit_and_go_one_a_row_when_not():
+    narrow = " \\\\ ".join(rf"{k}u^3 - \frac{{{k}}}{{7}}u^2 & u \in \langle \frac{{{k}}}{{9}}, \frac{{{k + 1}}}{{9}} )"
+                            for k in range(1, 9))
+    tex = rf"N_{{2,3}}(u) = \begin{{cases}} {narrow} \end{{cases}}"
+    assert width(tex) > ROOM and break_formula(tex, ROOM) == [tex]  # the estimate adds up the rows; a case fits
+    wide = " + ".join(rf"\frac{{{j}}}{{{j + 7}}}u^{{{j}}}" for j in range(1, 16))
+    pieces = " \\\\ ".join(rf"{k} + {wide} & u \in \langle \frac{{{k}}}{{9}}, \frac{{{k + 1}}}{{9}} )" for k in range(1, 9))
     tex = rf"N_{{2,3}}(u) = \begin{{cases}} {pieces} \end{{cases}}"
     rows = break_formula(tex, ROOM)
     assert not any(r"\begin{cases}" in r for r in rows)

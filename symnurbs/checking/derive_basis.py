@@ -245,7 +245,7 @@ def basis(qid, construction):
 def _cases(pieces) -> str:
     if len(pieces) == 1:
         return rf"{pieces[0].latex()},\quad u \in {pieces[0].span_latex()}"
-    rows = r" \\ ".join(rf"{p.latex()} & u \in {p.span_latex()}" for p in pieces)
+    rows = r" \\[8pt] ".join(rf"\displaystyle {p.latex()} & u \in {p.span_latex()}" for p in pieces)
     return rf"\begin{{cases}} {rows} \end{{cases}}"
 
 

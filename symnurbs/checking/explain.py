@@ -221,8 +221,11 @@ def show_latex(value) -> str:
         return ""
     if isinstance(value, PieceValue):
         return value.latex()
+    if isinstance(value, (tuple, list)) and len(value) == 1 and isinstance(value[0], PieceValue):
+        return rf"{value[0].latex()},\quad u \in {value[0].span_latex()}"
     if isinstance(value, (tuple, list)) and value and all(isinstance(v, PieceValue) for v in value):
-        return r";\quad ".join(rf"{v.latex()},\ u \in {v.span_latex()}" for v in value)
+        rows = r" \\[8pt] ".join(rf"\displaystyle {v.latex()} & u \in {v.span_latex()}" for v in value)
+        return rf"\begin{{cases}} {rows} \end{{cases}}"
     if isinstance(value, (tuple, list)):
         return r"\left(" + ",\\ ".join(show_latex(v) for v in value) + r"\right)"
     if isinstance(value, Real):

@@ -42,7 +42,7 @@ _ARGS = {r"\dfrac": 2, r"\tfrac": 2, r"\binom": 2, r"\sqrt": 1, r"\text": 1, r"\
 
 @dataclass
 class _Node:
-    kind: str  # "atom", "bracket", "frac", "env"
+    kind: str  # "atom", "bracket", "frac", "env"; "break": a row must end here
     text: str = ""  # atom: its LaTeX; bracket: the opening delimiter; env: the whole environment
     children: list = field(default_factory=list)  # bracket: the inside; frac: [numerator, denominator]
     close: str = ""  # bracket: the closing delimiter
@@ -53,9 +53,29 @@ class _Node:
             body = rf"\left{self.text} {_join(self.children)} \right{self.close}"
         elif self.kind == "frac":
             body = rf"\frac{{{_join(self.children[0])}}}{{{_join(self.children[1])}}}"
+        elif self.kind == "break":
+            body = ""
         else:
             body = self.text
         return body + self.scripts
+
+
+def measure(nodes) -> float:
+    """The width of ``nodes``: :func:`.layout.width`, except that a ``cases``
+    environment is as wide as its widest row (the estimate adds up all rows)."""
+    total, run = 0.0, []
+    for node in nodes:
+        if node.kind == "env" and node.text.startswith(r"\begin{cases}"):
+            total += width(_join(run)) + 20.0 + max(width(row.replace("&", r"\quad ")) for row in _case_texts(node.text))
+            run = []
+        else:
+            run.append(node)
+    return total + (width(_join(run)) if run else 0.0)
+
+
+def _case_texts(env: str) -> list[str]:
+    """The rows of a ``cases`` (``\\\\`` or ``\\\\[4pt]`` between them)."""
+    return re.split(r"\\\\(?:\[[^\]]*\])?", env[len(r"\begin{cases}"):-len(r"\end{cases}")])
 
 
 def _join(nodes) -> str:
@@ -164,6 +184,8 @@ def parse(tex: str) -> list[_Node]:
 def _break_before(nodes, k: int) -> bool:
     """Whether a row may end before ``nodes[k]``."""
     node = nodes[k]
+    if k > 0 and nodes[k - 1].kind == "break":
+        return True
     if k == 0 or node.kind != "atom" or node.scripts:
         return k > 0 and nodes[k - 1].kind == "atom" and nodes[k - 1].text.strip() in _SEPARATORS | _SPACES
     text = node.text.strip()
@@ -204,7 +226,7 @@ def _open(nodes: list[_Node], room: float) -> list[_Node] | None:
             continue
         if node.kind == "env" and not node.text.startswith(r"\begin{cases}"):
             continue
-        w = width(node.tex())
+        w = measure([node])
         if node.kind == "frac" and w <= room:
             continue  # a fraction that fits stays a fraction
         if w > best_width:
@@ -232,13 +254,13 @@ def _grouped(nodes) -> list[_Node]:
 
 
 def _cases_rows(env: str) -> list[_Node]:
-    """A ``cases`` environment as its cases one after another: ``f_1, u ∈ S_1; f_2, …``."""
-    body = env[len(r"\begin{cases}"):-len(r"\end{cases}")]
+    """A ``cases`` environment as its cases one a row: ``f_1, u ∈ S_1;`` then ``f_2, …``."""
     out: list[_Node] = []
-    for k, row in enumerate(body.split(r"\\")):
-        if k:
-            out.append(_Node("atom", ";"))
+    rows = _case_texts(env)
+    for k, row in enumerate(rows):
         out += parse(row.replace("&", r",\quad "))
+        if k < len(rows) - 1:
+            out += [_Node("atom", ";"), _Node("break")]
     return out
 
 
@@ -248,9 +270,11 @@ def break_formula(tex: str, room: float = LINE) -> list[str]:
     if width(tex) <= room:
         return [tex]
     nodes = parse(tex)
+    if measure(nodes) <= room:
+        return [tex]
     for _ in range(200):
         segments = _segments(nodes)
-        wide = [s for s in segments if width(_join(s)) > room - INDENT]
+        wide = [s for s in segments if measure(s) > room - INDENT]
         if not wide:
             break
         changed = False
@@ -274,9 +298,11 @@ def _pack(segments, room: float) -> list[str]:
     current: list = []
     limit = room
     for segment in segments:
-        if current and width(_join([n for s in current + [segment] for n in s])) > limit:
+        if current and (_forced(current[-1]) or measure([n for s in current + [segment] for n in s]) > limit):
             cut = max((k for k in range(1, len(current)) if _separated(current[k - 1])), default=None)
-            if cut is not None and width(_join([n for s in current[cut:] + [segment] for n in s])) <= room - INDENT:
+            if _forced(current[-1]):
+                cut = None
+            if cut is not None and measure([n for s in current[cut:] + [segment] for n in s]) <= room - INDENT:
                 rows.append(current[:cut])
                 current = current[cut:] + [segment]
             else:
@@ -288,6 +314,11 @@ def _pack(segments, room: float) -> list[str]:
     rows.append(current)
     out = [_join([n for s in row for n in s]) for row in rows]
     return [out[0]] + [re.sub(r"^(\\ |\\,|\\;|\\quad |\\qquad )+", "", row) for row in out[1:]]
+
+
+def _forced(segment) -> bool:
+    """Whether a row must end after ``segment`` (the end of one case of a ``cases``)."""
+    return segment[-1].kind == "break"
 
 
 def _separated(segment) -> bool:

@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from typing import Sequence
 
-from ...checking.explain import Derivation, PieceValue, show_latex
+from ...checking.explain import Derivation, show_latex
 from .breaking import display
 from .layout import LINE, width
 from .formulas import escape
@@ -73,18 +73,8 @@ def _derivation(d: Derivation, decimal_comma: bool, heading: bool = True) -> lis
         out.append(display(tex, ROOM))
     out.append(r"\end{enumerate}")
     out.append(r"\noindent Value of \texttt{" + escape(d.id) + "}:")
-    out.append(display(_numbers(_value_latex(d.value), decimal_comma), LINE))
+    out.append(display(_numbers(show_latex(d.value), decimal_comma), LINE))
     return out
-
-
-def _value_latex(value) -> str:
-    """The value; a function piece by piece, each with its span."""
-    pieces = value if isinstance(value, tuple) and value and all(isinstance(v, PieceValue) for v in value) else None
-    if isinstance(value, PieceValue):
-        pieces = (value,)
-    if pieces is None:
-        return show_latex(value)
-    return r";\quad ".join(rf"{p.latex()},\ u \in {p.span_latex()}" for p in pieces)
 
 
 def _numbers(tex: str, decimal_comma: bool) -> str:
