@@ -90,6 +90,8 @@ def machine() -> dict[str, str]:
         "cores": str(os.cpu_count()),
         "python": platform.python_version(),
         "sympy": f"{sympy.__version__} (ground types: {GROUND_TYPES})",
+        # other work on the machine inflates every time; the side-by-side ratios less so
+        "load average": f"{os.getloadavg()[0]:.1f}" if hasattr(os, "getloadavg") else "unknown",
     }
 
 

@@ -16,8 +16,8 @@ class MarkersMissing(ValueError):
 
 def block(machine: dict[str, str], table: str, footer: str, date: str, minutes: float) -> str:
     """What goes between the markers: the run, the machine it ran on, the table."""
-    line = ", ".join(f"{k} {v}" for k, v in machine.items())
-    return (f"Latest run: `make bench` on {date}, {minutes:.0f} min in all; machine: {line}.\n\n"
+    line = "; ".join(f"{k} {v}" for k, v in machine.items())
+    return (f"Latest run: `make bench` on {date}, {minutes:.0f} min in all. Machine: {line}.\n\n"
             f"{table}\n\n{footer}\n")
 
 

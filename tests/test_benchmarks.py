@@ -46,7 +46,7 @@ def test_the_readme_table_is_rewritten_between_its_markers(tmp_path):
     assert written.count(readme.BEGIN) == 1 and written.count(readme.END) == 1
     between = written[written.index(readme.BEGIN) + len(readme.BEGIN):written.index(readme.END)]
     assert between == "\n" + content
-    assert "machine: machine x86_64, cores 2." in between and "7 min" in between
+    assert "Machine: machine x86_64; cores 2." in between and "7 min" in between
     # everything outside the markers is kept
     assert written[:written.index(readme.BEGIN)] == text[:text.index(readme.BEGIN)]
     assert written[written.index(readme.END):] == text[text.index(readme.END):]
