@@ -77,6 +77,7 @@ from .inflections import (
 )
 from .numeric_form import (
     COEFFICIENT_BITS,
+    DISTANCE_RESOLUTION,
     FIX,
     WORKING_DIGITS,
     NumericForm,
@@ -339,7 +340,8 @@ def polygon_distance(curve, length: Estimate | None = None) -> tuple[Estimate, E
         for piece in data.pieces:
             for lo, hi, state in _smooth_pieces(piece, polyline, data.parameters):
                 d = lambda t, p=piece, s=state: from_fixed(polyline.distance(p.point_fixed(to_fixed(t)), s))  # noqa: E731
-                v, e = integrate(lambda t, p=piece, s=state: _distance_speed(p, polyline, s, t), lo, hi)
+                v, e = integrate(lambda t, p=piece, s=state: _distance_speed(p, polyline, s, t), lo, hi,
+                                 floor=piece.unshift_speed(DISTANCE_RESOLUTION))
                 total, error = total + v, error + e
                 best = max(best, _maximize(d, lo, hi))
         # ∫ d ds has dimension length², L_curve length: the mean is a length

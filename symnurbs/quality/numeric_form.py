@@ -38,7 +38,7 @@ __all__ = ["COEFFICIENT_BITS", "WORKING_DIGITS", "FIX", "NumericForm", "SpanForm
            "length_exponent", "exponent2",
            "polygon_length", "speed_polynomial", "determinant_polynomial", "integrate", "quadrature_method",
            "to_mpf", "midpoint", "jet", "float_jet", "dot", "to_fixed", "from_fixed", "fx_eval", "fx_mul",
-           "fx_div", "fx_sqrt"]
+           "fx_div", "fx_sqrt", "DISTANCE_RESOLUTION"]
 
 #: Precision, in bits, of the coefficient enclosures the numeric work starts from (≈ 60 digits).
 COEFFICIENT_BITS = 200
@@ -83,6 +83,10 @@ def jet(coefficients: Sequence[mpf], t: mpf) -> tuple[mpf, mpf, mpf]:
 FIX = int(WORKING_DIGITS * 3.33) + 100
 
 
+#: The absolute resolution of a distance in fixed point (a square root of 2^-FIX), at unit size.
+DISTANCE_RESOLUTION = mpf(2) ** -(FIX // 2 - 4)
+
+
 def to_fixed(x: mpf) -> int:
     return int(mpmath.ldexp(x, FIX))
 
@@ -112,8 +116,9 @@ def fx_sqrt(a: int) -> int:
 
 class SpanForm:
     """One span ⟨a, b) of eq. (20)–(21) in its local parameter t = (u − a)/(b − a):
-    x_d = N_d(t)/W(t), with the derived polynomials A (|dC/dt|² = A/W⁴) and, on
-    planar curves, D (x_t y_tt − y_t x_tt = D/W³); mpf and fixed-point copies.
+    x_d = N_d(t)/W(t), with the derived polynomials A (|dC/dt|² = A/W⁴) and, for
+    each pair of coordinates, D_jk (x_j' x_k'' − x_k' x_j'' = D_jk/W³, in t);
+    mpf and fixed-point copies.
 
     A and D are those of the span with its lengths divided by 2^``length_shift``,
     a power of two near the span's own size |dC/dt| (a span of near-coincident
@@ -132,14 +137,18 @@ class SpanForm:
         self.length_shift = mpmath.frexp(top)[1] if top else 0
         shift = lambda cs, k: tuple(mpmath.ldexp(c, k) for c in cs)  # noqa: E731  exact
         self.a_poly = shift(speed_polynomial(self.numerators, self.denominator), -2 * self.length_shift)
-        self.d_poly = (
-            shift(determinant_polynomial(self.numerators, self.denominator), -2 * self.length_shift)
-            if len(numerators) == 2 else None
+        # x_j'x_k'' − x_k'x_j'' = D_jk/W³ for each pair of coordinates; by Lagrange's
+        # identity |C' × C''|² = Σ (D_jk/W³)², so κ²|C'| = Σ D_jk² W⁴ / A^(5/2) in any dimension
+        self.d_polys = tuple(
+            shift(determinant_polynomial((self.numerators[j], self.numerators[k]), self.denominator),
+                  -2 * self.length_shift)
+            for j in range(len(numerators)) for k in range(j + 1, len(numerators))
         )
+        self.d_poly = self.d_polys[0] if len(numerators) == 2 else None
         fixed = lambda cs: tuple(to_fixed(c) for c in cs)  # noqa: E731
         self._num = tuple(fixed(n) for n in self.numerators)
         self._den, self._a = fixed(self.denominator), fixed(self.a_poly)
-        self._d = None if self.d_poly is None else fixed(self.d_poly)
+        self._d = tuple(fixed(d) for d in self.d_polys)
         self.critical: list[int] | None = None  # extrema of the speed (quality.metrics)
 
     def u(self, t: mpf) -> mpf:
@@ -166,22 +175,19 @@ class SpanForm:
         return self.unshift_speed(from_fixed(self.speed_fixed(to_fixed(t))))
 
     def curvature_squared_speed(self, t: mpf) -> mpf:
-        """κ²·|dC/dt|: D²W⁴/A^(5/2) on planar curves, else (|C'|²|C''|² − (C'·C'')²)/|C'|⁵."""
-        if self._d is not None:
-            x = to_fixed(t)
-            a, d, w = fx_eval(self._a, x), fx_eval(self._d, x), fx_eval(self._den, x)
-            # whole-integer products, one rounding: near a stop A is far below 1
-            # and A^(5/2) below the fixed-point resolution
-            denominator = a * a * fx_sqrt(a)  # scale 2^(3·FIX)
-            if denominator <= 0:
-                return mpmath.inf  # a cusp: the curve stops, κ is unbounded
-            w2 = w * w  # scale 2^(2·FIX)
-            value = (d * d * w2 * w2) // denominator  # scale 2^(6·FIX) / 2^(3·FIX)
-            # κ²|dC/dt| has dimension 1/length: the shifted form's value times 2^-shift
-            return mpmath.ldexp(mpf((value, -3 * FIX)), -self.length_shift)
-        _, d1, d2 = self.jet(t)
-        s2 = dot(d1, d1)
-        return max(s2 * dot(d2, d2) - dot(d1, d2) ** 2, mpf(0)) / (s2 * s2 * mpmath.sqrt(s2))
+        """κ²·|dC/dt| = Σ_{j<k} D_jk² W⁴ / A^(5/2) (one D on planar curves)."""
+        x = to_fixed(t)
+        a, w = fx_eval(self._a, x), fx_eval(self._den, x)
+        # whole-integer products, one rounding: near a stop A is far below 1
+        # and A^(5/2) below the fixed-point resolution
+        denominator = a * a * fx_sqrt(a)  # scale 2^(3·FIX)
+        if denominator <= 0:
+            return mpmath.inf  # a cusp: the curve stops, κ is unbounded
+        w2 = w * w  # scale 2^(2·FIX)
+        d2 = sum(d * d for d in (fx_eval(dp, x) for dp in self._d))  # scale 2^(2·FIX)
+        value = (d2 * w2 * w2) // denominator  # scale 2^(6·FIX) / 2^(3·FIX)
+        # κ²|dC/dt| has dimension 1/length: the shifted form's value times 2^-shift
+        return mpmath.ldexp(mpf((value, -3 * FIX)), -self.length_shift)
 
     def jet(self, t: mpf) -> tuple[list[mpf], list[mpf], list[mpf]]:
         """C, dC/dt, d²C/dt² from N = W·x: x' = (N' − W'x)/W, x'' = (N'' − 2W'x' − W''x)/W."""
@@ -271,17 +277,23 @@ def dot(a, b) -> mpf:
     return mpmath.fsum(x * y for x, y in zip(a, b))
 
 
-def integrate(function: Callable[[mpf], mpf], lo: mpf, hi: mpf, depth: int = 0) -> tuple[mpf, mpf]:
+def integrate(function: Callable[[mpf], mpf], lo: mpf, hi: mpf, depth: int = 0,
+              floor: mpf | None = None) -> tuple[mpf, mpf]:
     """∫_lo^hi by tanh–sinh quadrature with its error estimate, halving the interval
-    while the estimate is above 10^-(WORKING_DIGITS − 5) relative."""
+    while the estimate is above 10^-(WORKING_DIGITS − 5) relative, or above
+    ``floor`` × (hi − lo) absolutely where the integrand is no better resolved (a
+    distance in fixed point, 2^-(FIX/2) after the square root)."""
     if hi <= lo:
         return mpf(0), mpf(0)
     value, error = mpmath.quad(function, [lo, hi], error=True)
-    if error <= mpf(10) ** (5 - WORKING_DIGITS) * (abs(value) + mpf(10) ** -WORKING_DIGITS) or depth >= 12:
+    tolerance = mpf(10) ** (5 - WORKING_DIGITS) * (abs(value) + mpf(10) ** -WORKING_DIGITS)
+    if floor is not None:
+        tolerance = max(tolerance, floor * (hi - lo))
+    if error <= tolerance or depth >= 12:
         return value, error
     m = (lo + hi) / 2
-    v1, e1 = integrate(function, lo, m, depth + 1)
-    v2, e2 = integrate(function, m, hi, depth + 1)
+    v1, e1 = integrate(function, lo, m, depth + 1, floor)
+    v2, e2 = integrate(function, m, hi, depth + 1, floor)
     return v1 + v2, e1 + e2
 
 
