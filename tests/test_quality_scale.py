@@ -284,3 +284,18 @@ def test_cli_plot_at_every_size(tmp_path, name):
         assert image.shape[:2] == (800, 1200)
         # something is drawn: far from one flat colour
         assert image[..., :3].std() > 0.05, png
+
+
+@pytest.mark.parametrize("degree", [1, 3])
+def test_3d_metrics_scale_with_their_dimension(degree):
+    # 3-D: κ from the pairwise determinants; degree 1 has straight spans (κ = 0 there)
+    points = [(0, 0, 0), (1, 2, 1), (3, 1, 2), (4, 0, 0), (5, 3, 1)]
+    for k in (-1000, 1000):
+        for parametrization, knots in [("uniform", "centroid"), ("chord", "uniform")]:
+            q0 = quality.measure(symnurbs.interpolate(points, degree, parametrization=parametrization, knots=knots))
+            q = quality.measure(symnurbs.interpolate(_scaled(points, k), degree, parametrization=parametrization,
+                                                     knots=knots))
+            for name, (read, dimension) in DIMENSIONS.items():
+                assert mpf_decimal(read(q), 15) == mpf_decimal(mpmath.ldexp(read(q0), k * dimension), 15), name
+            if degree == 1:
+                assert q.bending_energy.value == q0.bending_energy.value == 0
