@@ -168,7 +168,7 @@ def test_forms_order_parameters_and_knots_as_sympy_does(points, parametrization,
     from symnurbs.kernel.order import compare
     from symnurbs.kernel.root_forms import FORMS, FormOrder, rational_values
 
-    p = 2
+    p = 3
     qs = [tuple(map(Fraction, q)) for q in points]
     hs = parameter_vector(qs, parametrization)
     us = knot_vector(qs, p, knots, parameters=hs)
@@ -187,9 +187,9 @@ def test_forms_order_parameters_and_knots_as_sympy_does(points, parametrization,
         for fb, b in values[i % step::step]:
             expected = compare(a, b)
             assert order.compare(fa, fb) == expected
-            equal += expected == 0 and fa is not fb
+            equal += expected == 0 and fa is not fb and not a.is_Rational
     if parametrization != "uniform" and knots == "average" and points is FORM_DATA[1]:
-        assert equal > 0  # the case the exact decision exists for: a knot equal to a parameter
+        assert equal > 0  # the case the exact decision exists for: an irrational knot equal to a parameter
 
 
 def test_parameters_and_knots_are_exact_sympy_built_on_first_use():
@@ -211,3 +211,25 @@ def test_parameters_and_knots_are_exact_sympy_built_on_first_use():
     assert curve.knots == knot_vector(qs, 3, "average", parameters=hs)
     assert pieces[1].span == (curve.knots[4], curve.knots[5])
     assert curve.spans == tuple(piece.span for piece in pieces)
+
+
+@pytest.mark.parametrize("parametrization, knots, degree", [
+    ("chord", "average", 2), ("chord", "average", 3), ("centripetal", "average", 3), ("chord", "centroid", 3),
+    ("centripetal", "centroid", 2),
+])
+def test_spans_of_the_parameters_as_sympy_locates_them(parametrization, knots, degree):
+    """The rows the construction locates from the forms (span, knots equal to h_r)
+    are the ones kernel.order.compare gives on the exact SymPy values; on data with
+    equal chords some parameters equal knots exactly."""
+    from symnurbs.construction.basis import nonempty_spans
+    from symnurbs.construction.collocation import locate_parameters
+    from symnurbs.kernel.order import compare
+
+    points = [(0, 0), (1, 1), (2, 0), (3, 1), (4, 0), (5, 1), (6, 0), (7, 2), (8, 0), (9, 1), (10, 0)]
+    curve = symnurbs.interpolate(points, degree, parametrization, knots)
+    hs, us = curve.parameters, curve.knots
+    spans = nonempty_spans(us)
+    rows = locate_parameters(len(hs), len(us), degree, spans, lambda r, j: compare(hs[r], us[j]))
+    assert curve._data.rows == rows and curve._data.spans == spans
+    if knots == "average" and degree % 2:  # (h_{i-1} + h_i + h_{i+1}) / 3 = h_i between equal chords
+        assert any(row.at_knots for row in rows[1:-1])
