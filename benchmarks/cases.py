@@ -248,7 +248,7 @@ def case_5(sizes: Sizes, repeat: int) -> list[Result]:
     import numpy as np
     from scipy.interpolate import BSpline
 
-    from symnurbs.numeric import evaluator
+    from symnurbs.io.numeric import evaluator
 
     curve = thesis.curve("uniform", "uniform")
     setup, f = timed(lambda: evaluator(curve))
