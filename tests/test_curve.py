@@ -233,3 +233,20 @@ def test_spans_of_the_parameters_as_sympy_locates_them(parametrization, knots, d
     assert curve._data.rows == rows and curve._data.spans == spans
     if knots == "average" and degree % 2:  # (h_{i-1} + h_i + h_{i+1}) / 3 = h_i between equal chords
         assert any(row.at_knots for row in rows[1:-1])
+
+
+def test_comparisons_the_forms_cannot_decide_go_to_sympy(monkeypatch):
+    """Past the field arithmetic's budget FormOrder raises Undecided and the build
+    compares the exact SymPy values instead: the same rows."""
+    from symnurbs.kernel import root_forms
+
+    points = [(0, 0), (1, 1), (2, 0), (3, 1), (4, 0), (5, 1), (6, 0), (7, 2), (8, 0)]
+    expected = symnurbs.interpolate(points, 3, "chord", "average")._data.rows
+
+    def undecided(self, a, b):
+        raise root_forms.Undecided("test")
+
+    monkeypatch.setattr(root_forms.FormOrder, "compare", undecided)
+    curve = symnurbs.interpolate(points, 3, "chord", "average")
+    assert curve._data.rows == expected
+    assert any(row.at_knots for row in expected[1:-1])
