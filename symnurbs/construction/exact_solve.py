@@ -135,19 +135,25 @@ def root_sum_construction(
     h, u = [mpq(x) for x in hs], [mpq(x) for x in us]
     count, width, dimension = len(points), len(classes), len(points[0])
     band, _, _ = collocation(h, u, [MPQ(1)] * count, [()] * count, p, rows)
-    zero = MPQ(0)
-    at_h, rhs = [], []
+    at_h, rows_int, rhs_int = [], [], []
     for (lo, values), point in zip(band, points):
-        at = _class_sums(values, lo, cls, factor, width, zero)
+        # the row scaled to integers, its right-hand side sparse: at most p+1 classes per coordinate
+        at = _class_sums(values, lo, cls, factor)
         at_h.append(at)
-        rhs.append([a * x if a else zero for x in map(mpq, point) for a in at])
-    det, solution = solve_banded_sweep(*integral_rows(band, rhs))
+        entries = {d * width + c: a * x for d, x in enumerate(map(mpq, point)) if x for c, a in at.items()}
+        scale = math.lcm(*(int(v.denominator) for v in values), *(int(e.denominator) for e in entries.values()))
+        rows_int.append((lo, [int(v.numerator) * (scale // int(v.denominator)) for v in values]))
+        b = [0] * (dimension * width)
+        for i, e in entries.items():
+            b[i] = int(e.numerator) * (scale // int(e.denominator))
+        rhs_int.append(b)
+    det, solution = solve_banded_sweep(rows_int, rhs_int)
 
     def over(values, denominator: int) -> RootSum:
         return RootSum.over_columns(space, classes, values, denominator)
 
-    def root_sum(coefficients) -> RootSum:
-        return RootSum(space, {classes[c]: fraction(x) for c, x in enumerate(coefficients) if x})
+    def root_sum(sums: dict) -> RootSum:
+        return RootSum(space, {classes[c]: fraction(x) for c, x in sums.items()})
 
     homogeneous = tuple(
         tuple(over(row[d * width:(d + 1) * width], det) for d in range(dimension)) for row in solution
@@ -164,7 +170,7 @@ def root_sum_construction(
             for d in range(dimension)
         )
         denominator = tuple(
-            root_sum(_class_sums([poly[e] for poly in polys], j - p, cls, factor, width, zero))
+            root_sum(_class_sums([poly[e] for poly in polys], j - p, cls, factor))
             for e in range(p + 1)
         )
         pieces.append((numerators, denominator))
@@ -174,9 +180,12 @@ def root_sum_construction(
     )
 
 
-def _class_sums(values, lo: int, cls, factor, width: int, zero) -> list:
-    """Σ_k values[k]·w_{lo+k} as coefficients per weight class."""
-    sums = [zero] * width
+def _class_sums(values, lo: int, cls, factor) -> dict:
+    """Σ_k values[k]·w_{lo+k} as {class: coefficient}, the nonzero ones."""
+    sums: dict = {}
     for k, v in enumerate(values):
-        sums[cls[lo + k]] += v * factor[lo + k]
-    return sums
+        if v:
+            c = cls[lo + k]
+            term = v * factor[lo + k]
+            sums[c] = sums[c] + term if c in sums else term
+    return {c: x for c, x in sums.items() if x}
