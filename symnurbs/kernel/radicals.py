@@ -289,7 +289,7 @@ class RootSum:
         """The exact value as a string that ``sympy.sympify`` parses back to it,
         written straight from the canonical integers, without SymPy (its printer
         is slow on long radical sums) and without a gcd: the common denominator
-        is written once, ``(3*(1234/7)**(1/4) - 10*5**(1/4) + 7)/5``, a single term
+        is written once, ``(7 + 3*(1234/7)**(1/4) - 10*5**(1/4))/5``, a single term
         as ``3/5*(1234/7)**(1/4)`` (canonical: coprime already).  With ``**``
         written ``^`` it is also a claim the grammar of ``symnurbs check`` reads."""
         numerators = self.numerators
