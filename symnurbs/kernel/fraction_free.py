@@ -20,6 +20,11 @@ stays in integers too: Y = d_n · X = adj(A)·B (Cramer), and
 
 divides exactly.  The result is (|d_n|, ±Y) with X = Y / d_n: one common
 denominator, and one normalisation per value when a caller needs lowest terms.
+
+The rational paths solve with :mod:`.banded_sweep` instead (every intermediate
+here is a Θ(n)-bit minor multiplied and divided by others, Θ(n³) in CPython; the
+sweep multiplies big numbers by small ones only) and use :func:`integral_rows`
+from this module; the elimination stays as the sweep's reference in the tests.
 """
 
 from __future__ import annotations
