@@ -63,8 +63,7 @@ def forced_value(numbers: Numbers, where: tuple) -> Real | None:
     if kind in ("numerator", "denominator"):
         _, s, d, e = where
         if s == 0 and e == 0:  # C(0) = Q_0 and the first span starts at u = 0
-            w0 = exact_weight(numbers.radicands[0])
-            return _exact(w0 if d is None else w0 * to_sympy(numbers.points[0][d]))
+            return _weight_times(numbers, 0, Fraction(1) if d is None else numbers.points[0][d])
     reversal = getattr(numbers, "reversal", None)
     symmetry = reversal() if reversal is not None else None
     if symmetry is None:
@@ -76,7 +75,7 @@ def forced_value(numbers: Numbers, where: tuple) -> Real | None:
             return None
         if kind == "control point" or value == 0:
             return Real.rational(value)
-        return _exact(exact_weight(numbers.radicands[i]) * to_sympy(value))
+        return _weight_times(numbers, i, value)
     if kind in ("numerator", "denominator"):
         _, s, d, e = where
         if symmetry.coefficient_is_zero(s, len(numbers.spans), d, e):
@@ -89,8 +88,13 @@ def forced_value(numbers: Numbers, where: tuple) -> Real | None:
     return None
 
 
-def _exact(expr) -> Real:
-    return Real.from_expr(sympy.sympify(expr))
+def _weight_times(numbers: Numbers, i: int, q: Fraction) -> Real:
+    """w_i·q exactly: from the curve's canonical weight (a RootSum) where it has
+    one, so that the value keeps the fast exact text of the others."""
+    weights = getattr(numbers, "w", None)
+    if weights is not None:
+        return Real.from_root_sum(weights[i] * q)
+    return Real.from_expr(sympy.sympify(exact_weight(numbers.radicands[i]) * to_sympy(q)))
 
 
 class CertifiedValue(Real):
