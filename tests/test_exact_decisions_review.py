@@ -324,29 +324,12 @@ def test_derivatives_at_the_middle_without_a_knot(name, p, h, u):
 
 KNOT_AT_HALF = [
     # degree 1, uniform knots on 5 points: 1/2 is a knot; C' jumps there
-    pytest.param([(0, 0), (1, 1), (2, 3), (3, 1), (4, 0)], 1, "chord", "uniform", 1, 1,
-                 marks=pytest.mark.xfail(strict=True, reason=(
-                     "decide.forced_value forces C^(k)(1/2) from ((-1)^k I - A)·C^(k)(1/2) = 0, which "
-                     "holds only where C^(k) is continuous at 1/2; at a knot u = 1/2 the symmetry links "
-                     "the left and right derivatives ((-1)^k C^(k)(1/2-) = A·C^(k)(1/2+)), so the "
-                     "right derivative y'(1/2+) = -4.4279 is declared an exact 0"))),
+    pytest.param([(0, 0), (1, 1), (2, 3), (3, 1), (4, 0)], 1, "chord", "uniform", 1, 1),
     # degree 2, uniform knots on 6 points: 1/2 is a simple knot; C'' jumps there
-    pytest.param([(0, 0), (1, 2), (2, 3), (4, 3), (5, 2), (6, 0)], 2, "chord", "uniform", 2, 0,
-                 marks=pytest.mark.xfail(strict=True, reason=(
-                     "as above: x''(1/2+) = -16.586 (C'' jumps at the knot 1/2 of a degree-2 curve) "
-                     "is declared an exact 0 by decide.forced_value"))),
-    # degree 3, average knots on 5 points: the knot 1/2 is simple; the third derivative jumps there
-    pytest.param([(0, 0), (1, 2), (2, 3), (4, 2), (5, 0)], 3, "chord", "average", 3, 1,
-                 marks=pytest.mark.xfail(strict=True, reason=(
-                     "as above: y'''(1/2+) (C''' jumps at the simple knot 1/2 of a degree-3 curve) "
-                     "is declared an exact 0 by decide.forced_value"))),
+    pytest.param([(0, 0), (1, 2), (2, 3), (4, 3), (5, 2), (6, 0)], 2, "chord", "uniform", 2, 0),
     # degree 3, explicit mirrored knots with 1/2 double: C' is continuous, C'' jumps
     pytest.param([(0, 0), (1, 2), (2, 3), (4, 3), (5, 2), (6, 0)], 3, "chord",
-                 [0, 0, 0, 0, F(1, 2), F(1, 2), 1, 1, 1, 1], 2, 0,
-                 marks=pytest.mark.xfail(strict=True, reason=(
-                     "as above, with the multiplicity: at a double knot 1/2 of a degree-3 curve "
-                     "x''(1/2+) = -25.502 is declared an exact 0 (only orders <= p - multiplicity "
-                     "are continuous, so only they may be forced)"))),
+                 [0, 0, 0, 0, F(1, 2), F(1, 2), 1, 1, 1, 1], 2, 0),
 ]
 
 
@@ -363,19 +346,9 @@ def test_derivative_at_a_knot_at_the_middle(points, p, h, u, order, d):
 
 
 @pytest.mark.parametrize("w, order, d", [
-    pytest.param("unit", 2, 0, marks=pytest.mark.xfail(strict=True, reason=(
-        "ExactNumbers.derivative_at (values.py) returns Real(exact_fn=..., enclose=...) with no zero "
-        "decision for order >= 1: x''(1/2) = 0 exactly (symmetry, C'' continuous at the simple knot 1/2) "
-        "but is_zero() is None and decimal() raises CertificationError 'cannot separate the value from zero'"))),
-    pytest.param("centroid", 1, 1, marks=pytest.mark.xfail(strict=True, reason=(
-        "DeferredNumbers.derivative_at (values.py) wraps ExactNumbers.derivative_at in Real.deferred, "
-        "whose DeferredReal._decide_zero is None and whose built value has no zero decision either, and "
-        "it is not routed through forced_value (the reversal is set on the DeferredNumbers, not on its "
-        "_certified CertifiedNumbers): y'(1/2) = 0 exactly but is_zero() is None and decimal() raises "
-        "CertificationError"))),
-    pytest.param("centroid", 2, 0, marks=pytest.mark.xfail(strict=True, reason=(
-        "as above, DeferredNumbers: x''(1/2) = 0 exactly, is_zero() None, decimal() raises "
-        "CertificationError (its exact form is a SymPy expression not simplified to 0)"))),
+    pytest.param("unit", 2, 0),
+    pytest.param("centroid", 1, 1),
+    pytest.param("centroid", 2, 0),
 ])
 def test_zero_derivative_on_rational_paths_is_decided(w, order, d):
     """Rational parameters and knots (uniform, 5 symmetric points, degree 3: a

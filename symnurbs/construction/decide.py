@@ -83,7 +83,10 @@ def forced_value(numbers: Numbers, where: tuple) -> Real | None:
         return None
     if kind == "derivative":
         _, s, d, x, order = where
-        if order >= 1 and x == sympy.Rational(1, 2) and symmetry.derivative_is_zero(d, order):
+        # only on the middle span, which contains 1/2 inside: where 1/2 is a knot,
+        # C^(k) may jump there and the symmetry only links its two one-sided values
+        if (order >= 1 and x == sympy.Rational(1, 2) and 2 * s == len(numbers.spans) - 1
+                and symmetry.derivative_is_zero(d, order)):
             return Real.rational(0)
     return None
 

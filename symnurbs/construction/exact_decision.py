@@ -24,12 +24,13 @@ never built for a zero test.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from fractions import Fraction
 from typing import Any, Sequence
 
 from .basis import span_polynomials
 from .collocation import solve_banded
 
-__all__ = ["ExactInputs", "transposed_solve", "is_zero_exactly"]
+__all__ = ["ExactInputs", "transposed_solve", "is_zero_exactly", "derivative_is_zero"]
 
 
 @dataclass(frozen=True)
@@ -122,3 +123,28 @@ def _zero(x) -> bool:
     if check is not None:
         return bool(check())
     return x == 0
+
+
+def derivative_is_zero(numerator, denominator, x, order: int) -> bool | None:
+    """Whether d^k/du^k (numerator/denominator) vanishes at the rational x, for
+    coefficients that are :class:`~symnurbs.kernel.radicals.RootSum` values: by
+    Leibniz's rule in :class:`~symnurbs.kernel.radical_field.RadicalField`
+    arithmetic (None past its budget)."""
+    from ..kernel.radical_field import FieldTooLarge, RadicalField
+    from .values import derivative_enclosure
+
+    field = RadicalField()
+
+    def lift(value):
+        total = field.constant(Fraction(0))
+        reps = value.basis.representatives
+        for k, n in value.numerators.items():
+            total = total + field.root(reps[k], 4) * n
+        return total * Fraction(1, value.denominator)
+
+    try:
+        value = derivative_enclosure([lift(c) for c in numerator], [lift(c) for c in denominator],
+                                     field.constant(Fraction(x)), order)
+    except FieldTooLarge:
+        return None
+    return value.is_zero()

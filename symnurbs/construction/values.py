@@ -25,7 +25,7 @@ from ..kernel.verified_band import relative_bits
 from ..kernel.radicals import RootBasis, RootSum
 from ..kernel.rationals import MPQ, fraction, mpq
 from ..kernel.real import (
-    DeferredReal, Real, enclose_expr, fraction_of,
+    DeferredReal, Real, enclose_expr, fraction_of, precisions,
 )
 from .basis import U, span_polynomials
 from ..kernel.radical_field import FieldTooLarge
@@ -39,7 +39,7 @@ from .collocation import (
 )
 from .curve import SpanFunction
 from .decide import CertifiedValue, forced_value
-from .exact_decision import is_zero_exactly
+from .exact_decision import derivative_is_zero, is_zero_exactly
 from .points import Point
 
 __all__ = ["Numbers", "ExactNumbers", "DeferredNumbers", "CertifiedNumbers", "DeferredValue",
@@ -118,10 +118,18 @@ class ExactNumbers(Numbers):
         )
 
     def derivative_at(self, s, d, x, order):
+        return self._forced(("derivative", s, d, x, order), lambda: self._derivative_at(s, d, x, order))
+
+    def _derivative_at(self, s, d, x, order):
         nums, den = self.c.pieces[s]
         if order == 0 and x.is_Rational:
             q = fraction_of(x)
             return Real.quotient(_poly.evaluate(nums[d], q), _poly.evaluate(den, q))
+        if x.is_Rational:
+            rational = [c.rational_value() for c in nums[d]] + [c.rational_value() for c in den]
+            if all(c is not None for c in rational):  # rational weights: the derivative is rational
+                order_ = len(nums[d])
+                return Real.rational(derivative_enclosure(rational[:order_], rational[order_:], fraction_of(x), order))
         u = U
         numerator = sympy.Add(*[c.to_sympy() * u**k for k, c in enumerate(nums[d])])
         denominator = sympy.Add(*[c.to_sympy() * u**k for k, c in enumerate(den)])
@@ -129,12 +137,20 @@ class ExactNumbers(Numbers):
         def exact():
             return sympy.diff(numerator / denominator, u, order).subs(u, x)
 
-        return Real(
-            exact_fn=exact,
-            enclose=lambda prec: derivative_enclosure(
-                [c.enclose(prec) for c in nums[d]], [c.enclose(prec) for c in den], enclose_expr(x, prec), order
-            ),
-        )
+        def enclose(prec):
+            return derivative_enclosure(
+                [c.enclose(prec) for c in nums[d]], [c.enclose(prec) for c in den], enclose_expr(x, prec), order)
+
+        zero = None
+        if x.is_Rational:  # decided only if the enclosures cannot separate the value from zero
+            try:
+                separated = not enclose(precisions(15)[0]).contains_zero()
+            except PrecisionTooLow:
+                separated = False
+            zero = False if separated else derivative_is_zero(nums[d], den, fraction_of(x), order)
+        if zero:
+            return Real.rational(0)
+        return Real(exact_fn=exact, enclose=enclose, zero=zero)
 
 
 class DeferredNumbers(ExactNumbers):
@@ -192,10 +208,10 @@ class DeferredNumbers(ExactNumbers):
         )
 
     def derivative_at(self, s, d, x, order):
-        return Real.deferred(
-            lambda: ExactNumbers.derivative_at(self, s, d, x, order),
+        return self._forced(("derivative", s, d, x, order), lambda: Real.deferred(
+            lambda: ExactNumbers._derivative_at(self, s, d, x, order),
             self._certified.derivative_at(s, d, x, order).enclosure,
-        )
+        ))
 
 
 class DeferredValue(DeferredReal):
