@@ -11,8 +11,10 @@ exact.  The base is refined by gcds alone as radicands arrive, never by factorin
 (which is unbounded on the 60-digit radicands of near-coincident data); a refined
 base rewrites the elements made before it on their next use.
 
-The cost is bounded by a budget of term products, counted the same on every
-machine, so whether a decision is reached never depends on the machine's speed.
+The cost is bounded by a budget of word products: a product of two elements
+costs (terms × terms) × (1 + the words of their largest coefficients), counted
+the same on every machine, so whether a decision is reached never depends on
+the machine's speed, and a decision out of reach is given up within seconds.
 """
 
 from __future__ import annotations
@@ -78,12 +80,12 @@ class RadicalField:
     knots, fourth-root weights, and the field operations on them) lies in it.
     Used only for the values whose enclosures cannot be separated from zero."""
 
-    def __init__(self, budget: int = 4_000_000):
+    def __init__(self, budget: int = 20_000_000):
         self.base: list[int] = []  # the base integer of each slot (retired slots keep theirs)
         self._live: dict[int, int] = {}  # base integer -> its slot, for the current base
         self._rules: dict[int, tuple[tuple[int, int], ...]] = {}  # retired slot -> ((slot, multiplicity), ...)
         self.version = 0
-        self.budget = budget  # term products left before the arithmetic gives up
+        self.budget = budget  # word products left before the arithmetic gives up
 
     @property
     def primes(self) -> list[int]:
@@ -194,6 +196,11 @@ def _merge(field: RadicalField, a: tuple, b: tuple):
     return factor, tuple(sorted(exponents.items()))
 
 
+def _bits(x: "RadicalNumber") -> int:
+    """The bits of the largest coefficient of x (numerator and denominator)."""
+    return max((c.numerator.bit_length() + c.denominator.bit_length() for c in x.terms.values()), default=0)
+
+
 class RadicalNumber:
     """An element of a :class:`RadicalField`: {monomial: rational coefficient}."""
 
@@ -248,11 +255,11 @@ class RadicalNumber:
             return RadicalNumber(self.field, {k: c * q for k, c in self.terms.items()} if q else {})
         other = self._lift(other)
         field, terms = self.field, {}
-        field.budget -= len(self.terms) * len(other.terms)
+        field.budget -= len(self.terms) * len(other.terms) * (1 + (_bits(self) + _bits(other)) // 64)
         if field.budget < 0:
             raise FieldTooLarge(
                 f"exact arithmetic over the fourth roots of {len(field._live)} coprime base numbers "
-                "exceeds its budget of term products"
+                "exceeds its budget of word products"
             )
         for ka, ca in self.terms.items():
             for kb, cb in other.terms.items():
