@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import json
 import random
-import shutil
 import subprocess
 from fractions import Fraction
 
@@ -15,6 +14,7 @@ import pytest
 import sympy
 
 import symnurbs
+from test_latex import pdflatex_or_skip
 from symnurbs.checking.explain import Derivation, explain, pieces_of
 from symnurbs.checking.verify import Construction, quantity, quantity_ids
 from symnurbs.cli.program import main
@@ -277,8 +277,7 @@ def test_python_api():
 
 
 def test_latex_fragment_compiles(tmp_path):
-    if shutil.which("pdflatex") is None:
-        pytest.skip("pdflatex is not installed")
+    pdflatex_or_skip()  # a failure under CI, where .ci/run installs pdflatex
     body = "\n".join(explain(qid).latex() for qid in ("H[chord][3]", "N[0,3]@[0,1/6]", "R[2,3]@[1/3,1/2]",
                                                       "matrix[4][6]", "P[1].y", "x(u)@[0,1/6]", "U[6]", "w[8]"))
     (tmp_path / "d.tex").write_text("\\documentclass{article}\\usepackage{amsmath}\\begin{document}\n"

@@ -40,7 +40,6 @@ import functools
 import io
 import itertools
 import json
-import shutil
 import subprocess
 import sys
 from fractions import Fraction
@@ -49,6 +48,7 @@ import mpmath
 import pytest
 
 import reference
+from test_latex import pdflatex_or_skip
 from symnurbs import cli, interpolate
 from symnurbs.errors import DegenerateDataError, DegreeError, SingularSystemError, SymnurbsError
 from symnurbs.numbers import decimal_of_fraction
@@ -347,7 +347,8 @@ def test_cli_latex(index, name, tmp_path):
     assert status == 0, (name, h, u, w, err)
     document = out_file.read_text()
     assert document.startswith("\\documentclass") and document.rstrip().endswith("\\end{document}")
-    if index in (0, 5) and shutil.which("pdflatex"):
+    if index in (0, 5):
+        pdflatex_or_skip()  # a failure under CI, where .ci/run installs pdflatex
         run = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", out_file.name],
                              cwd=tmp_path, capture_output=True, text=True, timeout=120)
         assert run.returncode == 0, run.stdout[-2000:]
