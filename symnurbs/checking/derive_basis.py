@@ -219,12 +219,16 @@ def recursion_steps(knots, i: int, k: int, j: int, closed: bool) -> tuple[list[S
     return steps, table.get((i, k), sympy.S.Zero)
 
 
-def basis(qid, construction):
+def _opening(qid, construction, degree: str):
+    """(the id's groups, i, the degree named ``degree`` in them, U, its spans, the first step: U)."""
     _, param, g = groups(qid)
-    i, k = int(g["i"]), int(g["k"])
     knots, spans = knot_spans(construction, qid, param, g)
-    steps = [Step(f"knot vector U = ({', '.join(_s(u) for u in knots)})",
-                  knots_latex(knots), knots)]
+    steps = [Step(f"knot vector U = ({', '.join(_s(u) for u in knots)})", knots_latex(knots), knots)]
+    return g, int(g["i"]), int(g[degree]), knots, spans, steps
+
+
+def basis(qid, construction):
+    _, i, k, knots, spans, steps = _opening(qid, construction, "k")
     pieces = []
     for j, s, closed in spans:
         more, value = recursion_steps(knots, i, k, j, closed)
@@ -262,11 +266,7 @@ def curve_weights(construction: Construction, steps: list, summary: bool = True)
 
 
 def rational(qid, construction):
-    _, param, g = groups(qid)
-    i, p = int(g["i"]), int(g["p"])
-    knots, spans = knot_spans(construction, qid, param, g)
-    steps = [Step(f"knot vector U = ({', '.join(_s(u) for u in knots)})",
-                  knots_latex(knots), knots)]
+    g, i, p, knots, spans, steps = _opening(qid, construction, "p")
     ws = curve_weights(construction, steps)
     steps.append(Step(f"eq. (3): R_{i},{p}(u) = w_{i}·N_{i},{p}(u) / Σ_j w_j·N_j,{p}(u); on the span ⟨u_s, u_(s+1)) "
                       f"only N_(s-{p}),{p} … N_s,{p} are nonzero",

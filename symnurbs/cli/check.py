@@ -34,12 +34,9 @@ from ..checking.verify import (
     quantity_ids,
 )
 from ..checking.pieces import KnotsOnly, check_function, is_whole_function_id, knots_only_ids, whole_function
-from ..construction.knots import KNOT_METHODS
-from ..construction.parameters import PARAMETRIZATIONS
-from ..construction.weights import WEIGHTINGS
 from ..errors import InputError
 from .args import int_in_range
-from .explain import construction_of
+from .explain import add_construction_options, construction_of
 
 __all__ = ["add_parser", "claim_arguments"]
 
@@ -61,13 +58,7 @@ def add_parser(commands) -> None:
                    help="the claim as an option (a claim may also start with '-' as the second argument)")
     p.add_argument("--decimals", type=_DECIMALS, default=None,
                    help="decimals of the context when trailing zeros were dropped (1,3 printed for 1,30)")
-    p.add_argument("--data", metavar="FILE", help="CSV or JSON file of points (default: the thesis example)")
-    p.add_argument("--degree", type=int, default=3, help="degree p (default 3)")
-    p.add_argument("--param", choices=PARAMETRIZATIONS, default="uniform", help="parametrization (default uniform)")
-    p.add_argument("--knots", default="uniform", metavar="M|u_0,...,u_m",
-                   help=f"knot vector: {', '.join(KNOT_METHODS)} (default uniform), or the knots themselves "
-                   "(then, without --data, only N[i,k] is defined)")
-    p.add_argument("--weights", choices=WEIGHTINGS, default="centroid", help="weights (default centroid)")
+    add_construction_options(p, "then, without --data, only N[i,k] is defined")
     p.add_argument("--format", choices=("text", "json"), default="text", help="output format (default text)")
     p.add_argument("--no-explain", action="store_true",
                    help="do not recompute with rounded intermediates when a printed number is wrong")

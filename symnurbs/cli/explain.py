@@ -34,15 +34,21 @@ def add_parser(commands) -> None:
         "from the thesis's definitions, each step with its exact value.",
     )
     p.add_argument("id", help="quantity id, e.g. 'N[4,2]@[1/3,1/2]', 'w[8]' or 'P[chord][1].y'")
+    add_construction_options(p, "then no data are needed for N[i,k]")
+    p.add_argument("--format", choices=FORMATS, default="text", help="output format (default text)")
+    p.set_defaults(run=_run)
+
+
+def add_construction_options(p, knots_only: str) -> None:
+    """--data, --degree, --param, --knots and --weights, which :func:`construction_of`
+    reads; ``knots_only`` says what knots alone (no data) allow."""
     p.add_argument("--data", metavar="FILE", help="CSV or JSON file of points (default: the thesis example)")
     p.add_argument("--degree", type=int, default=3, help="degree p (default 3)")
     p.add_argument("--param", choices=PARAMETRIZATIONS, default="uniform", help="parametrization (default uniform)")
     p.add_argument("--knots", default="uniform", metavar="M|u_0,...,u_m",
                    help=f"knot vector: {', '.join(KNOT_METHODS)} (default uniform), or the knots themselves "
-                   "(then no data are needed for N[i,k])")
+                   f"({knots_only})")
     p.add_argument("--weights", choices=WEIGHTINGS, default="centroid", help="weights (default centroid)")
-    p.add_argument("--format", choices=FORMATS, default="text", help="output format (default text)")
-    p.set_defaults(run=_run)
 
 
 def knots_only(text: str, degree: int):

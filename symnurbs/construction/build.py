@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from fractions import Fraction
-from functools import cached_property
+from functools import cache, cached_property
 from typing import Literal, Sequence
 
 import sympy
@@ -148,9 +148,9 @@ def interpolate(
         knots=None if isinstance(knots, str) else uq,
     )
     if isinstance(data, DeferredNumbers):  # RootSum weights on the rational band
-        data.exact_inputs = _once(lambda: ExactInputs(band, uq, ws, qs, p, spans))
+        data.exact_inputs = cache(lambda: ExactInputs(band, uq, ws, qs, p, spans))
     elif not rational:
-        data.exact_inputs = _once(lambda: _field_inputs(qs, p, parametrization, knots, hq, uq, radicands, rows, spans))
+        data.exact_inputs = cache(lambda: _field_inputs(qs, p, parametrization, knots, hq, uq, radicands, rows, spans))
 
     return Curve(
         points=tuple(tuple(to_sympy(c) for c in q) for q in qs),
@@ -231,18 +231,6 @@ def _field_inputs(qs, p, parametrization, knots, hq, uq, radicands, rows, spans)
     field, h, u, w = _field_vectors(qs, p, parametrization, knots, hq, uq, radicands)
     band, _, _ = collocation(h, u, [field.constant(Fraction(1))] * len(w), [()] * len(w), p, rows)
     return ExactInputs(band, u, w, qs, p, spans)
-
-
-def _once(make):
-    """``make`` called on first use only."""
-    made: list = []
-
-    def once():
-        if not made:
-            made.append(make())
-        return made[0]
-
-    return once
 
 
 class _ExactVectors:

@@ -21,6 +21,7 @@ of the whole curve.
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import cache
 from typing import TYPE_CHECKING, Callable
 
 import sympy
@@ -43,13 +44,9 @@ def reversal_of(points, degree: int, radicands, parameters=None, knots=None) -> 
     """A function giving the curve's reversal symmetry once asked (then cached),
     or None: the data mirrored by an isometry, explicit ``parameters`` and
     ``knots`` (None for a method of chapter 2) and the weights mirrored exactly."""
-    found: list = []
-
+    @cache
     def reversal() -> Reversal | None:
-        if not found:
-            mirrored = symmetric_path(parameters, knots, radicands)
-            found.append(find_reversal(points, degree) if mirrored else None)
-        return found[0]
+        return find_reversal(points, degree) if symmetric_path(parameters, knots, radicands) else None
 
     return reversal
 

@@ -111,20 +111,8 @@ def _combination(rows: Sequence[Sequence[Fraction]], column: int) -> list[Fracti
     m, width = len(rows), len(rows[0])
     # augmented system rowsᵀ·y = e_column: width equations in m unknowns
     system = [[Fraction(rows[r][c]) for r in range(m)] + [Fraction(int(c == column))] for c in range(width)]
-    pivots, r = [], 0
-    for c in range(m):
-        k = next((i for i in range(r, width) if system[i][c]), None)
-        if k is None:
-            continue
-        system[r], system[k] = system[k], system[r]
-        pivot = system[r][c]
-        system[r] = [x / pivot for x in system[r]]
-        for i in range(width):
-            if i != r and system[i][c]:
-                factor = system[i][c]
-                system[i] = [a - factor * b for a, b in zip(system[i], system[r])]
-        pivots.append(c)
-        r += 1
+    pivots = _gauss_jordan(system, m)
+    r = len(pivots)
     if any(row[m] for row in system[r:]):
         return None  # inconsistent: e_column is not a combination of the rows
     y = [Fraction(0)] * m
@@ -204,16 +192,30 @@ def _independent(vectors) -> list[int]:
     return chosen
 
 
+def _gauss_jordan(system: list[list[Fraction]], columns: int) -> list[int]:
+    """Reduce the augmented ``system`` in place to reduced row echelon form over
+    its first ``columns`` columns; the pivot columns, in order (the pivot rows
+    are the first len(pivots) rows)."""
+    pivots, r = [], 0
+    for c in range(columns):
+        k = next((i for i in range(r, len(system)) if system[i][c]), None)
+        if k is None:
+            continue
+        system[r], system[k] = system[k], system[r]
+        pivot = system[r][c]
+        system[r] = [x / pivot for x in system[r]]
+        for i in range(len(system)):
+            if i != r and system[i][c]:
+                factor = system[i][c]
+                system[i] = [a - factor * b for a, b in zip(system[i], system[r])]
+        pivots.append(c)
+        r += 1
+    return pivots
+
+
 def _inverse(matrix):
+    """The inverse of a regular square matrix (a Gram matrix of independent vectors)."""
     size = len(matrix)
     a = [list(map(Fraction, row)) + [Fraction(int(r == c)) for c in range(size)] for r, row in enumerate(matrix)]
-    for c in range(size):
-        k = next(r for r in range(c, size) if a[r][c])
-        a[c], a[k] = a[k], a[c]
-        pivot = a[c][c]
-        a[c] = [x / pivot for x in a[c]]
-        for r in range(size):
-            if r != c and a[r][c]:
-                factor = a[r][c]
-                a[r] = [x - factor * y for x, y in zip(a[r], a[c])]
+    _gauss_jordan(a, size)
     return [row[size:] for row in a]

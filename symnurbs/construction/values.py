@@ -128,8 +128,8 @@ class ExactNumbers(Numbers):
         if x.is_Rational:
             rational = [c.rational_value() for c in nums[d]] + [c.rational_value() for c in den]
             if all(c is not None for c in rational):  # rational weights: the derivative is rational
-                order_ = len(nums[d])
-                return Real.rational(derivative_enclosure(rational[:order_], rational[order_:], fraction_of(x), order))
+                split = len(nums[d])
+                return Real.rational(derivative_enclosure(rational[:split], rational[split:], fraction_of(x), order))
         u = U
         numerator = sympy.Add(*[c.to_sympy() * u**k for k, c in enumerate(nums[d])])
         denominator = sympy.Add(*[c.to_sympy() * u**k for k, c in enumerate(den)])
