@@ -19,7 +19,8 @@ PACKAGE = Path(symnurbs.__file__).parent
 #: Layer of each subpackage: a module may import from its own layer's package
 #: and from lower layers only.  The root's own modules (``errors``, ``version``)
 #: are beneath everything; the root ``__init__`` is the facade above everything.
-LAYERS = {"errors": 0, "version": 0, "kernel": 1, "construction": 2, "checking": 3, "quality": 3, "io": 4, "cli": 5}
+LAYERS = {"errors": 0, "version": 0, "kernel": 1, "construction": 2, "checking": 3, "quality": 3, "io": 4,
+          "classroom": 5, "study": 5, "web": 5, "cli": 6}
 
 
 def _modules():
