@@ -60,3 +60,18 @@ def test_nested_radicals_equal_and_unequal():
     assert compare(sqrt(3 + 2 * sqrt(2) + Rational(1, 10**30)), 1 + sqrt(2)) == 1
     # fourth roots, as the centroid weights are: 809^(1/4)² = √809
     assert compare(sympy.root(809, 4) ** 2, sqrt(809)) == 0
+
+
+def test_a_knot_just_below_an_irrational_one_keeps_its_own_span():
+    # U = (0,0,0, a, √2/2, 1,1,1) with a 10^-19 below √2/2: three nonempty spans,
+    # so every quadratic basis function has three pieces, and the partition of
+    # unity holds at a point of the thin middle span (proven by radsimp).
+    from symnurbs.construction.basis import basis_functions
+
+    a = Rational(14142135623730950488, 2 * 10**19)
+    b = sqrt(2) / 2
+    N = basis_functions([0, 0, 0, a, b, 1, 1, 1], 2)
+    assert [len(f.pieces) for f in N] == [3] * 5
+    assert [span for span, _ in N[0].pieces] == [(0, a), (a, b), (b, 1)]
+    middle = a + Rational(1, 10**21)
+    assert sympy.simplify(sympy.radsimp(sum(f(middle) for f in N) - 1)) == 0
