@@ -6,10 +6,12 @@ float cross-check).  Nothing from the symnurbs package is imported.
 
 import os
 import random
+import re
 import sys
 from fractions import Fraction as F
 
 import mpmath
+
 import pytest
 from mpmath import mp
 
@@ -394,20 +396,16 @@ def test_point_at_centroid_gives_zero_weight_error():
         ref.reference_curve(pts, 2, "uniform", "uniform", "centroid")
 
 
-def test_bad_input_raises():
-    with pytest.raises(ValueError):
-        ref.reference_curve(THESIS_POINTS[:3], 3, "uniform", "uniform")  # too few points
-    with pytest.raises(ValueError):
-        ref.reference_curve(THESIS_POINTS, 0, "uniform", "uniform")
-    with pytest.raises(ValueError):
-        ref.reference_curve(THESIS_POINTS, 3, "arc", "uniform")
-    with pytest.raises(ValueError):
-        ref.reference_curve(THESIS_POINTS, 3, "uniform", "knotty")
-    with pytest.raises(ValueError):
-        ref.reference_curve(THESIS_POINTS, 3, "uniform", "uniform", "heavy")
-    with pytest.raises(ValueError):
-        ref.reference_curve([[1], [2], [3], [4]], 3, "uniform", "uniform")
-    with pytest.raises(ValueError):
-        ref.reference_curve([[0, 0], [1, 1, 1], [2, 0], [3, 3]], 3, "uniform", "uniform")
-    with pytest.raises(ValueError):
-        ref.reference_curve([[0, 0]] * 5, 2, "chord", "uniform")  # zero total length
+@pytest.mark.parametrize("args, message", [
+    ((THESIS_POINTS[:3], 3, "uniform", "uniform"), "degree 3 needs at least 4 points, got 3"),
+    ((THESIS_POINTS, 0, "uniform", "uniform"), "degree must be an integer >= 1, got 0"),
+    ((THESIS_POINTS, 3, "arc", "uniform"), "unknown parametrization 'arc'"),
+    ((THESIS_POINTS, 3, "uniform", "knotty"), "unknown knot vector 'knotty'"),
+    ((THESIS_POINTS, 3, "uniform", "uniform", "heavy"), "unknown weighting 'heavy'"),
+    (([[1], [2], [3], [4]], 3, "uniform", "uniform"), "points must have dimension >= 2"),
+    (([[0, 0], [1, 1, 1], [2, 0], [3, 3]], 3, "uniform", "uniform"), "all points must have the same dimension"),
+    (([[0, 0]] * 5, 2, "chord", "uniform"), "zero total chord length: all points coincide"),
+])
+def test_bad_input_raises(args, message):
+    with pytest.raises(ValueError, match=f"^{re.escape(message)}$"):
+        ref.reference_curve(*args)
