@@ -185,7 +185,7 @@ def test_csv_header_is_recognised_and_skipped(text, columns, tmp_path):
 
 def test_numbers_only_files_are_unchanged():
     assert parse_points("0 0\n7/2, 1.5\n") == [["0", "0"], ["7/2", "1.5"]]
-    assert read_table("-", stdin=io.StringIO("[[0, 1], [2, 3]]")) == (None, [["0", "1"], ["2", "3"]])
+    assert read_table("-", stdin=io.StringIO("[[0, 1], [2, 3]]")) == (None, [["0", "1"], ["2", "3"]], ())
 
 
 @pytest.mark.parametrize("text, message", [

@@ -24,7 +24,7 @@ from ..construction.parameters import PARAMETRIZATIONS
 from ..construction.weights import WEIGHTINGS
 from ..errors import InputError, SymnurbsError
 from ..io import text
-from ..io.data_files import read_points
+from ..io.data_files import decimal_commas, read_points
 from ..io.json_contract import curve_to_dict
 from .args import int_in_range
 from .symbolic import symbolic_dict, symbolic_text
@@ -38,7 +38,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(_prepared(sys.argv[1:] if argv is None else list(argv)))
     try:
-        return args.run(args)
+        with decimal_commas(getattr(args, "data_decimal_comma", None)):
+            return args.run(args)
     except SymnurbsError as error:
         print(f"symnurbs: error: {error}", file=sys.stderr)
         return 2
@@ -90,6 +91,11 @@ def _parser() -> argparse.ArgumentParser:
 
     for name in _COMMAND_MODULES:
         importlib.import_module(name).add_parser(commands)
+    for p in commands.choices.values():  # every command that reads a data file (latex's option is its output's)
+        if {a.dest for a in p._actions} & {"file", "source", "data"} and "--decimal-comma" not in p._option_string_actions:
+            p.add_argument("--decimal-comma", action="store_true", default=None, dest="data_decimal_comma",
+                           help="read the data file with decimal commas, ';' separating coordinates "
+                                "(1,5;2); detected without it when a data line has a ';'")
     return parser
 
 

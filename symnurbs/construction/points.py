@@ -38,7 +38,8 @@ def as_points(points: Sequence[Sequence]) -> tuple[Point, ...]:
                 )
         elif len(row) != dimension:
             raise InputError(
-                f"ragged data: Q_{i} has {len(row)} coordinates, Q_0 has {dimension}: {list(row)!r}"
+                f"ragged data: Q_{i} has {len(row)} coordinate{'' if len(row) == 1 else 's'}, "
+                f"Q_0 has {dimension}: {list(row)!r}"
             )
         result.append(
             tuple(to_fraction(c, what=f"coordinate {j} of Q_{i}") for j, c in enumerate(row))

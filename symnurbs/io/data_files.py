@@ -4,43 +4,90 @@ never import this).
 CSV: one point per line, coordinates separated by commas and/or whitespace, ``#``
 starts a comment, numbers are decimals or fractions such as ``7/2``.  A first
 line of column names (``x,y`` or ``x y z``, after any comments) is a header: it
-is skipped, and :func:`read_table` returns the names.  JSON: an
-array of arrays of numbers or numeric strings; JSON numbers are read by their
-decimal text, never through a float.
+is skipped, and :func:`read_table` returns the names.
+
+Files as spreadsheets write them where the decimal separator is a comma (Czech,
+German, French, ...): ``1,5;2`` is the point (3/2, 2).  A file in which any data
+line has a ``;`` is read that way, the ``;`` (and whitespace) separating the
+coordinates and every comma a decimal comma; ``decimal_comma=True`` (the CLI's
+``--decimal-comma``) forces it, ``False`` forbids it.  A separator at the end or
+start of a line (``1,2;``) or two with nothing between them is refused with its
+line, as is a line with another number of coordinates than the first.
+
+Consecutive repeated points are legal data, but worth a word: with uniform
+parameters the curve passes the point twice in a row, with a loop or a cusp there
+(chord-length and centripetal parameters refuse them: a zero chord).
+:attr:`Table.notes` says so, and :func:`read_points` writes the notes to standard
+error.
+
+JSON: an array of arrays of numbers or numeric strings; JSON numbers are read by
+their decimal text, never through a float.
 """
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import json
 import re
+import sys
+from fractions import Fraction
 from pathlib import Path
 from typing import NamedTuple
 
 from ..errors import InputError
 from ..kernel.real import to_fraction
 
-__all__ = ["read_points", "parse_points", "read_table", "parse_table", "Table"]
+__all__ = ["read_points", "parse_points", "read_table", "parse_table", "Table", "decimal_commas"]
 
-_SEPARATORS = re.compile(r"[,\s;]+")
+_SEPARATORS = re.compile(r"\s*[,;]\s*|\s+")
+_SEPARATORS_DECIMAL_COMMA = re.compile(r"\s*;\s*|\s+")
 _NAME = re.compile(r"[A-Za-z_][\w.\-]*")
 _NOT_NAMES = {"nan", "inf", "infinity"}
+_DECIMAL_COMMA_NUMBER = re.compile(r"[+-]?(\d+(,\d*)?|,\d+)([eE][+-]?\d+)?(/[+-]?\d+)?")
+#: The CLI's ``--decimal-comma``, in force while a command runs (see :func:`decimal_commas`).
+_FORCED: contextvars.ContextVar[bool | None] = contextvars.ContextVar("decimal_comma", default=None)
+_STDERR = object()
 
 
 class Table(NamedTuple):
     """Data points as read: ``columns``, the names of a CSV header line (``None``
-    without one, and for JSON), and ``rows``, one list of number strings per point."""
+    without one, and for JSON), ``rows``, one list of number strings per point
+    (decimal commas already made points), and ``notes``, remarks on legal but
+    noteworthy data (repeated consecutive points)."""
 
     columns: tuple[str, ...] | None
     rows: list[list]
+    notes: tuple[str, ...] = ()
 
 
-def read_points(source: str, *, stdin=None) -> list[list[str]]:
-    """Read points from a file path, or from ``stdin`` when ``source`` is ``-``."""
-    return read_table(source, stdin=stdin).rows
+@contextlib.contextmanager
+def decimal_commas(force: bool | None):
+    """Within this block, read files with decimal commas (``True``), never
+    (``False``) or as detected (``None``) unless a call says otherwise; the CLI's
+    ``--decimal-comma`` sets it around a command."""
+    token = _FORCED.set(force)
+    try:
+        yield
+    finally:
+        _FORCED.reset(token)
 
 
-def read_table(source: str, *, stdin=None) -> Table:
-    """Like :func:`read_points`, with the column names of a CSV header line."""
+def read_points(source: str, *, stdin=None, decimal_comma: bool | None = None, notes=_STDERR) -> list[list[str]]:
+    """Read points from a file path, or from ``stdin`` when ``source`` is ``-``.
+    The table's notes go to ``notes`` (a text stream; standard error by default,
+    ``None`` to drop them), one line each."""
+    table = read_table(source, stdin=stdin, decimal_comma=decimal_comma)
+    stream = sys.stderr if notes is _STDERR else notes
+    if stream is not None:
+        for note in table.notes:
+            print(f"symnurbs: note: {note}", file=stream)
+    return table.rows
+
+
+def read_table(source: str, *, stdin=None, decimal_comma: bool | None = None) -> Table:
+    """Like :func:`read_points`, with the column names of a CSV header line and
+    the notes."""
     if source == "-":
         text = (stdin.read() if stdin is not None else "")
         name = "standard input"
@@ -55,50 +102,132 @@ def read_table(source: str, *, stdin=None) -> Table:
         except (OSError, UnicodeDecodeError) as error:
             raise InputError(f"cannot read {source!r}: {error}") from None
         name = repr(source)
-    return parse_table(text, name=name)
+    return parse_table(text, name=name, decimal_comma=decimal_comma)
 
 
-def parse_points(text: str, *, name: str = "input") -> list[list]:
+def parse_points(text: str, *, name: str = "input", decimal_comma: bool | None = None) -> list[list]:
     """Parse CSV or JSON text into rows of number strings (conversion to exact
     numbers, and the checks on the points as a whole, happen in
     :func:`symnurbs.construction.points.as_points`)."""
-    return parse_table(text, name=name).rows
+    return parse_table(text, name=name, decimal_comma=decimal_comma).rows
 
 
-def parse_table(text: str, *, name: str = "input") -> Table:
-    """Parse CSV or JSON text into a :class:`Table`.  In CSV every field after the
-    header must be a number; the error names its line."""
+def _plural(count: int, word: str) -> str:
+    return f"{count} {word}" if count == 1 else f"{count} {word}s"
+
+
+def parse_table(text: str, *, name: str = "input", decimal_comma: bool | None = None) -> Table:
+    r"""Parse CSV or JSON text into a :class:`Table`.  In CSV every field after the
+    header must be a number; every error names its line.
+
+    >>> parse_table("x;y\n1,5;2\n0;0,25\n").rows
+    [['1.5', '2'], ['0', '0.25']]
+    >>> parse_table("0 0\n1 2\n1 2\n3 0\n").notes[0][:59]
+    'lines 2 and 3 of input are the same point (Q_1 = Q_2 = (1, '
+    """
     stripped = text.strip()
     if not stripped:
         raise InputError(f"no data points in {name}: it is empty")
+    if decimal_comma is None:
+        decimal_comma = _FORCED.get()
     if stripped.startswith("["):
-        return Table(None, _parse_json(stripped, name))
+        rows = _parse_json(stripped, name)
+        return Table(None, rows, _repeated_points(rows, None, name))
+    lines = [(number, line.split("#", 1)[0].strip()) for number, line in enumerate(text.splitlines(), start=1)]
+    lines = [(number, line) for number, line in lines if line]
+    for number, line in lines:
+        _check_ends(line, number, name)
+    why = ""
+    if decimal_comma is None:
+        semicolon = next((number for number, line in lines if ";" in line), None)
+        decimal_comma = semicolon is not None
+        if decimal_comma:
+            why = f" (read with decimal commas: line {semicolon} separates by ';')"
+    elif decimal_comma:
+        why = " (read with decimal commas, as --decimal-comma asks)"
+    separators = _SEPARATORS_DECIMAL_COMMA if decimal_comma else _SEPARATORS
     columns = None
     header_line = None
-    rows = []
-    for number, line in enumerate(text.splitlines(), start=1):
-        line = line.split("#", 1)[0].strip()
-        if not line:
-            continue
-        fields = [field for field in _SEPARATORS.split(line) if field]
+    rows, row_lines = [], []
+    for number, line in lines:
+        _check_separators(line, number, name, decimal_comma)
+        fields = separators.split(line)
         if not rows and columns is None and _is_header(fields):
             columns, header_line = tuple(_unquote(f) for f in fields), number
             continue
         if columns is not None and len(fields) != len(columns):
             raise InputError(
-                f"line {number} of {name} has {len(fields)} coordinates, but the header on line "
-                f"{header_line} names {len(columns)} columns ({', '.join(columns)})"
+                f"line {number} of {name} has {_plural(len(fields), 'coordinate')}, but the header on line "
+                f"{header_line} names {_plural(len(columns), 'column')} ({', '.join(columns)}){why}"
             )
+        if not rows and len(fields) < 2:
+            raise InputError(f"line {number} of {name} has {_plural(len(fields), 'coordinate')}: "
+                             f"a point needs at least 2{why}")
+        if rows and len(fields) != len(rows[0]):
+            raise InputError(
+                f"line {number} of {name} has {_plural(len(fields), 'coordinate')}, but the first point "
+                f"(line {row_lines[0]}) has {len(rows[0])}{why}"
+            )
+        if decimal_comma:
+            fields = [_decimal_point(field, j, len(rows), number, name, why) for j, field in enumerate(fields)]
         for j, field in enumerate(fields):
             try:
                 to_fraction(field, what=f"coordinate {j} of Q_{len(rows)}")
             except InputError as error:
                 raise InputError(f"line {number} of {name}: {error}") from None
         rows.append(fields)
+        row_lines.append(number)
     if not rows:
         what = "only a header line" if columns is not None else "only comments and blank lines"
         raise InputError(f"no data points in {name}: {what}")
-    return Table(columns, rows)
+    return Table(columns, rows, _repeated_points(rows, row_lines, name))
+
+
+def _check_ends(line: str, number: int, name: str) -> None:
+    if line[-1] in ",;":
+        raise InputError(f"line {number} of {name} ends with the separator {line[-1]!r}: "
+                         f"a coordinate is missing after it (or remove the separator): {line!r}")
+    if line[0] in ",;":
+        raise InputError(f"line {number} of {name} starts with the separator {line[0]!r}: "
+                         f"a coordinate is missing before it: {line!r}")
+
+
+def _check_separators(line: str, number: int, name: str, decimal_comma: bool) -> None:
+    hard = ";" if decimal_comma else ",;"
+    double = re.search(rf"[{hard}]\s*[{hard}]", line)
+    if double:
+        raise InputError(f"line {number} of {name} has two separators with no coordinate between them "
+                         f"({double.group()!r}): {line!r}")
+
+
+def _decimal_point(field: str, j: int, i: int, number: int, name: str, why: str) -> str:
+    if "," in field and not _DECIMAL_COMMA_NUMBER.fullmatch(field):
+        raise InputError(f"line {number} of {name}: coordinate {j} of Q_{i} must be a decimal or a fraction "
+                         f"such as 7/2, got {field!r}{why}")
+    return field.replace(",", ".")
+
+
+def _repeated_points(rows: list[list], row_lines: list[int] | None, name: str) -> tuple[str, ...]:
+    """Notes on consecutive equal points (rows already checked, or left for
+    ``as_points`` to refuse)."""
+    try:
+        values = [tuple(to_fraction(c) for c in row) for row in rows]
+    except (InputError, TypeError):
+        return ()
+    notes = []
+    for i in range(1, len(values)):
+        if values[i] == values[i - 1]:
+            where = (f"lines {row_lines[i - 1]} and {row_lines[i]} of {name}" if row_lines
+                     else f"points {i - 1} and {i} of {name}")
+            point = ", ".join(_short(c) for c in values[i])
+            notes.append(f"{where} are the same point (Q_{i - 1} = Q_{i} = ({point})): with uniform parameters "
+                         f"the curve passes it twice in a row, with a loop or a cusp there; chord-length and "
+                         f"centripetal parameters refuse it (a zero chord)")
+    return tuple(notes)
+
+
+def _short(value: Fraction) -> str:
+    return str(value.numerator) if value.denominator == 1 else f"{value.numerator}/{value.denominator}"
 
 
 def _unquote(field: str) -> str:
