@@ -237,7 +237,8 @@ def test_each_failure_says_its_cause_from_the_exception():
 @pytest.mark.parametrize("form", ["text", "markdown", "json"])
 def test_repeated_point_rows_say_zero_chord_length(tmp_path, form):
     status, out, err = run(["compare", str(_csv(tmp_path, REPEATED)), "--format", form])
-    assert status == 0 and err == ""
+    # the data file's note: the repeated point is legal data, a loop or cusp with uniform parameters
+    assert status == 0 and err.startswith("symnurbs: note: lines 2 and 3 of ") and err.count("\n") == 1
     if form == "json":
         methods = {m["number"]: m for m in json.loads(out)["methods"]}
         for n in (2, 3, 5, 6, 8, 9):

@@ -242,8 +242,10 @@ def test_missing_values_on_log_panels_are_drawn_in_axes_coordinates():
             shown = t.get_transform().transform(t.get_position())  # display pixels
             assert ax.transAxes.inverted().transform(shown)[1] == pytest.approx(0.02)  # the panel's foot
             assert ax.transData.inverted().transform(shown)[0] == pytest.approx(t.get_position()[0])
-    logs = [ax for ax in figure.axes if ax.get_yscale() == "log"]
-    assert len(logs) == 2
+    for ax in figure.axes[:len(METRICS)]:  # log only where the values span two decades, and said so
+        heights = [b.get_height() for b in ax.patches if b.get_height() > 0]
+        spans = len(heights) > 1 and max(heights) >= plotting.LOG_SPAN * min(heights)
+        assert (ax.get_yscale() == "log") == spans == ("log scale" in ax.get_title())
 
 
 def test_zero_on_a_log_panel_is_a_mark_not_a_bar():

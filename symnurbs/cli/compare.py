@@ -6,6 +6,7 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import sys
 from pathlib import Path
@@ -35,7 +36,7 @@ _DIGITS = int_in_range("digits", 1, 20)
 
 def add_parser(commands) -> None:
     p = commands.add_parser(
-        "compare",
+        "compare", formatter_class=argparse.RawDescriptionHelpFormatter, epilog=READING,
         help="the nine methods of Table 2 ranked under defined quality metrics (chapter 4)",
         description="Build the nine curves of Table 2 (knot vector x parametrization), measure each "
         "(arc-length excess, distance from the data polygon, bending energy, inflections, "
@@ -50,6 +51,31 @@ def add_parser(commands) -> None:
     p.add_argument("--digits", type=_DIGITS, default=6, help="significant digits shown (default 6)")
     p.add_argument("--plot", metavar="DIR", help="also write PNG figures (1200x800 pixels) into DIR")
     p.set_defaults(run=run)
+
+
+#: How to read the output (``--help``); the text and Markdown say it in short.
+READING = """\
+How to read the output:
+  value [rank]      the metric's value, and the method's rank among the nine under
+                    that metric: 1 is best (lower is better for every metric);
+                    equal values share a rank.
+  2.64817 @P2       max |P_i - Q_i| and the index i where it is largest.
+  0 (3 vs 3)        extra inflections: |c - p|, with c the curve's inflections and p
+                    the data polygon's turning-sign changes; '? vs p': c undecided.
+  no curve (cause)  the method builds no curve on these data (the message says why).
+  best to worst     the method numbers in rank order under one metric.
+  ranks taken: very precise 1, 2, 4
+                    the ranks that the methods of each thesis group take
+                    (very precise 4, 6, 9; medium 1; imprecise 2, 3, 5, 7, 8).
+  Kendall tau_b, Spearman rho
+                    rank correlations between the metric's ranking and the thesis's
+                    grouping: +1 the same order, 0 unrelated, -1 reversed.
+  (without ties at best 0.799, 0.894)
+                    the largest tau_b and rho a ranking of distinct values can
+                    reach, the one in exact group order: the groups tie their
+                    members (three methods share 'very precise'), so such a ranking
+                    cannot reach 1. Compare tau_b and rho with these.
+"""
 
 
 def run(args) -> int:
@@ -142,12 +168,11 @@ def _agreement_lines(comparison: Comparison) -> list[str]:
         ranks = comparison.ranks[metric.key]
         a = comparison.agreement[metric.key]
         order = " ".join(str(n) for n in sorted(ranks, key=lambda n: (ranks[n], n)))
-        where = "; ".join(f"{g} at {', '.join(map(str, r)) or '-'}" for g, r in a.group_ranks.items())
+        where = "ranks taken: " + "; ".join(f"{g} {', '.join(map(str, r)) or '-'}" for g, r in a.group_ranks.items())
         show = lambda v: "n/a" if v is None else Real.from_expr(v).decimal(3)  # noqa: E731
         lines.append(
             f"{metric.label}: best to worst {order or '-'}; {where}; Kendall tau_b = {show(a.kendall_tau_b)}, "
-            f"Spearman rho = {show(a.spearman_rho)} (a tie-free ranking in group order: {show(a.best_tau_b)}, "
-            f"{show(a.best_rho)})"
+            f"Spearman rho = {show(a.spearman_rho)} (without ties at best {show(a.best_tau_b)}, {show(a.best_rho)})"
         )
     return lines
 
@@ -156,7 +181,16 @@ def _intro(comparison: Comparison, name: str) -> list[str]:
     return [
         f"The nine methods of Table 2 on {name}: {len(comparison.points)} points, degree {comparison.degree}, "
         f"{comparison.weights} weights.",
-        "Each cell: value [rank]; rank 1 is best (every metric: lower is better).",
+        "Each cell: value [rank]; rank 1 is best (every metric: lower is better; equal values share a rank).",
+    ]
+
+
+def _agreement_intro() -> list[str]:
+    return [
+        "Per metric: the methods from best to worst; the ranks each group's methods take; Kendall's tau_b and "
+        "Spearman's rho of the ranking against the groups (+1 the groups' order, 0 unrelated, -1 reversed); "
+        "'without ties at best': what a ranking of distinct values reaches in exact group order, short of 1 "
+        "because the groups tie their members. `symnurbs compare --help` explains every phrase.",
     ]
 
 
@@ -173,6 +207,7 @@ def render_text(comparison: Comparison, digits: int, name: str) -> str:
     out += [line(r) for r in rows]
     out += ["", "Metrics:"] + _legend()
     out += ["", f"Agreement with the thesis's grouping ({_group_text()}):"]
+    out += [f"  {x}" for x in _agreement_intro()]
     out += [f"  {x}" for x in _agreement_lines(comparison)]
     return "\n".join(out) + "\n"
 
@@ -185,6 +220,6 @@ def render_markdown(comparison: Comparison, digits: int, name: str) -> str:
     out.append("|" + "|".join("---" for _ in header) + "|")
     out += ["| " + " | ".join(esc(c) for c in r + [""] * (len(header) - len(r))) + " |" for r in rows]
     out += ["", "Metrics:", ""] + [f"- {x.strip()}" for x in _legend()]
-    out += ["", f"Agreement with the thesis's grouping ({_group_text()}):", ""]
+    out += ["", f"Agreement with the thesis's grouping ({_group_text()}):", ""] + _agreement_intro() + [""]
     out += [f"- {x}" for x in _agreement_lines(comparison)]
     return "\n".join(out) + "\n"

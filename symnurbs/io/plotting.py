@@ -31,7 +31,7 @@ from ..quality.methods import GROUP_ORDER, METRICS, THESIS_GROUPS, Comparison, M
 from ..quality.metrics import curve_samples
 
 __all__ = [
-    "WIDTH", "HEIGHT", "DPI", "COLORS",
+    "WIDTH", "HEIGHT", "DPI", "COLORS", "LOG_SPAN", "CLIP",
     "curves_figure", "combs_figure", "metrics_figure", "write_figures", "display_exponent", "display_origin",
     "span_samples", "markdown_table",
 ]
@@ -43,8 +43,10 @@ WIDTH, HEIGHT = int(FIGSIZE[0] * DPI), int(FIGSIZE[1] * DPI)  # 1200 × 800 pixe
 #: Parametrization -> colour, as in the thesis's Figures 7–10.
 COLORS = {"uniform": "green", "chord": "blue", "centripetal": "red"}
 _GROUP_COLORS = {"very precise": "#1b7837", "medium": "#dfc27d", "imprecise": "#b2182b"}
-#: Metrics whose values span orders of magnitude (all positive): drawn on a log scale.
-_LOG_SCALE = {"bending_energy", "speed_ratio"}
+#: A panel of the metrics chart is drawn on a log scale only when its positive values
+#: span at least this factor (two decades); its title then says so.  Otherwise the
+#: axis is linear from 0, so bar heights compare as the values do.
+LOG_SPAN = 100
 _KNOT_NAMES = {"uniform": "uniform", "average": "averaging", "centroid": "centroid"}
 #: The dimension (a power of length) of each ranked metric, for the unit of its panel.
 _DIMENSION = {"max_distance": 1, "mean_distance": 1, "max_control_deviation": 1, "bending_energy": -1}
@@ -187,13 +189,21 @@ def _finish(figure, ax, notes) -> None:
         figure.text(0.01, 0.01, text, fontsize=9, color="dimgray", va="bottom", ha="left")
 
 
-def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
+#: A comb's teeth longer than CLIP × the panel's typical tooth are cut to that length
+#: and drawn in :data:`CLIP_COLOR`.
+CLIP = 1.5
+CLIP_COLOR = "darkorange"
+
+
+def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.1):
     """Curvature combs of the three curves of one knot vector: at each sample the
     tooth points away from the centre of curvature, of length s·|κ|.  Each panel
     has its own scale s (in its title), chosen so the 90th percentile of |κ| draws
-    ``length`` × the data's bounding-box diagonal; teeth longer than three times
-    that are clipped (the title says how many).  Compare magnitudes in the
-    bending-energy chart, shapes here."""
+    ``length`` × the data's bounding-box diagonal; teeth longer than :data:`CLIP`
+    times that are cut to it and drawn orange (the title says how many), so that
+    a few spikes of curvature (the ends of uniform-knot curves) never dominate the
+    panel.  Each panel's axes fit its own curve and comb.  Compare magnitudes in
+    the bending-energy chart, shapes here."""
     figure = _figure()
     e, origin = display_exponent(comparison), display_origin(comparison)
     unit = Fraction(10) ** e
@@ -216,14 +226,18 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
         kappas = sorted(abs(s.curvature) for s in samples if s.curvature is not None)
         typical = kappas[int(0.9 * (len(kappas) - 1))] if kappas else 0.0
         scale = length * diagonal / typical if typical else 0.0
-        clipped = _comb(ax, samples, scale, 3 * length * diagonal, COLORS[m.parametrization])
-        extra = f", {clipped} teeth clipped" if clipped else ""
+        clipped = _comb(ax, samples, scale, CLIP * length * diagonal, COLORS[m.parametrization])
+        extra = f", {clipped} {'tooth' if clipped == 1 else 'teeth'} cut (orange)" if clipped else ""
         ax.set_title(f"{m.number}: {m.parametrization} parameters (tooth = {scale:.3g}·|κ|{extra})", fontsize=10)
     note = figure.add_subplot(2, 2, 4)
     note.axis("off")
     note.text(0.05, 0.5, "Teeth point away from the centre of curvature;\n"
               "an inflection is where the comb changes side.\n"
-              "Each panel has its own scale.", fontsize=11, va="center")
+              "Tooth length = scale·|κ|; each panel has its own scale,\n"
+              f"chosen so 90 % of its teeth are at most {100 * length:.0f} % of the\n"
+              f"data's diagonal. Teeth over {CLIP}× that are cut to it\n"
+              "and drawn orange, without the envelope: the curvature\n"
+              "there is higher still.", fontsize=11, va="center")
     figure.suptitle(f"Curvature combs, {_KNOT_NAMES[knots]} knot vector, degree {comparison.degree}"
                     + ("" if not e else f"; lengths in units of 10^{e}, κ in units of 10^{-e}")
                     + ("" if not any(origin) else
@@ -235,17 +249,19 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.12):
 def _comb(ax, samples, scale: float, limit: float, color: str) -> int:
     from matplotlib.collections import LineCollection
 
-    teeth, tips, clipped = [], [], 0
+    teeth, tips, colors, clipped = [], [], [], 0
     for s in samples:
         if s.curvature is None:
             continue
         size = -scale * s.curvature  # away from the centre of curvature
-        if abs(size) > limit:
+        cut = abs(size) > limit
+        if cut:
             size, clipped = limit if size > 0 else -limit, clipped + 1
         tip = (s.point[0] + size * s.normal[0], s.point[1] + size * s.normal[1])
         teeth.append([s.point[:2], tip])
-        tips.append(tip)
-    ax.add_collection(LineCollection(teeth, colors="gray", linewidths=0.5))
+        tips.append((math.nan, math.nan) if cut else tip)  # the envelope breaks where teeth are cut
+        colors.append(CLIP_COLOR if cut else "gray")
+    ax.add_collection(LineCollection(teeth, colors=colors, linewidths=[1.0 if c != "gray" else 0.5 for c in colors]))
     ax.plot([t[0] for t in tips], [t[1] for t in tips], color="gray", linewidth=0.8)
     ax.plot([s.point[0] for s in samples], [s.point[1] for s in samples], color=color, linewidth=1.6)
     return clipped
@@ -253,7 +269,9 @@ def _comb(ax, samples, scale: float, limit: float, color: str) -> int:
 
 def metrics_figure(comparison: Comparison):
     """One bar chart per metric, methods 1–9 coloured by the thesis's group, the
-    rank printed on each bar.  A method without a curve is marked × at the foot
+    rank printed on each bar.  Axes are linear from 0, so bars compare as the values
+    do; a panel whose positive values span two decades or more (:data:`LOG_SPAN`)
+    is drawn on a log scale and its title says so and how many decades.  A method without a curve is marked × at the foot
     of the panel, a metric it does not define (inflections of 3-D data) "n/a", and
     a value a log-scale panel cannot show (zero) "0" there, an infinite one "∞" at
     the top: in axes coordinates, so that nothing is ever placed at a data y ≤ 0
@@ -273,7 +291,8 @@ def metrics_figure(comparison: Comparison):
         power = e * _DIMENSION.get(metric.key, 0)  # the panel's unit: 10^power
         values = {m.number: _in_unit(m.value(metric.key), power) for m in comparison.methods}
         finite = [float(v) for v in values.values() if v is not None and math.isfinite(float(v))]
-        log = metric.key in _LOG_SCALE and any(v > 0 for v in finite)
+        decades = _decades(finite)
+        log = decades is not None
         for m in comparison.methods:
             value = values[m.number]
             rank = ranks.get(m.number)
@@ -292,18 +311,19 @@ def metrics_figure(comparison: Comparison):
                 ax.bar(m.number, y, color=_GROUP_COLORS[THESIS_GROUPS[m.number]])
                 ax.text(m.number, y, label, ha="center", va="bottom", fontsize=8)
         if log:
-            from matplotlib.ticker import FuncFormatter
+            from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
             ax.set_yscale("log")
-            plain = FuncFormatter(lambda y, _: f"{y:.4g}")  # not 9.52×10¹ on a panel within one decade
-            ax.yaxis.set_major_formatter(plain)
-            ax.yaxis.set_minor_formatter(plain)
+            ax.yaxis.set_major_locator(LogLocator(base=10))
+            ax.yaxis.set_major_formatter(FuncFormatter(lambda y, _: f"{y:g}"))  # 10, 100, 1000: no 10^k
+            ax.yaxis.set_minor_formatter(NullFormatter())  # unlabelled minor ticks: no crowded labels
         elif not finite:
             ax.set_ylim(0, 1)
             ax.set_yticks([])  # no values at all: only the marks at the foot
         elif max(finite) == min(finite) == 0:
             ax.set_ylim(-0.05, 1)  # all zero: flat bars on a readable axis
-        ax.set_title(metric.label + _unit_text(power) + (" (log scale)" if log else ""), fontsize=10)
+        ax.set_title(metric.label + _unit_text(power)
+                     + (f"\n(log scale: the values span {decades:.1f} decades)" if log else ""), fontsize=10)
         ax.set_xlim(0.4, 9.6)
         ax.set_xticks(range(1, 10))
         ax.tick_params(labelsize=8)
@@ -324,6 +344,15 @@ def metrics_figure(comparison: Comparison):
     figure.suptitle("Metrics of the nine methods of Table 2 (lower is better; number on a bar: rank; × no curve)")
     figure.subplots_adjust(hspace=0.35, wspace=0.3)
     return figure
+
+
+def _decades(values: list[float]) -> float | None:
+    """log10(max/min) of the positive ``values`` when it is at least log10(LOG_SPAN)
+    (a log axis then shows them best), else None (a linear axis from 0)."""
+    positive = [v for v in values if v > 0]
+    if len(positive) < 2 or any(v < 0 for v in values) or max(positive) < LOG_SPAN * min(positive):
+        return None
+    return math.log10(max(positive) / min(positive))
 
 
 def _in_unit(value, power: int):
