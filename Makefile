@@ -1,7 +1,9 @@
 # symnurbs: `make thesis` runs the main job, `make test` the whole test suite,
-# `make notebooks` opens the teaching notebooks in JupyterLab, `make bench` runs
-# the side-by-side benchmarks against SymPy, SciPy and geomdl and rewrites the
-# README's table of them.
+# `make notebooks` opens the teaching notebooks in JupyterLab, `make notebooks-run`
+# executes them headless and keeps their outputs, `make docs` builds the HTML
+# documentation into docs/_build/html, `make bench` runs the side-by-side
+# benchmarks against SymPy, SciPy and geomdl and rewrites their table in
+# docs/performance.md.
 # All create a local virtual environment in .venv and install the project into it,
 # once for each set of extras, and again only when pyproject.toml changes.
 PYTHON ?= python3
@@ -13,7 +15,7 @@ EXTRAS ?= test
 # second time when the target is built, so that a target's own EXTRAS count.
 STAMP   = $(VENV)/.installed-$(EXTRAS)
 
-.PHONY: thesis test bench venv notebooks clean
+.PHONY: thesis test bench venv notebooks notebooks-run docs clean
 .SECONDEXPANSION:
 
 $(BIN)/python:
@@ -24,8 +26,14 @@ $(VENV)/.installed-%: pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e ".[$*]"
 	touch $@
 
+# The package alone, no extra: SymPy and mpmath (what `make thesis` needs).
+$(VENV)/.installed-core: pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install --quiet -e .
+	touch $@
+
 venv: $$(STAMP)
 
+thesis: EXTRAS = core
 thesis: $$(STAMP)
 	$(BIN)/symnurbs thesis
 
@@ -41,9 +49,24 @@ notebooks: $$(STAMP)
 	$(BIN)/jupytext --sync notebooks/[0-9][0-9]-*.py
 	$(BIN)/jupyter lab $(LAB_FLAGS) notebooks/
 
+# Runs every notebook top to bottom in a kernel of the venv's interpreter (nbclient;
+# no server, no nbconvert) and writes notebooks/NN-name.ipynb with the outputs
+# beside the script it pairs with (untracked; `make docs` renders them).
+notebooks-run: EXTRAS = notebooks
+notebooks-run: $$(STAMP)
+	$(BIN)/python docs/scripts/run_notebooks.py notebooks/[0-9][0-9]-*.py
+
+# The documentation site (Sphinx, MyST, myst-nb, sphinx-argparse); every warning is
+# an error. Notebooks without outputs are executed during the build.
+docs: EXTRAS = docs
+docs: $$(STAMP)
+	$(BIN)/python -m sphinx -W --keep-going -q -b html docs docs/_build/html
+	@echo "docs/_build/html/index.html"
+
 bench: EXTRAS = test,bench
 bench: $$(STAMP)
 	$(BIN)/python -m benchmarks --write-readme
 
 clean:
-	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis notebooks/*.ipynb notebooks/.ipynb_checkpoints
+	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis notebooks/*.ipynb notebooks/.ipynb_checkpoints \
+	       docs/_build docs/notebooks docs/jupyter_execute

@@ -25,7 +25,7 @@ def main(argv=None) -> int:
     parser.add_argument("--only", default="", help="comma-separated case numbers, e.g. 1,4")
     parser.add_argument("--profile", metavar="CASE", type=int, help="profile one case (pyinstrument if installed, else cProfile)")
     parser.add_argument("--write-readme", action="store_true",
-                        help="rewrite the table in README.md between its benchmark markers (full runs only)")
+                        help="rewrite the table in docs/performance.md between its benchmark markers (full runs only)")
     args = parser.parse_args(argv)
     if args.write_readme and (args.tiny or args.only or args.profile):
         parser.error("--write-readme needs the full run: no --tiny, --only or --profile")

@@ -1,5 +1,6 @@
-"""The README's performance table, rewritten by ``python -m benchmarks
---write-readme`` (``make bench``) between two marker comments."""
+"""The performance table of docs/performance.md (once in the README, hence the
+names), rewritten by ``python -m benchmarks --write-readme`` (``make bench``)
+between two marker comments."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ from pathlib import Path
 
 BEGIN = "<!-- benchmarks: begin (written by `make bench`; edits here are overwritten) -->"
 END = "<!-- benchmarks: end -->"
-README = Path(__file__).resolve().parents[1] / "README.md"
+README = Path(__file__).resolve().parents[1] / "docs" / "performance.md"
 
 
 class MarkersMissing(ValueError):

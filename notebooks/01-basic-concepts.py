@@ -22,7 +22,7 @@
 #
 # Every number below is computed by `symnurbs`, exactly: rationals stay rationals,
 # irrational values are exact SymPy expressions, and every decimal shown is correctly
-# rounded with all of its digits proven. The formulas are typeset by `symnurbs.latex`
+# rounded with all of its digits proven. The formulas are typeset by `symnurbs.io.latex`
 # in the thesis's notation; the notebook itself only calls the library and draws.
 
 # %%
@@ -32,8 +32,8 @@ import sympy
 from IPython.display import Math, display
 
 import symnurbs
-from symnurbs import latex
-from symnurbs.plotting import markdown_table, span_samples
+from symnurbs.io import latex
+from symnurbs.io.plotting import markdown_table, span_samples
 
 # %% [markdown]
 # ## The example

@@ -20,7 +20,7 @@
 # of two points.
 #
 #
-# Every vector is typeset by `symnurbs.latex`: exactly, and where it is irrational
+# Every vector is typeset by `symnurbs.io.latex`: exactly, and where it is irrational
 # also with six decimal places, correctly rounded and proven ($\doteq$).
 
 # %%
@@ -29,12 +29,12 @@ import matplotlib.pyplot as plt
 from IPython.display import Math, display
 
 import symnurbs
-from symnurbs import latex
-from symnurbs.knots import centroids, knot_vector
-from symnurbs.parametrization import parameter_vector
-from symnurbs.plotting import markdown_table
-from symnurbs.report import thesis_report
-from symnurbs.weights import centroid
+from symnurbs.io import latex
+from symnurbs.construction.knots import centroids, knot_vector
+from symnurbs.construction.parameters import parameter_vector
+from symnurbs.io.plotting import markdown_table
+from symnurbs.checking.report import thesis_report
+from symnurbs.construction.weights import centroid
 
 
 # %% [markdown]
@@ -106,7 +106,7 @@ Math(latex.vector(H_centripetal, name="H_d", digits=6))
 # %% [markdown]
 # The same steps with square roots of the side lengths: $\sqrt{5}$ and $\sqrt{13}$
 # stay exact, and the quotient is a sum of roots, written exactly and as a decimal
-# whose every digit is proven ($pprox$).
+# whose every digit is proven ($\approx$).
 
 # %%
 symnurbs.explain("H[centripetal][2]", data=Q, degree=p)
@@ -191,7 +191,7 @@ symnurbs.explain("U[4]", data=Q, degree=p, knots="centroid")
 # $l_1, l_2, l_3$, and $L$ is their sum; the thesis declares only
 # $l_1, \dots, l_{n-p}$. The library uses all of them: with $L = l_1 + \dots + l_{n-p}$
 # the last interior knot $u_{m-p-1}$ would equal 1, a knot of multiplicity $p + 2$.
-# The reproduction report of the thesis (`symnurbs.report`, see notebook 3) checks the
+# The reproduction report of the thesis (`symnurbs.checking.report`, see notebook 3) checks the
 # index ranges the thesis prints against the construction and records the point:
 
 # %%

@@ -12,13 +12,13 @@
 # Chapter 3 of the thesis, *Konstrukce prosté interpolační NURBS křivky* (construction
 # of a simple interpolating NURBS curve): nine data points, degree 3, a uniform knot
 # vector, centroid weights, and the three parametrizations of chapter 2. Each step is
-# computed by `symnurbs` and typeset by `symnurbs.latex` in the thesis's notation, and
+# computed by `symnurbs` and typeset by `symnurbs.io.latex` in the thesis's notation, and
 # every value the thesis prints is set beside the computed one with a verdict.
 #
 # **The verdicts** come from the reproduction report of the thesis,
-# `symnurbs.report.thesis_report()`: every number and formula the thesis prints (the
+# `symnurbs.checking.report.thesis_report()`: every number and formula the thesis prints (the
 # transcription `symnurbs/data/thesis_printed.json`, misprints included) is checked by
-# `symnurbs.verify.check` against the exact construction. A number printed with $k$
+# `symnurbs.checking.verify.check` against the exact construction. A number printed with $k$
 # decimals is
 #
 # - **exact** — equal to the exact value;
@@ -40,16 +40,17 @@ import matplotlib.pyplot as plt
 from IPython.display import Markdown, Math, display
 
 import symnurbs
-from symnurbs import Real, latex, thesis
-from symnurbs.plotting import COLORS, markdown_table, span_samples
-from symnurbs.report import thesis_report
+from symnurbs import Real, thesis
+from symnurbs.io import latex
+from symnurbs.io.plotting import COLORS, markdown_table, span_samples
+from symnurbs.checking.report import thesis_report
 
 report = thesis_report()
 errata = {item.id for item in report.errata()}
 
 
 # %% jupyter={"source_hidden": true}
-# Display helpers: they compute nothing; the verdicts come from symnurbs.report.
+# Display helpers: they compute nothing; the verdicts come from symnurbs.checking.report.
 def verdicts(items, *, errata_only=False):
     """Printed items of the thesis with their verdicts; an erratum also with its
     correction and the reasons the report gives (display only)."""
@@ -132,7 +133,7 @@ display(counts("3.2"), verdicts(section("3.2"), errata_only=True))
 #
 # The B-spline basis functions $N_{i,k}$, $k = 0, 1, 2, 3$, by the recursion (1)–(2),
 # as exact piecewise polynomials. The thesis prints each function piece by piece on
-# the knot spans, consecutive zero pieces merged; so does `symnurbs.latex`. The
+# the knot spans, consecutive zero pieces merged; so does `symnurbs.io.latex`. The
 # figures draw only the nonzero pieces.
 
 # %%

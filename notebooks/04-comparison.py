@@ -14,18 +14,19 @@
 # parametrization (Def. 10–12) on the data of chapter 3, all with centroid weights,
 # drawn in Figures 8–10 and sorted into three groups by an "error" (*chyba*) that the
 # thesis never defines. Here the nine curves are measured instead, under seven defined
-# metrics (`symnurbs.quality`, `symnurbs.compare_methods`), and each ranking is set
-# against the thesis's grouping. The figures come from `symnurbs.plotting`.
+# metrics (`symnurbs.quality`, `symnurbs.quality.methods`), and each ranking is set
+# against the thesis's grouping. The figures come from `symnurbs.io.plotting`.
 
 # %%
 # %matplotlib inline
 from IPython.display import Markdown, Math, display
 
-from symnurbs import latex, plotting, thesis
-from symnurbs.compare_methods import GROUP_ORDER, METRICS, THESIS_GROUPS, compare_methods, comparison_to_dict
-from symnurbs.plotting import markdown_table
-from symnurbs.report import thesis_report
-from symnurbs.verify import load_transcription
+from symnurbs import thesis
+from symnurbs.io import latex, plotting
+from symnurbs.quality.methods import GROUP_ORDER, METRICS, THESIS_GROUPS, compare_methods, comparison_to_dict
+from symnurbs.io.plotting import markdown_table
+from symnurbs.checking.report import thesis_report
+from symnurbs.checking.verify import load_transcription
 
 printed = {item["id"]: item for item in load_transcription()["items"]}
 CZECH = {

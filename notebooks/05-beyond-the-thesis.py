@@ -29,8 +29,9 @@ import sympy
 from IPython.display import Math, display
 
 import symnurbs
-from symnurbs import Real, latex, thesis
-from symnurbs.plotting import COLORS, markdown_table, span_samples
+from symnurbs import Real, thesis
+from symnurbs.io import latex
+from symnurbs.io.plotting import COLORS, markdown_table, span_samples
 
 sympy.init_printing(use_latex="mathjax")  # exact SymPy results render as LaTeX
 

@@ -37,8 +37,8 @@ def test_a_size_that_takes_too_long_is_reported_not_waited_for():
 def test_the_readme_table_is_rewritten_between_its_markers(tmp_path):
     text = readme.README.read_text(encoding="utf-8")
     assert text.count(readme.BEGIN) == 1 and text.count(readme.END) == 1
-    assert text.index("## Performance") < text.index(readme.BEGIN) < text.index(readme.END)
-    copy = tmp_path / "README.md"
+    assert text.index("# Performance") < text.index(readme.BEGIN) < text.index(readme.END)
+    copy = tmp_path / "performance.md"
     copy.write_text(text, encoding="utf-8")
     content = readme.block({"machine": "x86_64", "cores": "2"}, "| case |\n|---|", "footer", "2026-01-01", 7.2)
     readme.write(content, copy)
