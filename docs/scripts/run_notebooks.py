@@ -4,8 +4,8 @@
 
 Each jupytext script ``notebooks/NN-name.py`` is read with jupytext, run top to
 bottom by nbclient in an IPython kernel of this interpreter (no Jupyter server and
-no nbconvert: ``jupytext --execute`` would need nbconvert, which nothing else here
-uses), and written with its outputs to ``notebooks/NN-name.ipynb``, the file
+no nbconvert: ``jupytext --execute`` needs nbconvert, which only JupyterLab brings
+along), and written with its outputs to ``notebooks/NN-name.ipynb``, the file
 jupytext pairs with the script.  A cell error stops with the cell's traceback and
 exit status 1.
 """
