@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 import re
+from pathlib import Path
 
 import pytest
 from scipy import stats
@@ -15,6 +16,8 @@ from symnurbs.cli import main
 from symnurbs.construction import thesis
 from symnurbs.io import plotting
 from symnurbs.quality.methods import METRICS, THESIS_GROUPS, compare_methods
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture(scope="module")
@@ -78,18 +81,25 @@ def test_metric_axes_are_linear_unless_the_values_span_decades(comparison):
     assert list(scales.values()).count("log") == 1
 
 
-@pytest.mark.parametrize("knots", ["uniform", "average"])
-def test_combs_are_scaled_per_panel_and_cut_teeth_are_marked(comparison, knots):
+@pytest.fixture(scope="module")
+def sharp_turns():
+    from symnurbs.io.data_files import read_points
+
+    return compare_methods(read_points(str(ROOT / "docs" / "data" / "sharp-turns.csv")))
+
+
+@pytest.mark.parametrize("data, knots", [("thesis", "uniform"), ("thesis", "average"), ("sharp", "uniform")])
+def test_combs_are_scaled_per_panel_and_cut_teeth_are_marked(comparison, sharp_turns, data, knots):
+    comparison = comparison if data == "thesis" else sharp_turns  # chord parameters there swing far: 25 × 5 data
     from matplotlib.collections import LineCollection
 
     figure = plotting.combs_figure(comparison, knots)
-    xs = [float(q[0]) for q in thesis.POINTS]
-    ys = [float(q[1]) for q in thesis.POINTS]
-    diagonal = math.hypot(max(xs) - min(xs), max(ys) - min(ys))
-    limit = plotting.CLIP * 0.1 * diagonal
     panels = [ax for ax in figure.axes if ax.collections]
     assert len(panels) == 3
     for ax in panels:
+        curve = [line for line in ax.lines if line.get_linewidth() == 1.6][0]
+        cx, cy = curve.get_xdata(), curve.get_ydata()
+        limit = plotting.CLIP * 0.1 * math.hypot(max(cx) - min(cx), max(cy) - min(cy))  # the curve's own size
         (teeth,) = [c for c in ax.collections if isinstance(c, LineCollection)]
         lengths = [math.dist(*segment) for segment in teeth.get_segments()]
         colors = [tuple(c) for c in teeth.get_colors()]
@@ -105,7 +115,5 @@ def test_combs_are_scaled_per_panel_and_cut_teeth_are_marked(comparison, knots):
         # `limit` beyond the curve's own bounding box
         x0, x1 = ax.dataLim.intervalx
         y0, y1 = ax.dataLim.intervaly
-        curve = [line for line in ax.lines if line.get_linewidth() == 1.6][0]
-        cx, cy = curve.get_xdata(), curve.get_ydata()
         assert x0 >= min(cx) - limit - 1e-9 and x1 <= max(cx) + limit + 1e-9
         assert y0 >= min(cy) - limit - 1e-9 and y1 <= max(cy) + limit + 1e-9

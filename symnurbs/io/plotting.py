@@ -199,7 +199,8 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.1):
     """Curvature combs of the three curves of one knot vector: at each sample the
     tooth points away from the centre of curvature, of length s·|κ|.  Each panel
     has its own scale s (in its title), chosen so the 90th percentile of |κ| draws
-    ``length`` × the data's bounding-box diagonal; teeth longer than :data:`CLIP`
+    ``length`` × the diagonal of the curve's own bounding box (a curve that swings
+    far from its data gets a comb to its size); teeth longer than :data:`CLIP`
     times that are cut to it and drawn orange (the title says how many), so that
     a few spikes of curvature (the ends of uniform-knot curves) never dominate the
     panel.  Each panel's axes fit its own curve and comb.  Compare magnitudes in
@@ -208,7 +209,6 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.1):
     e, origin = display_exponent(comparison), display_origin(comparison)
     unit = Fraction(10) ** e
     xs, ys = _xy(comparison.points, unit, origin)
-    diagonal = ((max(xs) - min(xs)) ** 2 + (max(ys) - min(ys)) ** 2) ** 0.5
     methods = _methods_with(comparison, knots)
     for k, m in enumerate(methods):
         ax = figure.add_subplot(2, 2, k + 1)
@@ -225,6 +225,8 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.1):
         samples = curve_samples(m.curve, 60, unit=unit, origin=origin)
         kappas = sorted(abs(s.curvature) for s in samples if s.curvature is not None)
         typical = kappas[int(0.9 * (len(kappas) - 1))] if kappas else 0.0
+        cx, cy = [s.point[0] for s in samples], [s.point[1] for s in samples]
+        diagonal = math.hypot(max(cx) - min(cx), max(cy) - min(cy))
         scale = length * diagonal / typical if typical else 0.0
         clipped = _comb(ax, samples, scale, CLIP * length * diagonal, COLORS[m.parametrization])
         extra = f", {clipped} {'tooth' if clipped == 1 else 'teeth'} cut (orange)" if clipped else ""
@@ -235,7 +237,7 @@ def combs_figure(comparison: Comparison, knots: str, *, length: float = 0.1):
               "an inflection is where the comb changes side.\n"
               "Tooth length = scale·|κ|; each panel has its own scale,\n"
               f"chosen so 90 % of its teeth are at most {100 * length:.0f} % of the\n"
-              f"data's diagonal. Teeth over {CLIP}× that are cut to it\n"
+              f"curve's diagonal. Teeth over {CLIP}× that are cut to it\n"
               "and drawn orange, without the envelope: the curvature\n"
               "there is higher still.", fontsize=11, va="center")
     figure.suptitle(f"Curvature combs, {_KNOT_NAMES[knots]} knot vector, degree {comparison.degree}"
