@@ -111,3 +111,15 @@ def test_repeated_consecutive_points_are_a_note(tmp_path, capsys):
     assert cli.main(["interpolate", str(path), "--degree", "2", "--weights", "unit"]) == 0
     captured = capsys.readouterr()
     assert "symnurbs: note: lines 2 and 3" in captured.err and "Q_3 = [3; 0]" in captured.out
+
+
+def test_a_failing_command_prints_its_error_alone(tmp_path, capsys):
+    # chord parameters refuse the repeated point: one line, the error, no note beside it
+    path = tmp_path / "p.csv"
+    path.write_text("0 0\n1 2\n1 2\n3 0\n4 1\n")
+    assert cli.main(["interpolate", str(path), "--param", "chord"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("symnurbs: error: zero chord: Q_1 and Q_2") and err.count("\n") == 1
+    assert cli.main(["interpolate", str(path)]) == 0
+    err = capsys.readouterr().err
+    assert err.startswith("symnurbs: note: lines 2 and 3 of ") and err.count("\n") == 1

@@ -84,7 +84,7 @@ CLI_CASES = [
     ("json not array", "[1, 2, 3]", [], "array of arrays"),
     ("json nan", "[[1, 2], [NaN, 3], [4, 5], [6, 7]]", [], "must be finite numbers, got NaN"),
     ("non-numeric", "1 2\n3 x\n5 6\n7 8\n", [], r"coordinate 1 of Q_1 .*'x'"),
-    ("ragged", "1 2\n3 4 5\n5 6\n7 8\n", [], "ragged data"),
+    ("ragged", "1 2\n3 4 5\n5 6\n7 8\n", [], r"line 2 of .* has 3 coordinates, but the first point \(line 1\) has 2"),
     ("too few", "1 2\n3 4\n", [], r"degree 3 needs at least 4 points"),
     ("degree", _csv(SQUARE), ["--degree", "0"], "degree must be at least 1, got 0"),
     ("zero chord", "0 0\n1 1\n1 1\n2 0\n3 1\n", ["--param", "chord"], "zero chord: Q_1 and Q_2"),

@@ -38,8 +38,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(_prepared(sys.argv[1:] if argv is None else list(argv)))
     try:
-        with decimal_commas(getattr(args, "data_decimal_comma", None)):
-            return args.run(args)
+        with decimal_commas(getattr(args, "data_decimal_comma", None)) as notes:
+            status = args.run(args)
+        for note in notes:  # the data files' notes, once the command did not fail
+            print(note, file=sys.stderr)
+        return status
     except SymnurbsError as error:
         print(f"symnurbs: error: {error}", file=sys.stderr)
         return 2

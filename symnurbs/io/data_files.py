@@ -47,6 +47,8 @@ _NOT_NAMES = {"nan", "inf", "infinity"}
 _DECIMAL_COMMA_NUMBER = re.compile(r"[+-]?(\d+(,\d*)?|,\d+)([eE][+-]?\d+)?(/[+-]?\d+)?")
 #: The CLI's ``--decimal-comma``, in force while a command runs (see :func:`decimal_commas`).
 _FORCED: contextvars.ContextVar[bool | None] = contextvars.ContextVar("decimal_comma", default=None)
+#: Where :func:`read_points` puts its notes while a command runs (None: standard error at once).
+_NOTES: contextvars.ContextVar[list | None] = contextvars.ContextVar("notes", default=None)
 _STDERR = object()
 
 
@@ -64,20 +66,29 @@ class Table(NamedTuple):
 @contextlib.contextmanager
 def decimal_commas(force: bool | None):
     """Within this block, read files with decimal commas (``True``), never
-    (``False``) or as detected (``None``) unless a call says otherwise; the CLI's
-    ``--decimal-comma`` sets it around a command."""
-    token = _FORCED.set(force)
+    (``False``) or as detected (``None``) unless a call says otherwise, and collect
+    the notes of :func:`read_points` into the list it yields instead of printing
+    them (the CLI prints them after a command that did not fail: a note beside an
+    error would be noise).  The CLI's ``--decimal-comma`` sets it around a command."""
+    notes: list[str] = []
+    token, notes_token = _FORCED.set(force), _NOTES.set(notes)
     try:
-        yield
+        yield notes
     finally:
         _FORCED.reset(token)
+        _NOTES.reset(notes_token)
 
 
 def read_points(source: str, *, stdin=None, decimal_comma: bool | None = None, notes=_STDERR) -> list[list[str]]:
     """Read points from a file path, or from ``stdin`` when ``source`` is ``-``.
-    The table's notes go to ``notes`` (a text stream; standard error by default,
-    ``None`` to drop them), one line each."""
+    The table's notes go to ``notes`` (a text stream; by default standard error,
+    or the list of an enclosing :func:`decimal_commas`; ``None`` drops them), one
+    line each, ``symnurbs: note: ...``."""
     table = read_table(source, stdin=stdin, decimal_comma=decimal_comma)
+    collected = _NOTES.get()
+    if notes is _STDERR and collected is not None:
+        collected.extend(f"symnurbs: note: {note}" for note in table.notes)
+        return table.rows
     stream = sys.stderr if notes is _STDERR else notes
     if stream is not None:
         for note in table.notes:
