@@ -13,15 +13,12 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs"
 
 
-@pytest.fixture(scope="module")
-def site(tmp_path_factory):
-    out = tmp_path_factory.mktemp("site")
+def build(out: Path) -> Path:
     env = {**os.environ, "SYMNURBS_DOCS_EXECUTE": "off", "PYTHONPATH": str(ROOT)}
     result = subprocess.run(
         [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html", "-d", str(out / ".doctrees"),
@@ -30,12 +27,22 @@ def site(tmp_path_factory):
     return out
 
 
+def test_the_site_builds_and_holds_what_it_promises(tmp_path):
+    # one build, one test: the build writes docs/notebooks and docs/_generated, so two
+    # test processes must not build at once
+    site = build(tmp_path / "site")
+    check_pages(site)
+    check_command_reference(site)
+    check_api_reference(site)
+    check_notebook_pages(site)
+
+
 def _text(path: Path) -> str:
     html = path.read_text(encoding="utf-8")
     return " ".join(re.sub(r"<[^>]+>", " ", html).replace("&#39;", "'").replace("&quot;", '"').split())
 
 
-def test_every_page_is_on_the_site_and_in_the_table_of_contents(site):
+def check_pages(site):
     pages = sorted(p.stem for p in DOCS.glob("*.md"))
     assert {"index", "guide", "cli", "api", "design", "errata", "findings", "performance", "notebooks"} <= set(pages)
     index = (site / "index.html").read_text(encoding="utf-8")
@@ -45,7 +52,7 @@ def test_every_page_is_on_the_site_and_in_the_table_of_contents(site):
             assert f'href="{page}.html"' in index, f"{page} is not in the table of contents"
 
 
-def test_the_command_reference_is_every_parser_s_help(site):
+def check_command_reference(site):
     from symnurbs.cli.program import _parser
 
     text = _text(site / "cli.html")
@@ -61,7 +68,7 @@ def test_the_command_reference_is_every_parser_s_help(site):
     assert "without ties at best" in text  # compare's reading guide
 
 
-def test_the_api_reference_is_from_the_docstrings(site):
+def check_api_reference(site):
     import symnurbs
     from symnurbs.io import data_files
 
@@ -72,7 +79,7 @@ def test_the_api_reference_is_from_the_docstrings(site):
     assert "|P_i" in text and "\\|P_i" not in text  # absolute values shown as bars, not as escapes
 
 
-def test_one_page_per_notebook(site):
+def check_notebook_pages(site):
     notebooks = sorted(p.stem for p in (ROOT / "notebooks").glob("[0-9][0-9]-*.py"))
     assert len(notebooks) >= 5
     for name in notebooks:
