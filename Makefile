@@ -56,7 +56,7 @@ notebooks-run: EXTRAS = notebooks
 notebooks-run: $$(STAMP)
 	$(BIN)/python docs/scripts/run_notebooks.py notebooks/[0-9][0-9]-*.py
 
-# The documentation site (Sphinx, MyST, myst-nb, sphinx-argparse); every warning is
+# The documentation site (Sphinx, MyST, myst-nb; MathJax shipped); every warning is
 # an error. Notebooks without outputs are executed during the build.
 docs: EXTRAS = docs
 docs: $$(STAMP)
