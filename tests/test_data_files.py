@@ -123,3 +123,23 @@ def test_a_failing_command_prints_its_error_alone(tmp_path, capsys):
     assert cli.main(["interpolate", str(path)]) == 0
     err = capsys.readouterr().err
     assert err.startswith("symnurbs: note: lines 2 and 3 of ") and err.count("\n") == 1
+
+
+@pytest.mark.parametrize("text, message", [
+    ('[[0, 0],\n [1, 2, 3]]', r"^line 2 of 'p.json' has 3 coordinates, but the first point \(line 1\) has 2$"),
+    ('\n\n[\n  [0, 0],\n  [1, "a"]\n]', r"^line 5 of 'p.json': coordinate 1 of Q_1 must be a decimal .*got 'a'$"),
+    ('[[0, 0], [1, true]]', r"^line 1 of 'p.json': coordinate 1 of Q_1 must be a number, got true$"),
+    ('[[0, "x]"],\n [1, [2]]]', r"^line 1 of 'p.json': coordinate 1 of Q_0 must be a decimal .*got 'x\]'$"),
+    ('[[0, 1],\n [1, [2]]]', r"^line 2 of 'p.json': coordinate 1 of Q_1 must be a number, got \[\"2\"\]$"),
+    ('[[5]]', r"^line 1 of 'p.json' has 1 coordinate: a point needs at least 2$"),
+    ('\n[[0, 0],\n [1 2]]', r"^broken JSON in 'p.json': .* at line 3, column"),
+])
+def test_json_errors_name_their_line(text, message, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "p.json").write_text(text)
+    with pytest.raises(InputError, match=message):
+        read_points("p.json")
+
+
+def test_json_points_are_read_by_their_text():
+    assert parse_table('[[0, "7/2"], [1.5, 2e-1]]').rows == [["0", "7/2"], ["1.5", "2e-1"]]

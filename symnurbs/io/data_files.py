@@ -142,7 +142,7 @@ def parse_table(text: str, *, name: str = "input", decimal_comma: bool | None = 
     if decimal_comma is None:
         decimal_comma = _FORCED.get()
     if stripped.startswith("["):
-        rows = _parse_json(stripped, name)
+        rows = _parse_json(stripped, name, text[:len(text) - len(text.lstrip())].count("\n"))
         return Table(None, rows, _repeated_points(rows, None, name))
     lines = [(number, line.split("#", 1)[0].strip()) for number, line in enumerate(text.splitlines(), start=1)]
     lines = [(number, line) for number, line in lines if line]
@@ -254,14 +254,57 @@ def _is_header(fields: list[str]) -> bool:
     return all(_NAME.fullmatch(n) and n.lower() not in _NOT_NAMES for n in names)
 
 
-def _parse_json(text: str, name: str) -> list[list]:
+def _parse_json(text: str, name: str, skipped: int = 0) -> list[list]:
+    """The rows of a JSON array of arrays; an error names the line its point
+    starts on (``skipped``: the blank lines before ``text``)."""
     try:
         data = json.loads(text, parse_float=str, parse_int=str, parse_constant=_reject_constant)
     except json.JSONDecodeError as error:
-        raise InputError(f"broken JSON in {name}: {error.msg} at line {error.lineno}, column {error.colno}") from None
+        raise InputError(f"broken JSON in {name}: {error.msg} at line {error.lineno + skipped}, "
+                         f"column {error.colno}") from None
     if not isinstance(data, list) or not all(isinstance(row, list) for row in data):
         raise InputError(f"JSON in {name} must be an array of arrays of numbers, got {text[:60]!r}")
+    lines = [line + skipped for line in _json_row_lines(text)]
+    for i, (row, line) in enumerate(zip(data, lines)):
+        where = f"line {line} of {name}"
+        if i == 0 and len(row) < 2:
+            raise InputError(f"{where} has {_plural(len(row), 'coordinate')}: a point needs at least 2")
+        if len(row) != len(data[0]):
+            raise InputError(f"{where} has {_plural(len(row), 'coordinate')}, but the first point "
+                             f"(line {lines[0]}) has {len(data[0])}")
+        for j, value in enumerate(row):
+            if not isinstance(value, str):  # a JSON number arrives as its text; anything else is not a number
+                raise InputError(f"{where}: coordinate {j} of Q_{i} must be a number, got {json.dumps(value)}")
+            try:
+                to_fraction(value, what=f"coordinate {j} of Q_{i}")
+            except InputError as error:
+                raise InputError(f"{where}: {error}") from None
     return data
+
+
+def _json_row_lines(text: str) -> list[int]:
+    """The line (1-based) on which each element of the outer JSON array starts:
+    the '[' of each depth-1 array, strings skipped."""
+    lines, depth, line, in_string, escaped = [], 0, 1, False, False
+    for char in text:
+        if char == "\n":
+            line += 1
+        if in_string:
+            if escaped:
+                escaped = False
+            elif char == "\\":
+                escaped = True
+            elif char == '"':
+                in_string = False
+        elif char == '"':
+            in_string = True
+        elif char == "[":
+            depth += 1
+            if depth == 2:
+                lines.append(line)
+        elif char == "]":
+            depth -= 1
+    return lines
 
 
 def _reject_constant(token: str):
