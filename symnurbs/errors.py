@@ -22,6 +22,7 @@ __all__ = [
     "LatexError",
     "EvaluationError",
     "UnsupportedCurveError",
+    "ClassroomError",
 ]
 
 
@@ -98,3 +99,8 @@ class UnsupportedCurveError(SymnurbsError):
 class MissingDependencyError(SymnurbsError):
     """An optional dependency that a function needs is not installed; the message
     names the package and the extra that installs it (``pip install 'symnurbs[cad]'``)."""
+
+
+class ClassroomError(SymnurbsError):
+    """An exercise that cannot be made within its bound on the answers, or a worked
+    solution, an answer key or a class's answers that cannot be read or do not match."""

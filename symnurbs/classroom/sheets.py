@@ -1,0 +1,203 @@
+r"""Problem sheets and solution keys (LaTeX and Markdown).
+
+The sheet states each variant's data, the methods of chapter 2 and the bound on the
+answers, draws the data and the curve (LaTeX: base ``picture`` mode, the curve as
+``\qbezier`` chords of float samples -- a drawing, never a value), and asks each
+quantity in the thesis's notation (h_i, u_i, T, w_i, N_{i,p}(u) on a span,
+R_{i,p}(h_r), P_i, x(u), y(u)).  The key gives every exact answer and, for each,
+the derivation of :func:`symnurbs.checking.explain.explain` (LaTeX fitted to the
+page by :mod:`symnurbs.io.latex.derivations`).
+"""
+
+from __future__ import annotations
+
+import re
+
+from ..checking.explain import explain
+from ..io.latex.derivations import derivation_latex
+from ..io.plotting import span_samples
+from ..kernel.real import fraction_text
+from .exercise import Exercise, Question, Variant
+
+__all__ = ["sheet_markdown", "sheet_latex", "prompt", "prompt_latex", "figure_latex", "bound_sentence"]
+
+_METHOD = {"uniform": "uniform", "chord": "chord-length (Def. 11)", "centripetal": "centripetal (Def. 12)",
+           "average": "averaging (Def. 8)", "centroid": "centroid", "unit": "unit"}
+
+
+def bound_sentence(exercise: Exercise) -> str:
+    return (f"Every answer is an integer or a fraction whose numerator and denominator have at most "
+            f"{exercise.digits} digits (in this set: at most {exercise.largest}).")
+
+
+def _span_words(qid: str) -> tuple[str, str]:
+    m = re.search(r"@\[([^,]+),([^\]]+)\]", qid)
+    return (m[1], m[2]) if m else ("", "")
+
+
+def prompt(q: Question, v: Variant) -> str:
+    """The question in plain text (Markdown)."""
+    a, b = _span_words(q.id)
+    m = re.match(r"^(H|U|w)\[(\d+)\]$", q.id)
+    if m:
+        return {"H": "the parameter", "U": "the knot", "w": "the weight"}[m[1]] + f" {m[1].lower() if m[1] != 'w' else 'w'}_{m[2]}"
+    if q.id.startswith("T."):
+        return f"the {q.id[2]}-coordinate of the centroid T"
+    m = re.match(r"^N\[(\d+),(\d+)\]@", q.id)
+    if m:
+        return f"N_{{{m[1]},{m[2]}}}(u) on ⟨{a}, {b})"
+    m = re.match(r"^matrix\[(\d+)\]\[(\d+)\]$", q.id)
+    if m:
+        return f"R_{{{m[2]},{v.degree}}}(h_{m[1]}), the entry in row {m[1]}, column {m[2]} of the matrix of (5)"
+    m = re.match(r"^P\[(\d+)\]\.([xy])$", q.id)
+    if m:
+        return f"the {m[2]}-coordinate of the control point P_{m[1]}"
+    m = re.match(r"^([xy])\(u\)@", q.id)
+    if m:
+        return f"{m[1]}(u) on ⟨{a}, {b}) as N(u)/D(u), D(u) = Σ N_{{i,{v.degree}}}(u) w_i"
+    m = re.match(r"^N\[(\d+),(\d+)\]$", q.id)
+    if m:
+        return f"is N_{{{m[1]},{m[2]}}}(u) = {q.claim}? Verify, or write the correct function"
+    return q.id
+
+
+def prompt_latex(q: Question, v: Variant) -> str:
+    a, b = _span_words(q.id)
+    span = rf"\langle {_frac(a)}, {_frac(b)})" if a else ""
+    m = re.match(r"^(H|U|w)\[(\d+)\]$", q.id)
+    if m:
+        return {"H": "the parameter", "U": "the knot", "w": "the weight"}[m[1]] + \
+            f" ${ {'H': 'h', 'U': 'u', 'w': 'w'}[m[1]] }_{{{m[2]}}}$"
+    if q.id.startswith("T."):
+        return f"the ${q.id[2]}$-coordinate of the centroid $T$"
+    m = re.match(r"^N\[(\d+),(\d+)\]@", q.id)
+    if m:
+        return rf"$N_{{{m[1]},{m[2]}}}(u)$ on ${span}$"
+    m = re.match(r"^matrix\[(\d+)\]\[(\d+)\]$", q.id)
+    if m:
+        return rf"$R_{{{m[2]},{v.degree}}}(h_{{{m[1]}}})$ (row {m[1]}, column {m[2]} of the matrix of (5))"
+    m = re.match(r"^P\[(\d+)\]\.([xy])$", q.id)
+    if m:
+        return rf"the ${m[2]}$-coordinate of the control point $P_{{{m[1]}}}$"
+    m = re.match(r"^([xy])\(u\)@", q.id)
+    if m:
+        return rf"${m[1]}(u)$ on ${span}$ in the form of (20)--(21)"
+    m = re.match(r"^N\[(\d+),(\d+)\]$", q.id)
+    if m:
+        claim = q.claim.replace("⟨", r"\langle ").replace("⟩", r"\rangle ").replace(";", r";\ ")
+        return rf"verify or correct: $N_{{{m[1]},{m[2]}}}(u) = {claim}$"
+    return q.id.replace("_", r"\_")
+
+
+def _frac(text: str) -> str:
+    m = re.match(r"^(-?)(\d+)/(\d+)$", text.strip())
+    return rf"{m[1]}\tfrac{{{m[2]}}}{{{m[3]}}}" if m else text
+
+
+def _points_text(v: Variant) -> str:
+    return ", ".join(f"Q_{i} = [{'; '.join(fraction_text(c) for c in p)}]" for i, p in enumerate(v.points))
+
+
+def _methods(v: Variant) -> str:
+    weights = "centroid weights w_i = |Q_i T|^(1/2) (Def. 13)" if v.weights == "centroid" else "unit weights"
+    return (f"degree p = {v.degree}, {_METHOD[v.parametrization]} parameters, {_METHOD[v.knots]} knots, "
+            f"{weights}")
+
+
+def sheet_markdown(exercise: Exercise, key: bool = False) -> str:
+    title = "Solution key" if key else "Problem sheet"
+    out = [f"# {title}: interpolating NURBS curves (seed {exercise.seed})", "", bound_sentence(exercise), ""]
+    for v in exercise.variants:
+        out += [f"## Variant {v.id}", "", f"Data points: {_points_text(v)}.", "", f"Construction: {_methods(v)}.",
+                "", "Compute:", ""]
+        for j, q in enumerate(v.questions, start=1):
+            line = f"{j}. {prompt(q, v)}"
+            if key:
+                line += f" — **{q.answer}** (`{q.id}`)"
+            out.append(line)
+        if key:
+            out += ["", "### Derivations", ""]
+            for q in v.questions:
+                if q.task == "matrix":
+                    continue
+                out += [explain(_explained_id(q), v.construction()).markdown(), ""]
+        out.append("")
+    return "\n".join(out)
+
+
+def _explained_id(q: Question) -> str:
+    """The id explain derives for a question (a whole function: its first span)."""
+    return q.id if "@" in q.id or not re.match(r"^N\[", q.id) else f"{q.id}@0"
+
+
+def figure_latex(v: Variant, size: float = 60.0) -> str:
+    """The data points, their polygon (dotted) and the curve, in base LaTeX's
+    ``picture`` mode (unit 1 mm); floats only place the drawing."""
+    curve = v.construction().curve()
+    samples = [pt for _, columns in span_samples(curve, 24) for pt in zip(*columns)]
+    data = [(float(p[0]), float(p[1])) for p in v.points]
+    xs = [p[0] for p in samples + data]
+    ys = [p[1] for p in samples + data]
+    x0, y0 = min(xs), min(ys)
+    scale = size / max(max(xs) - x0, max(ys) - y0, 1e-9)
+
+    def at(p):
+        return f"({(p[0] - x0) * scale:.2f},{(p[1] - y0) * scale:.2f})"
+
+    width, height = (max(xs) - x0) * scale, (max(ys) - y0) * scale
+    out = [r"\begin{center}\setlength{\unitlength}{1mm}",
+           rf"\begin{{picture}}({width + 12:.1f},{height + 8:.1f})(-6,-4)", r"\linethickness{0.6pt}"]
+    for a, b in zip(samples, samples[1:]):
+        if abs(a[0] - b[0]) * scale + abs(a[1] - b[1]) * scale < 0.05:
+            continue  # a zero-length \qbezier overflows TeX's arithmetic
+        mid = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
+        out.append(rf"\qbezier{at(a)}{at(mid)}{at(b)}")
+    for a, b in zip(data, data[1:]):
+        for t in range(1, 20):
+            f = t / 20
+            out.append(rf"\put{at((a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])))}{{\circle*{{0.3}}}}")
+    for i, p in enumerate(data):
+        out.append(rf"\put{at(p)}{{\circle*{{1.4}}}}\put{at((p[0], p[1]))}{{\makebox(0,0)[lb]{{\ \small$Q_{{{i}}}$}}}}")
+    out += [r"\end{picture}\end{center}"]
+    return "\n".join(out)
+
+
+def sheet_latex(exercise: Exercise, key: bool = False) -> str:
+    title = "Solution key" if key else "Problem sheet"
+    out = [r"\documentclass[11pt]{article}", r"\usepackage[margin=2cm]{geometry}", r"\usepackage{amsmath,amssymb}",
+           r"\setlength{\parindent}{0pt}", r"\begin{document}",
+           rf"\section*{{{title}: interpolating NURBS curves (seed {exercise.seed})}}", bound_sentence(exercise)]
+    for v in exercise.variants:
+        points = ",\\ ".join(rf"Q_{{{i}}} = [{'; '.join(_frac(fraction_text(c)) for c in p)}]"
+                             for i, p in enumerate(v.points))
+        weights = r"centroid weights $w_i = \sqrt{|Q_iT|}$ (Def.~13)" if v.weights == "centroid" else "unit weights"
+        out += [rf"\subsection*{{Variant {v.id}}}", rf"Data points: ${points}$.\par",
+                rf"Degree $p = {v.degree}$, {_METHOD[v.parametrization]} parameters, {_METHOD[v.knots]} knots, "
+                rf"{weights}.", figure_latex(v), r"Compute:", r"\begin{enumerate}"]
+        for q in v.questions:
+            item = rf"\item {prompt_latex(q, v)}"
+            if key:
+                item += rf" \hfill $= {_answer_latex(q.answer)}$" if not q.is_function else \
+                    rf"\\ $= {_answer_latex(q.answer)}$"
+            out.append(item)
+        out.append(r"\end{enumerate}")
+        if key:
+            out.append(r"\subsubsection*{Derivations}")
+            for q in v.questions:
+                if q.task != "matrix":
+                    out.append(derivation_latex(explain(_explained_id(q), v.construction())))
+        out.append(r"\clearpage" if key else r"\bigskip")
+    out.append(r"\end{document}")
+    return "\n".join(out)
+
+
+def _answer_latex(answer: str) -> str:
+    t = answer.replace("⟨", r"\langle ").replace("⟩", r"\rangle ").replace(";", r";\ ")
+    t = re.sub(r"\((-?\d+)/(\d+)\)", r"\\tfrac{\1}{\2}", t)
+    t = re.sub(r"(?<![\w^])(\d+)/(\d+)", r"\\tfrac{\1}{\2}", t)
+    t = re.sub(r"\^(\d+)", r"^{\1}", t)
+    t = t.replace(" on ", r"\text{ on }")
+    m = re.match(r"^\((.*)\) / \((.*)\)$", t)
+    if m:
+        t = rf"\dfrac{{{m[1]}}}{{{m[2]}}}"
+    return t
