@@ -64,6 +64,7 @@ class SolutionReport:
     claims: tuple[ClaimResult, ...]
     data_source: str = ""
     notes: tuple[str, ...] = field(default=())
+    data_lines: tuple[int, ...] = ()  # lines whose Q_i and p were read as the data
 
     def score(self) -> dict:
         count = {RIGHT: 0, WRONG: 0, NOT_UNDERSTOOD: 0}
@@ -76,7 +77,7 @@ class SolutionReport:
 
     def to_dict(self) -> dict:
         return {"claims": [c.to_dict() for c in self.claims], "score": self.score(), "data": self.data_source,
-                "notes": list(self.notes)}
+                "data_lines": list(self.data_lines), "notes": list(self.notes)}
 
 
 # -- the data --------------------------------------------------------------------------
@@ -93,10 +94,10 @@ def data_of(text: str, claims: list[Claim]) -> Construction | None:
             if values is not None:
                 points[c.indices[0]] = tuple(parse(v).expr for v in values)
         elif c.kind == "degree":
-            try:
-                degree = int(c.value.strip().rstrip("."))
-            except ValueError:
-                raise ClassroomError(f"line {c.line}: the degree must be an integer, got p = {c.value!r}") from None
+            m = re.match(r"^\s*(\d+)\b", c.value)
+            if m is None:
+                raise ClassroomError(f"line {c.line}: the degree must be an integer, got p = {c.value!r}")
+            degree = int(m[1])
     if not points:
         return None
     missing = [i for i in range(max(points) + 1) if i not in points]
@@ -170,7 +171,7 @@ def check_solution(text: str, construction: Construction | None = None, *, sourc
     results = [ClaimResult(u.line, u.text, None, NOT_UNDERSTOOD, reason=u.reason) for u in unread]
     for claim in found:
         if claim.kind == "degree":
-            if not skip_data and claim.value.strip() != str(construction.degree):
+            if not skip_data and not re.match(rf"^\s*{construction.degree}\b", claim.value):
                 results.append(ClaimResult(claim.line, claim.source, "p", WRONG, str(construction.degree),
                                            (f"the degree is {construction.degree}",)))
             continue
@@ -178,7 +179,8 @@ def check_solution(text: str, construction: Construction | None = None, *, sourc
             continue
         results += _judge(claim, construction)
     results.sort(key=lambda r: r.line)
-    return SolutionReport(tuple(text.split("\n")), tuple(results), data_source, tuple(notes))
+    data_lines = tuple(sorted({c.line for c in found if c.kind == "degree" or c.kind == "Q" and skip_data}))
+    return SolutionReport(tuple(text.split("\n")), tuple(results), data_source, tuple(notes), data_lines)
 
 
 def _ids(claim: Claim, construction: Construction) -> list[tuple[str, str]]:
@@ -203,6 +205,9 @@ def _ids(claim: Claim, construction: Construction) -> list[tuple[str, str]]:
         raise ClassroomError("N_{i,k}(h_r) has no quantity id; write the matrix entry R_{i,p}(h_r) or N_{i,k}(u) on a span")
     base = f"N[{ix[0]},{ix[1]}]" if kind == "N" else f"R[{ix[0]},{ix[1]}]" if kind == "R" else f"{claim.component}(u)"
     value = claim.value
+    if re.search(r"[NR]_\{?\d|u_\{?\d|w_\{?\d", value):
+        raise ClassroomError("an intermediate step written in other quantities (N_{i,k}, u_i, w_i); only its "
+                             "value is checked, on the row that gives it")
     if not re.search(r"\bon\b|\bfor\b|&|\\in|∈|\\begin\{cases\}|<=|\\le", value):
         span = span_in_line(claim.context)
         if span is not None:
