@@ -23,6 +23,7 @@ EXPECTED = [
     "03-construction.py",
     "04-comparison.py",
     "05-beyond-the-thesis.py",
+    "06-classroom.py",
 ]
 KERNEL = "symnurbs-test"
 CELL_TIMEOUT = 120  # seconds for one cell; a whole notebook takes a few seconds
