@@ -24,7 +24,7 @@ import math
 import random
 from fractions import Fraction
 
-from ..errors import SymnurbsError
+from ..errors import ClassroomError, SymnurbsError
 
 __all__ = ["PYTHAGOREAN", "SQUARE_CHORDS", "SQUARE_RADII", "hand_points", "is_square", "integer_length"]
 
@@ -118,7 +118,7 @@ def _around_centroid(rng: random.Random, count: int):
     return [(t[0] + v[0], t[1] + v[1]) for v in offsets]
 
 
-def _closed_path(rng: random.Random, count: int, parametrization: str, budget: int = 200000):
+def _closed_path(rng: random.Random, count: int, parametrization: str, budget: int = 30000):
     """Offsets v_0..v_(count-1) from SQUARE_RADII with Σ v_i = 0 whose consecutive
     differences have the chords ``parametrization`` needs: a depth-first search in
     a random order (``None`` when the budget of visited paths runs out)."""
@@ -163,8 +163,12 @@ def hand_points(rng: random.Random, count: int, parametrization: str, weights: s
     """
     if parametrization not in ("uniform", "chord", "centripetal"):
         raise SymnurbsError(f"no hand-friendly data for the parametrization {parametrization!r}")
+    searches = 0
     for _ in range(tries):
         if weights == "centroid" and parametrization != "uniform":
+            searches += 1
+            if searches > 12:  # each search is exhaustive up to its budget: more rarely help
+                break
             offsets = _closed_path(rng, count, parametrization)
             if offsets is None:
                 continue
@@ -178,6 +182,12 @@ def hand_points(rng: random.Random, count: int, parametrization: str, weights: s
             points = _walk(rng, count, parametrization)
         if _turning(points) and _chords_ok(points, parametrization):
             return tuple((Fraction(x), Fraction(y)) for x, y in points)
-    raise SymnurbsError(
-        f"found no {count} integer points with {parametrization} chords and {weights} weights whole in "
-        f"{tries} draws; try another --seed or fewer points")
+    if weights == "centroid" and parametrization != "uniform":
+        raise ClassroomError(
+            f"found no {count} integer points around an integer centroid at perfect-square distances (whole "
+            f"weights) whose consecutive chords are {'perfect squares' if parametrization == 'centripetal' else 'whole'} "
+            f"({parametrization} parameters) within the search's budget; such point sets are rare (none found for "
+            f"odd counts with chords, none for centripetal): use --weights unit, or 4 or 6 points")
+    raise ClassroomError(
+        f"found no {count} integer points with whole {parametrization} chords in {tries} draws; "
+        "try another --seed or fewer points")
