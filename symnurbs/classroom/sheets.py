@@ -45,7 +45,7 @@ def prompt(q: Question, v: Variant) -> str:
         return f"the {q.id[2]}-coordinate of the centroid T"
     m = re.match(r"^N\[(\d+),(\d+)\]@", q.id)
     if m:
-        return f"N_{{{m[1]},{m[2]}}}(u) on ⟨{a}, {b})"
+        return f"N_{{{m[1]},{m[2]}}}(u) on ⟨{a}, {b}{_close(b)}"
     m = re.match(r"^matrix\[(\d+)\]\[(\d+)\]$", q.id)
     if m:
         return f"R_{{{m[2]},{v.degree}}}(h_{m[1]}), the entry in row {m[1]}, column {m[2]} of the matrix of (5)"
@@ -54,7 +54,7 @@ def prompt(q: Question, v: Variant) -> str:
         return f"the {m[2]}-coordinate of the control point P_{m[1]}"
     m = re.match(r"^([xy])\(u\)@", q.id)
     if m:
-        return f"{m[1]}(u) on ⟨{a}, {b}) as N(u)/D(u), D(u) = Σ N_{{i,{v.degree}}}(u) w_i"
+        return f"{m[1]}(u) on ⟨{a}, {b}{_close(b)} as N(u)/D(u), D(u) = Σ N_{{i,{v.degree}}}(u) w_i"
     m = re.match(r"^N\[(\d+),(\d+)\]$", q.id)
     if m:
         return f"is N_{{{m[1]},{m[2]}}}(u) = {q.claim}? Verify, or write the correct function"
@@ -63,7 +63,7 @@ def prompt(q: Question, v: Variant) -> str:
 
 def prompt_latex(q: Question, v: Variant) -> str:
     a, b = _span_words(q.id)
-    span = rf"\langle {_frac(a)}, {_frac(b)})" if a else ""
+    span = rf"\langle {_frac(a)}, {_frac(b)}" + (r"\rangle" if b == "1" else ")") if a else ""
     m = re.match(r"^(H|U|w)\[(\d+)\]$", q.id)
     if m:
         return {"H": "the parameter", "U": "the knot", "w": "the weight"}[m[1]] + \
@@ -84,9 +84,14 @@ def prompt_latex(q: Question, v: Variant) -> str:
         return rf"${m[1]}(u)$ on ${span}$ in the form of (20)--(21)"
     m = re.match(r"^N\[(\d+),(\d+)\]$", q.id)
     if m:
-        claim = q.claim.replace("⟨", r"\langle ").replace("⟩", r"\rangle ").replace(";", r";\ ")
+        claim = _answer_latex(q.claim)
         return rf"verify or correct: $N_{{{m[1]},{m[2]}}}(u) = {claim}$"
     return q.id.replace("_", r"\_")
+
+
+def _close(b: str) -> str:
+    """The last span, ending at 1, is closed (⟩); every other is half-open."""
+    return "⟩" if b == "1" else ")"
 
 
 def _frac(text: str) -> str:
@@ -110,7 +115,13 @@ def sheet_markdown(exercise: Exercise, key: bool = False) -> str:
     for v in exercise.variants:
         out += [f"## Variant {v.id}", "", f"Data points: {_points_text(v)}.", "", f"Construction: {_methods(v)}.",
                 "", "Compute:", ""]
-        for j, q in enumerate(v.questions, start=1):
+        j = 0
+        for q in _items(v):
+            j += 1
+            if isinstance(q, tuple):
+                out.append(f"{j}. the matrix of (5), entries R_{{c,{v.degree}}}(h_r) (row r, column c):")
+                out += ["", _matrix_markdown(v, key), ""]
+                continue
             line = f"{j}. {prompt(q, v)}"
             if key:
                 line += f" — **{q.answer}** (`{q.id}`)"
@@ -123,6 +134,43 @@ def sheet_markdown(exercise: Exercise, key: bool = False) -> str:
                 out += [explain(_explained_id(q), v.construction()).markdown(), ""]
         out.append("")
     return "\n".join(out)
+
+
+def _items(v: Variant) -> list:
+    """The questions in order, the whole matrix of (5) as one item (a tuple) where
+    every entry is asked; a single value R_{i,p}(h_r) stays a question of its own."""
+    matrix = [q for q in v.questions if q.task == "matrix"]
+    out, placed = [], False
+    for q in v.questions:
+        if q.task == "matrix":
+            if not placed:
+                out.append(tuple(matrix))
+                placed = True
+            continue
+        out.append(q)
+    return out
+
+
+def _entries(v: Variant) -> list[list[str]]:
+    n = len(v.points)
+    answers = v.answers()
+    return [[answers.get(f"matrix[{r}][{c}]", "") for c in range(n)] for r in range(n)]
+
+
+def _matrix_markdown(v: Variant, key: bool) -> str:
+    rows = _entries(v)
+    head = "| r \\ c | " + " | ".join(str(c) for c in range(len(rows))) + " |"
+    lines = [head, "|---" * (len(rows) + 1) + "|"]
+    for r, row in enumerate(rows):
+        lines.append(f"| {r} | " + " | ".join(x if key else " " for x in row) + " |")
+    return "\n".join(lines)
+
+
+def _matrix_latex(v: Variant, key: bool) -> str:
+    rows = _entries(v)
+    body = r" \\ ".join(" & ".join(_answer_latex(x) if key else r"\phantom{00}\cdot\phantom{00}" for x in row)
+                          for row in rows)
+    return rf"\begin{{pmatrix}} {body} \end{{pmatrix}}"
 
 
 def _explained_id(q: Question) -> str:
@@ -174,7 +222,11 @@ def sheet_latex(exercise: Exercise, key: bool = False) -> str:
         out += [rf"\subsection*{{Variant {v.id}}}", rf"Data points: ${points}$.\par",
                 rf"Degree $p = {v.degree}$, {_METHOD[v.parametrization]} parameters, {_METHOD[v.knots]} knots, "
                 rf"{weights}.", figure_latex(v), r"Compute:", r"\begin{enumerate}"]
-        for q in v.questions:
+        for q in _items(v):
+            if isinstance(q, tuple):
+                out.append(rf"\item the matrix of (5), $R_{{c,{v.degree}}}(h_r)$ in row $r$, column $c$: "
+                           rf"\[ {_matrix_latex(v, key)} \]")
+                continue
             item = rf"\item {prompt_latex(q, v)}"
             if key:
                 item += rf" \hfill $= {_answer_latex(q.answer)}$" if not q.is_function else \
