@@ -34,12 +34,21 @@ def _line_of(lines, needle):
     return found[0]
 
 
-@pytest.mark.parametrize("name", ["student-a.md", "student-b.tex"])
-def test_corpus_every_claim_has_its_expected_verdict(name):
+CORPUS_FILES = ["student-a.md", "student-b.tex", "thesis-style.tex"]
+
+
+def _report(name):
+    from symnurbs.checking.quantities import Construction
     text = (CORPUS / name).read_text(encoding="utf-8")
     expected = json.loads((CORPUS / name.rsplit(".", 1)[0]).with_suffix(".expected.json").read_text(encoding="utf-8"))
+    construction = Construction.thesis() if expected["data"] == "thesis" else None
+    return text, expected, check_solution(text, construction)
+
+
+@pytest.mark.parametrize("name", CORPUS_FILES)
+def test_corpus_every_claim_has_its_expected_verdict(name):
+    text, expected, report = _report(name)
     lines = text.split("\n")
-    report = check_solution(text)
     got = [(c.line, c.id, c.verdict, c) for c in report.claims]
     want = []
     for needle, qid, verdict, kind in expected["claims"]:
@@ -56,10 +65,9 @@ def test_corpus_every_claim_has_its_expected_verdict(name):
     assert report.score() == expected["score"]
 
 
-@pytest.mark.parametrize("name", ["student-a.md", "student-b.tex"])
+@pytest.mark.parametrize("name", CORPUS_FILES)
 def test_every_line_with_a_relation_is_read_or_reported(name):
-    text = (CORPUS / name).read_text(encoding="utf-8")
-    report = check_solution(text)
+    text, _, report = _report(name)
     seen = {c.line for c in report.claims} | set(report.data_lines)
     for n, line in enumerate(text.split("\n"), start=1):
         if RELATION.search(line):
@@ -135,6 +143,12 @@ def test_generated_planted_mistakes_of_each_kind_are_diagnosed():
             kinds_seen.add(kind)
     assert {"took 0/0 as 1", "divided by a wrong knot difference", "got the sign wrong",
             "took the neighbouring index", "took Q_i for P_i"} <= kinds_seen
+
+
+def test_data_thesis_on_the_command_line():
+    out = _run("check-solution", str(CORPUS / "thesis-style.tex"), "--data", "thesis", "--format", "json")
+    data = json.loads(out.stdout)
+    assert out.returncode == 1 and data["score"] == {"right": 6, "wrong": 3, "not_understood": 0}
 
 
 def test_a_solution_without_data_is_refused():

@@ -255,6 +255,7 @@ def _match_lhs(lhs: str):
 def _clean_value(text: str, latex: bool) -> str:
     t = text.strip()
     t = re.sub(r"\\[dt]frac", r"\\frac", t)
+    t = re.sub(r"(?<=\d)\{,\}(?=\d)", ",", t)  # LaTeX's decimal comma 2{,}54: check reads 2,54
     t = re.sub(r"\\(?:,|;|!|quad|qquad)", " ", t)
     t = re.sub(r"\\text\s*\{\s*(on|for|pro|na)\s*\}", r" \1 ", t)
     t = re.sub(r"\\(?:mathrm|text)\s*\{[^}]*\}\s*$", "", t)  # a trailing word

@@ -266,6 +266,8 @@ def judge(qid: str, value: str, construction: Construction, *, line: int = 0, te
         result = check(qid, claim_text, construction=construction, diagnosis=True)
     except SymnurbsError as error:
         return ClaimResult(line, text, qid, NOT_UNDERSTOOD, reason=str(error))
+    except (ValueError, ArithmeticError) as error:  # a claim the checking layer fails on: listed, not fatal
+        return ClaimResult(line, text, qid, NOT_UNDERSTOOD, reason=f"the check failed on this claim ({error})")
     if result.verdict in (EXACT, ROUNDED):
         return ClaimResult(line, text, qid, RIGHT, result.exact or result.computed, (note,) if note else ())
     diagnosis = list(result.differences) + list(result.explanations)

@@ -24,6 +24,7 @@ from ..classroom import (
 )
 from ..classroom.annotate import FORMATS as SOLUTION_FORMATS
 from ..classroom.reports import FORMATS as CLASS_FORMATS
+from ..construction import thesis
 from ..construction.knots import KNOT_METHODS
 from ..construction.parameters import PARAMETRIZATIONS
 from ..construction.weights import WEIGHTINGS
@@ -59,7 +60,7 @@ def add_parser(commands) -> None:
                             "diagnoses, and write it back annotated with a score.")
     p.add_argument("file", help="the solution (Markdown, LaTeX or plain text), or - for standard input")
     p.add_argument("--format", choices=SOLUTION_FORMATS, default="text")
-    p.add_argument("--data", metavar="FILE", help="CSV or JSON file of points (default: the data the solution states)")
+    p.add_argument("--data", metavar="FILE", help="CSV or JSON file of points, or 'thesis' (default: the data the solution states)")
     p.add_argument("--degree", type=int, default=None, help="degree p with --data (default 3)")
     p.add_argument("--param", choices=PARAMETRIZATIONS, default="uniform")
     p.add_argument("--knots", choices=KNOT_METHODS, default="uniform")
@@ -125,8 +126,11 @@ def _run_check_solution(args) -> int:
             raise ClassroomError("give the data by --data or by --key, not both")
         variant = _key(args.key).variant(args.variant)
         construction, source = variant.construction(), f"variant {variant.id} of the key {args.key}"
+    elif args.data == "thesis" and (args.degree or 3, args.param, args.knots, args.weights) == (
+            3, "uniform", "uniform", "centroid"):
+        construction, source = Construction.thesis(), "the thesis's chapter-3 example"
     elif args.data is not None:
-        points = read_points(args.data, stdin=sys.stdin)
+        points = thesis.POINTS if args.data == "thesis" else read_points(args.data, stdin=sys.stdin)
         construction = Construction.of(points, args.degree or 3, args.param, args.knots, args.weights)
         source = f"{args.data} (degree {args.degree or 3}, {args.param}, {args.knots} knots, {args.weights} weights)"
     report = check_solution(text, construction, source=source)
