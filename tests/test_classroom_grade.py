@@ -137,3 +137,28 @@ def test_cli(key, tmp_path):
                          capture_output=True, text=True, env=ENV)
     assert out.returncode == 2 and "over the limit" in out.stderr and "Traceback" not in out.stderr
     assert load_key(path.read_text()).seed == 11
+
+
+def test_shared_mistakes_in_a_basis_function():
+    """4 of 10 students take the 0/0 term as 1 (the recursion variant the checking layer
+    names), 2 flip the sign."""
+    from symnurbs.checking.diagnose import recursion_variants
+    import sympy
+    key = make_exercise(1, 1, tasks=["basis"])
+    v = key.variants[0]
+    qid = "N[1,2]@[0,1/2]"
+    assert qid in v.answers()
+    knots = v.construction().curve().knots
+    zero = [value for text, value in recursion_variants(knots, 1, 2, 2) if "0/0" in text][0]
+    planted = sympy.sstr(sympy.expand(zero)).replace("**", "^")
+    right = v.answers()[qid]
+    rows = ["student,variant," + qid]  # unquoted: the id's commas split it, and it is joined again
+    for s in range(10):
+        given = planted if s < 4 else f"-({right})" if s < 6 else right
+        rows.append(f"s{s},{v.id},{given}")
+    result = grade(key, ("\n".join(rows) + "\n").encode())
+    q = result.question_stats()[0]
+    assert (q["right"], q["wrong"]) == (4, 6)
+    assert q["shared_mistakes"] == ["4 of 10 took 0/0 as 1 in N_{1,2}", "2 of 10 got the sign wrong in N_{1,2}"]
+    quoted = ["student,variant,\"" + qid + "\""] + rows[1:]
+    assert grade(key, ("\n".join(quoted) + "\n").encode()).question_stats() == result.question_stats()

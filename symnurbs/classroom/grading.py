@@ -108,7 +108,19 @@ def read_answers(data: bytes) -> tuple[list[str], list[list[str]]]:
     rows = [r for r in csv.reader(io.StringIO(text), dialect) if any(c.strip() for c in r)]
     if not rows:
         raise ClassroomError("the answers file is empty: expected a header 'student,variant,<ids>...'")
-    return rows[0], rows[1:]
+    return _joined_ids(rows[0], dialect.delimiter), rows[1:]
+
+
+def _joined_ids(header: list[str], delimiter: str) -> list[str]:
+    """The header with ids such as N[1,2]@[0,1/2], split at their commas when written
+    unquoted, joined again (brackets must balance)."""
+    out: list[str] = []
+    for cell in header:
+        if out and out[-1].count("[") > out[-1].count("]"):
+            out[-1] += delimiter + cell
+        else:
+            out.append(cell)
+    return out
 
 
 def _column(header: list[str], names) -> int | None:
