@@ -22,7 +22,15 @@ TASKS = ["parameters", "knots", "weights", "control-points"]
 
 @pytest.fixture(scope="module")
 def key():
-    return make_exercise(11, 3, tasks=TASKS)
+    """The first set from seed 11 on whose three variants all have w_2 > 1 (so that the
+    planted w_2^2 differs from w_2) and P_1.x != Q_1.x."""
+    from fractions import Fraction
+    for seed in range(11, 60):
+        exercise = make_exercise(seed, 3, tasks=TASKS)
+        if all(int(v.answers()["w[2]"]) > 1 and Fraction(v.answers()["P[1].x"]) != v.points[1][0]
+               for v in exercise.variants):
+            return exercise
+    raise AssertionError("no such seed")
 
 
 def _class(key):
@@ -51,8 +59,6 @@ def _class(key):
 
 
 def test_a_class_of_30(key):
-    assert all(int(v.answers()["w[2]"]) > 1 for v in key.variants)  # so that w^2 differs from w
-    assert all(v.points[1][0] != __import__("fractions").Fraction(v.answers()["P[1].x"]) for v in key.variants)
     result = grade(key, _class(key))
     data = result.to_dict()
     students = {s["student"]: s for s in data["students"]}
@@ -132,11 +138,11 @@ def test_cli(key, tmp_path):
                          capture_output=True, text=True, env=ENV)
     assert out.returncode == 2 and "no 'variant' column" in out.stderr and "Traceback" not in out.stderr
     huge = tmp_path / "huge.csv"
-    huge.write_bytes(b"student,variant,H[1]\n" + b"ann,11-01,1/3\n" * 800_000)
+    huge.write_bytes(b"student,variant,H[1]\n" + f"ann,{key.variants[0].id},1/3\n".encode() * 800_000)
     out = subprocess.run([sys.executable, "-m", "symnurbs", "grade", str(path), str(huge)],
                          capture_output=True, text=True, env=ENV)
     assert out.returncode == 2 and "over the limit" in out.stderr and "Traceback" not in out.stderr
-    assert load_key(path.read_text()).seed == 11
+    assert load_key(path.read_text()).seed == key.seed
 
 
 def test_shared_mistakes_in_a_basis_function():

@@ -163,11 +163,17 @@ def test_key_and_variant(tmp_path):
     key.write_text(json.dumps(exercise_json(make_exercise(1, 2))), encoding="utf-8")
     other = tmp_path / "other.json"
     other.write_text(json.dumps(exercise_json(make_exercise(2, 2))), encoding="utf-8")
-    solution = str(CORPUS / "student-a.md")
-    good = _run("check-solution", solution, "--key", str(key), "--variant", "1-01", "--format", "json")
+    v = make_exercise(1, 2).variants[0]
+    own = tmp_path / "own.md"
+    own.write_text(_variant_solution(v, [f"h_1 = {v.answers()['H[1]']}"]), encoding="utf-8")
+    good = _run("check-solution", str(own), "--key", str(key), "--variant", "1-01", "--format", "json")
     data = json.loads(good.stdout)
-    # with the key's data the stated points are claims too, and right (the same variant)
-    assert any(c["id"] == "Q[0].x" and c["verdict"] == "right" for c in data["claims"])
+    # with the key's data the stated points are claims too: right for the variant's own data
+    assert good.returncode == 0 and data["score"] == {"right": 9, "wrong": 0, "not_understood": 0}
+    solution = str(CORPUS / "student-a.md")  # the data of another variant: its points are wrong
+    other_variant = json.loads(_run("check-solution", solution, "--key", str(key), "--variant", "1-02",
+                                    "--format", "json").stdout)
+    assert any(c["id"] == "Q[0].x" and c["verdict"] == "wrong" for c in other_variant["claims"])
     wrong_seed = _run("check-solution", solution, "--key", str(other), "--variant", "1-01")
     assert wrong_seed.returncode == 2 and b"no variant '1-01' in the key of seed 2" in wrong_seed.stderr
     lone = _run("check-solution", solution, "--key", str(key))

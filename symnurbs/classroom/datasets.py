@@ -90,6 +90,18 @@ def _turning(points) -> bool:
     return True
 
 
+def _drawable(points) -> bool:
+    """A shape worth drawing and computing: the bounding box no flatter than 1:4, and
+    no two points closer than an eighth of its larger side."""
+    xs, ys = [p[0] for p in points], [p[1] for p in points]
+    wide, high = max(xs) - min(xs), max(ys) - min(ys)
+    big = max(wide, high)
+    if big == 0 or 4 * min(wide, high) < big:
+        return False
+    return all(64 * ((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2) >= big * big
+               for j, a in enumerate(points) for b in points[j + 1:])
+
+
 def _walk(rng: random.Random, count: int, parametrization: str):
     """A walk whose steps have the chords the parametrization needs, heading
     mostly one way (so that the curve does not fold back on itself)."""
@@ -180,7 +192,7 @@ def hand_points(rng: random.Random, count: int, parametrization: str, weights: s
                 continue
         else:
             points = _walk(rng, count, parametrization)
-        if _turning(points) and _chords_ok(points, parametrization):
+        if _turning(points) and _chords_ok(points, parametrization) and _drawable(points):
             return tuple((Fraction(x), Fraction(y)) for x, y in points)
     if weights == "centroid" and parametrization != "uniform":
         raise ClassroomError(

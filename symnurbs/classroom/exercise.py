@@ -289,8 +289,9 @@ def exercise_json(exercise: Exercise) -> dict:
 
 def load_key(text: str, *, source: str = "the key") -> Exercise:
     """An exercise set back from its JSON key (``symnurbs exercise --format json``);
-    every field is checked and the answers are recomputed from the data, so a key
-    edited by hand cannot grade with wrong answers unnoticed."""
+    a malformed field is an error naming the variant.  Grading judges every answer
+    against the variant's data (the construction), not against the key's answer
+    texts, so a key whose answers were edited by hand still grades exactly."""
     try:
         data = json.loads(text)
     except json.JSONDecodeError as error:

@@ -11,6 +11,7 @@ page by :mod:`symnurbs.io.latex.derivations`).
 
 from __future__ import annotations
 
+import math
 import re
 
 from ..checking.explain import explain
@@ -195,11 +196,16 @@ def figure_latex(v: Variant, size: float = 60.0) -> str:
     width, height = (max(xs) - x0) * scale, (max(ys) - y0) * scale
     out = [r"\begin{center}\setlength{\unitlength}{1mm}",
            rf"\begin{{picture}}({width + 12:.1f},{height + 8:.1f})(-6,-4)", r"\linethickness{0.6pt}"]
-    for a, b in zip(samples, samples[1:]):
-        if abs(a[0] - b[0]) * scale + abs(a[1] - b[1]) * scale < 0.05:
-            continue  # a zero-length \qbezier overflows TeX's arithmetic
-        mid = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
-        out.append(rf"\qbezier{at(a)}{at(mid)}{at(b)}")
+    last = samples[0]
+    for b in samples[1:]:
+        length = math.hypot(b[0] - last[0], b[1] - last[1]) * scale
+        if length < 0.6 and b is not samples[-1]:
+            continue  # chords of under 0.6 mm are merged into the next one
+        if length > 0:
+            mid = ((last[0] + b[0]) / 2, (last[1] + b[1]) / 2)
+            # the explicit dot count keeps \qbezier from computing it (a short chord overflows TeX)
+            out.append(rf"\qbezier[{max(2, int(length * 6))}]{at(last)}{at(mid)}{at(b)}")
+        last = b
     for a, b in zip(data, data[1:]):
         for t in range(1, 20):
             f = t / 20
