@@ -209,3 +209,32 @@ def test_parse_latex_cannot_read_the_claims_themselves():
         with pytest.raises(Exception):
             parse_latex(text, backend="lark")
     assert parse_latex("2.54", backend="lark").is_Float  # the printed digits are lost
+
+
+def test_reading_forms():
+    """The forms a claim takes: vectors as pmatrix, \\left[ \\right] and (a, b); several
+    claims on a line; an align row continuing the one above; display math over lines;
+    prose around a plain-text claim; a whole x(u) as cases."""
+    v = make_exercise(1, 1).variants[0]
+    a = v.answers()
+    px, py = a["P[1].x"], a["P[1].y"]
+    lines = [
+        f"$P_1 = \\begin{{pmatrix}} {px} \\\\ {py} \\end{{pmatrix}}$",
+        f"$P_1 = \\left[ {px}; {py} \\right]$",
+        f"P_1 = ({px}, {py})",
+        f"$h_1 = {a['H[1]']},\\quad h_2 = {a['H[2]']}$",
+        "\\begin{align}",
+        f"  u_3 &= \\frac{{h_1 + h_2}}{{2}} \\\\",
+        f"      &= {a['U[3]']}",
+        "\\end{align}",
+        "\\[",
+        f"  w_0 = {a['w[0]']}",
+        "\\]",
+        f"So we get h_2 = {a['H[2]']} and the rest follows.",
+    ]
+    report = check_solution(_variant_solution(v, lines))
+    got = [(c.id, c.verdict) for c in report.claims]
+    assert got == [("P[1].x", "right"), ("P[1].y", "right")] * 3 + [
+        ("H[1]", "right"), ("H[2]", "right"), (None, "not understood"), ("U[3]", "right"), ("w[0]", "right"),
+        ("H[2]", "right")], got
+    assert "intermediate step" in report.claims[8].reason

@@ -186,6 +186,9 @@ def check_solution(text: str, construction: Construction | None = None, *, sourc
 def _ids(claim: Claim, construction: Construction) -> list[tuple[str, str]]:
     """(quantity id, claimed text) pairs of a claim; a vector gives one per coordinate."""
     kind, ix = claim.kind, claim.indices
+    if kind not in ("N", "R", "x(u)") and re.search(r"(?<![A-Za-z\\])(?:[hwuQPNRT]_\{?\d|\|)", claim.value):
+        raise ClassroomError("an intermediate step written in other quantities (h_i, u_i, w_i, |Q_iT|, ...); "
+                             "only its value is checked, where a row gives it")
     if kind in ("H", "U", "w"):
         return [(f"{kind}[{ix[0]}]", claim.value)]
     if kind in ("T", "P", "Q"):
