@@ -238,3 +238,18 @@ def test_reading_forms():
         ("H[1]", "right"), ("H[2]", "right"), (None, "not understood"), ("U[3]", "right"), ("w[0]", "right"),
         ("H[2]", "right")], got
     assert "intermediate step" in report.claims[8].reason
+
+
+def test_a_number_without_decimals_claims_the_exact_value():
+    """check reads '1' as printed with 0 decimals (2/3 correctly rounded); a hand answer
+    '1' for h_2 = 2/3 is wrong, while '0.67' is right to its digits and '0.66' is not."""
+    from symnurbs.classroom.solution import judge
+    v = make_exercise(1, 1).variants[0]
+    c = v.construction()
+    assert v.answers()["H[2]"] == "2/3"
+    assert judge("H[2]", "1", c).verdict == "wrong"
+    assert "claims the exact value" in judge("H[2]", "1", c).diagnosis[0]
+    assert judge("H[2]", "0.67", c).verdict == "right"
+    wrong = judge("H[2]", "0.66", c)
+    assert wrong.verdict == "wrong" and wrong.expected == "2/3 (to the printed digits: 0.67)"
+    assert "truncated instead of rounding" in {mistake_kind(d) for d in wrong.diagnosis}

@@ -34,10 +34,14 @@ _NAMES = {"uniform": "uniform", "chord": "chord-length", "centripetal": "centrip
 
 
 def _agrees(qid: str, text: str, construction) -> bool:
+    """The claim is the value of ``qid``: exactly, or correctly rounded where it prints
+    decimals (a number without decimals claims the exact value)."""
     try:
-        return check(qid, text, construction=construction, alternatives=()).verdict in (EXACT, ROUNDED)
+        printed = any(n.has_separator for n in parse(text).numbers)
+        verdict = check(qid, text, construction=construction, alternatives=()).verdict
     except SymnurbsError:
         return False
+    return verdict == EXACT or verdict == ROUNDED and printed
 
 
 def number_mistakes(qid: str, text: str, construction: Construction) -> list[str]:

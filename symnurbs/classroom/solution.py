@@ -271,11 +271,29 @@ def judge(qid: str, value: str, construction: Construction, *, line: int = 0, te
         return ClaimResult(line, text, qid, NOT_UNDERSTOOD, reason=str(error))
     except (ValueError, ArithmeticError) as error:  # a claim the checking layer fails on: listed, not fatal
         return ClaimResult(line, text, qid, NOT_UNDERSTOOD, reason=f"the check failed on this claim ({error})")
-    if result.verdict in (EXACT, ROUNDED):
+    q = quantity(qid, construction)
+    printed = any(n.has_separator for n in parse(claim_text).numbers)
+    if result.verdict == EXACT or result.verdict == ROUNDED and (printed or q.kind != "number"):
         return ClaimResult(line, text, qid, RIGHT, result.exact or result.computed, (note,) if note else ())
     diagnosis = list(result.differences) + list(result.explanations)
     diagnosis += [e for c in result.coefficients for e in c.explanations]
-    if quantity(qid, construction).kind == "number":
+    if result.verdict == ROUNDED:  # '1' for 2/3: a hand answer without decimals claims the exact value
+        diagnosis.insert(0, "a number without decimals claims the exact value, it is not a rounding")
+    if q.kind == "number":
+        if not printed:  # check's misprint kinds (a sign, a shifted point) are about rounded digits
+            diagnosis = [d for d in diagnosis if d != "the sign is wrong" or _negated(qid, claim_text, construction)]
         diagnosis += number_mistakes(qid, claim_text, construction)
-    expected = result.correction or result.computed
+        exact = q.text()
+        shown = result.correction if printed and result.correction else None
+        expected = exact if shown in (None, exact) else f"{exact} (to the printed digits: {shown})"
+    else:
+        expected = result.correction or result.computed
     return ClaimResult(line, text, qid, WRONG, expected, tuple(dict.fromkeys(diagnosis)))
+
+
+def _negated(qid: str, claim_text: str, construction: Construction) -> bool:
+    """Whether the exact claim is exactly the value with its sign flipped."""
+    try:
+        return check(qid, f"-({claim_text})", construction=construction, alternatives=()).verdict == EXACT
+    except SymnurbsError:
+        return False
