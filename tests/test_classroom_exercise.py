@@ -185,7 +185,7 @@ def test_moodle_xml_structure():
     questions = root.findall("question")
     kinds = [q.get("type") for q in questions]
     assert kinds.count("category") == 2
-    asked = sum(len(v.questions) for v in ex.variants)
+    asked = sum(len({q.task for q in v.questions}) for v in ex.variants)  # one question per task and variant
     assert kinds.count("numerical") + kinds.count("cloze") == asked
     for q in questions:
         if q.get("type") == "category":
@@ -201,12 +201,17 @@ def test_moodle_xml_structure():
             answer = q.find("answer")
             assert answer.get("fraction") == "100"
             value, tolerance = Fraction(answer.find("text").text), Fraction(answer.find("tolerance").text)
-            name = q.find("name/text").text
-            vid, qid = name.split(" ", 1)
+            vid, task = q.find("name/text").text.split(" ", 1)
+            (qid,) = [x.id for x in ex.variant(vid).questions if x.task == task]
             exact = Fraction(ex.variant(vid).answers()[qid])
             assert abs(value - exact) <= Fraction(1, 2 * 10**5)
             assert tolerance == Fraction(1, 2000) + Fraction(1, 200000)
         else:
             import re
             blanks = re.findall(r"\{1:NUMERICAL:=(-?[\d.]+):([\d.]+)\}", q.find("questiontext/text").text)
-            assert blanks
+            vid, task = q.find("name/text").text.split(" ", 1)
+            numbers = [Fraction(x.answer) for x in ex.variant(vid).questions if x.task == task and not x.is_function]
+            assert blanks and len(blanks) >= len(numbers)
+            if numbers and len(numbers) == len(blanks):  # a task of numbers: each blank is its value
+                for (value, tolerance), exact in zip(blanks, numbers):
+                    assert abs(Fraction(value) - exact) <= Fraction(1, 2 * 10**5)

@@ -8,7 +8,8 @@ category ``$course$/symnurbs/seed S/variant V``; each number asked becomes a
 ``decimals + 2`` places and whose ``<tolerance>`` accepts every answer correctly
 rounded to ``decimals`` places; each function becomes a ``cloze`` question with a
 ``{1:NUMERICAL:=value:tolerance}`` blank per coefficient (x(u), y(u) in the
-thesis's normalisation, denominator Σ N_i w_i).  The data are in every question's
+thesis's normalisation, denominator Σ N_i w_i); one question per task and variant
+(a task of several numbers is one ``cloze`` question with a blank each).  The data are in every question's
 text, and the figure of the variant (an SVG of the data and the curve) is embedded
 as a base64 ``<file>`` referenced through ``@@PLUGINFILE@@``.
 """
@@ -107,7 +108,8 @@ def _cloze_text(q: Question, v: Variant, decimals: int) -> str:
 
 
 def moodle_xml(exercise: Exercise, decimals: int = 4) -> str:
-    """The question bank: one question per asked quantity and variant."""
+    """The question bank: one question per task and variant -- ``numerical`` where the
+    task asks one number, else ``cloze`` with a blank per number and coefficient."""
     out = ['<?xml version="1.0" encoding="UTF-8"?>', "<quiz>"]
     for v in exercise.variants:
         figure = f"curve-{v.id}.svg"
@@ -115,16 +117,25 @@ def moodle_xml(exercise: Exercise, decimals: int = 4) -> str:
         out.append(f'  <question type="category">\n    <category><text>$course$/symnurbs/seed {exercise.seed}/'
                    f'variant {escape(v.id)}</text></category>\n  </question>')
         data = _data_html(v, figure)
+        tasks: dict[str, list[Question]] = {}
         for q in v.questions:
-            asked = html.escape(prompt(q, v))
-            name = f"{v.id} {q.id}"
-            if q.is_function:
-                text = (f"{data}<p>Give the coefficients of {asked} (to {decimals} decimals):</p>"
-                        f"{_cloze_text(q, v, decimals)}")
-                out.append(_question("cloze", name, text, figure, svg64, "", f"exact: {html.escape(q.answer)}"))
-            else:
-                text = f"{data}<p>Compute {asked}, to {decimals} decimals.</p>"
-                out.append(_question("numerical", name, text, figure, svg64, _numerical(q, decimals),
-                                     f"exact: {html.escape(q.answer)}"))
+            tasks.setdefault(q.task, []).append(q)
+        for task, questions in tasks.items():
+            name = f"{v.id} {task}"
+            feedback = "exact: " + "; ".join(html.escape(f"{q.id} = {q.answer}") for q in questions)
+            if len(questions) == 1 and not questions[0].is_function:
+                q = questions[0]
+                text = f"{data}<p>Compute {html.escape(prompt(q, v))}, to {decimals} decimals.</p>"
+                out.append(_question("numerical", name, text, figure, svg64, _numerical(q, decimals), feedback))
+                continue
+            rows = []
+            for q in questions:
+                asked = html.escape(prompt(q, v))
+                if q.is_function:
+                    rows.append(f"<p>{asked}, its coefficients:</p>{_cloze_text(q, v, decimals)}")
+                else:
+                    rows.append(f"<p>{asked} = {_blank(Fraction(q.answer), decimals)}</p>")
+            text = f"{data}<p>Give each value to {decimals} decimals.</p>{''.join(rows)}"
+            out.append(_question("cloze", name, text, figure, svg64, "", feedback))
     out.append("</quiz>")
     return "\n".join(out) + "\n"
