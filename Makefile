@@ -13,7 +13,7 @@ EXTRAS ?= test
 # second time when the target is built, so that a target's own EXTRAS count.
 STAMP   = $(VENV)/.installed-$(EXTRAS)
 
-.PHONY: thesis test bench venv notebooks clean
+.PHONY: thesis test bench venv notebooks clean classroom-seeds
 .SECONDEXPANSION:
 
 $(BIN)/python:
@@ -40,6 +40,11 @@ notebooks: LAB_FLAGS ?= $(if $(filter 0,$(shell id -u)),--allow-root)
 notebooks: $$(STAMP)
 	$(BIN)/jupytext --sync notebooks/[0-9][0-9]-*.py
 	$(BIN)/jupyter lab $(LAB_FLAGS) notebooks/
+
+# Every exercise key value of 50 seeds against tests/reference.py and check (the
+# suite runs 10).
+classroom-seeds: $$(STAMP)
+	SYMNURBS_CLASSROOM_SEEDS=50 $(BIN)/python -m pytest tests/test_classroom_exercise.py -k every_key
 
 bench: EXTRAS = test,bench
 bench: $$(STAMP)
