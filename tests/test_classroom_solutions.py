@@ -16,7 +16,7 @@ from symnurbs.checking.diagnose import recursion_variants
 from symnurbs.checking.formula import parse
 from symnurbs.classroom import check_solution, exercise_json, make_exercise, render_solution
 from symnurbs.classroom.mistakes import mistake_kind
-from symnurbs.classroom.reading import RELATION
+from symnurbs.classroom.reading import _MARKUP, RELATION
 from symnurbs.errors import ClassroomError
 
 HERE = Path(__file__).resolve().parent
@@ -70,7 +70,7 @@ def test_every_line_with_a_relation_is_read_or_reported(name):
     text, _, report = _report(name)
     seen = {c.line for c in report.claims} | set(report.data_lines)
     for n, line in enumerate(text.split("\n"), start=1):
-        if RELATION.search(line):
+        if RELATION.search(line) and not _MARKUP.match(line):  # LaTeX comments and preamble are markup
             assert n in seen, (n, line)
 
 

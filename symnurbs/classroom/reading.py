@@ -19,7 +19,8 @@ LaTeX and keeps the printed digits that the verdicts need.  SymPy's
 ``a = b = c``, and turns ``2.54`` into a binary float (docs/classroom.md).
 
 Every line holding ``=``, ``≐`` or ``≈`` yields claims or an :class:`Unreadable`
-with its reason; nothing is dropped silently.
+with its reason; nothing is dropped silently, except LaTeX markup: comment lines
+(``%``) and preamble commands (``\\usepackage[margin=2cm]{geometry}``).
 """
 
 from __future__ import annotations
@@ -36,6 +37,12 @@ _MATH = re.compile(
     r"|\\begin\{(?P<env>align\*?|aligned|equation\*?|gather\*?|eqnarray\*?|multline\*?|flalign\*?)\}"
     r"(?P<body>.+?)\\end\{(?P=env)\}"
     r"|(?<![\\$])\$(?P<d>[^$\n]+?)(?<!\\)\$", re.S)
+
+
+#: Lines that are LaTeX markup, not prose: comments and preamble commands (their '='
+#: is an option's, as in \usepackage[margin=2cm]{geometry}).
+_MARKUP = re.compile(r"^\s*(?:%|\\(?:documentclass|usepackage|setlength|newcommand|renewcommand|def|geometry|"
+                     r"hypersetup|input|include|graphicspath|pgfplotsset|tikzset)\b)")
 
 
 @dataclass(frozen=True)
@@ -113,7 +120,7 @@ def segments(text: str) -> list[Segment]:
                 previous_lhs = head.strip() or previous_lhs
             out.append(Segment(line_of(offset + start + lead), _outside_cases_ampersands(cleaned), True))
     for number, line in enumerate("".join(blank).split("\n"), start=1):
-        if RELATION.search(line):
+        if RELATION.search(line) and not _MARKUP.match(line):
             out.append(Segment(number, line.strip(), False))
     lines = text.split("\n")
     out = [Segment(s.line, s.text, s.latex, lines[s.line - 1] if s.line <= len(lines) else "") for s in out]
