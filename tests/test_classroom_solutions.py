@@ -253,3 +253,24 @@ def test_a_number_without_decimals_claims_the_exact_value():
     wrong = judge("H[2]", "0.66", c)
     assert wrong.verdict == "wrong" and wrong.expected == "2/3 (to the printed digits: 0.67)"
     assert "truncated instead of rounding" in {mistake_kind(d) for d in wrong.diagnosis}
+
+
+def test_a_whole_x_of_u_as_cases():
+    import re as _re
+    from symnurbs.checking.quantities import piece_text, quantity
+    v = make_exercise(1, 1).variants[0]
+    c = v.construction()
+    pieces = [quantity(f"x(u)@{s}", c).pieces[0] for s in range(2)]
+
+    def tex(piece):
+        m = _re.match(r"^\((.*)\) / \((.*)\)$", piece_text(piece))
+        return rf"\frac{{{m[1]}}}{{{m[2]}}}"
+
+    body = tex(pieces[0]) + r" & u \in \langle 0, \tfrac12) \\ " + tex(pieces[1]) + r" & u \in \langle \tfrac12, 1 \rangle"
+    right = check_solution(_variant_solution(v, [rf"\[ x(u) = \begin{{cases}} {body} \end{{cases}} \]"]))
+    assert [(r.id, r.verdict) for r in right.claims if r.line > 1] == [("x(u)", "right")]
+    second = tex(pieces[1])
+    body_wrong = body.replace(second, second.replace("{-6u^2", "{6u^2"))
+    assert body_wrong != body
+    wrong = check_solution(_variant_solution(v, [rf"\[ x(u) = \begin{{cases}} {body_wrong} \end{{cases}} \]"]))
+    assert [(r.id, r.verdict) for r in wrong.claims if r.line > 1] == [("x(u)", "wrong")]
