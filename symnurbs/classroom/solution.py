@@ -280,6 +280,8 @@ def judge(qid: str, value: str, construction: Construction, *, line: int = 0, te
     if result.verdict == ROUNDED:  # '1' for 2/3: a hand answer without decimals claims the exact value
         diagnosis.insert(0, "a number without decimals claims the exact value, it is not a rounding")
     if q.kind == "number":
+        # check's "the claim's value is 0.333333333333" repeats the claim to a teacher
+        diagnosis = [d for d in diagnosis if not d.startswith("the claim's value is")]
         if not printed:  # check's misprint kinds (a sign, a shifted point) are about rounded digits
             diagnosis = [d for d in diagnosis if d != "the sign is wrong" or _negated(qid, claim_text, construction)]
         diagnosis += number_mistakes(qid, claim_text, construction)
