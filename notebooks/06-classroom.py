@@ -66,21 +66,34 @@ chord.points, chord.answers()
 #
 # A student's solution of the first variant, written as students write it: Markdown
 # with LaTeX. Two lines are wrong on purpose: $h_2$ is given the value of $h_1$, and one
-# basis function takes a 0/0 term as 1.
+# basis function takes a 0/0 term of the recursion (2) as 1 -- the planted formula is
+# one of the checking layer's own `recursion_variants`.
 
 # %%
+import sympy
+
+from symnurbs.checking.diagnose import recursion_variants
+
 v = exercise.variants[0]
 answers = v.answers()
-basis = [q for q in v.questions if q.task == "basis"][0]
-i, k = basis.id[2:basis.id.index("]")].split(",")
-a, b = basis.id.split("@[")[1][:-1].split(",")
+knots = v.construction().curve().knots
+planted = None
+for basis in [q for q in v.questions if q.task == "basis"]:
+    i, k = (int(x) for x in basis.id[2:basis.id.index("]")].split(","))
+    a, b = basis.id.split("@[")[1][:-1].split(",")
+    j = max(t for t in range(len(knots) - 1) if str(knots[t]) == a and knots[t] != knots[t + 1])
+    zero = [value for text, value in recursion_variants(knots, i, k, j) if "0/0" in text]
+    if zero:
+        planted = sympy.sstr(sympy.expand(zero[0])).replace("**", "^").replace("*", "")
+        break
+assert planted is not None, "no basis question of this variant has a 0/0 term"
 data = ", ".join(f"$Q_{j} = [{p[0]}; {p[1]}]$" for j, p in enumerate(v.points))
 solution = f"""Data: {data}, degree $p = 2$, uniform parameters, uniform knots, centroid weights.
 
 1. $h_1 = {answers['H[1]']}$ and $h_2 = {answers['H[1]']}$
 2. $u_3 = {answers['U[3]']}$
 3. $w_0 = {answers['w[0]']}$, $w_1 = {answers['w[1]']}$
-4. $N_{{{i},{k}}}(u) = {basis.answer}$ on $\\langle {a}, {b})$
+4. $N_{{{i},{k}}}(u) = {planted}$ on $\\langle {a}, {b})$
 5. $P_1 = [{answers['P[1].x']}; {answers['P[1].y']}]$
 6. the rest = obvious
 """
@@ -93,6 +106,7 @@ display(Markdown(solution))
 # %%
 report = check_solution(solution)
 print(render_solution(report, "text"))
+assert any("0/0" in d for c in report.claims for d in c.diagnosis)
 
 # %% [markdown]
 # ## 3. A small class
