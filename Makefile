@@ -15,7 +15,7 @@ EXTRAS ?= test
 # second time when the target is built, so that a target's own EXTRAS count.
 STAMP   = $(VENV)/.installed-$(EXTRAS)
 
-.PHONY: thesis test bench venv notebooks notebooks-run docs clean
+.PHONY: thesis test bench venv notebooks notebooks-run docs clean classroom-seeds
 .SECONDEXPANSION:
 
 $(BIN)/python:
@@ -62,6 +62,11 @@ docs: EXTRAS = docs
 docs: $$(STAMP)
 	$(BIN)/python -m sphinx -W --keep-going -q -b html docs docs/_build/html
 	@echo "docs/_build/html/index.html"
+
+# Every exercise key value of 50 seeds against tests/reference.py and check (the
+# suite runs 10).
+classroom-seeds: $$(STAMP)
+	SYMNURBS_CLASSROOM_SEEDS=50 $(BIN)/python -m pytest tests/test_classroom_exercise.py -k every_key
 
 bench: EXTRAS = test,bench
 bench: $$(STAMP)
