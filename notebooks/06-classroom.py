@@ -23,7 +23,7 @@ import io
 import matplotlib.pyplot as plt
 from IPython.display import Markdown, display
 
-from symnurbs.plotting import span_samples
+from symnurbs.io.plotting import span_samples
 
 from symnurbs.classroom import check_solution, grade, make_exercise, render_class, render_solution, sheet_markdown
 
