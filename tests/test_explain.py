@@ -149,7 +149,8 @@ def test_matrix_entry_uses_eq_3_on_the_span_of_h():
 def test_control_points_by_elimination_steps():
     d = explain("P[1].y")
     texts = [s.text for s in d.steps]
-    assert any(t.startswith("eliminate N_") for t in texts)
+    assert any(t.startswith("eliminate A_{1,0}") for t in texts)  # an entry, not the basis function N_{1,0}
+    assert not any(t.startswith("eliminate N_") for t in texts)
     assert any(t.startswith("back substitution: Z_1") for t in texts)
     assert texts[-1].startswith("P_1.y = Z_1 / w_1")
 

@@ -4,12 +4,14 @@ T (eq. (13)) and the weights w_i (Def. 13), for :func:`symnurbs.checking.explain
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import reduce
 
 import sympy
 
 from ..construction.knots import centroids
 from ..construction.points import as_points
 from ..construction.weights import centroid as centroid_of
+from ..kernel.notation import sum_text
 from ..kernel.real import to_sympy
 from .explain import Step, show, show_latex
 from .quantities import _AXES, _FORMS, _NAME, Construction
@@ -52,6 +54,28 @@ def _listed(items, limit: int = MAX_LISTED):
 def _exact_latex(x) -> str:
     text = show_latex(x)
     return text.split(r" \approx")[0] if not text.startswith(r"\approx") else text
+
+
+def ratio(a, b) -> sympy.Expr:
+    """a / b for Q-combinations of radicals, simplified as a reader would: both
+    multiplied by the common denominator of their coefficients and divided by the
+    coefficients' gcd, so that ``sqrt(157)/(4*(5*sqrt(2)/4 + …))`` reads
+    ``sqrt(157)/(5*sqrt(2) + …)``."""
+    a, b = sympy.expand(a), sympy.expand(b)
+    coefficients = [t.as_coeff_Mul()[0] for t in sympy.Add.make_args(a) + sympy.Add.make_args(b)]
+    if not all(c.is_Rational and c != 0 for c in coefficients):
+        return a / b
+    scale = reduce(sympy.ilcm, [int(c.q) for c in coefficients], 1)
+    common = reduce(sympy.igcd, [int(c.p) * scale // int(c.q) for c in coefficients], 0)
+    return sympy.expand(a * scale / common) / sympy.expand(b * scale / common)
+
+
+def simplified(x) -> sympy.Expr:
+    """``x`` as :func:`ratio` writes a quotient (rationals as they are)."""
+    x = sympy.sympify(x)
+    if x.is_Rational:
+        return x
+    return ratio(*sympy.fraction(sympy.together(x)))
 
 
 def _distance2(a, b):
@@ -122,11 +146,11 @@ def parameters_of(construction: Construction, name: str, steps: list | None = No
     sums = [(i, partial[i]) for i in range(1, n + 1)]
     shown, hidden = _listed(sums)
     for i, s in shown:
-        steps.append(Step(f"partial sum S_{i} = d_1 + … + d_{i} = {show(s)}", rf"S_{{{i}}} = \sum_{{j=1}}^{{{i}}} d_j = {show_latex(s)}", s))
+        steps.append(Step(f"partial sum S_{i} = {sum_text('d', 1, i)} = {show(s)}", rf"S_{{{i}}} = \sum_{{j=1}}^{{{i}}} d_j = {show_latex(s)}", s))
     if hidden:
         steps.append(Step(f"… {hidden} further partial sums", r"\dots", None))
     steps.append(Step(f"total length L = S_{n} = {show(total)}", rf"L = S_{{{n}}} = {show_latex(total)}", total))
-    hs = (sympy.S.Zero,) + tuple(partial[i] / total for i in range(1, n)) + (sympy.S.One,)
+    hs = (sympy.S.Zero,) + tuple(ratio(partial[i], total) for i in range(1, n)) + (sympy.S.One,)
     steps.append(Step(f"h_0 = 0, h_i = S_i / L, h_n = 1", r"h_0 = 0,\quad h_i = \frac{S_i}{L},\quad h_n = 1", None))
     return hs
 
@@ -181,10 +205,12 @@ def knots_of(construction: Construction, name: str, steps: list):
                           rf"u_i = \frac{{1}}{{p}} \sum_{{j=i-p}}^{{i-1}} h_j,\quad i = {p + 1},\dots,{n}", None))
         for i in range(p + 1, n + 1):
             terms = hs[i - p:i]
-            v = sum(terms, sympy.S.Zero) / p
+            v = simplified(sum(terms, sympy.S.Zero) / p)
             values.append(v)
             summands = " + ".join(_exact_latex(h) for h in terms)
-            inner[i] = (f"u_{i} = (1/{p})·({' + '.join(show(h) for h in terms)}) = {show(v)}",
+            written = (" + ".join(show(h) for h in terms) if all(sympy.sympify(h).is_Rational for h in terms)
+                       else sum_text("h", i - p, i - 1))  # irrational h_j: by name (explain H[i] gives each)
+            inner[i] = (f"u_{i} = (1/{p})·({written}) = {show(v)}",
                         rf"u_{{{i}}} = \frac{{1}}{{{p}}}\left({summands}\right) = {show_latex(v)}")
     else:  # centroid knots
         ts = centroids(as_points(construction.points), p)
@@ -207,12 +233,13 @@ def knots_of(construction: Construction, name: str, steps: list):
         if hidden:
             steps.append(Step(f"… {hidden} further distances l_j", r"\dots", None))
         total = sum(ls, sympy.S.Zero)
-        steps.append(Step(f"L = l_1 + … + l_{len(ls)} = {show(total)}", rf"L = \sum_j l_j = {show_latex(total)}", total))
+        steps.append(Step(f"L = {sum_text('l', 1, len(ls))} = {show(total)}", rf"L = \sum_j l_j = {show_latex(total)}", total))
         values = []
         for j in range(1, n - p + 1):
-            v = sum(ls[:j], sympy.S.Zero) / total
+            v = ratio(sum(ls[:j], sympy.S.Zero), total)
             values.append(v)
-            inner[p + j] = (f"u_{p + j} = (l_1 + … + l_{j}) / L = {show(v)}",
+            numerator = sum_text("l", 1, j)
+            inner[p + j] = (f"u_{p + j} = {numerator if j == 1 else f'({numerator})'} / L = {show(v)}",
                             rf"u_{{{p + j}}} = \frac{{1}}{{L}}\sum_{{k=1}}^{{{j}}} l_k = {show_latex(v)}")
     us = (sympy.S.Zero,) * (p + 1) + tuple(values) + (sympy.S.One,) * (p + 1)
     return us, inner

@@ -2,9 +2,10 @@
 coordinate functions x(u), y(u) by (4), for :func:`symnurbs.checking.explain.explain`.
 
 System (5), R(H)·P = Q with R_{r,c} = w_c N_{c,p}(h_r) / W(h_r), W(h) = Σ_t w_t N_{t,p}(h),
-is multiplied row by row by W(h_r): N·Z = b with the B-spline matrix N = [N_{c,p}(h_r)],
+is multiplied row by row by W(h_r): A·Z = b with the B-spline matrix A = [N_{c,p}(h_r)]
+(named A so that an entry A_{r,c} is never read as the basis function N_{r,c}),
 the homogeneous unknowns Z_c = w_c P_c and b_r = W(h_r)·Q_r.  It is solved by banded
-Gaussian elimination without pivoting (N is totally positive), then P_c = Z_c / w_c.
+Gaussian elimination without pivoting (A is totally positive), then P_c = Z_c / w_c.
 """
 
 from __future__ import annotations
@@ -75,7 +76,7 @@ def solve(construction: Construction, param: str | None, d: int, steps: list, ta
         result, rows, rhs = _certified_run(knots, spans, hs, ws, [q[d] for q in qs], n, p)
     axis = _AXES[d]
     steps.append(Step(f"system (5): R(H)·P = Q, R_r,c = w_c·N_c,{p}(h_r)/W(h_r), W(h_r) = Σ_t w_t·N_t,{p}(h_r); "
-                      f"row r times W(h_r): N·Z = b with N_r,c = N_c,{p}(h_r), Z_c = w_c·P_c.{axis}, "
+                      f"row r times W(h_r): A·Z = b with A_r,c = N_c,{p}(h_r), Z_c = w_c·P_c.{axis}, "
                       f"b_r = W(h_r)·Q_r.{axis}",
                       rf"\sum_c \frac{{w_c N_{{c,{p}}}(h_r)}}{{W(h_r)}} P_c = Q_r \iff \sum_c N_{{c,{p}}}(h_r)\,(w_c P_c) "
                       rf"= W(h_r)\, Q_r", None))
@@ -100,7 +101,7 @@ def solve(construction: Construction, param: str | None, d: int, steps: list, ta
             shown = _row_text(row, cols[0], cols[-1]) if cols else "[]"
             span = f" (columns {cols[0]}..{cols[-1]})" if cols else ""
             steps.append(Step(
-                f"eliminate N_{r},{k}: row {r} ← row {r} − ℓ·row {k}, ℓ = {show(factor)}; "
+                f"eliminate A_{r},{k}: row {r} ← row {r} − ℓ·row {k}, ℓ = {show(factor)}; "
                 f"row {r} = {shown}{span}, b_{r} = {show(b_r)}",
                 rf"\ell = {show_latex(factor)},\quad b_{{{r}}} = {show_latex(b_r)}", (factor, b_r)))
     if not full:

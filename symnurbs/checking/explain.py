@@ -33,6 +33,7 @@ import sympy
 
 from ..construction.basis import U
 from ..errors import CertificationError, InputError, QuantityError
+from ..kernel.notation import SHORT, latex_value, plain, tidy, value_text
 from ..kernel.real import Real, decimal_of_fraction
 from .quantities import Construction, quantity
 from .verdicts import as_real
@@ -43,8 +44,8 @@ __all__ = ["Step", "Derivation", "PieceValue", "explain", "FORMATS", "number_jso
 #: The output formats of :meth:`Derivation.render`.
 FORMATS = ("text", "markdown", "latex", "json")
 
-#: Longest exact form printed beside a decimal (longer ones give the decimal only).
-EXACT_LIMIT = 160
+#: Longest exact form printed beside a decimal in a step (longer ones give the decimal only).
+EXACT_LIMIT = 240
 #: Longest exact form written to JSON's "exact" (null beyond).
 JSON_EXACT_LIMIT = 20000
 #: Significant digits of the decimals.
@@ -179,9 +180,9 @@ def from_terms(terms: dict) -> sympy.Expr:
 
 
 def _short_exact(expr) -> str | None:
-    if not _small(expr):
+    if not _small(expr, 120):
         return None
-    text = sympy.sstr(expr)
+    text = plain(expr)
     return text if len(text) <= EXACT_LIMIT else None
 
 
@@ -294,7 +295,7 @@ def number_json(value) -> dict:
             return {"exact": None, "decimal": _real_decimal(value, DIGITS)}
         value = exact
     expr = sympy.sympify(value)
-    text = sympy.sstr(expr)
+    text = plain(expr)
     return {"exact": text if len(text) <= JSON_EXACT_LIMIT else None, "decimal": _decimal(expr)}
 
 
@@ -331,6 +332,9 @@ class Step:
     latex: str
     value: Any = None
 
+    def __post_init__(self):
+        object.__setattr__(self, "text", tidy(self.text))  # the one notation: ^, N_{10,0}, one ≈
+
     def to_dict(self) -> dict:
         return {"text": self.text, "latex": self.latex, "value": value_json(self.value)}
 
@@ -344,18 +348,31 @@ class Derivation:
     quantity: str
     value: Any
     steps: tuple[Step, ...]
+    #: the value's exact form as the construction writes it (``interpolate --exact``),
+    #: where the steps' own form is too long to show and this one is short
+    exact: str | None = None
 
     def to_dict(self) -> dict:
         value = value_json(self.value)
         if not isinstance(value, dict):
             value = {"exact": None, "decimal": None, "items": value}
+        if self.exact is not None and value.get("exact") is None:
+            value = {**value, "exact": self.exact}
         return {"id": self.id, "quantity": self.quantity, "value": value, "steps": [s.to_dict() for s in self.steps]}
 
     def text(self) -> str:
         lines = [f"{self.id}: {self.quantity}"]
         lines += [f"  {j}. {s.text}" for j, s in enumerate(self.steps, start=1)]
-        lines.append(f"  value: {show(self.value)}")
+        lines.append(f"  value: {self.value_text()}")
         return "\n".join(lines)
+
+    def value_text(self) -> str:
+        """The value in the notation: exact (the construction's form where the
+        steps' is too long), its decimal beside it where it is irrational."""
+        shown = show(self.value)
+        if self.exact is not None and shown.startswith("≈"):
+            return value_text(self.exact, shown[1:].strip())
+        return shown
 
     def markdown(self) -> str:
         """Each step as its words (the text before the formula) and its formula
@@ -364,7 +381,10 @@ class Derivation:
         for j, s in enumerate(self.steps, start=1):
             words = _words(s.text)
             lines.append(f"{j}. {words + ':  ' if words else ''}$\\displaystyle {s.latex}$")
-        lines += ["", f"**value**: $\\displaystyle {show_latex(self.value)}$"]
+        value = show_latex(self.value)
+        if self.exact is not None and value.startswith(r"\approx") and len(self.exact) <= SHORT:
+            value = latex_value(sympy.latex(sympy.sympify(self.exact)), value.split(" ", 1)[1])
+        lines += ["", f"**value**: $\\displaystyle {value}$"]
         return "\n".join(lines)
 
     def latex(self) -> str:
@@ -451,7 +471,15 @@ def explain(qid: str, construction: Construction | None = None, *, data=None, de
         "w": derive_data.weight, "N": derive_basis.basis, "R": derive_basis.rational, "matrix": derive_basis.matrix,
         "P": derive_system.control_point, "x(u)": derive_system.coordinate,
     }[name](qid, construction)
-    return Derivation(q.id, q.description, value, tuple(steps))
+    return Derivation(q.id, q.description, value, tuple(steps), _canonical_exact(q, construction))
+
+
+def _canonical_exact(q, construction: Construction) -> str | None:
+    """The construction's own exact text of an irrational number (``interpolate
+    --exact``), when short and cheap to build (:meth:`Quantity.short_exact`)."""
+    if q.value is None or q.value.fraction is not None:
+        return None
+    return q.short_exact(len(construction.points))
 
 
 def pieces_of(derivation: Derivation) -> Sequence[PieceValue]:

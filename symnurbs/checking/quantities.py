@@ -23,7 +23,8 @@ from ..construction.curve import Curve
 from ..construction.parameters import PARAMETRIZATIONS
 from ..construction.points import as_points
 from ..construction.weights import centroid
-from ..errors import QuantityError
+from ..errors import QuantityError, SymnurbsError
+from ..kernel.notation import SHORT, power_text as caret_powers, value_text
 from ..kernel.order import compare
 from ..kernel.real import Real, fraction_of, fraction_text, to_fraction, to_sympy
 from .verdicts import as_real, decimal_text, exact_text_of, exact_sign, round_decimals
@@ -157,6 +158,33 @@ class Quantity:
         """The exact SymPy value of a number, where it is short enough to read."""
         return None if self.value is None else exact_text_of(self.value, self.show_exact)
 
+    def short_exact(self, points: int | None = None) -> str | None:
+        """The exact value in the notation where one exists and is short
+        (:data:`~symnurbs.kernel.notation.SHORT`): the SymPy form, or for a control
+        point of a curve through at most :data:`EXACT_POINTS` points the
+        construction's own (``interpolate --exact``), whose cost is the whole curve's."""
+        text = self.exact_text()
+        points = self.context.get("size") if points is None else points
+        if text is None and self.value is not None and points is not None and points <= EXACT_POINTS:
+            try:
+                text = self.value.exact_text()
+            except SymnurbsError:
+                text = None
+        text = None if text is None else caret_powers(text)
+        return text if text is not None and len(text) <= SHORT else None
+
+    def value_text(self, points: int | None = None) -> str:
+        """The value as the notation shows it: ``7/2``, ``sqrt(2)*13345^(1/4)/6 ≈
+        2.533339483988875`` or ``≈ 1.885149690367868``; a function's exact form."""
+        if self.value is None:
+            return self.text()
+        return value_text(self.short_exact(points), self.text())
+
+
+#: Largest construction (points) whose control points' exact forms are built to be
+#: shown (the whole curve's exact form, Θ(n²) terms).
+EXACT_POINTS = 12
+
 
 _NAME = re.compile(r"^(?P<name>data\.Q|Q|H|U|T|w|N|R|matrix|P|[xyz]\(u\))(?:\[(?P<param>[A-Za-z_]+)\])?(?P<rest>.*)$")
 
@@ -287,7 +315,7 @@ def _q_matrix(qid, construction, curve, g, label, name):
     return Quantity(
         qid, "number",
         f"collocation matrix entry R_{{{c},{curve.degree}}}(h_{r}), {curve.parametrization} parametrization",
-        curve.rational_matrix[r][c], show_exact=False,
+        curve.rational_matrix[r][c], show_exact=False, context={"size": size},
     )
 
 
@@ -295,7 +323,8 @@ def _q_control(qid, construction, curve, g, label, name):
     i = _index(g["i"], len(curve.points), "control point index", qid)
     d = _axis(g["c"], curve, qid)
     return Quantity(qid, "number", f"{g['c']}-coordinate of the control point P_{i}, "
-                    f"{curve.parametrization} parametrization", curve.control_points[i][d], show_exact=False)
+                    f"{curve.parametrization} parametrization", curve.control_points[i][d], show_exact=False,
+                    context={"size": len(curve.points)})
 
 
 def _spans(curve: Curve, g: dict, qid: str) -> list[int]:

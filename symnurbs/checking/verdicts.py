@@ -8,6 +8,7 @@ helpers here combine exact values (Fractions, SymPy numbers and
 
 from __future__ import annotations
 
+import re
 from fractions import Fraction
 from typing import Iterable, Sequence
 
@@ -15,6 +16,7 @@ import sympy
 
 from ..errors import CertificationError
 from ..kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow, ladder
+from ..kernel.notation import SHORT, is_rational_text, plain, value_text
 from ..kernel.real import (
     Real,
     as_real,
@@ -182,13 +184,13 @@ def classify(x: Real, printed: Fraction, k: int) -> str:
 
 
 def exact_text_of(x: Real, show: bool = True) -> str | None:
-    """The exact value as SymPy prints it (rationals always; irrational values
+    """The exact value in the notation (``^``; rationals always; irrational values
     only where ``show``: a control point's exact form runs to a page)."""
     if x.fraction is not None:
         return str(x.fraction)
     if not show or not x.is_exact:
         return None
-    return sympy.sstr(x.exact)
+    return plain(x.exact)
 
 
 def decimal_text(x: Real, k: int) -> str:
@@ -201,3 +203,22 @@ def decimal_text(x: Real, k: int) -> str:
 def styled(text: str, like: str) -> str:
     """Write ``text`` with a decimal comma if the claim used one."""
     return text.replace(".", ",") if "," in like and "." not in like else text
+
+
+
+_DECIMAL_TEXT = re.compile(r"^-?\d+\.\d+(?:e[-+]?\d+)?$")
+
+
+def computed_lines(computed: str, exact: str | None) -> list[str]:
+    """The lines of a verdict that give the computed value in the notation: a
+    decimal that is not the value itself marked ≈, the exact value (where short)
+    first; a rational or a formula as it is."""
+    if _DECIMAL_TEXT.match(computed):
+        if is_rational_text(exact) and Fraction(computed) == Fraction(exact):
+            return [f"  exact:    {computed}"]
+        return [f"  exact:    {value_text(exact, computed)}" if exact and len(exact) <= SHORT
+                else f"  value:    {value_text(None, computed)}"]
+    lines = [f"  exact:    {computed}"]
+    if exact and exact != computed and len(exact) <= 120:
+        lines.append(f"            = {exact}")
+    return lines

@@ -75,7 +75,9 @@ from .quantities import (
     Construction, Piece, Quantity, correct_form, name_of, number_text, piece_text, power_text, show_span,
     weight_expr, quantity, quantity_ids,
 )
+from ..kernel.notation import is_rational_text
 from .verdicts import (
+    computed_lines,
     EXACT, ROUNDED, SLIP, UNDEFINED, VERDICTS, WRONG, as_real, classify, decimal_text, difference, exact_text_of,
     is_rational, round_fraction, exact_sign, styled, sympy_constant, truncate, worst_verdict, round_decimals,
 )
@@ -255,9 +257,7 @@ class Check:
         }
 
     def __str__(self) -> str:
-        lines = [f"{self.id}: {self.quantity}", f"  claimed:  {self.claim}", f"  exact:    {self.computed}"]
-        if self.exact and self.exact != self.computed and len(self.exact) <= 120:
-            lines.append(f"            = {self.exact}")
+        lines = [f"{self.id}: {self.quantity}", f"  claimed:  {self.claim}", *computed_lines(self.computed, self.exact)]
         lines.append(f"  verdict:  {self.verdict}")
         if self.correction and self.verdict not in (EXACT, ROUNDED):
             lines.append(f"  correct:  {self.correction}")
@@ -417,8 +417,9 @@ def _judge_number(q: Quantity, formula: Formula, decimals: int | None) -> Check:
     claimed = as_real(formula.expr)
     equal = exact_sign(difference(x, claimed)) == 0
     verdict = EXACT if equal else WRONG
-    differences = () if equal else (f"the claim's value is {decimal_text(claimed, 12)}",)
-    computed = exact or decimal_text(x, 15)
+    differences = () if equal else (f"the claim's value is ≈ {decimal_text(claimed, 12)}",)
+    exact = exact or q.short_exact()
+    computed = exact if is_rational_text(exact) else decimal_text(x, 15)
     return Check(q.id, q.description, formula.text, verdict, computed, None if equal else computed, exact,
                  differences=differences)
 

@@ -174,16 +174,15 @@ def _whole_function(args, construction, claim) -> int:
 
 
 def _show(args, construction: Construction) -> int:
-    """The exact quantity, for an id without a claim."""
+    """The exact quantity, for an id without a claim: a rational as it is, an
+    irrational value exact (where short) with its decimal beside it, ≈ marking a
+    decimal that is not the value."""
     q = quantity(args.id, construction)
-    exact, value = q.exact_text(), q.text()
+    exact, value = q.short_exact(len(construction.points)), q.value_text(len(construction.points))
     if args.format == "json":
         json.dump({"id": q.id, "quantity": q.description, "exact": exact, "value": value}, sys.stdout,
                   indent=1, ensure_ascii=False)
         sys.stdout.write("\n")
     else:
-        lines = [f"{q.id}: {q.description}", f"  {value}"]
-        if exact is not None and exact != value:
-            lines.append(f"  = {exact}")
-        sys.stdout.write("\n".join(lines) + "\n")
+        sys.stdout.write(f"{q.id}: {q.description}\n  {value}\n")
     return 0

@@ -21,7 +21,9 @@
 * :mod:`~symnurbs.kernel.real_protocol` -- what makes :class:`Real` a number: exact
   and certified arithmetic, proven order, ``hash`` consistent with ``==``, ``_sympy_``;
 * :mod:`~symnurbs.kernel.order` -- the exact sign of a − b for radical expressions;
-* :mod:`~symnurbs.kernel.display` -- the LaTeX display protocol the output layer fills.
+* :mod:`~symnurbs.kernel.display` -- the LaTeX display protocol the output layer fills;
+* :mod:`~symnurbs.kernel.notation` -- the one plain-text notation of every writer (``^``,
+  the thesis's subscripts, ≈ on decimals that are not exact, fixed decimal places).
 
 Nothing here imports from the other subpackages of symnurbs except
 :mod:`symnurbs.errors`.
