@@ -6,7 +6,8 @@
 * :mod:`~symnurbs.checking.claims` -- reading a claimed formula coefficient by coefficient;
 * :mod:`~symnurbs.checking.verify` -- :func:`check`, a claim against the exact value;
 * :mod:`~symnurbs.checking.pieces` -- whole-function claims, a verdict per piece;
-* :mod:`~symnurbs.checking.diagnose` -- where a wrong hand derivation went wrong;
+* :mod:`~symnurbs.checking.diagnose` -- where a wrong hand derivation went wrong (with
+  :mod:`~symnurbs.checking.diagnose_slips`: slips in the sums of H, U and T);
 * :mod:`~symnurbs.checking.explain` -- :func:`explain`, a derivation step by step, with
   :mod:`~symnurbs.checking.derive_data` (H, U, T, w), :mod:`~symnurbs.checking.derive_basis`
   (N, R, matrix entries) and :mod:`~symnurbs.checking.derive_system` (P, x(u));

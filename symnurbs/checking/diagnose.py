@@ -6,7 +6,9 @@ of a neighbouring basis function (a swapped index); in the recursion (2), one te
 divided by a wrong knot difference; a 0/0 term taken as 1 instead of 0; in (3), the
 weight w_i forgotten in the numerator, the weights forgotten in the denominator, or
 both.  :func:`diagnose` returns the sentences naming the mistakes that reproduce the
-claim exactly (empty when none does).
+claim exactly (empty when none does).  :func:`diagnoses` is what ``check`` asks:
+these for a function, :func:`~symnurbs.checking.diagnose_slips.diagnose_number` (the
+slips in the sums of H, U and T) for a number.
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ from .derive_basis import span_triangle
 from .derive_data import groups
 from .quantities import Construction
 
-__all__ = ["diagnose", "recursion_variants"]
+__all__ = ["diagnose", "diagnoses", "recursion_variants"]
 
 
 def _same(claim: sympy.Expr, candidate: sympy.Expr) -> bool:
@@ -141,3 +143,21 @@ def diagnose(qid: str, claim: sympy.Expr, construction: Construction | None = No
                 if _same(claim, value):
                     notes.append(description)
     return tuple(dict.fromkeys(notes))
+
+
+def diagnoses(q, formula, decimals: int | None, construction: Construction) -> tuple[str, ...]:
+    """The typical mistakes that reproduce the wrong claim ``formula`` (parsed) for the
+    quantity ``q``: of a basis function on a span (an exact formula), or of a
+    parameter, knot or centroid (:mod:`~symnurbs.checking.diagnose_slips`)."""
+    from .claims import printed_numbers, single_number
+    from .diagnose_slips import diagnose_number
+
+    if q.kind == "function":
+        return () if printed_numbers(formula, decimals) else diagnose(q.id, formula.expr, construction)
+    if q.kind != "number":
+        return ()
+    single = single_number(formula)
+    if single is not None:
+        number, own = single
+        return diagnose_number(q.id, construction, printed=(number, max(own, decimals or 0)))
+    return diagnose_number(q.id, construction, claim=formula.expr)

@@ -296,9 +296,9 @@ def check(
     q = quantity(qid, construction)
     formula = parse(claim)
     result = _judge(q, formula, decimals)
-    if diagnosis and result.verdict == WRONG and q.kind == "function" and not printed_numbers(formula, decimals):
-        from .diagnose import diagnose  # the typical mistake that reproduces the claim
-        result = replace(result, differences=result.differences + diagnose(qid, formula.expr, construction))
+    if diagnosis and result.verdict in (SLIP, WRONG):
+        from .diagnose import diagnoses  # the typical mistake that reproduces the claim
+        result = replace(result, differences=result.differences + diagnoses(q, formula, decimals, construction))
     if result.verdict in (SLIP, WRONG) and q.kind != "weight formula":
         result = _with_slip_kinds(result)
         if alternatives is None:
