@@ -283,7 +283,7 @@ def test_check_options_still_work(capsys):
     ids = capsys.readouterr().out.split()
     assert ID in ids and "w[8]" in ids
     assert cli.main(["check", "w[8]"]) == 0
-    assert "sqrt(2)*7801**(1/4)/6" in capsys.readouterr().out
+    assert "sqrt(2)*7801^(1/4)/6 ≈ 2.21514" in capsys.readouterr().out  # the notation: ^, the decimal beside
     with pytest.raises(SystemExit) as info:
         cli.main(["check", ID, CLAIM, "--bogus"])
     assert info.value.code == 2

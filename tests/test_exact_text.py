@@ -228,14 +228,17 @@ def _significant(cell: str) -> int:
 
 @pytest.mark.parametrize("digits", [6, 2, 10])
 def test_thesis_header_states_the_digits_each_section_uses(capsys, digits):
+    """The header says once how many digits the decimals have and at how many fixed
+    decimal places the tables stand; every decimal cell of the matrices and of
+    Table 1 has exactly that many places (as the thesis prints them)."""
     out = _thesis(capsys, "--digits", str(digits))
     header = " ".join(out.split("\n\n", 1)[0].split())
-    matrix_digits, table_digits = min(digits, 3), min(digits, 4)
-    assert f"{digits} significant digits" in header
-    assert f"collocation matrices (3.5) {matrix_digits}" in header and f"Table 1 {table_digits}" in header
+    matrix_places, table_places = min(digits, 3), min(digits, 4)
+    assert f"({digits} significant digits" in header
+    assert f"collocation matrices (3.5) at {matrix_places} decimal places, Table 1 at {table_places}" in header
     section = out.split("3.5 Collocation matrices", 1)[1].split("Table 1: control points", 1)[0]
     cells = [c for c in section.split() if re.fullmatch(r"-?\d+\.\d+(e-?\d+)?", c)]
-    assert cells and max(_significant(c) for c in cells) == matrix_digits
+    assert cells and {len(c.split(".")[1]) for c in cells} == {matrix_places}
     table = out.split("Table 1: control points", 1)[1].split("3.6 Coordinate", 1)[0]
     numbers = re.findall(r"-?\d+\.\d+", table)
-    assert numbers and max(_significant(c) for c in numbers) == table_digits
+    assert numbers and {len(c.split(".")[1]) for c in numbers} == {table_places}

@@ -24,9 +24,9 @@ def test_text_of_1000_points_builds_no_exact_form():
     assert "c" not in vars(curve._data)  # DeferredNumbers.c: the whole-curve exact construction
     lines = text.splitlines()
     assert sum(line.startswith("  P_") for line in lines) == 1000
-    assert sum(line.startswith("  x(u) = ") for line in lines) == 997
+    assert sum(line.startswith("  x(u) ≈ ") for line in lines) == 997  # decimals: ≈
     # the first span's numerators have no constant term: C(0) = Q_0 = (0, 0), exactly
-    first_x = next(line for line in lines if line.startswith("  x(u) = "))
+    first_x = next(line for line in lines if line.startswith("  x(u) ≈ "))
     numerator = first_x.split(") / (")[0]
     assert numerator.endswith("u")
 
@@ -37,7 +37,7 @@ def test_text_decimals_agree_with_the_reference():
     points = _points(40)
     text = describe(interpolate(points, 3), 15)
     ref = reference.reference_curve(points, 3, "uniform", "uniform", "centroid", dps=40)
-    shown = [line.strip().split(" = ")[1] for line in text.splitlines() if line.startswith("  P_")]
+    shown = [line.strip().split(" ≈ ")[-1].split(" = ")[-1] for line in text.splitlines() if line.startswith("  P_")]
     assert len(shown) == 40
     with mpmath.workdps(40):
         for printed, expected in zip(shown, ref["control_points"]):

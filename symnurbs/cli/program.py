@@ -24,6 +24,8 @@ from ..construction.parameters import PARAMETRIZATIONS
 from ..construction.weights import WEIGHTINGS
 from ..errors import InputError, SymnurbsError
 from ..io import text
+from ..kernel import notation
+from ..kernel.notation import sub
 from ..io.data_files import read_points
 from ..io.json_contract import curve_to_dict
 from .args import int_in_range
@@ -125,12 +127,12 @@ def describe(curve: Curve, digits: int) -> str:
         f"{curve!r}",
         "",
         "data points Q_i:",
-        *[f"  Q_{i} = {text.point(q, d)}" for i, q in enumerate(curve.points)],
-        f"parameter vector H ({curve.parametrization}) = {text.vector(curve.parameters, d)}",
-        f"knot vector U ({curve.knot_vector}) = {text.vector(curve.knots, d)}",
-        f"weights w ({curve.weighting}) = {text.vector(curve.weights, d)}",
+        *[f"  {sub('Q', i)} = {text.point(q, d)}" for i, q in enumerate(curve.points)],
+        f"parameter vector H ({curve.parametrization}) {_vector_relation(curve.parameters, d)}",
+        f"knot vector U ({curve.knot_vector}) {_vector_relation(curve.knots, d)}",
+        f"weights w ({curve.weighting}) {_vector_relation(curve.weights, d)}",
         "control points P_i:",
-        *[f"  P_{i} = {text.point(p, d)}" for i, p in enumerate(curve.control_points)],
+        *[f"  {sub('P', i)} {_vector_relation(p, d, text.point)}" for i, p in enumerate(curve.control_points)],
         "coordinate functions on each span:",
         *_coordinate_lines(curve, d),
         "",
@@ -184,9 +186,9 @@ def _coordinate_lines(curve: Curve, digits: int) -> list[str]:
     for s, piece in enumerate(spans):
         a, b = piece.span
         where = text.interval(a, b, closed=s == len(spans) - 1)
-        den = text.polynomial(piece.denominator, digits)
         for axis, num in zip(_AXES if curve.dimension <= 4 else [f"x{k}" for k in range(curve.dimension)], piece.numerators):
-            lines.append(f"  {axis}(u) = ({text.polynomial(num, digits)}) / ({den}),  u ∈ {where}")
+            relation = "=" if all(text.shown_exact(c) for c in (*num, *piece.denominator)) else "≈"
+            lines.append(f"  {axis}(u) {relation} {text.quotient(num, piece.denominator, digits)},  u ∈ {where}")
     return lines
 
 
@@ -196,24 +198,26 @@ def _run_thesis(args) -> int:
 
         return run(args)
     d = args.digits
-    matrix_digits, table_digits = min(d, 3), min(d, 4)  # as the thesis prints its matrices and Table 1
+    matrix_places, table_places = min(d, 3), min(d, 4)  # fixed decimal places, as the thesis prints (3.5) and Table 1
     curves = thesis.curves()
     uniform = curves["uniform"]
     out = [
         "The thesis example (chapter 3): a simple clamped interpolating NURBS curve of degree 3",
-        "through 9 points, uniform knot vector, centroid weights.  Exact values where rational, and",
-        "the weights exactly too, in the plain-math notation of `symnurbs check` (^ for powers);",
-        f"otherwise certified decimals, correctly rounded: {d} significant digits, the collocation",
-        f"matrices (3.5) {matrix_digits} and Table 1 {table_digits}.",
+        "through 9 points, uniform knot vector, centroid weights.",
+        "Notation: exact values as `symnurbs check` reads them (^ for powers).  A value that is not",
+        f"rational is marked ≈ and given as a certified decimal ({d} significant digits, correctly",
+        "rounded, every digit proven); the weights have their exact form beside it.",
+        f"Tables: the collocation matrices (3.5) at {matrix_places} decimal places, Table 1 at {table_places}, every digit proven;",
+        f"an integer there is exact: 0 is an exact zero, 0.{'0' * matrix_places} a nonzero entry that rounds to it.",
         "",
         "Data points:",
-        "  " + ", ".join(f"Q_{i} = {text.point(q, d)}" for i, q in enumerate(uniform.points)),
+        "  " + ", ".join(f"{sub('Q', i)} = {text.point(q, d)}" for i, q in enumerate(uniform.points)),
         "",
         "3.1 Parameter vectors (eq. (15)–(17))",
     ]
     labels = {"uniform": "H_u", "chord": "H_t", "centripetal": "H_d"}
     for name, curve in curves.items():
-        out.append(f"  {labels[name]} ({name}) = {text.vector(curve.parameters, d)}")
+        out.append(f"  {labels[name]} ({name}) {_vector_relation(curve.parameters, d)}")
     out += ["", "3.2 Uniform knot vector (eq. (18))", f"  U = {text.vector(uniform.knots, d)}", ""]
     out.append("3.3 B-spline basis functions N_{i,k} (eq. (1)–(2)), per nonempty span")
     levels = basis_functions(uniform.knots, uniform.degree, lower=True)
@@ -224,28 +228,36 @@ def _run_thesis(args) -> int:
                 for s, ((a, b), coefficients) in enumerate(f.pieces)
                 if any(c != 0 for c in coefficients)
             ]
-            out.append(f"  N_{f.index},{k}(u) = " + ("; ".join(pieces) if pieces else "0 on ⟨0, 1⟩"))
+            out.append(f"  {sub('N', f.index, k)}(u) = " + ("; ".join(pieces) if pieces else "0 on ⟨0, 1⟩"))
     out += [
         "",
         "3.4 Centroid and centroid weights (eq. (13)–(14))",
         f"  T = {text.point(uniform.centroid, d)}",
     ]
     for i, w in enumerate(uniform.weights):
-        out.append(f"  w_{i} = {text.exact(w)} ≈ {text.show(w, d)}")
-    out += ["", "3.5 Collocation matrices R_{j,3}(h_i) (row i = parameter, column j = basis function; "
-                f"{matrix_digits} significant digits)"]
+        out.append(f"  {sub('w', i)} = {text.exact(w)} ≈ {text.show(w, d)}")
+    p = uniform.degree
+    out += ["", f"3.5 Collocation matrices: row i holds R_{{j,{p}}}(h_i) for the basis functions j = 0..{len(uniform.points) - 1}"]
     for name, curve in curves.items():
-        out += [f"  {name} parametrization:", _indent(text.matrix(curve.rational_matrix, matrix_digits), 4)]
-    out += ["", f"Table 1: control points P_i ({table_digits} significant digits)",
-            f"  {'':4} " + "".join(f"{n:>28}" for n in curves)]
-    for i in range(len(uniform.points)):
-        cells = "".join(f"{text.point(c.control_points[i], table_digits):>28}" for c in curves.values())
-        out.append(f"  P_{i}  {cells}")
+        n = len(curve.points)
+        out += [f"  {name} parametrization:",
+                text.labelled_matrix(curve.rational_matrix, matrix_places, [sub("h", r) for r in range(n)],
+                                     [sub("R", j, p) for j in range(n)], corner="i \\ j")]
+    out += ["", f"Table 1: control points P_i = [x; y] ({table_places} decimal places; exact values: "
+                "symnurbs interpolate thesis --exact)"]
+    cells = [[text.fixed_point(c.control_points[i], table_places) for c in curves.values()]
+             for i in range(len(uniform.points))]
+    out.append(notation.matrix(cells, [sub("P", i) for i in range(len(uniform.points))], list(curves), indent=2))
     out += ["", "3.6 Coordinate functions x(u), y(u) of the uniform-parameter curve (eq. (20)–(21))"]
     out += _coordinate_lines(uniform, d)
     out.append("")
     sys.stdout.write("\n".join(out))
     return 0
+
+
+def _vector_relation(values, digits: int, write=text.vector) -> str:
+    """``= (exact; …)``, or ``≈ (…)`` when an entry is written as a decimal."""
+    return f"{'=' if all(text.shown_exact(v) for v in values) else '≈'} {write(values, digits)}"
 
 
 def _indent(block: str, spaces: int) -> str:

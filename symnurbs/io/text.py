@@ -12,9 +12,11 @@ from typing import Sequence
 
 import sympy
 
+from ..kernel import notation
 from ..kernel.real import DeferredReal, Real, as_real
 
-__all__ = ["show", "exact", "vector", "point", "polynomial", "matrix"]
+__all__ = ["show", "exact", "vector", "point", "polynomial", "matrix", "fixed", "fixed_point", "labelled_matrix",
+           "quotient", "shown_exact"]
 
 
 def exact(value) -> str | None:
@@ -41,6 +43,15 @@ def show(value, digits: int) -> str:
     if real.is_rational:
         return str(real.exact)
     return real.decimal(digits)
+
+
+def shown_exact(value) -> bool:
+    """Whether :func:`show` writes ``value`` exactly (a rational, or a proven zero),
+    not as a decimal (which the writer then marks ≈)."""
+    real = value if isinstance(value, Real) else Real.from_expr(value)
+    if isinstance(real, DeferredReal) and not real.is_built:
+        return bool(real.is_zero())
+    return real.is_rational
 
 
 def vector(values: Sequence, digits: int) -> str:
@@ -85,3 +96,35 @@ def matrix(rows: Sequence[Sequence], digits: int) -> str:
     cells = [[show(v, digits) for v in row] for row in rows]
     width = max(len(c) for row in cells for c in row)
     return "\n".join("  ".join(c.rjust(width) for c in row) for row in cells)
+
+
+def _real(value) -> Real:
+    return value if isinstance(value, Real) else Real.from_expr(sympy.sympify(value))
+
+
+def fixed(value, places: int) -> str:
+    """A table entry at a fixed number of decimal places (as the thesis prints
+    Table 1 and the matrices (3.5)): an integer or proven zero as it is (exact),
+    anything else correctly rounded to ``places`` places, every digit certified."""
+    real = _real(value)
+    if real.fraction is not None and real.fraction.denominator == 1:
+        return str(real.fraction.numerator)
+    if real.is_zero():
+        return "0"
+    return real.decimal_places(places)
+
+
+def fixed_point(values: Sequence, places: int) -> str:
+    return "[" + "; ".join(fixed(v, places) for v in values) + "]"
+
+
+def labelled_matrix(rows: Sequence[Sequence], places: int, row_labels: Sequence[str],
+                    column_labels: Sequence[str], corner: str = "", indent: int = 4) -> str:
+    """A matrix at ``places`` fixed decimal places with its row and column labels."""
+    cells = [[fixed(v, places) for v in row] for row in rows]
+    return notation.matrix(cells, row_labels, column_labels, corner=corner, indent=indent)
+
+
+def quotient(numerator: Sequence, denominator: Sequence, digits: int) -> str:
+    """N(u) / D(u) as polynomials, or N(u) alone when D is 1 (unit weights)."""
+    return notation.quotient(polynomial(numerator, digits), polynomial(denominator, digits))
