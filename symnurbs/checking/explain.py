@@ -89,10 +89,13 @@ class PieceValue:
         return rf"\langle {sympy.latex(a)}, {sympy.latex(b)} {close}"
 
     def text(self) -> str:
-        num = poly_text(self.numerator)
+        """numerator / denominator (the numerator alone over 1), ``≈`` first when a
+        coefficient is written as a decimal."""
+        mark = "" if relation(self) == "=" else "≈ "
+        num = _poly_body(self.numerator)
         if _is_one(self.denominator):
-            return num
-        return f"({num}) / ({poly_text(self.denominator)})"
+            return mark + num
+        return f"{mark}({num}) / ({_poly_body(self.denominator)})"
 
     def latex(self) -> str:
         if _is_one(self.denominator):
@@ -200,6 +203,8 @@ def show(value) -> str:
         return ""
     if isinstance(value, PieceValue):
         return f"{value.text()} on {value.span_text()}"
+    if isinstance(value, (tuple, list)) and value and all(isinstance(v, PieceValue) for v in value):
+        return "; ".join(show(v) for v in value)
     if isinstance(value, (tuple, list)):
         return "(" + ", ".join(show(v) for v in value) + ")"
     if isinstance(value, Real):
@@ -242,7 +247,14 @@ def show_latex(value) -> str:
 
 
 def poly_text(expr) -> str:
-    """A polynomial in u, descending powers; irrational coefficients as 6-digit decimals."""
+    """A polynomial in u, descending powers; irrational coefficients as 6-digit
+    decimals, the whole then marked ``≈`` (so ``N = ≈ …`` is written ``N ≈ …``)."""
+    body = _poly_body(expr)
+    return body if relation(expr) == "=" else f"≈ {body}"
+
+
+def _poly_body(expr) -> str:
+    """:func:`poly_text` without its mark."""
     if isinstance(expr, tuple):
         expr = coefficients_polynomial(expr)
     found = u_terms(expr)
@@ -283,7 +295,7 @@ def poly_latex(expr) -> str:
     if all(c.is_Rational for c in found.values()):
         return sympy.latex(from_terms(found), order="lex")
     expr = from_terms(found)
-    text = poly_text(expr)
+    text = _poly_body(expr)
     return text.replace("*", r"\cdot ").replace("u^", "u^")
 
 
@@ -315,7 +327,7 @@ def value_json(value):
     if isinstance(value, str):
         return value
     if isinstance(value, sympy.Basic) and value.free_symbols:  # a polynomial in u
-        return {"exact": sympy.sstr(from_terms(u_terms(value))), "decimal": poly_text(value)}
+        return {"exact": plain(from_terms(u_terms(value))), "decimal": _poly_body(value)}
     return number_json(value)
 
 

@@ -176,8 +176,9 @@ class Quantity:
     def value_text(self, points: int | None = None) -> str:
         """The value as the notation shows it: ``7/2``, ``sqrt(2)*13345^(1/4)/6 ≈
         2.533339483988875`` or ``≈ 1.885149690367868``; a function's exact form."""
-        if self.value is None:
-            return self.text()
+        if self.value is None:  # a function: ≈ when a coefficient is written as a decimal
+            form = self.text()
+            return f"≈ {form}" if re.search(r"\d\.\d", form) else form
         return value_text(self.short_exact(points), self.text())
 
 
