@@ -226,12 +226,12 @@ def show_latex(value) -> str:
     if value is None:
         return ""
     if isinstance(value, PieceValue):
-        return value.latex()
+        return _marked(value.latex(), value)
     if isinstance(value, (tuple, list)) and len(value) == 1 and isinstance(value[0], PieceValue):
-        return rf"{value[0].latex()},\quad u \in {value[0].span_latex()}"
+        return _marked(rf"{value[0].latex()},\quad u \in {value[0].span_latex()}", value[0])
     if isinstance(value, (tuple, list)) and value and all(isinstance(v, PieceValue) for v in value):
         rows = r" \\[8pt] ".join(rf"\displaystyle {v.latex()} & u \in {v.span_latex()}" for v in value)
-        return rf"\begin{{cases}} {rows} \end{{cases}}"
+        return _marked(rf"\begin{{cases}} {rows} \end{{cases}}", *value)
     if isinstance(value, (tuple, list)):
         return r"\left(" + ",\\ ".join(show_latex(v) for v in value) + r"\right)"
     if isinstance(value, Real):
@@ -244,6 +244,11 @@ def show_latex(value) -> str:
     if _short_exact(expr):
         return rf"{sympy.latex(expr)} \approx {_decimal(expr)}"
     return rf"\approx {_decimal(expr)}"
+
+
+def _marked(latex: str, *pieces) -> str:
+    """``\\approx`` before a function written with decimal coefficients (as ≈ in text)."""
+    return rf"\approx {latex}" if relation(*pieces) != "=" else latex
 
 
 def poly_text(expr) -> str:
