@@ -32,7 +32,7 @@ from ..kernel.real import to_sympy
 from .claims import printed_numbers
 from .formula import parse
 from .quantities import Construction, Quantity, quantity, show_span, correct_form
-from .verdicts import EXACT, ROUNDED, WRONG, exact_sign, worst_verdict
+from .verdicts import EXACT, ROUNDED, WRONG, computed_shown, exact_sign, worst_verdict
 
 __all__ = ["KnotsOnly", "knots_construction", "knots_only_ids", "whole_function", "ClaimedPiece", "split_pieces", "PieceCheck", "FunctionCheck",
            "check_function", "is_whole_function_id"]
@@ -396,5 +396,6 @@ def _judge_piece(piece: ClaimedPiece, covered, by_span, decimals, judge, constru
             differences.append(f"the interval {piece.interval_text} is closed at {sympy.sstr(piece.b)}, "
                                "where the next span begins (spans are half-open, only the last one closed)")
     bad = [c for c in result.coefficients if c.verdict not in (EXACT, ROUNDED)]
-    differences += [f"{c.where}: printed {c.printed}, exact {c.computed_text()}: {c.verdict}" for c in bad]
+    differences += [f"{c.where}: printed {c.printed}, {computed_shown(c.computed, c.computed_text())}: {c.verdict}"
+                    for c in bad]
     return PieceCheck(piece, names, result.verdict, result.computed, tuple(differences))

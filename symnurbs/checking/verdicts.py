@@ -218,7 +218,21 @@ def computed_lines(computed: str, exact: str | None) -> list[str]:
             return [f"  exact:    {computed}"]
         return [f"  exact:    {value_text(exact, computed)}" if exact and len(exact) <= SHORT
                 else f"  value:    {value_text(None, computed)}"]
+    if re.search(r"\d\.\d", computed):  # a function written with decimal coefficients
+        return [f"  value:    ≈ {computed}"]
     lines = [f"  exact:    {computed}"]
     if exact and exact != computed and len(exact) <= 120:
         lines.append(f"            = {exact}")
     return lines
+
+
+def computed_shown(x: Real | None, text: str) -> str:
+    """A printed number's computed value in a verdict: ``exact 0.125`` where the
+    decimal ``text`` is the value, else ``exact value ≈ 13.60122``."""
+    if x is None:
+        return "exact —"
+    if x.fraction is not None and _DECIMAL_TEXT.match(text) and Fraction(text) == x.fraction:
+        return f"exact {text}"
+    if x.fraction is not None and not _DECIMAL_TEXT.match(text):
+        return f"exact {text}"
+    return f"exact value ≈ {text}"

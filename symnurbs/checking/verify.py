@@ -77,7 +77,7 @@ from .quantities import (
 )
 from ..kernel.notation import is_rational_text
 from .verdicts import (
-    computed_lines,
+    computed_lines, computed_shown,
     EXACT, ROUNDED, SLIP, UNDEFINED, VERDICTS, WRONG, as_real, classify, decimal_text, difference, exact_text_of,
     is_rational, round_fraction, exact_sign, styled, sympy_constant, truncate, worst_verdict, round_decimals,
 )
@@ -266,7 +266,7 @@ class Check:
             if c.where == "value":
                 continue
             if c.verdict not in (EXACT, ROUNDED) or len(self.coefficients) > 1:
-                lines.append(f"  · {c.where}: printed {c.printed}, exact {c.computed_text()}: {c.verdict}")
+                lines.append(f"  · {c.where}: printed {c.printed}, {computed_shown(c.computed, c.computed_text())}: {c.verdict}")
                 lines += [f"      {e}" for e in c.explanations]
         lines += [f"  ! {e}" for e in self.explanations]
         return "\n".join(lines)
