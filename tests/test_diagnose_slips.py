@@ -142,11 +142,21 @@ def test_a_point_left_out_of_the_centroid():
     assert _named(result, "Q_3 is left out of eq. (13)")
 
 
+def test_a_weight_of_the_wrong_centroid_and_one_without_its_root():
+    q = _q()
+    with mp.workdps(DPS):
+        wrong = reference._centroid([p for k, p in enumerate(q) if k != 1])
+        claim = _decimal(mp.sqrt(reference._dist(q[4], wrong)))
+        no_root = _decimal(reference._dist(q[4], reference._centroid(q)))
+    assert _named(_check("w[4]", claim), "the centroid of the wrong points: Q_1 is left out of T")
+    assert _named(_check("w[4]", no_root), "the square root of Def. 13 is missing")
+
+
 # -- no false diagnosis ------------------------------------------------------------------------
 
 
 CASES = [("U[6]", {"knots": "centroid"}), ("U[5]", {"knots": "average", "parametrization": "centripetal"}),
-         ("H[chord][3]", {}), ("H[centripetal][5]", {}), ("T.y", {}), ("U[5]", {})]
+         ("H[chord][3]", {}), ("H[centripetal][5]", {}), ("T.y", {}), ("U[5]", {}), ("w[3]", {})]
 
 
 def _reference_value(qid, construction):
@@ -157,6 +167,8 @@ def _reference_value(qid, construction):
             return reference._parameters(q, name)[int(qid.split("[")[-1][:-1])]
         if qid.startswith("T"):
             return reference._centroid(q)["xy".index(qid[-1])]
+        if qid.startswith("w"):
+            return reference._weights(q, "centroid")[int(qid[2:-1])]
         H = reference._parameters(q, construction.get("parametrization", "uniform"))
         return reference._knots(q, H, P, construction.get("knots", "uniform"))[int(qid[2:-1])]
 

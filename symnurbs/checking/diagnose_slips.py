@@ -1,4 +1,4 @@
-"""Diagnosis of a wrong parameter, knot or centroid: which typical slip in a sum
+"""Diagnosis of a wrong parameter, knot, centroid or weight: which typical slip in a sum
 of the thesis's definitions reproduces the claim (issue 25, item 2).
 
 Tried, each alone, and named when it gives the claimed value (exactly, or for a
@@ -17,7 +17,9 @@ printed decimal of at least three places, correctly rounded):
   neighbouring knot); the centroids T_j of the wrong points (p + 1 points, or
   divided by p + 1);
 * ``U`` with uniform knots (Def. 7): divided by n - p instead of n - p + 1;
-* ``T`` (eq. (13)): a data point left out, or the sum divided by n instead of n + 1.
+* ``T`` (eq. (13)): a data point left out, or the sum divided by n instead of n + 1;
+* ``w`` (Def. 13, w_i = sqrt(|Q_i T|)): the square root missing, |Q_i T|^2, the
+  centroid of the wrong points (a point left out of T), the neighbouring weight.
 
 :func:`diagnose_number` returns the sentences (empty when no slip reproduces the claim).
 """
@@ -173,6 +175,21 @@ def _centroid_point_slips(qs, d: int) -> Iterator[tuple[str, sympy.Expr]]:
                (total - qs[k][d]) / n)
 
 
+def _weight_slips(qs, i: int) -> Iterator[tuple[str, sympy.Expr]]:
+    n = len(qs) - 1
+    t = [sum((q[d] for q in qs), sympy.S.Zero) / (n + 1) for d in range(len(qs[0]))]
+    r = _distance2(qs[i], t)
+    yield f"the square root of Def. 13 is missing: the claim is |Q_{i}T|, not sqrt(|Q_{i}T|)", sympy.sqrt(r)
+    yield f"the claim is |Q_{i}T|^2, not sqrt(|Q_{i}T|) (Def. 13)", r
+    for k in range(n + 1):
+        wrong = [(sum((q[d] for q in qs), sympy.S.Zero) - qs[k][d]) / n for d in range(len(qs[0]))]
+        yield (f"the centroid of the wrong points: {sub('Q', k)} is left out of T (eq. (13))",
+               sympy.root(_distance2(qs[i], wrong), 4))
+    for j in (i - 1, i + 1):
+        if 0 <= j <= n:
+            yield f"the index is shifted: the claim is {sub('w', j)}, not {sub('w', i)}", sympy.root(_distance2(qs[j], t), 4)
+
+
 def slips(qid: str, construction: Construction) -> Iterator[tuple[str, sympy.Expr]]:
     """(description, value) of every slip tried for the number ``qid``."""
     key, param, g = groups(qid)
@@ -197,6 +214,8 @@ def slips(qid: str, construction: Construction) -> Iterator[tuple[str, sympy.Exp
                    sympy.Rational(i - p, n - p))
     elif key == "T" and construction.centroid is None:
         yield from _centroid_point_slips(qs, _AXES.index(g["c"]))
+    elif key == "w" and construction.weights == "centroid" and construction.centroid is None and not g.get("formula"):
+        yield from _weight_slips(qs, int(g["i"]))
 
 
 def _matcher(claim: sympy.Expr | None, printed: tuple[Fraction, int] | None) -> Callable[[sympy.Expr], bool]:
