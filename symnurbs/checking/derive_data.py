@@ -4,14 +4,13 @@ T (eq. (13)) and the weights w_i (Def. 13), for :func:`symnurbs.checking.explain
 from __future__ import annotations
 
 from fractions import Fraction
-from functools import reduce
 
 import sympy
 
 from ..construction.knots import centroids
 from ..construction.points import as_points
 from ..construction.weights import centroid as centroid_of
-from ..kernel.notation import sum_text
+from ..kernel.notation import ratio, simplified, sum_text
 from ..kernel.real import to_sympy
 from .explain import Step, show, show_latex
 from .quantities import _AXES, _FORMS, _NAME, Construction
@@ -54,28 +53,6 @@ def _listed(items, limit: int = MAX_LISTED):
 def _exact_latex(x) -> str:
     text = show_latex(x)
     return text.split(r" \approx")[0] if not text.startswith(r"\approx") else text
-
-
-def ratio(a, b) -> sympy.Expr:
-    """a / b for Q-combinations of radicals, simplified as a reader would: both
-    multiplied by the common denominator of their coefficients and divided by the
-    coefficients' gcd, so that ``sqrt(157)/(4*(5*sqrt(2)/4 + …))`` reads
-    ``sqrt(157)/(5*sqrt(2) + …)``."""
-    a, b = sympy.expand(a), sympy.expand(b)
-    coefficients = [t.as_coeff_Mul()[0] for t in sympy.Add.make_args(a) + sympy.Add.make_args(b)]
-    if not all(c.is_Rational and c != 0 for c in coefficients):
-        return a / b
-    scale = reduce(sympy.ilcm, [int(c.q) for c in coefficients], 1)
-    common = reduce(sympy.igcd, [int(c.p) * scale // int(c.q) for c in coefficients], 0)
-    return sympy.expand(a * scale / common) / sympy.expand(b * scale / common)
-
-
-def simplified(x) -> sympy.Expr:
-    """``x`` as :func:`ratio` writes a quotient (rationals as they are)."""
-    x = sympy.sympify(x)
-    if x.is_Rational:
-        return x
-    return ratio(*sympy.fraction(sympy.together(x)))
 
 
 def _distance2(a, b):

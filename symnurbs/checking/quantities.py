@@ -24,7 +24,7 @@ from ..construction.parameters import PARAMETRIZATIONS
 from ..construction.points import as_points
 from ..construction.weights import centroid
 from ..errors import QuantityError, SymnurbsError
-from ..kernel.notation import SHORT, power_text as caret_powers, value_text
+from ..kernel.notation import SHORT, plain, power_text as caret_powers, simplified, value_text
 from ..kernel.order import compare
 from ..kernel.real import Real, fraction_of, fraction_text, to_fraction, to_sympy
 from .verdicts import as_real, decimal_text, exact_text_of, exact_sign, round_decimals
@@ -164,6 +164,8 @@ class Quantity:
         point of a curve through at most :data:`EXACT_POINTS` points the
         construction's own (``interpolate --exact``), whose cost is the whole curve's."""
         text = self.exact_text()
+        if text is not None and self.value.fraction is None and len(text) <= 2 * SHORT:
+            text = plain(simplified(self.value.exact))  # a quotient of radicals as a reader writes it
         points = self.context.get("size") if points is None else points
         if text is None and self.value is not None and points is not None and points <= EXACT_POINTS:
             try:

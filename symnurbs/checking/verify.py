@@ -412,7 +412,8 @@ def _judge_number(q: Quantity, formula: Formula, decimals: int | None) -> Check:
         if own and k > own and verdict in (SLIP, WRONG) and classify(x, number, own) in (EXACT, ROUNDED):
             differences = (f"read with its own {own} decimal{'s' if own != 1 else ''} it would be correctly "
                            f"rounded; the context prints {k} decimals, dropping trailing zeros",)
-        return Check(q.id, q.description, formula.text, verdict, computed, correction, exact,
+        shown = q.short_exact(points=1 << 30) or exact  # simplified where short; never builds a curve's form
+        return Check(q.id, q.description, formula.text, verdict, computed, correction, shown,
                      differences=differences, coefficients=(coefficient,))
     claimed = as_real(formula.expr)
     equal = exact_sign(difference(x, claimed)) == 0

@@ -11,6 +11,8 @@ The rules, after the thesis:
 * the exact value beside its decimal wherever one exists and is short
   (:data:`SHORT` characters): ``sqrt(2)*13345^(1/4)/6 ≈ 2.53334``; a rational
   alone (``7/2``);
+* quotients of radicals simplified (:func:`ratio`): the common denominator of the
+  coefficients multiplied out, ``15*sqrt(5)/(sqrt(257) + 4*sqrt(17) + …)``;
 * sums written out up to three terms (``l_1``, ``l_1 + l_2``,
   ``l_1 + l_2 + l_3``), longer ones ``l_1 + … + l_6``;
 * a quotient by 1 is not written (``x(u) = N(u)``, not ``N(u) / (1)``);
@@ -26,12 +28,13 @@ from __future__ import annotations
 
 import re
 from fractions import Fraction
+from functools import reduce
 from typing import Sequence
 
 from .decimal_text import round_places
 
 __all__ = ["APPROX", "SHORT", "power_text", "plain", "sub", "subscripts", "approx", "value_text", "equation",
-           "is_rational_text", "sum_text", "quotient", "fixed", "matrix", "latex_value", "tidy",
+           "is_rational_text", "sum_text", "ratio", "simplified", "quotient", "fixed", "matrix", "latex_value", "tidy",
            "decimal_places"]
 
 #: The mark of a decimal that is not the exact value (the thesis writes ≐).
@@ -196,6 +199,32 @@ def matrix(cells: Sequence[Sequence[str]], rows: Sequence[str], columns: Sequenc
     head = " " * indent + corner.rjust(label) + "  " + "  ".join(c.rjust(width) for c in columns)
     body = [" " * indent + r.rjust(label) + "  " + "  ".join(c.rjust(width) for c in row) for r, row in zip(rows, cells)]
     return "\n".join([head.rstrip() if not corner else head, *body])
+
+
+def ratio(a, b) -> sympy.Expr:
+    """a / b for Q-combinations of radicals, simplified as a reader would: both
+    multiplied by the common denominator of their coefficients and divided by the
+    coefficients' gcd, so that ``sqrt(157)/(4*(5*sqrt(2)/4 + …))`` reads
+    ``sqrt(157)/(5*sqrt(2) + …)``."""
+    import sympy
+
+    a, b = sympy.expand(a), sympy.expand(b)
+    coefficients = [t.as_coeff_Mul()[0] for t in sympy.Add.make_args(a) + sympy.Add.make_args(b)]
+    if not all(c.is_Rational and c != 0 for c in coefficients):
+        return a / b
+    scale = reduce(sympy.ilcm, [int(c.q) for c in coefficients], 1)
+    common = reduce(sympy.igcd, [int(c.p) * scale // int(c.q) for c in coefficients], 0)
+    return sympy.expand(a * scale / common) / sympy.expand(b * scale / common)
+
+
+def simplified(x) -> sympy.Expr:
+    """``x`` as :func:`ratio` writes a quotient (rationals as they are)."""
+    import sympy
+
+    x = sympy.sympify(x)
+    if x.is_Rational:
+        return x
+    return ratio(*sympy.fraction(sympy.together(x)))
 
 
 def latex_value(exact_latex: str | None, decimal: str | None) -> str:
