@@ -95,7 +95,10 @@ def test_every_writer_writes_the_one_notation(capsys, qid, options, kind):
             assert "≈" in shown, shown
         for number in DECIMAL.findall(shown.split("≈")[0]) if "≈" in shown else ():
             pytest.fail(f"a decimal before ≈: {number} in {shown}")
-    # LaTeX: \approx where the text has ≈
+    # LaTeX: one \approx, never "= \approx"; \approx where the text has ≈
+    for step in derivation.steps:
+        assert not re.search(r"=\s*\\approx", step.latex), step.latex
+    assert "**" not in derivation.latex()
     latex_value = derivation.markdown().rsplit("**value**:", 1)[1]
     assert ("\\approx" in latex_value) == (kind not in ("rational", "polynomial")), latex_value
 

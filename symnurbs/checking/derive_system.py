@@ -38,7 +38,12 @@ def _divisor(x) -> str:
 
 
 def _row_text(row: dict, lo: int, hi: int) -> str:
-    return "[" + ", ".join(show(row.get(c, 0)) for c in range(lo, hi + 1)) + "]"
+    """The entries of a row; ``≈ [a, b, c]`` (one mark) when the irrational ones are
+    certified decimals only."""
+    cells = [show(row.get(c, 0)) for c in range(lo, hi + 1)]
+    if any(c.startswith("≈ ") for c in cells) and all(c.startswith("≈ ") or " " not in c for c in cells):
+        return "≈ [" + ", ".join(c.removeprefix("≈ ") for c in cells) + "]"
+    return "[" + ", ".join(cells) + "]"
 
 
 def solve(construction: Construction, param: str | None, d: int, steps: list, target: int | None = None):

@@ -351,6 +351,7 @@ class Step:
 
     def __post_init__(self):
         object.__setattr__(self, "text", tidy(self.text))  # the one notation: ^, N_{10,0}, one ≈
+        object.__setattr__(self, "latex", re.sub(r"=\s*\\approx", r"\\approx", self.latex))
 
     def to_dict(self) -> dict:
         return {"text": self.text, "latex": self.latex, "value": value_json(self.value)}
