@@ -6,7 +6,9 @@ from __future__ import annotations
 import sympy
 
 from ..construction.basis import U, nonempty_spans
+from ..kernel.notation import simplified
 from ..kernel.order import compare
+from ..kernel.real import Real
 from .derive_data import groups, parameters_of, weight_values
 from .explain import PieceValue, Step, from_terms, poly_latex, poly_text, relation, show, show_latex, u_terms
 from .quantities import Construction, _spans
@@ -110,6 +112,15 @@ def _term(knots, t: int, l: int, table: dict):
     f2 = None if is_zero(d2) else (knots[t + l + 1] - U) / d2
     value = (0 if f1 is None else f1 * lower_left) + (0 if f2 is None else f2 * lower_right)
     return (f1, lower_left, d1), (f2, lower_right, d2), value
+
+
+def _is_rational(x) -> bool:
+    return getattr(x, "is_Rational", False) is True
+
+
+def _is_sum_of_radicals(x) -> bool:
+    """A SymPy sum whose terms have rational coefficients (what :func:`simplified` tidies)."""
+    return isinstance(x, sympy.Basic) and all(t.as_coeff_Mul()[0].is_Rational for t in sympy.Add.make_args(x))
 
 
 def _s(x) -> str:
@@ -357,8 +368,10 @@ def matrix(qid, construction):
                       total))
     if c in values and not is_zero(values[c]):
         value = ws[c] * values[c] / total
-        steps.append(Step(f"eq. (3): R_{c},{p}(h_{r}) = w_{c}·N_{c},{p}(h_{r}) / W(h_{r}) = {show(ws[c])}·"
-                          f"{show(values[c])} / {show(total)} = {show(value)}",
+        if not isinstance(value, Real) and not value.is_Rational and _is_sum_of_radicals(total):
+            value = simplified(value)  # the common denominator of W multiplied out
+        middle = f" = w_{c}·({_s(values[c])}) / W(h_{r})" if _is_rational(values[c]) else ""
+        steps.append(Step(f"eq. (3): R_{c},{p}(h_{r}) = w_{c}·N_{c},{p}(h_{r}) / W(h_{r}){middle} = {show(value)}",
                           rf"R_{{{c},{p}}}(h_{{{r}}}) = \frac{{w_{{{c}}} N_{{{c},{p}}}(h_{{{r}}})}}{{W(h_{{{r}}})}} = "
                           rf"{show_latex(value)}", value))
     else:

@@ -110,8 +110,9 @@ def parameters_of(construction: Construction, name: str, steps: list | None = No
     rule = "Def. 11, eq. (11)" if chord else "Def. 12, eq. (12)"
     shown, hidden = _listed(lengths)
     for j, d2, length in shown:
-        root = "sqrt" if chord else "root4"
-        steps.append(Step(f"{what} ({rule}): d_{j} = {root}({_sq_text(qs[j], qs[j - 1])}) = {root}({d2}) = {show(length)}",
+        root = "sqrt({})" if chord else "({})^(1/4)"
+        steps.append(Step(f"{what} ({rule}): d_{j} = {root.format(_sq_text(qs[j], qs[j - 1]))} = "
+                          f"{root.format(d2)} = {show(length)}",
                           rf"d_{{{j}}} = \{'sqrt' if chord else 'sqrt[4]'}{{{_sq_latex(qs[j], qs[j - 1])}}} = {show_latex(length)}",
                           length))
     if hidden:
