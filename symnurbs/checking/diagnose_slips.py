@@ -21,7 +21,9 @@ printed decimal of at least three places, correctly rounded):
 * ``w`` (Def. 13, w_i = sqrt(|Q_i T|)): the square root missing, |Q_i T|^2, the
   centroid of the wrong points (a point left out of T), the neighbouring weight.
 
-:func:`diagnose_number` returns the sentences (empty when no slip reproduces the claim).
+:func:`diagnose_number` returns the sentences (empty when no slip reproduces the claim,
+and for curves through more than :data:`MAX_POINTS` points, where trying them would
+take longer than a check).
 """
 
 from __future__ import annotations
@@ -44,6 +46,9 @@ __all__ = ["diagnose_number", "slips"]
 
 #: Fewest decimals of a printed claim for a diagnosis (fewer would match several slips).
 MIN_DECIMALS = 3
+#: Most data points for which the slips are tried (each is a sum over all points, and
+#: there are as many as points: the cost grows with the square; 200 points take seconds).
+MAX_POINTS = 200
 
 
 def _distance2(a, b):
@@ -245,7 +250,7 @@ def diagnose_number(qid: str, construction: Construction, *, claim: sympy.Expr |
     at least :data:`MIN_DECIMALS`)."""
     if printed is not None and printed[1] < MIN_DECIMALS:
         return ()
-    if claim is None and printed is None:
+    if claim is None and printed is None or len(construction.points) > MAX_POINTS:
         return ()
     matches = _matcher(claim, printed)
     found = [description for description, value in slips(qid, construction) if matches(value)]
