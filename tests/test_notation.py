@@ -220,3 +220,16 @@ def test_thesis_tables_have_fixed_places_and_labels(capsys):
     assert labels == [f"h_{r}" for r in range(9)] * 3
     header = " ".join(out.split("\n\n", 1)[0].split())
     assert "significant digits" in header and header.count("every digit proven") == 2
+
+
+def test_the_json_contract_writes_the_notation_and_sympify_reads_it(capsys):
+    document = json.loads(_run(capsys, "interpolate", "thesis", "--format", "json"))
+    exact_lines = dict(line.split(" = ", 1) for line in _run(capsys, "interpolate", "thesis", "--exact").splitlines()
+                       if " = " in line and not line.startswith("#"))
+    weights = [w["exact"] for w in document["weights"]]
+    assert all("**" not in w and "^" in w for w in weights)
+    assert weights == [exact_lines[f"w[{i}]"] for i in range(len(weights))]
+    with mpmath.workdps(40):
+        ref = reference.weights(thesis.POINTS, "centroid", dps=40)
+        for w, r in zip(weights, ref):
+            assert abs(mpmath.mpf(sympy.N(sympy.sympify(w), 40)) - r) < mpmath.mpf(10) ** -35

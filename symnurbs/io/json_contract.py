@@ -1,6 +1,7 @@
 """The JSON contract of ``symnurbs interpolate … --format json`` (DESIGN.md).
 
-    num = {"exact": "<string sympy.sympify parses to the exact value>" | null,
+    num = {"exact": "<the exact value in the notation of symnurbs check (^ for powers),
+                      a string sympy.sympify parses>" | null,
            "decimal": "<correctly rounded to `digits` significant digits>"}
 
 ``exact`` is null only where the value was computed as a certified decimal.
@@ -12,6 +13,7 @@ exactly); a value that cannot be certified is an error, never printed.
 from __future__ import annotations
 
 from ..construction.curve import Curve
+from ..kernel.notation import power_text
 from ..kernel.real import Real
 
 __all__ = ["number", "curve_to_dict"]
@@ -26,6 +28,7 @@ def number(value, digits: int) -> dict:
     real = value if isinstance(value, Real) else Real.from_expr(value)
     decimal = real.decimal(digits)
     exact = real.exact_text()
+    exact = None if exact is None else power_text(exact)  # the one notation (kernel.notation): ^
     if exact is None and decimal == "0":
         exact = "0"  # a certified "0" comes only from a proven zero (a point interval)
     return {"exact": exact, "decimal": decimal}
