@@ -243,8 +243,8 @@ def _run_thesis(args) -> int:
         out += [f"  {name} parametrization:",
                 text.labelled_matrix(curve.rational_matrix, matrix_places, [sub("h", r) for r in range(n)],
                                      [sub("R", j, p) for j in range(n)], corner="i \\ j")]
-    out += ["", f"Table 1: control points P_i = [x; y] ({table_places} decimal places; exact values: "
-                "symnurbs interpolate thesis --exact)"]
+    out += ["", f"Table 1: control points P_i = [x; y] ({table_places} decimal places; the exact values of the "
+                "uniform column: symnurbs interpolate thesis --exact)"]
     cells = [[text.fixed_point(c.control_points[i], table_places) for c in curves.values()]
              for i in range(len(uniform.points))]
     out.append(notation.matrix(cells, [sub("P", i) for i in range(len(uniform.points))], list(curves), indent=2))
