@@ -309,7 +309,7 @@ def coordinate(qid, construction):
     pieces = []
     for j, s, closed in spans:
         table = span_triangle(knots, j, p)
-        where = PieceValue((knots[j], knots[j + 1]), closed, sympy.S.Zero).span_text()
+        where = PieceValue((knots[j], knots[j + 1]), closed, sympy.S.Zero, index=j).span_text()
         for t in range(j - p, j + 1):
             poly = table.get((t, p), sympy.S.Zero)
             steps.append(Step(f"N_{t},{p} = {poly_text(poly)} on {where} (explain N[{t},{p}]@{s})",

@@ -78,8 +78,15 @@ class PieceValue:
         return tuple(terms.get(k, sympy.S.Zero) for k in range(top + 1))
 
     def span_text(self) -> str:
+        """⟨a, b) exactly; long irrational ends by name with their decimals,
+        ``⟨u_4, u_5) ≈ ⟨0.275766, 0.417695)`` (``explain U[4]`` derives them)."""
         a, b = self.span
-        return f"⟨{sympy.sstr(a)}, {sympy.sstr(b)}{'⟩' if self.closed else ')'}"
+        close = "⟩" if self.closed else ")"
+        exact = f"⟨{plain(a)}, {plain(b)}{close}"
+        if self.index is None or len(exact) <= 60:
+            return exact
+        return (f"⟨u_{self.index}, u_{self.index + 1}{close} ≈ "
+                f"⟨{_decimal(a, 6)}, {_decimal(b, 6)}{close}")
 
     def span_latex(self) -> str:
         a, b = self.span
