@@ -130,7 +130,7 @@ def describe(curve: Curve, digits: int) -> str:
         *[f"  {sub('Q', i)} = {text.point(q, d)}" for i, q in enumerate(curve.points)],
         f"parameter vector H ({curve.parametrization}) {_vector_relation(curve.parameters, d)}",
         f"knot vector U ({curve.knot_vector}) {_vector_relation(curve.knots, d)}",
-        f"weights w ({curve.weighting}) {_vector_relation(curve.weights, d)}",
+        *_weight_lines(curve, d),
         "control points P_i:",
         *[f"  {sub('P', i)} {_vector_relation(p, d, text.point)}" for i, p in enumerate(curve.control_points)],
         "coordinate functions on each span:",
@@ -253,6 +253,14 @@ def _run_thesis(args) -> int:
     out.append("")
     sys.stdout.write("\n".join(out))
     return 0
+
+
+def _weight_lines(curve: Curve, digits: int) -> list[str]:
+    """The weights: one vector when rational, else one a line, exact with the decimal beside it."""
+    if all(text.shown_exact(w) for w in curve.weights):
+        return [f"weights w ({curve.weighting}) = {text.vector(curve.weights, digits)}"]
+    return [f"weights w_i ({curve.weighting}):",
+            *[f"  {sub('w', i)} = {text.value(w, digits)}" for i, w in enumerate(curve.weights)]]
 
 
 def _vector_relation(values, digits: int, write=text.vector) -> str:

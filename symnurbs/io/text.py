@@ -16,7 +16,7 @@ from ..kernel import notation
 from ..kernel.real import DeferredReal, Real, as_real
 
 __all__ = ["show", "exact", "vector", "point", "polynomial", "matrix", "fixed", "fixed_point", "labelled_matrix",
-           "quotient", "shown_exact"]
+           "quotient", "shown_exact", "value"]
 
 
 def exact(value) -> str | None:
@@ -52,6 +52,17 @@ def shown_exact(value) -> bool:
     if isinstance(real, DeferredReal) and not real.is_built:
         return bool(real.is_zero())
     return real.is_rational
+
+
+def value(value, digits: int) -> str:
+    """A value in the notation: a rational alone, else its exact form where short
+    (:data:`~symnurbs.kernel.notation.SHORT`) with the certified decimal beside it,
+    else ``≈`` the decimal.  For values whose exact form is cheap (weights, knots);
+    :func:`show` never builds one."""
+    real = value if isinstance(value, Real) else Real.from_expr(value)
+    if real.is_rational:
+        return str(real.exact)
+    return notation.value_text(exact(real), real.decimal(digits))
 
 
 def vector(values: Sequence, digits: int) -> str:
