@@ -118,6 +118,14 @@ def test_the_wrong_window_of_the_averaging_knot():
                           "(1/3)·(h_2 + h_3 + h_4)")
 
 
+def test_a_parameter_left_out_of_the_average():
+    with mp.workdps(DPS):
+        chord = reference._parameters(_q(), "chord")
+        claim = _decimal((chord[2] + chord[4]) / 3)
+    result = _check("U[5]", claim, knots="average", parametrization="chord")
+    assert _named(result, "h_3 is left out of the sum of the average (1/3)·(h_2 + h_3 + h_4)")
+
+
 def test_chord_lengths_for_the_centripetal_roots_of_a_parameter():
     with mp.workdps(DPS):
         claim = _decimal(reference._parameters(_q(), "chord")[3])

@@ -9,7 +9,7 @@ printed decimal of at least three places, correctly rounded):
   where the centripetal parametrization takes their square roots, or the other way
   round; the uniform parameter i/n;
 * ``U`` with averaging knots (Def. 8): the window of the average shifted by one,
-  p + 1 parameters averaged, the sum divided by p + 1; the parameters of another
+  p + 1 parameters averaged, the sum divided by p + 1, a parameter left out of it; the parameters of another
   parametrization averaged (a chord for a centripetal root);
 * ``U`` with centroid knots (Def. 9, u_(p+j) = (l_1 + … + l_j) / L): a distance l_k
   left out of L (the last one is what the range i = 1..n-p printed in Def. 9 leaves
@@ -122,6 +122,10 @@ def _average_slips(qs, p: int, name: str, i: int, names) -> Iterator[tuple[str, 
             yield (f"p + 1 = {p + 1} parameters are averaged, ({sum_text('h', lo, hi)})/{p + 1}, instead of the "
                    f"p = {p} parameters {window}", mean(hs, lo, hi, p + 1))
     yield f"the sum {window} is divided by p + 1 = {p + 1} instead of p = {p}", mean(hs, i - p, i - 1, p + 1)
+    for k in range(i - p, i):
+        if p > 1:
+            yield (f"{sub('h', k)} is left out of the sum of the average (1/{p})·({window})",
+                   mean(hs, i - p, i - 1, p) - hs[k] / p)
     for other in names:
         if other != name:
             what = ("a chord for a centripetal root: " if (name, other) == ("centripetal", "chord") else
