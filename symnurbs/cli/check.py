@@ -50,7 +50,11 @@ def add_parser(commands) -> None:
         help="check a claimed number or formula (N_{i,k}, R_{i,p}, h_i, u_i, w_i, T, a matrix entry, ...)",
         description="Compare a claimed number or formula with the exact value of a named quantity. "
         "Ids: Q[i].x H[param][i] U[i] T.x w[i] w[i].formula N[i,k]@[a,b] R[i,p]@[a,b] "
-        "matrix[param][row][column] P[param][i].x x(u)@[a,b] x(u)@[a,b].u^k (see symnurbs.verify).",
+        "matrix[param][row][column] P[param][i].x x(u)@[a,b] x(u)@[a,b].u^k (see symnurbs.verify). "
+        "A wrong claim is diagnosed where a typical slip reproduces it: in a basis function (a sign, a span, "
+        "a knot difference), in a sum of H, U, T or w (a term left out, the wrong window, a chord for a "
+        "centripetal root, the centroid of the wrong points). Values are written exact, with ≈ before a "
+        "decimal that is not the value (docs/notation.md).",
     )
     p.add_argument("id", nargs="?", help="quantity id, e.g. 'N[4,2]@[1/3,1/2]' or 'w[8]'")
     p.add_argument("claim", nargs="?", help="claimed value or formula, e.g. '2(3u-1)^2' or '2,21'")
