@@ -16,8 +16,9 @@ The rules, after the thesis:
 * sums written out up to three terms (``l_1``, ``l_1 + l_2``,
   ``l_1 + l_2 + l_3``), longer ones ``l_1 + … + l_6``;
 * a quotient by 1 is not written (``x(u) = N(u)``, not ``N(u) / (1)``);
-* tables at a fixed number of decimal places (:func:`fixed`), as the thesis
-  prints Table 1, and matrices with their row and column labels (:func:`matrix`).
+* tables at a fixed number of decimal places, as the thesis prints Table 1
+  (:func:`symnurbs.io.text.fixed`), and matrices with their row and column labels
+  (:func:`matrix`).
 
 The module is in the kernel so that checking (layer 3) and io (layer 4) share it.
 LaTeX has its own writer (:mod:`symnurbs.io.latex`); :func:`latex_value` gives the
@@ -31,11 +32,9 @@ from fractions import Fraction
 from functools import reduce
 from typing import Sequence
 
-from .decimal_text import round_places
 
 __all__ = ["APPROX", "SHORT", "power_text", "plain", "sub", "subscripts", "approx", "value_text", "equation",
-           "is_rational_text", "sum_text", "ratio", "simplified", "quotient", "fixed", "matrix", "latex_value", "tidy",
-           "decimal_places"]
+           "is_rational_text", "sum_text", "ratio", "simplified", "quotient", "matrix", "latex_value", "tidy"]
 
 #: The mark of a decimal that is not the exact value (the thesis writes ≐).
 APPROX = "≈"
@@ -170,18 +169,6 @@ def quotient(numerator: str, denominator: str) -> str:
     if denominator.strip() == "1":
         return numerator
     return f"({numerator}) / ({denominator})"
-
-
-def fixed(x: Fraction, places: int) -> str:
-    """``x`` correctly rounded to ``places`` decimal places (the thesis's tables)."""
-    return round_places(Fraction(x), places)
-
-
-def decimal_places(text: str) -> int:
-    """How many digits follow the decimal point of ``text`` (0 for an integer)."""
-    head, dot, tail = text.partition(".")
-    return len(tail) if dot else 0
-
 
 
 def matrix(cells: Sequence[Sequence[str]], rows: Sequence[str], columns: Sequence[str], *, corner: str = "",
