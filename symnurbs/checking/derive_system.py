@@ -273,7 +273,7 @@ def control_point(qid, construction):
     steps = []
     z, ws, _, _ = solve(construction, param, d, steps, target=i)
     value = _clean(z[i] / ws[i]) if not isinstance(z[i], Real) else z[i] / as_real(ws[i])
-    steps.append(Step(f"P_{i}.{g['c']} = Z_{i} / w_{i} = {show(z[i])} / {_divisor(ws[i])} = {show(value)}",
+    steps.append(Step(f"P_{i}.{g['c']} = Z_{i} / w_{i} = {show(value)}",
                       rf"P_{{{i}}}.{g['c']} = \frac{{Z_{{{i}}}}}{{w_{{{i}}}}} = {show_latex(value)}", value))
     return steps, value
 
