@@ -170,6 +170,9 @@ class Quantity:
         if text is None and self.value is not None and points is not None and points <= EXACT_POINTS:
             try:
                 text = self.value.exact_text()
+                if text is not None and len(text) <= 2 * SHORT:
+                    shorter = plain(simplified(self.value.exact))
+                    text = shorter if len(shorter) < len(text) else text
             except SymnurbsError:
                 text = None
         text = None if text is None else caret_powers(text)
