@@ -233,3 +233,11 @@ def test_the_json_contract_writes_the_notation_and_sympify_reads_it(capsys):
         ref = reference.weights(thesis.POINTS, "centroid", dps=40)
         for w, r in zip(weights, ref):
             assert abs(mpmath.mpf(sympy.N(sympy.sympify(w), 40)) - r) < mpmath.mpf(10) ** -35
+
+
+def test_verdicts_and_diagnoses_write_the_notation(capsys):
+    for argv in (["check", "N[4,2]@[1/3,1/2]", "-36u^2+30u-11/3"], ["check", "N[4,3]@[1/3,1/2]", "36u^3"],
+                 ["check", "R[2,3]@[1/3,1/2]", "(2u-1)^3"], ["check", "w[0]", "2.5"],
+                 ["check", "U[6]", "0.637289966764", "--knots", "centroid"]):
+        out = _run(capsys, *argv)
+        assert "**" not in out and "= ≈" not in out and not BARE.search(out), (argv, out)

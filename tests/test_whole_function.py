@@ -195,12 +195,12 @@ def test_diagnosis_sign():
 
 def test_diagnosis_shifted_span():
     neighbour = _piece(THESIS_KNOTS, 3, 4, "1/2", "2/3")
-    assert "the span is shifted: the claim is N_4,3 on ⟨1/2, 2/3) (@3)" in _diagnosis("N[4,3]@[1/3,1/2]", neighbour)
+    assert "the span is shifted: the claim is N_{4,3} on ⟨1/2, 2/3) (@3)" in _diagnosis("N[4,3]@[1/3,1/2]", neighbour)
 
 
 def test_diagnosis_swapped_index():
     other = _piece(THESIS_KNOTS, 2, 5, "1/3", "1/2")
-    assert "the index is swapped: the claim is N_5,2" in _diagnosis("N[4,2]@[1/3,1/2]", other)
+    assert "the index is swapped: the claim is N_{5,2}" in _diagnosis("N[4,2]@[1/3,1/2]", other)
 
 
 def test_diagnosis_wrong_knot_difference():
@@ -208,7 +208,7 @@ def test_diagnosis_wrong_knot_difference():
     n41, n51 = (_piece(THESIS_KNOTS, 1, i, "1/3", "1/2") for i in (4, 5))
     planted = (u - sympy.Rational(1, 6)) / sympy.Rational(1, 6) * n41 + (sympy.Rational(2, 3) - u) / sympy.Rational(1, 3) * n51
     text = _diagnosis("N[4,2]@[1/3,1/2]", planted)  # u_6 - u_4 = 1/3 replaced by 1/6
-    assert "in N_4,2 the term (u - u_4)/(u_6 - u_4) was divided by u_5 - u_4 = 1/6 instead of u_6 - u_4 = 1/3" in text
+    assert "in N_{4,2} the term (u - u_4)/(u_6 - u_4) was divided by u_5 - u_4 = 1/6 instead of u_6 - u_4 = 1/3" in text
 
 
 def test_diagnosis_zero_over_zero():

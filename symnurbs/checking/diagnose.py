@@ -16,6 +16,7 @@ from __future__ import annotations
 import sympy
 
 from ..construction.basis import U, nonempty_spans
+from ..kernel.notation import tidy
 from .derive_basis import span_triangle
 from .derive_data import groups
 from .quantities import Construction
@@ -142,7 +143,7 @@ def diagnose(qid: str, claim: sympy.Expr, construction: Construction | None = No
             for description, value in recursion_variants(knots, i, k, j):
                 if _same(claim, value):
                     notes.append(description)
-    return tuple(dict.fromkeys(notes))
+    return tuple(dict.fromkeys(tidy(note) for note in notes))  # the notation: N_{4,2}
 
 
 def diagnoses(q, formula, decimals: int | None, construction: Construction) -> tuple[str, ...]:
