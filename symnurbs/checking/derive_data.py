@@ -10,6 +10,7 @@ import sympy
 from ..construction.knots import centroids
 from ..construction.points import as_points
 from ..construction.weights import centroid as centroid_of
+from ..kernel.notation import ratio, simplified, sum_text
 from ..kernel.real import to_sympy
 from .explain import Step, show, show_latex
 from .quantities import _AXES, _FORMS, _NAME, Construction
@@ -109,8 +110,9 @@ def parameters_of(construction: Construction, name: str, steps: list | None = No
     rule = "Def. 11, eq. (11)" if chord else "Def. 12, eq. (12)"
     shown, hidden = _listed(lengths)
     for j, d2, length in shown:
-        root = "sqrt" if chord else "root4"
-        steps.append(Step(f"{what} ({rule}): d_{j} = {root}({_sq_text(qs[j], qs[j - 1])}) = {root}({d2}) = {show(length)}",
+        root = "sqrt({})" if chord else "({})^(1/4)"
+        steps.append(Step(f"{what} ({rule}): d_{j} = {root.format(_sq_text(qs[j], qs[j - 1]))} = "
+                          f"{root.format(d2)} = {show(length)}",
                           rf"d_{{{j}}} = \{'sqrt' if chord else 'sqrt[4]'}{{{_sq_latex(qs[j], qs[j - 1])}}} = {show_latex(length)}",
                           length))
     if hidden:
@@ -122,11 +124,11 @@ def parameters_of(construction: Construction, name: str, steps: list | None = No
     sums = [(i, partial[i]) for i in range(1, n + 1)]
     shown, hidden = _listed(sums)
     for i, s in shown:
-        steps.append(Step(f"partial sum S_{i} = d_1 + … + d_{i} = {show(s)}", rf"S_{{{i}}} = \sum_{{j=1}}^{{{i}}} d_j = {show_latex(s)}", s))
+        steps.append(Step(f"partial sum S_{i} = {sum_text('d', 1, i)} = {show(s)}", rf"S_{{{i}}} = \sum_{{j=1}}^{{{i}}} d_j = {show_latex(s)}", s))
     if hidden:
         steps.append(Step(f"… {hidden} further partial sums", r"\dots", None))
     steps.append(Step(f"total length L = S_{n} = {show(total)}", rf"L = S_{{{n}}} = {show_latex(total)}", total))
-    hs = (sympy.S.Zero,) + tuple(partial[i] / total for i in range(1, n)) + (sympy.S.One,)
+    hs = (sympy.S.Zero,) + tuple(ratio(partial[i], total) for i in range(1, n)) + (sympy.S.One,)
     steps.append(Step(f"h_0 = 0, h_i = S_i / L, h_n = 1", r"h_0 = 0,\quad h_i = \frac{S_i}{L},\quad h_n = 1", None))
     return hs
 
@@ -181,10 +183,12 @@ def knots_of(construction: Construction, name: str, steps: list):
                           rf"u_i = \frac{{1}}{{p}} \sum_{{j=i-p}}^{{i-1}} h_j,\quad i = {p + 1},\dots,{n}", None))
         for i in range(p + 1, n + 1):
             terms = hs[i - p:i]
-            v = sum(terms, sympy.S.Zero) / p
+            v = simplified(sum(terms, sympy.S.Zero) / p)
             values.append(v)
             summands = " + ".join(_exact_latex(h) for h in terms)
-            inner[i] = (f"u_{i} = (1/{p})·({' + '.join(show(h) for h in terms)}) = {show(v)}",
+            written = (" + ".join(show(h) for h in terms) if all(sympy.sympify(h).is_Rational for h in terms)
+                       else sum_text("h", i - p, i - 1))  # irrational h_j: by name (explain H[i] gives each)
+            inner[i] = (f"u_{i} = (1/{p})·({written}) = {show(v)}",
                         rf"u_{{{i}}} = \frac{{1}}{{{p}}}\left({summands}\right) = {show_latex(v)}")
     else:  # centroid knots
         ts = centroids(as_points(construction.points), p)
@@ -207,12 +211,13 @@ def knots_of(construction: Construction, name: str, steps: list):
         if hidden:
             steps.append(Step(f"… {hidden} further distances l_j", r"\dots", None))
         total = sum(ls, sympy.S.Zero)
-        steps.append(Step(f"L = l_1 + … + l_{len(ls)} = {show(total)}", rf"L = \sum_j l_j = {show_latex(total)}", total))
+        steps.append(Step(f"L = {sum_text('l', 1, len(ls))} = {show(total)}", rf"L = \sum_j l_j = {show_latex(total)}", total))
         values = []
         for j in range(1, n - p + 1):
-            v = sum(ls[:j], sympy.S.Zero) / total
+            v = ratio(sum(ls[:j], sympy.S.Zero), total)
             values.append(v)
-            inner[p + j] = (f"u_{p + j} = (l_1 + … + l_{j}) / L = {show(v)}",
+            numerator = sum_text("l", 1, j)
+            inner[p + j] = (f"u_{p + j} = {numerator if j == 1 else f'({numerator})'} / L = {show(v)}",
                             rf"u_{{{p + j}}} = \frac{{1}}{{L}}\sum_{{k=1}}^{{{j}}} l_k = {show_latex(v)}")
     us = (sympy.S.Zero,) * (p + 1) + tuple(values) + (sympy.S.One,) * (p + 1)
     return us, inner

@@ -33,6 +33,7 @@ import sympy
 
 from ..construction.basis import U
 from ..errors import CertificationError, InputError, QuantityError
+from ..kernel.notation import SHORT, latex_value, plain, tidy, value_text
 from ..kernel.real import Real, decimal_of_fraction
 from .quantities import Construction, quantity
 from .verdicts import as_real
@@ -43,8 +44,8 @@ __all__ = ["Step", "Derivation", "PieceValue", "explain", "FORMATS", "number_jso
 #: The output formats of :meth:`Derivation.render`.
 FORMATS = ("text", "markdown", "latex", "json")
 
-#: Longest exact form printed beside a decimal (longer ones give the decimal only).
-EXACT_LIMIT = 160
+#: Longest exact form printed beside a decimal in a step (longer ones give the decimal only).
+EXACT_LIMIT = 240
 #: Longest exact form written to JSON's "exact" (null beyond).
 JSON_EXACT_LIMIT = 20000
 #: Significant digits of the decimals.
@@ -77,8 +78,15 @@ class PieceValue:
         return tuple(terms.get(k, sympy.S.Zero) for k in range(top + 1))
 
     def span_text(self) -> str:
+        """⟨a, b) exactly; long irrational ends by name with their decimals,
+        ``⟨u_4, u_5) ≈ ⟨0.275766, 0.417695)`` (``explain U[4]`` derives them)."""
         a, b = self.span
-        return f"⟨{sympy.sstr(a)}, {sympy.sstr(b)}{'⟩' if self.closed else ')'}"
+        close = "⟩" if self.closed else ")"
+        exact = f"⟨{plain(a)}, {plain(b)}{close}"
+        if self.index is None or len(exact) <= 60:
+            return exact
+        return (f"⟨u_{self.index}, u_{self.index + 1}{close} ≈ "
+                f"⟨{_decimal(a, 6)}, {_decimal(b, 6)}{close}")
 
     def span_latex(self) -> str:
         a, b = self.span
@@ -88,10 +96,13 @@ class PieceValue:
         return rf"\langle {sympy.latex(a)}, {sympy.latex(b)} {close}"
 
     def text(self) -> str:
-        num = poly_text(self.numerator)
+        """numerator / denominator (the numerator alone over 1), ``≈`` first when a
+        coefficient is written as a decimal."""
+        mark = "" if relation(self) == "=" else "≈ "
+        num = _poly_body(self.numerator)
         if _is_one(self.denominator):
-            return num
-        return f"({num}) / ({poly_text(self.denominator)})"
+            return mark + num
+        return f"{mark}({num}) / ({_poly_body(self.denominator)})"
 
     def latex(self) -> str:
         if _is_one(self.denominator):
@@ -179,9 +190,9 @@ def from_terms(terms: dict) -> sympy.Expr:
 
 
 def _short_exact(expr) -> str | None:
-    if not _small(expr):
+    if not _small(expr, 120):
         return None
-    text = sympy.sstr(expr)
+    text = plain(expr)
     return text if len(text) <= EXACT_LIMIT else None
 
 
@@ -199,6 +210,8 @@ def show(value) -> str:
         return ""
     if isinstance(value, PieceValue):
         return f"{value.text()} on {value.span_text()}"
+    if isinstance(value, (tuple, list)) and value and all(isinstance(v, PieceValue) for v in value):
+        return "; ".join(show(v) for v in value)
     if isinstance(value, (tuple, list)):
         return "(" + ", ".join(show(v) for v in value) + ")"
     if isinstance(value, Real):
@@ -220,12 +233,12 @@ def show_latex(value) -> str:
     if value is None:
         return ""
     if isinstance(value, PieceValue):
-        return value.latex()
+        return _marked(value.latex(), value)
     if isinstance(value, (tuple, list)) and len(value) == 1 and isinstance(value[0], PieceValue):
-        return rf"{value[0].latex()},\quad u \in {value[0].span_latex()}"
+        return _marked(rf"{value[0].latex()},\quad u \in {value[0].span_latex()}", value[0])
     if isinstance(value, (tuple, list)) and value and all(isinstance(v, PieceValue) for v in value):
         rows = r" \\[8pt] ".join(rf"\displaystyle {v.latex()} & u \in {v.span_latex()}" for v in value)
-        return rf"\begin{{cases}} {rows} \end{{cases}}"
+        return _marked(rf"\begin{{cases}} {rows} \end{{cases}}", *value)
     if isinstance(value, (tuple, list)):
         return r"\left(" + ",\\ ".join(show_latex(v) for v in value) + r"\right)"
     if isinstance(value, Real):
@@ -240,8 +253,20 @@ def show_latex(value) -> str:
     return rf"\approx {_decimal(expr)}"
 
 
+def _marked(latex: str, *pieces) -> str:
+    """``\\approx`` before a function written with decimal coefficients (as ≈ in text)."""
+    return rf"\approx {latex}" if relation(*pieces) != "=" else latex
+
+
 def poly_text(expr) -> str:
-    """A polynomial in u, descending powers; irrational coefficients as 6-digit decimals."""
+    """A polynomial in u, descending powers; irrational coefficients as 6-digit
+    decimals, the whole then marked ``≈`` (so ``N = ≈ …`` is written ``N ≈ …``)."""
+    body = _poly_body(expr)
+    return body if relation(expr) == "=" else f"≈ {body}"
+
+
+def _poly_body(expr) -> str:
+    """:func:`poly_text` without its mark."""
     if isinstance(expr, tuple):
         expr = coefficients_polynomial(expr)
     found = u_terms(expr)
@@ -282,7 +307,7 @@ def poly_latex(expr) -> str:
     if all(c.is_Rational for c in found.values()):
         return sympy.latex(from_terms(found), order="lex")
     expr = from_terms(found)
-    text = poly_text(expr)
+    text = _poly_body(expr)
     return text.replace("*", r"\cdot ").replace("u^", "u^")
 
 
@@ -294,7 +319,7 @@ def number_json(value) -> dict:
             return {"exact": None, "decimal": _real_decimal(value, DIGITS)}
         value = exact
     expr = sympy.sympify(value)
-    text = sympy.sstr(expr)
+    text = plain(expr)
     return {"exact": text if len(text) <= JSON_EXACT_LIMIT else None, "decimal": _decimal(expr)}
 
 
@@ -314,7 +339,7 @@ def value_json(value):
     if isinstance(value, str):
         return value
     if isinstance(value, sympy.Basic) and value.free_symbols:  # a polynomial in u
-        return {"exact": sympy.sstr(from_terms(u_terms(value))), "decimal": poly_text(value)}
+        return {"exact": plain(from_terms(u_terms(value))), "decimal": _poly_body(value)}
     return number_json(value)
 
 
@@ -331,6 +356,10 @@ class Step:
     latex: str
     value: Any = None
 
+    def __post_init__(self):
+        object.__setattr__(self, "text", tidy(self.text))  # the one notation: ^, N_{10,0}, one ≈
+        object.__setattr__(self, "latex", re.sub(r"=\s*\\approx", r"\\approx", self.latex))
+
     def to_dict(self) -> dict:
         return {"text": self.text, "latex": self.latex, "value": value_json(self.value)}
 
@@ -344,18 +373,31 @@ class Derivation:
     quantity: str
     value: Any
     steps: tuple[Step, ...]
+    #: the value's exact form as the construction writes it (``interpolate --exact``),
+    #: where the steps' own form is too long to show and this one is short
+    exact: str | None = None
 
     def to_dict(self) -> dict:
         value = value_json(self.value)
         if not isinstance(value, dict):
             value = {"exact": None, "decimal": None, "items": value}
+        if self.exact is not None and value.get("exact") is None:
+            value = {**value, "exact": self.exact}
         return {"id": self.id, "quantity": self.quantity, "value": value, "steps": [s.to_dict() for s in self.steps]}
 
     def text(self) -> str:
         lines = [f"{self.id}: {self.quantity}"]
         lines += [f"  {j}. {s.text}" for j, s in enumerate(self.steps, start=1)]
-        lines.append(f"  value: {show(self.value)}")
+        lines.append(f"  value: {self.value_text()}")
         return "\n".join(lines)
+
+    def value_text(self) -> str:
+        """The value in the notation: exact (the construction's form where the
+        steps' is too long), its decimal beside it where it is irrational."""
+        shown = show(self.value)
+        if self.exact is not None and shown.startswith("≈"):
+            return value_text(self.exact, shown[1:].strip())
+        return shown
 
     def markdown(self) -> str:
         """Each step as its words (the text before the formula) and its formula
@@ -364,7 +406,10 @@ class Derivation:
         for j, s in enumerate(self.steps, start=1):
             words = _words(s.text)
             lines.append(f"{j}. {words + ':  ' if words else ''}$\\displaystyle {s.latex}$")
-        lines += ["", f"**value**: $\\displaystyle {show_latex(self.value)}$"]
+        value = show_latex(self.value)
+        if self.exact is not None and value.startswith(r"\approx") and len(self.exact) <= SHORT:
+            value = latex_value(sympy.latex(sympy.sympify(self.exact)), value.split(" ", 1)[1])
+        lines += ["", f"**value**: $\\displaystyle {value}$"]
         return "\n".join(lines)
 
     def latex(self) -> str:
@@ -451,7 +496,15 @@ def explain(qid: str, construction: Construction | None = None, *, data=None, de
         "w": derive_data.weight, "N": derive_basis.basis, "R": derive_basis.rational, "matrix": derive_basis.matrix,
         "P": derive_system.control_point, "x(u)": derive_system.coordinate,
     }[name](qid, construction)
-    return Derivation(q.id, q.description, value, tuple(steps))
+    return Derivation(q.id, q.description, value, tuple(steps), _canonical_exact(q, construction))
+
+
+def _canonical_exact(q, construction: Construction) -> str | None:
+    """The construction's own exact text of an irrational number (``interpolate
+    --exact``), when short and cheap to build (:meth:`Quantity.short_exact`)."""
+    if q.value is None or q.value.fraction is not None:
+        return None
+    return q.short_exact(len(construction.points))
 
 
 def pieces_of(derivation: Derivation) -> Sequence[PieceValue]:

@@ -75,7 +75,9 @@ from .quantities import (
     Construction, Piece, Quantity, correct_form, name_of, number_text, piece_text, power_text, show_span,
     weight_expr, quantity, quantity_ids,
 )
+from ..kernel.notation import is_rational_text
 from .verdicts import (
+    computed_lines, computed_shown,
     EXACT, ROUNDED, SLIP, UNDEFINED, VERDICTS, WRONG, as_real, classify, decimal_text, difference, exact_text_of,
     is_rational, round_fraction, exact_sign, styled, sympy_constant, truncate, worst_verdict, round_decimals,
 )
@@ -255,9 +257,7 @@ class Check:
         }
 
     def __str__(self) -> str:
-        lines = [f"{self.id}: {self.quantity}", f"  claimed:  {self.claim}", f"  exact:    {self.computed}"]
-        if self.exact and self.exact != self.computed and len(self.exact) <= 120:
-            lines.append(f"            = {self.exact}")
+        lines = [f"{self.id}: {self.quantity}", f"  claimed:  {self.claim}", *computed_lines(self.computed, self.exact)]
         lines.append(f"  verdict:  {self.verdict}")
         if self.correction and self.verdict not in (EXACT, ROUNDED):
             lines.append(f"  correct:  {self.correction}")
@@ -266,7 +266,7 @@ class Check:
             if c.where == "value":
                 continue
             if c.verdict not in (EXACT, ROUNDED) or len(self.coefficients) > 1:
-                lines.append(f"  · {c.where}: printed {c.printed}, exact {c.computed_text()}: {c.verdict}")
+                lines.append(f"  · {c.where}: printed {c.printed}, {computed_shown(c.computed, c.computed_text())}: {c.verdict}")
                 lines += [f"      {e}" for e in c.explanations]
         lines += [f"  ! {e}" for e in self.explanations]
         return "\n".join(lines)
@@ -296,9 +296,9 @@ def check(
     q = quantity(qid, construction)
     formula = parse(claim)
     result = _judge(q, formula, decimals)
-    if diagnosis and result.verdict == WRONG and q.kind == "function" and not printed_numbers(formula, decimals):
-        from .diagnose import diagnose  # the typical mistake that reproduces the claim
-        result = replace(result, differences=result.differences + diagnose(qid, formula.expr, construction))
+    if diagnosis and result.verdict in (SLIP, WRONG):
+        from .diagnose import diagnoses  # the typical mistake that reproduces the claim
+        result = replace(result, differences=result.differences + diagnoses(q, formula, decimals, construction))
     if result.verdict in (SLIP, WRONG) and q.kind != "weight formula":
         result = _with_slip_kinds(result)
         if alternatives is None:
@@ -412,13 +412,15 @@ def _judge_number(q: Quantity, formula: Formula, decimals: int | None) -> Check:
         if own and k > own and verdict in (SLIP, WRONG) and classify(x, number, own) in (EXACT, ROUNDED):
             differences = (f"read with its own {own} decimal{'s' if own != 1 else ''} it would be correctly "
                            f"rounded; the context prints {k} decimals, dropping trailing zeros",)
-        return Check(q.id, q.description, formula.text, verdict, computed, correction, exact,
+        shown = q.short_exact(points=1 << 30) or exact  # simplified where short; never builds a curve's form
+        return Check(q.id, q.description, formula.text, verdict, computed, correction, shown,
                      differences=differences, coefficients=(coefficient,))
     claimed = as_real(formula.expr)
     equal = exact_sign(difference(x, claimed)) == 0
     verdict = EXACT if equal else WRONG
-    differences = () if equal else (f"the claim's value is {decimal_text(claimed, 12)}",)
-    computed = exact or decimal_text(x, 15)
+    differences = () if equal else (f"the claim's value is ≈ {decimal_text(claimed, 12)}",)
+    exact = exact or q.short_exact()
+    computed = exact if is_rational_text(exact) else decimal_text(x, 15)
     return Check(q.id, q.description, formula.text, verdict, computed, None if equal else computed, exact,
                  differences=differences)
 
