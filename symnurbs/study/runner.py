@@ -147,7 +147,7 @@ class _client:
         else:
             n = workers if workers is not None else (os.cpu_count() or 1)
             self.cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                        dashboard_address=None, silence_logs=50)
+                                        dashboard_address=":0", silence_logs=50)
             self.client = Client(self.cluster)
 
     def __enter__(self):
