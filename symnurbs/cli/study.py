@@ -130,7 +130,7 @@ def run(args) -> int:
                             else None), ("options", options.to_json(corpus.spec)),
                            ("symnurbs_version", __version__)):
             if value is not None:
-                results.set_fact(key, value, replace=key == "options")
+                results.set_fact(key, value, replace=True)
         total = len(corpus) * len(options.methods) * len(options.degrees) * len(options.weights)
         before = results.count()
         update, close = progress_bar(total, before, args.progress)
@@ -145,7 +145,10 @@ def run(args) -> int:
         close()
         print(f"symnurbs: {summary['rows']} new rows from {summary['tasks']} tasks "
               f"({summary['workers'] or 'no'} Dask workers); {results.count()} rows in {args.out}", file=sys.stderr)
-        report = study_report(results.rows(), results.facts(), seed=args.seed)
+        names = {d.name for d in corpus}
+        rows = [r for r in results.rows() if r["dataset"] in names and r["method"] in options.methods
+                and r["degree"] in options.degrees and r["weights"] in options.weights]
+        report = study_report(rows, results.facts(), seed=args.seed)
     sys.stdout.write(render_markdown(report))
     if args.report:
         for path in write_report(report, Path(args.report)):
