@@ -19,6 +19,7 @@ from __future__ import annotations
 import itertools
 import json
 import os
+import signal
 import sys
 from dataclasses import dataclass
 from typing import Callable, Iterator, Sequence
@@ -146,8 +147,15 @@ class _client:
                 raise InputError(f"cannot reach the Dask scheduler {scheduler!r}: {error}") from None
         else:
             n = workers if workers is not None else (os.cpu_count() or 1)
-            self.cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                        dashboard_address=":0", silence_logs=50)
+            # The worker processes inherit an ignored SIGINT: Ctrl-C on a terminal reaches
+            # the whole process group, and only this process should answer it (by closing
+            # the cluster), not every worker with a traceback.
+            handler = signal.signal(signal.SIGINT, signal.SIG_IGN)
+            try:
+                self.cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                            dashboard_address=":0", silence_logs=50)
+            finally:
+                signal.signal(signal.SIGINT, handler)
             self.client = Client(self.cluster)
 
     def __enter__(self):
