@@ -5,10 +5,12 @@
 The same corpus is studied with a LocalCluster of 1 worker and of 2 workers,
 alternately (1, 2, 1, 2, ...), each time into a fresh results file, so that a
 load that comes and goes on a shared machine falls on both alike.  Each pass is
-timed from the first task submitted to the last row written (the cluster's start
-is timed apart).  Printed: rows per second per pass, the ratio 2 workers / 1
-worker per round and over all, the mean per-row time inside the workers, the
-load average before and after, and what 10^6 data sets would need.
+timed from the first task submitted to the last row written (the cluster is
+started, and the workers have imported symnurbs, before the clock starts).
+Printed: rows per second per pass, the ratio 2 workers / 1 worker per round and
+over all, the CPU seconds the workers spent per row and the share of their cores
+they got (a loaded machine gives less than 100 %), the load average before and
+after, and the core-hours 10^6 data sets would need at the measured CPU cost.
 """
 
 from __future__ import annotations
@@ -22,19 +24,36 @@ import time
 from pathlib import Path
 
 
+def _cpu_seconds() -> float:
+    """User + system CPU time of the calling process (run on each worker)."""
+    import resource
+
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    return usage.ru_utime + usage.ru_stime
+
+
 def _pass(corpus, options, workers: int) -> dict:
+    """One pass on a fresh LocalCluster of ``workers`` processes, started before the clock."""
+    from dask.distributed import Client, LocalCluster
+
     from symnurbs.study.results import Results
     from symnurbs.study.runner import run_study
 
-    with tempfile.TemporaryDirectory() as folder:
-        with Results(Path(folder) / "r.sqlite", create=True) as results:
-            started = time.perf_counter()
-            summary = run_study(corpus, results, options, workers=workers)
-            wall = time.perf_counter() - started
-            rows = results.rows()
+    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
+                      silence_logs=50) as cluster, Client(cluster) as client:
+        client.run(lambda: __import__("symnurbs.study.tasks"))  # imports are not the study's work
+        cpu_before = sum(client.run(_cpu_seconds).values())
+        with tempfile.TemporaryDirectory() as folder:
+            with Results(Path(folder) / "r.sqlite", create=True) as results:
+                started = time.perf_counter()
+                summary = run_study(corpus, results, options, scheduler=cluster.scheduler_address)
+                wall = time.perf_counter() - started
+                rows = results.rows()
+        cpu = sum(client.run(_cpu_seconds).values()) - cpu_before
     inside = sum(r["seconds"] for r in rows)
     return {"workers": workers, "rows": len(rows), "seconds": wall, "rows_per_second": len(rows) / wall,
-            "seconds_per_row_in_worker": inside / len(rows), "ok": sum(r["status"] == "ok" for r in rows),
+            "seconds_per_row_in_worker": inside / len(rows), "cpu_seconds_per_row": cpu / len(rows),
+            "cpu_share": cpu / (wall * workers), "ok": sum(r["status"] == "ok" for r in rows),
             "tasks": summary["tasks"]}
 
 
@@ -54,30 +73,28 @@ def main(argv=None) -> int:
     passes = []
     for _ in range(args.rounds):
         for workers in (1, 2):
-            started = time.perf_counter()
             result = _pass(corpus, options, workers)
-            result["with_cluster_start"] = time.perf_counter() - started
             passes.append(result)
             print(f"{workers} worker(s): {result['rows']} rows in {result['seconds']:.1f} s = "
-                  f"{result['rows_per_second']:.3f} data set x method per second "
-                  f"(cluster start included: {result['with_cluster_start']:.1f} s; "
-                  f"{result['seconds_per_row_in_worker']:.2f} s per row inside a worker); "
-                  f"load average now {os.getloadavg()[0]:.1f}", flush=True)
+                  f"{result['rows_per_second']:.3f} data set x method per second; "
+                  f"{result['cpu_seconds_per_row']:.2f} CPU s per row, the workers got "
+                  f"{100 * result['cpu_share']:.0f} % of their cores; load average now {os.getloadavg()[0]:.1f}",
+                  flush=True)
     load_after = os.getloadavg()
     one = [p for p in passes if p["workers"] == 1]
     two = [p for p in passes if p["workers"] == 2]
     ratios = [b["rows_per_second"] / a["rows_per_second"] for a, b in zip(one, two)]
     total = sum(p["rows"] for p in two) / sum(p["seconds"] for p in two) / (
         sum(p["rows"] for p in one) / sum(p["seconds"] for p in one))
-    per_row = sum(p["seconds"] for p in one) / sum(p["rows"] for p in one)  # one worker: wall per row
+    per_row = sum(p["cpu_seconds_per_row"] * p["rows"] for p in passes) / sum(p["rows"] for p in passes)
     out = {"corpus": args.corpus, "degree": args.degree, "cpu_count": os.cpu_count(),
            "load_average_before": load_before, "load_average_after": load_after, "passes": passes,
-           "ratio_per_round": ratios, "ratio": total, "seconds_per_row_one_worker": per_row,
+           "ratio_per_round": ratios, "ratio": total, "cpu_seconds_per_row": per_row,
            "core_hours_for_a_million_data_sets": per_row * 9 * 1e6 / 3600}
     print(f"2 workers / 1 worker: {total:.2f}x (per round: {', '.join(f'{r:.2f}' for r in ratios)}); "
           f"load average {load_before[0]:.1f} before, {load_after[0]:.1f} after, {os.cpu_count()} cores")
-    print(f"one worker: {per_row:.2f} s per data set x method under this load; 10^6 data sets x 9 methods "
-          f"= {out['core_hours_for_a_million_data_sets']:.0f} worker-hours")
+    print(f"{per_row:.2f} CPU s per data set x method; 10^6 data sets x 9 methods "
+          f"= {out['core_hours_for_a_million_data_sets']:.0f} core-hours")
     if args.json:
         Path(args.json).write_text(json.dumps(out, indent=1) + "\n")
     return 0

@@ -115,6 +115,10 @@ def selected(corpus: Corpus, args) -> Corpus:
     return Corpus(corpus.spec, f"{corpus.description}; of them " + ", then ".join(notes), tuple(datasets))
 
 
+def _workers(n: int) -> str:
+    return "no Dask workers" if not n else f"{n} Dask worker{'s' if n > 1 else ''}"
+
+
 def run(args) -> int:
     if args.scheduler is not None and args.workers is not None:
         raise InputError("--workers sizes a local cluster; with --scheduler the cluster's own workers run the study")
@@ -144,7 +148,7 @@ def run(args) -> int:
             return 130
         close()
         print(f"symnurbs: {summary['rows']} new rows from {summary['tasks']} tasks "
-              f"({summary['workers'] or 'no'} Dask workers); {results.count()} rows in {args.out}", file=sys.stderr)
+              f"({_workers(summary['workers'])}); {results.count()} rows in {args.out}", file=sys.stderr)
         names = {d.name for d in corpus}
         rows = [r for r in results.rows() if r["dataset"] in names and r["method"] in options.methods
                 and r["degree"] in options.degrees and r["weights"] in options.weights]
