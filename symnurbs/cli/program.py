@@ -97,7 +97,8 @@ def _parser() -> argparse.ArgumentParser:
 #: adds one subparser with ``set_defaults(run=...)``; ``run(args)`` returns the exit
 #: status and raises :class:`SymnurbsError` on bad input.
 _COMMAND_MODULES: tuple[str, ...] = ("symnurbs.cli.check", "symnurbs.cli.latex", "symnurbs.cli.compare",
-                                     "symnurbs.cli.explain", "symnurbs.cli.export")
+                                     "symnurbs.cli.explain", "symnurbs.cli.export",
+                                     "symnurbs.cli.serve")
 
 
 def _run_interpolate(args) -> int:
