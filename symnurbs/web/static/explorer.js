@@ -1,0 +1,668 @@
+// symnurbs explorer: the page.  Plain JavaScript and SVG; every value shown comes
+// from the server (exact or certified); the drawing uses the certified decimals.
+"use strict";
+(function () {
+  const G = window.symnurbsGeometry;
+  const SVG = "http://www.w3.org/2000/svg";
+  const AXES = ["x", "y", "z"];
+  const METHOD_COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+                         "#bcbd22"];
+  const METHODS = { 1: ["uniform", "uniform"], 2: ["uniform", "chord"], 3: ["uniform", "centripetal"],
+                    4: ["average", "uniform"], 5: ["average", "chord"], 6: ["average", "centripetal"],
+                    7: ["centroid", "uniform"], 8: ["centroid", "chord"], 9: ["centroid", "centripetal"] };
+  const $ = (id) => document.getElementById(id);
+  const tab = Math.random().toString(36).slice(2, 10);
+  const S = {
+    input: { points: [], degree: 3, parametrization: "uniform", knots: "uniform", weights: "centroid" },
+    result: null, resultInput: null, error: null,
+    seq: 0, inFlight: false, dirty: false, pending: 0,
+    span: 0, hoverU: null, panels: {}, methods: null, samples: [], drag: null, timings: [],
+  };
+  const clone = (x) => JSON.parse(JSON.stringify(x));
+  const el = (name, attrs, parent) => {
+    const e = document.createElementNS(SVG, name);
+    for (const [k, v] of Object.entries(attrs || {})) e.setAttribute(k, v);
+    if (parent) parent.appendChild(e);
+    return e;
+  };
+
+  // -- requests: numbered, stale answers dropped ------------------------------------------
+  let counter = 0;
+  async function post(path, body) {
+    const rid = `${tab}:${++counter}`;
+    S.pending++;
+    try {
+      const r = await fetch(path, { method: "POST", body: JSON.stringify(body),
+        headers: { "Content-Type": "application/json", "X-Symnurbs-Request": rid, "X-Symnurbs-Tab": tab } });
+      const answered = r.headers.get("X-Symnurbs-Request");
+      const type = r.headers.get("Content-Type") || "";
+      const data = type.startsWith("application/json") ? await r.json() : await r.blob();
+      return { status: r.status, data, rid, answered };
+    } catch (e) {
+      return { status: 0, data: { error: "NetworkError", message: String(e) }, rid, answered: rid };
+    } finally {
+      S.pending--;
+    }
+  }
+
+  function showErrors(err) {
+    document.querySelectorAll(".error[data-for]").forEach((e) => {
+      if (e.dataset.for !== "upload" && e.dataset.for !== "methods") e.textContent = "";
+    });
+    S.error = err;
+    if (err) {
+      const field = document.querySelector(`.error[data-for="${err.field || "points"}"]`);
+      (field || document.querySelector('.error[data-for="points"]')).textContent = `${err.error}: ${err.message}`;
+    }
+  }
+
+  // Send the current input; while one request is in flight, remember only the newest.
+  function schedule() {
+    if (S.inFlight) { S.dirty = true; return; }
+    recompute();
+  }
+
+  async function recompute() {
+    S.inFlight = true; S.dirty = false;
+    const seq = ++S.seq;
+    const input = clone(S.input);
+    const t0 = performance.now();
+    setStatus("computing…");
+    const r = await post("/api/curve", input);
+    S.inFlight = false;
+    if (seq === S.seq && r.answered === r.rid) {  // the newest request's own answer
+      if (r.status === 200) {
+        S.result = r.data; S.resultInput = input; S.panels = {}; showErrors(null);
+        draw();
+        S.timings.push(performance.now() - t0);
+        performance.mark(`symnurbs-redrawn-${seq}`);
+        setStatus(`${input.points.length} points, redrawn in ${Math.round(performance.now() - t0)} ms`);
+        if (!S.dirty) { loadPanel(); if ($("show-methods").checked) loadMethods(); }
+      } else if (r.status !== 409) {
+        S.result = null; S.resultInput = input; showErrors(r.data); draw(); setStatus("error");
+      }
+    }
+    if (S.dirty) schedule();
+  }
+
+  function setStatus(t) { $("status").textContent = t; }
+  function settled() {
+    return !S.inFlight && !S.dirty && S.pending === 0 && JSON.stringify(S.input) === JSON.stringify(S.resultInput);
+  }
+
+  // -- the plot views ---------------------------------------------------------------------
+  function viewsOf(dim) { return dim === 3 ? [[0, 1], [0, 2], [1, 2]] : [[0, 1]]; }
+
+  function bounds(dim) {
+    const pts = S.input.points.map((q) => q.map(G.numberValue)).filter((q) => q.every(Number.isFinite));
+    if (S.result) S.result.control_points.forEach((p) => pts.push(p.map(G.dec)));
+    const lo = [], hi = [];
+    for (let d = 0; d < dim; d++) {
+      lo.push(Math.min(...pts.map((q) => q[d]))); hi.push(Math.max(...pts.map((q) => q[d])));
+    }
+    return { lo, hi };
+  }
+
+  function gridStep() {
+    const dim = S.input.points[0].length;
+    const pts = S.input.points.map((q) => q.map(G.numberValue));
+    let extent = 0;
+    for (let d = 0; d < dim; d++) extent = Math.max(extent, Math.max(...pts.map((q) => q[d])) - Math.min(...pts.map((q) => q[d])));
+    return Math.pow(10, Math.floor(Math.log10(extent || 1)) - 2);
+  }
+
+  function frame(box, a, b, svg) {
+    const W = svg.clientWidth || 600, H = svg.clientHeight || 400;
+    const pad = 0.08;
+    let w = box.hi[a] - box.lo[a] || 1, h = box.hi[b] - box.lo[b] || 1;
+    const scale = Math.min(W / (w * (1 + 2 * pad)), H / (h * (1 + 2 * pad)));
+    const cx = (box.hi[a] + box.lo[a]) / 2, cy = (box.hi[b] + box.lo[b]) / 2;
+    svg.setAttribute("viewBox", `0 0 ${W} ${H}`);
+    return {
+      scale,
+      to: (q) => [W / 2 + (q[a] - cx) * scale, H / 2 - (q[b] - cy) * scale],
+      from: (X, Y) => [cx + (X - W / 2) / scale, cy - (Y - H / 2) / scale],
+    };
+  }
+
+  function draw() {
+    const dim = S.input.points[0].length;
+    const views = viewsOf(dim);
+    const host = $("views");
+    host.classList.toggle("three", dim === 3);
+    $("view-note").textContent = dim === 3
+      ? "3-D data, shown as three projections: the x–y, x–z and y–z views (drag a point in any of them)."
+      : "2-D data: drag a point, click the empty plot to add one, double-click a point to remove it.";
+    while (host.children.length > views.length) host.lastChild.remove();
+    while (host.children.length < views.length) {
+      const svg = el("svg", { class: "view", xmlns: SVG }, host);
+      attachView(svg);
+    }
+    S.samples = S.result ? G.sampleCurve(S.result, 48) : [];
+    const box = bounds(dim);
+    views.forEach(([a, b], v) => drawView(host.children[v], a, b, box));
+    drawBasis();
+    drawTable();
+  }
+
+  function drawView(svg, a, b, box) {
+    svg.innerHTML = "";
+    svg.dataset.axes = `${a}${b}`;
+    const f = frame(box, a, b, svg);
+    svg._frame = f;
+    el("rect", { x: 0, y: 0, width: "100%", height: "100%", fill: "#ffffff", class: "background" }, svg);
+    el("text", { x: 8, y: 16, "font-size": 12, fill: "#667" }, svg).textContent = `${AXES[a]}–${AXES[b]} view`;
+    const path = (pts, attrs) => el("polyline", { points: pts.map((q) => f.to(q).join(",")).join(" "), fill: "none", ...attrs }, svg);
+    const data = S.input.points.map((q) => q.map(G.numberValue));
+    path(data, { stroke: "#bbb", "stroke-dasharray": "3 3", "stroke-width": 1 });
+    if (S.methods && $("show-methods").checked) {
+      S.methods.curves.forEach((c, j) => {
+        if (c) path(G.sampleCurve(c, 24).map((s) => s.C), { stroke: METHOD_COLORS[j], "stroke-width": 1.5, opacity: 0.85,
+                                                           class: "method-curve", "data-method": j + 1 });
+      });
+    }
+    if (S.result) {
+      const r = S.result;
+      if ($("show-polygon").checked) {
+        const P = r.control_points.map((p) => p.map(G.dec));
+        path(P, { stroke: "#3a7", "stroke-width": 1, class: "control-polygon" });
+        P.forEach((p, i) => {
+          const [X, Y] = f.to(p);
+          el("rect", { x: X - 3, y: Y - 3, width: 6, height: 6, fill: "#3a7", class: "control-point",
+                       "data-control-index": i }, svg);
+          el("text", { x: X + 5, y: Y + 12, "font-size": 10, fill: "#3a7" }, svg).textContent = `P${i}`;
+        });
+      }
+      if ($("show-comb").checked) drawComb(svg, f);
+      path(S.samples.map((s) => s.C), { stroke: "#1040c0", "stroke-width": 2.5, class: "curve" });
+      if ($("show-knots").checked) {
+        r.coordinates.forEach((piece, j) => {
+          const s = G.spanOf(piece);
+          const ends = j === r.coordinates.length - 1 ? [s.a, s.b] : [s.a];
+          ends.forEach((u) => {
+            const [X, Y] = f.to(G.evalSpan(s, u).C);
+            el("circle", { cx: X, cy: Y, r: 3.5, fill: "#fff", stroke: "#c03", "stroke-width": 1.5, class: "knot-mark" }, svg);
+          });
+        });
+      }
+      if (S.hoverU !== null) {
+        const s = sampleAt(S.hoverU);
+        if (s) { const [X, Y] = f.to(s.C); el("circle", { cx: X, cy: Y, r: 5, fill: "none", stroke: "#f90", "stroke-width": 2 }, svg); }
+      }
+    }
+    data.forEach((q, i) => {
+      const [X, Y] = f.to(q);
+      el("circle", { cx: X, cy: Y, r: 7, fill: "#d33", stroke: "#fff", "stroke-width": 1.5, class: "data-point",
+                     "data-point-index": i, cursor: "grab" }, svg);
+      el("text", { x: X + 8, y: Y - 8, "font-size": 11, fill: "#a22", "pointer-events": "none" }, svg).textContent = `Q${i}`;
+    });
+  }
+
+  function drawComb(svg, f) {
+    const ks = S.samples.map(G.curvatureVector);
+    const size = Math.max(...ks.map((k) => Math.hypot(...k))) || 1;
+    const box = bounds(S.input.points[0].length);
+    const extent = Math.max(...box.hi.map((h, d) => h - box.lo[d])) || 1;
+    const len = 0.15 * extent / size;
+    const tips = [];
+    S.samples.forEach((s, j) => {
+      const tip = s.C.map((c, d) => c - len * ks[j][d]);
+      tips.push(tip);
+      const [X0, Y0] = f.to(s.C), [X1, Y1] = f.to(tip);
+      el("line", { x1: X0, y1: Y0, x2: X1, y2: Y1, stroke: "#c9a", "stroke-width": 0.8, class: "comb" }, svg);
+    });
+    el("polyline", { points: tips.map((q) => f.to(q).join(",")).join(" "), fill: "none", stroke: "#a57", "stroke-width": 1 }, svg);
+  }
+
+  function sampleAt(u) {
+    if (!S.result) return null;
+    const pieces = S.result.coordinates.map(G.spanOf);
+    const j = Math.max(0, pieces.findIndex((s, k) => (u >= s.a && u < s.b) || k === pieces.length - 1));
+    return { span: j, ...G.evalSpan(pieces[j], u) };
+  }
+
+  // -- pointer input: drag, add, remove, hover ----------------------------------------------
+  function attachView(svg) {
+    svg.addEventListener("pointerdown", (ev) => {
+      const t = ev.target;
+      const [a, b] = [+svg.dataset.axes[0], +svg.dataset.axes[1]];
+      if (t.classList.contains("data-point")) {
+        S.drag = { svg, index: +t.dataset.pointIndex, a, b, moved: false, pointer: ev.pointerId };
+        svg.setPointerCapture(ev.pointerId);
+        ev.preventDefault();
+      } else {
+        S.drag = { svg, index: null, a, b, moved: false, x: ev.clientX, y: ev.clientY };
+      }
+    });
+    svg.addEventListener("pointermove", (ev) => {
+      const d = S.drag;
+      if (d && d.index !== null && d.svg === svg) {
+        const [x, y] = toData(svg, ev);
+        const step = gridStep();
+        const q = S.input.points[d.index];
+        q[d.a] = G.gridText(x, step); q[d.b] = G.gridText(y, step);
+        d.moved = true;
+        draw();
+        schedule();
+      } else if (!d) {
+        hoverCurve(svg, ev);
+      }
+    });
+    const end = (ev) => {
+      const d = S.drag;
+      S.drag = null;
+      if (!d || d.svg !== svg) return;
+      if (d.index === null && ev.type === "pointerup" && Math.hypot(ev.clientX - d.x, ev.clientY - d.y) < 4) {
+        addPoint(svg, ev, d);
+      }
+    };
+    svg.addEventListener("pointerup", end);
+    svg.addEventListener("pointercancel", end);
+    svg.addEventListener("dblclick", (ev) => {
+      if (ev.target.classList.contains("data-point")) removePoint(+ev.target.dataset.pointIndex);
+    });
+    svg.addEventListener("pointerleave", () => { if (!S.drag) setHover(null); });
+  }
+
+  function toData(svg, ev) {
+    const rect = svg.getBoundingClientRect();
+    const vb = svg.viewBox.baseVal;
+    const X = (ev.clientX - rect.left) * vb.width / rect.width, Y = (ev.clientY - rect.top) * vb.height / rect.height;
+    return svg._frame.from(X, Y);
+  }
+
+  function addPoint(svg, ev, d) {
+    const [x, y] = toData(svg, ev);
+    const step = gridStep();
+    const dim = S.input.points[0].length;
+    const q = S.input.points[S.input.points.length - 1].slice();
+    q[d.a] = G.gridText(x, step); q[d.b] = G.gridText(y, step);
+    if (dim === 2) q.length = 2;
+    S.input.points.push(q);
+    if (Array.isArray(S.input.weights)) S.input.weights.push("1");
+    draw(); schedule();
+  }
+
+  function removePoint(i) {
+    if (S.input.points.length <= 2) return;
+    S.input.points.splice(i, 1);
+    if (Array.isArray(S.input.weights)) S.input.weights.splice(i, 1);
+    draw(); schedule();
+  }
+
+  function hoverCurve(svg, ev) {
+    if (!S.samples.length) return;
+    const rect = svg.getBoundingClientRect();
+    const vb = svg.viewBox.baseVal;
+    const X = (ev.clientX - rect.left) * vb.width / rect.width, Y = (ev.clientY - rect.top) * vb.height / rect.height;
+    let best = null, dist = 14;
+    for (const s of S.samples) {
+      const [sx, sy] = svg._frame.to(s.C);
+      const dd = Math.hypot(sx - X, sy - Y);
+      if (dd < dist) { dist = dd; best = s; }
+    }
+    if (best) setHover(best.u);
+  }
+
+  let hoverSeq = 0;
+  async function setHover(u) {
+    S.hoverU = u;
+    drawBasis();
+    if (u === null) return;
+    const s = sampleAt(u);
+    if (s && s.span !== S.span) { S.span = s.span; loadPanel(); }
+    const my = ++hoverSeq;
+    const uText = G.gridText(Math.min(1, Math.max(0, u)), 1e-4);
+    const r = await post("/api/evaluate", { ...clone(S.input), u: uText });
+    if (my !== hoverSeq || r.status !== 200) return;
+    const e = r.data;
+    $("hover").textContent = `u = ${e.u}   (span ${e.span}: [${e.interval.join(", ")}${e.span === S.result.coordinates.length - 1 ? "]" : ")"})\n`
+      + `C(u) = (${e.point.map((c) => c.exact ?? c.decimal).join(", ")})   certified, ${e.point[0].exact ? "exact" : "every digit proven"}\n`
+      + `nonzero: ${e.nonzero.map((i) => `N_${i},${S.input.degree}`).join(", ")} (and R_i,${S.input.degree} for the same i)`;
+    for (const svg of $("views").children) drawView(svg, +svg.dataset.axes[0], +svg.dataset.axes[1], bounds(S.input.points[0].length));
+  }
+
+  // -- basis functions ----------------------------------------------------------------------
+  function drawBasis() {
+    for (const id of ["basis", "rational"]) $(id).innerHTML = "";
+    if (!S.result) return;
+    const knots = S.result.knots.map(G.dec), w = S.result.weights.map(G.dec);
+    const p = S.result.degree;
+    const k = Math.min(+$("basis-k").value || p, p);
+    const W = 800, H = 170, top = 8, bottom = 150;
+    const X = (u) => 10 + u * (W - 20), Y = (v) => bottom - v * (bottom - top);
+    for (const [id, fn, count] of [["basis", (u) => G.basisAll(knots, k, u), knots.length - 1 - k],
+                                     ["rational", (u) => G.rationalAll(knots, p, w, u), w.length]]) {
+      const svg = $(id);
+      el("rect", { x: 0, y: 0, width: W, height: H, fill: "#fff" }, svg);
+      if (S.hoverU !== null) {
+        const s = sampleAt(S.hoverU);
+        const piece = S.result.coordinates[s.span];
+        const a = G.dec(piece.span[0]), b = G.dec(piece.span[1]);
+        el("rect", { x: X(a), y: top, width: X(b) - X(a), height: bottom - top, fill: "#fff3c4", class: "span-highlight" }, svg);
+        el("line", { x1: X(S.hoverU), x2: X(S.hoverU), y1: top, y2: bottom, stroke: "#f90" }, svg);
+      }
+      knots.forEach((u) => el("line", { x1: X(u), x2: X(u), y1: bottom, y2: bottom + 6, stroke: "#c03" }, svg));
+      el("line", { x1: X(0), x2: X(1), y1: bottom, y2: bottom, stroke: "#999" }, svg);
+      const us = [];
+      for (let j = 0; j <= 400; j++) us.push(j / 400);
+      knots.forEach((u) => { if (u > 0 && u < 1) us.push(u - 1e-9, u); });
+      us.sort((x, y) => x - y);
+      const values = us.map(fn);
+      for (let i = 0; i < count; i++) {
+        el("polyline", { points: us.map((u, j) => `${X(u)},${Y(values[j][i])}`).join(" "), fill: "none",
+                         stroke: METHOD_COLORS[i % 9], "stroke-width": 1.5, class: `${id}-function`,
+                         "data-index": i }, svg);
+      }
+      el("text", { x: 12, y: H - 2, "font-size": 11, fill: "#667" }, svg).textContent = "u = 0";
+      el("text", { x: W - 40, y: H - 2, "font-size": 11, fill: "#667" }, svg).textContent = "u = 1";
+    }
+  }
+
+  function attachBasisHover() {
+    for (const id of ["basis", "rational"]) {
+      $(id).addEventListener("pointermove", (ev) => {
+        const rect = $(id).getBoundingClientRect();
+        const u = ((ev.clientX - rect.left) / rect.width * 800 - 10) / 780;
+        if (u >= 0 && u <= 1) setHover(u);
+      });
+    }
+  }
+
+  // -- the points table -----------------------------------------------------------------------
+  function drawTable() {
+    const dim = S.input.points[0].length;
+    const custom = Array.isArray(S.input.weights);
+    $("points").tHead.innerHTML = `<tr><th>i</th>${AXES.slice(0, dim).map((a) => `<th>${a}</th>`).join("")}`
+      + `${custom ? "<th>w<sub>i</sub></th>" : ""}<th></th></tr>`;
+    const body = $("points").tBodies[0];
+    const focused = document.activeElement && body.contains(document.activeElement) ? document.activeElement.id : null;
+    body.innerHTML = "";
+    S.input.points.forEach((q, i) => {
+      const tr = document.createElement("tr");
+      tr.innerHTML = `<td>Q<sub>${i}</sub></td>` + q.map((c, d) =>
+        `<td><input class="coord" id="q-${i}-${d}" data-i="${i}" data-d="${d}" value="${c}"></td>`).join("")
+        + (custom ? `<td><input class="weight" id="w-${i}" data-i="${i}" value="${S.input.weights[i]}">`
+          + `<input type="range" id="ws-${i}" data-i="${i}" min="0.05" max="5" step="0.05" value="${G.numberValue(S.input.weights[i]) || 1}"></td>` : "")
+        + `<td><button class="remove" data-i="${i}" title="remove Q${i}">×</button></td>`;
+      body.appendChild(tr);
+    });
+    if (focused && $(focused)) { const f = $(focused); f.focus(); f.setSelectionRange(f.value.length, f.value.length); }
+  }
+
+  function attachTable() {
+    const body = $("points").tBodies[0];
+    body.addEventListener("change", (ev) => {
+      const t = ev.target, i = +t.dataset.i;
+      if (t.classList.contains("coord")) S.input.points[i][+t.dataset.d] = t.value.trim();
+      else if (t.classList.contains("weight")) S.input.weights[i] = t.value.trim();
+      else if (t.type === "range") S.input.weights[i] = t.value;
+      else return;
+      draw(); schedule();
+    });
+    body.addEventListener("input", (ev) => {
+      if (ev.target.type === "range") { S.input.weights[+ev.target.dataset.i] = ev.target.value; schedule(); }
+    });
+    body.addEventListener("click", (ev) => {
+      if (ev.target.classList.contains("remove")) removePoint(+ev.target.dataset.i);
+    });
+  }
+
+  // -- controls -------------------------------------------------------------------------------
+  function syncControls() {
+    $("degree").value = S.input.degree;
+    $("parametrization").value = S.input.parametrization;
+    $("knots").value = Array.isArray(S.input.knots) ? "custom" : S.input.knots;
+    $("knots-custom").hidden = !Array.isArray(S.input.knots);
+    $("weights").value = Array.isArray(S.input.weights) ? "custom" : S.input.weights;
+    fillK();
+  }
+
+  function fillK() {
+    const p = S.input.degree, sel = $("basis-k"), old = sel.value;
+    sel.innerHTML = "";
+    for (let k = 0; k <= p; k++) sel.add(new Option(String(k), String(k)));
+    sel.value = old !== "" && +old <= p && sel.dataset.p === String(p) ? old : String(p);
+    sel.dataset.p = String(p);
+  }
+
+  function attachControls() {
+    $("degree").addEventListener("change", () => {
+      const v = $("degree").value.trim();
+      S.input.degree = /^\d+$/.test(v) ? parseInt(v, 10) : v;
+      fillK(); schedule();
+    });
+    $("parametrization").addEventListener("change", () => { S.input.parametrization = $("parametrization").value; schedule(); });
+    $("knots").addEventListener("change", () => {
+      const v = $("knots").value;
+      $("knots-custom").hidden = v !== "custom";
+      if (v === "custom") {
+        if (S.result) $("knots-custom").value = S.result.knots.map((u) => u.exact ?? u.decimal).join(", ");
+        S.input.knots = $("knots-custom").value.split(",").map((t) => t.trim()).filter((t) => t);
+      } else S.input.knots = v;
+      schedule();
+    });
+    $("knots-custom").addEventListener("change", () => {
+      S.input.knots = $("knots-custom").value.split(",").map((t) => t.trim()).filter((t) => t); schedule();
+    });
+    $("weights").addEventListener("change", () => {
+      const v = $("weights").value;
+      if (v === "custom") {
+        S.input.weights = S.result ? S.result.weights.map((w) => (w.exact && !/[*()]/.test(w.exact) ? w.exact
+          : G.gridText(G.dec(w), 0.001))) : S.input.points.map(() => "1");
+      } else S.input.weights = v;
+      draw(); schedule();
+    });
+    for (const id of ["show-polygon", "show-knots", "show-comb"]) $(id).addEventListener("change", draw);
+    $("show-methods").addEventListener("change", () => {
+      $("methods-box").hidden = !$("show-methods").checked;
+      if ($("show-methods").checked) loadMethods(); else { S.methods = null; draw(); }
+    });
+    $("basis-k").addEventListener("change", drawBasis);
+    $("digits").addEventListener("change", () => { S.panels = {}; loadPanel(); });
+    $("symbolic").addEventListener("change", () => { S.panels = {}; loadPanel(); });
+  }
+
+  // -- the nine methods -----------------------------------------------------------------------
+  let methodsSeq = 0;
+  async function loadMethods() {
+    const my = ++methodsSeq;
+    const input = clone(S.input);
+    const weights = Array.isArray(input.weights) ? "centroid" : input.weights;
+    const t0 = performance.now();
+    $("metrics").textContent = "computing the nine methods…";
+    document.querySelector('.error[data-for="methods"]').textContent = "";
+    const curves = Promise.all(Object.values(METHODS).map(([knots, parametrization]) =>
+      post("/api/curve", { ...input, knots, parametrization, weights })));
+    const [table, answers] = await Promise.all([post("/api/compare", { points: input.points, degree: input.degree, weights }), curves]);
+    if (my !== methodsSeq) return;
+    if (table.status !== 200) {
+      document.querySelector('.error[data-for="methods"]').textContent = `${table.data.error}: ${table.data.message}`;
+      $("metrics").textContent = "";
+      return;
+    }
+    S.methods = { table: table.data, curves: answers.map((a) => (a.status === 200 ? a.data : null)),
+                  ms: performance.now() - t0 };
+    drawMetrics(); draw();
+  }
+
+  function drawMetrics() {
+    const t = S.methods.table;
+    const head = `<tr><th>#</th><th>knots</th><th>H</th>${t.metrics.map((m) => `<th title="${m.definition}">${m.label}</th>`).join("")}</tr>`;
+    const rows = t.methods.map((m, j) => `<tr data-method="${m.number}"><td><span class="swatch" style="background:${METHOD_COLORS[j]}"></span>${m.number}</td>`
+      + `<td>${m.knots}</td><td>${m.parametrization}</td>`
+      + (m.metrics ? t.metrics.map((k) => { const v = m.metrics[k.key]; return `<td>${v ? `${v.value} [${v.rank ?? "–"}]` : ""}</td>`; }).join("")
+        : `<td colspan="${t.metrics.length}">${m.status}: ${m.error}</td>`) + "</tr>").join("");
+    $("metrics").innerHTML = `<table>${head}${rows}</table><p class="hint">value [rank], rank 1 best; computed in ${Math.round(S.methods.ms)} ms</p>`;
+  }
+
+  // -- the exact panel and explain ------------------------------------------------------------
+  function tex(latex, target) {
+    try { window.katex.render(latex, target, { displayMode: true, throwOnError: false, strict: "ignore", maxExpand: 5000 }); }
+    catch (e) { target.textContent = latex; }
+  }
+
+  let panelSeq = 0;
+  async function loadPanel() {
+    if (!S.result) return;
+    const my = ++panelSeq;
+    const digits = $("digits").value;
+    const body = { ...clone(S.resultInput), span: S.span, digits: digits === "" ? null : +digits, symbolic: $("symbolic").checked };
+    if (S.span >= S.result.coordinates.length) body.span = S.span = 0;
+    const r = await post("/api/panel", body);
+    if (my !== panelSeq) return;
+    document.querySelector('.error[data-for="panel"]').textContent = r.status === 200 ? "" : `${r.data.error}: ${r.data.message}`;
+    if (r.status === 200) drawPanel(r.data);
+  }
+
+  function drawPanel(d) {
+    const host = $("exact");
+    host.innerHTML = "";
+    $("exact-span").textContent = `— span ${d.span}: u ∈ [${d.interval.join(", ")}${d.span === S.result.coordinates.length - 1 ? "]" : ")"}`;
+    const items = [["H", d.H], ["U", d.U], ["w", d.w], ...d.P.map((p, i) => [`P${i}`, p]), ["x(u)", d.x]];
+    for (const [name, q] of items) {
+      const box = document.createElement("div");
+      box.className = "quantity"; box.dataset.quantity = name;
+      const math = document.createElement("div");
+      math.className = "math"; math.dataset.latex = q.latex;
+      tex(q.latex, math);
+      box.appendChild(math);
+      const tools = document.createElement("div");
+      tools.className = "ids";
+      const copyTex = document.createElement("button");
+      copyTex.textContent = "copy LaTeX"; copyTex.onclick = () => copy(q.latex);
+      const copyCheck = document.createElement("button");
+      copyCheck.textContent = "copy check"; copyCheck.onclick = () => copy(q.check.join("\n"));
+      tools.append(copyTex, copyCheck, " explain: ");
+      for (const id of q.ids) {
+        const b = document.createElement("button");
+        b.textContent = id; b.className = "explain-id"; b.onclick = () => explain(id);
+        tools.appendChild(b);
+      }
+      box.appendChild(tools);
+      host.appendChild(box);
+    }
+  }
+
+  async function copy(text) {
+    try { await navigator.clipboard.writeText(text); setStatus("copied"); }
+    catch (e) {
+      const t = document.createElement("textarea"); t.value = text; document.body.appendChild(t); t.select();
+      document.execCommand("copy"); t.remove(); setStatus("copied");
+    }
+    window.symnurbs.lastCopied = text;
+  }
+
+  async function explain(id) {
+    $("explain-box").hidden = false;
+    $("explain-id").textContent = id;
+    $("explain").innerHTML = "<li>deriving…</li>";
+    const r = await post("/api/explain", { ...clone(S.resultInput), id });
+    document.querySelector('.error[data-for="id"]').textContent = r.status === 200 ? "" : `${r.data.error}: ${r.data.message}`;
+    $("explain").innerHTML = "";
+    if (r.status !== 200) return;
+    $("explain-id").textContent = `${r.data.id}: ${r.data.quantity}`;
+    for (const step of r.data.steps) {
+      const li = document.createElement("li");
+      const words = step.text.split(": ")[0];
+      if (words !== step.text && words.length < 80) { const p = document.createElement("div"); p.textContent = words; li.appendChild(p); }
+      const m = document.createElement("div"); m.className = "math"; tex(step.latex, m); li.appendChild(m);
+      $("explain").appendChild(li);
+    }
+    window.symnurbs.lastExplain = r.data;
+  }
+
+  // -- data sources, upload, downloads ----------------------------------------------------------
+  function setPoints(points) {
+    S.input.points = points;
+    if (Array.isArray(S.input.weights)) S.input.weights = "centroid";
+    if (S.input.degree >= points.length) S.input.degree = Math.max(1, Math.min(3, points.length - 1));
+    syncControls(); S.result = null; S.methods = null; draw(); schedule();
+    if ($("show-methods").checked) loadMethods();
+  }
+
+  async function loadSources(start) {
+    const r = await fetch("/api/sources").then((x) => x.json());
+    const sel = $("source");
+    S.sources = r.sources;
+    r.sources.forEach((s, i) => sel.add(new Option(`${s.name}: ${s.title}`, String(i))));
+    if (!r.sources.some((s) => s.name === start.name)) {
+      S.sources.push({ name: start.name, title: "the file given to symnurbs serve", points: start.points });
+      sel.add(new Option(start.name, String(S.sources.length - 1)));
+    }
+    sel.value = String(S.sources.findIndex((s) => s.name === start.name));
+    sel.addEventListener("change", () => setPoints(clone(S.sources[+sel.value].points)));
+  }
+
+  function attachUpload() {
+    $("upload").addEventListener("change", async () => {
+      const file = $("upload").files[0];
+      if (!file) return;
+      $("upload-error").textContent = "";
+      const text = await file.text();
+      const r = await post("/api/parse", { text, name: file.name });
+      if (r.status !== 200) { $("upload-error").textContent = `${r.data.error}: ${r.data.message}`; return; }
+      const dims = new Set(r.data.points.map((q) => q.length));
+      if (dims.size !== 1 || ![2, 3].includes([...dims][0])) {
+        $("upload-error").textContent = `InputError: the explorer shows 2-D and 3-D points; ${file.name} has rows of ${[...dims].join(", ")} coordinates`;
+        return;
+      }
+      setPoints(r.data.points);
+    });
+  }
+
+  function attachDownloads() {
+    const formats = ["json", "latex", "c", "js", "glsl", "python", "svg", "csv", "geomdl", "dxf", "3dm"];
+    formats.forEach((f) => $("download-format").add(new Option(f, f)));
+    $("download").addEventListener("click", async () => {
+      const format = $("download-format").value;
+      const r = await post("/api/download", { ...clone(S.input), format });
+      if (r.status !== 200) { setStatus(`${r.data.error}: ${r.data.message}`); return; }
+      const blob = r.data instanceof Blob ? r.data : new Blob([JSON.stringify(r.data, null, 1) + "\n"], { type: "application/json" });
+      save(blob, `curve.${{ json: "json", latex: "tex", c: "c", js: "mjs", glsl: "glsl", python: "py", svg: "svg", csv: "csv", geomdl: "json", dxf: "dxf", "3dm": "3dm" }[format]}`);
+    });
+    $("download-png").addEventListener("click", () => {
+      const svg = $("views").children[0];
+      const text = new XMLSerializer().serializeToString(svg);
+      const img = new Image();
+      img.onload = () => {
+        const c = document.createElement("canvas");
+        c.width = svg.clientWidth * 2; c.height = svg.clientHeight * 2;
+        const g = c.getContext("2d"); g.scale(2, 2); g.drawImage(img, 0, 0);
+        c.toBlob((b) => save(b, "curve.png"), "image/png");
+      };
+      img.src = "data:image/svg+xml;charset=utf-8," + encodeURIComponent(text);
+    });
+  }
+
+  function save(blob, name) {
+    const a = document.createElement("a");
+    a.href = URL.createObjectURL(blob); a.download = name;
+    document.body.appendChild(a); a.click(); a.remove();
+    window.symnurbs.lastDownload = { name, size: blob.size };
+  }
+
+  // -- the hooks for scripts and tests ----------------------------------------------------------
+  window.symnurbs = {
+    state: () => ({ input: clone(S.resultInput || S.input), result: S.result ? clone(S.result) : null }),
+    input: () => clone(S.input),
+    settled,
+    error: () => S.error,
+    timings: () => S.timings.slice(),
+    methods: () => (S.methods ? { table: S.methods.table, ms: S.methods.ms } : null),
+    setInput: (input) => { Object.assign(S.input, clone(input)); syncControls(); draw(); schedule(); },
+    hover: (u) => setHover(u),
+    explain,
+  };
+
+  async function init() {
+    const start = await fetch("/api/start").then((r) => r.json());
+    S.limits = start.limits;
+    S.input.points = start.points;
+    attachControls(); attachTable(); attachUpload(); attachDownloads(); attachBasisHover();
+    await loadSources(start);
+    syncControls(); draw(); schedule();
+  }
+  window.addEventListener("resize", () => draw());
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", init); else init();
+})();
