@@ -28,12 +28,15 @@
 
   // -- requests: numbered, stale answers dropped ------------------------------------------
   let counter = 0;
-  async function post(path, body) {
+  // keyed: the server ends this tab's older computation of the same kind (a drag's
+  // outdated curve, a hover's outdated value); the nine methods' requests are not keyed.
+  async function post(path, body, keyed) {
     const rid = `${tab}:${++counter}`;
+    const headers = { "Content-Type": "application/json", "X-Symnurbs-Request": rid };
+    if (keyed) headers["X-Symnurbs-Tab"] = tab;
     S.pending++;
     try {
-      const r = await fetch(path, { method: "POST", body: JSON.stringify(body),
-        headers: { "Content-Type": "application/json", "X-Symnurbs-Request": rid, "X-Symnurbs-Tab": tab } });
+      const r = await fetch(path, { method: "POST", body: JSON.stringify(body), headers });
       const answered = r.headers.get("X-Symnurbs-Request");
       const type = r.headers.get("Content-Type") || "";
       const data = type.startsWith("application/json") ? await r.json() : await r.blob();
@@ -68,7 +71,7 @@
     const input = clone(S.input);
     const t0 = performance.now();
     setStatus("computing…");
-    const r = await post("/api/curve", input);
+    const r = await post("/api/curve", input, true);
     S.inFlight = false;
     if (seq === S.seq && r.answered === r.rid) {  // the newest request's own answer
       if (r.status === 200) {
@@ -313,7 +316,7 @@
     if (s && s.span !== S.span) { S.span = s.span; loadPanel(); }
     const my = ++hoverSeq;
     const uText = G.gridText(Math.min(1, Math.max(0, u)), 1e-4);
-    const r = await post("/api/evaluate", { ...clone(S.input), u: uText });
+    const r = await post("/api/evaluate", { ...clone(S.resultInput), u: uText }, true);
     if (my !== hoverSeq || r.status !== 200) return;
     const e = r.data;
     $("hover").textContent = `u = ${e.u}   (span ${e.span}: [${e.interval.join(", ")}${e.span === S.result.coordinates.length - 1 ? "]" : ")"})\n`
@@ -509,7 +512,7 @@
     const digits = $("digits").value;
     const body = { ...clone(S.resultInput), span: S.span, digits: digits === "" ? null : +digits, symbolic: $("symbolic").checked };
     if (S.span >= S.result.coordinates.length) body.span = S.span = 0;
-    const r = await post("/api/panel", body);
+    const r = await post("/api/panel", body, true);
     if (my !== panelSeq) return;
     document.querySelector('.error[data-for="panel"]').textContent = r.status === 200 ? "" : `${r.data.error}: ${r.data.message}`;
     if (r.status === 200) drawPanel(r.data);
