@@ -97,12 +97,11 @@ def evaluate_job(args: dict):
     u = _exact_u(args["u"])
     spans = curve.spans
     s = next((k for k, (a, b) in enumerate(spans) if a <= u < b), len(spans) - 1)
-    lo = next(i for i, knot in enumerate(curve.knots) if knot == spans[s][0] and curve.knots[i + 1] > knot)
-    p = curve.degree
+    controls = _span_controls(curve, s)
     if u == 1:  # the last span is closed: at u = 1 only N_{n,p} = 1
         nonzero = [len(curve.control_points) - 1]
-    else:  # N_{lo-p,p} … N_{lo,p} on the span's inside; N_{lo,p} starts as (u - u_lo)^p
-        nonzero = [i for i in range(lo - p, lo + 1) if not (i == lo and u == spans[s][0])]
+    else:  # N_{lo-p,p} … N_{lo,p} inside the span [u_lo, u_lo+1); N_{lo,p} starts as (u - u_lo)^p
+        nonzero = [i for i in controls if not (i == controls[-1] and u == spans[s][0])]
     point = [{"exact": text.exact(c) if c.is_rational else None, "decimal": c.decimal(DIGITS)} for c in curve(u)]
     return _json({"u": str(u), "span": s, "interval": [str(spans[s][0]), str(spans[s][1])], "point": point,
                   "nonzero": nonzero})
@@ -123,8 +122,15 @@ def _check_line(qid: str, value) -> str:
     return f"{qid} = {exact}" if exact is not None else f"{qid} ≈ {text.show(value, DIGITS)}"
 
 
+def _span_controls(curve, s: int) -> range:
+    """The indices of the control points P_{lo-p} … P_lo that act on span s."""
+    a = curve.spans[s][0]
+    lo = next(i for i, knot in enumerate(curve.knots) if knot == a and curve.knots[i + 1] > knot)
+    return range(lo - curve.degree, lo + 1)
+
+
 def panel_job(args: dict):
-    """The exact panel: H, U, w, every P_i and x(u), y(u) on span ``span``, typeset
+    """The exact panel: H, U, w, the P_i acting on span ``span`` and x(u), y(u) there, typeset
     by :mod:`symnurbs.io.latex` (``digits`` decimal places for irrational numbers,
     or exact when null; the weights as symbols with ``symbolic``), each with its
     lines in the ``check`` grammar (``ID = VALUE``)."""
@@ -155,9 +161,9 @@ def panel_job(args: dict):
               "check": [_check_line(q, v) for q, v in zip(ids["U"], curve.knots)], "ids": ids["U"]},
         "w": {"latex": latex.weights(curve, digits=digits),
               "check": [_check_line(q, v) for q, v in zip(ids["w"], curve.weights)], "ids": ids["w"]},
-        "P": [{"latex": f"P_{{{i}}} = " + latex.point(p, digits=digits),
-               "check": [_check_line(q, v) for q, v in zip(ids["P"][i], p)], "ids": ids["P"][i]}
-              for i, p in enumerate(curve.control_points)],
+        "P": [{"index": i, "latex": f"P_{{{i}}} = " + latex.point(curve.control_points[i], digits=digits),
+               "check": [_check_line(q, v) for q, v in zip(ids["P"][i], curve.control_points[i])], "ids": ids["P"][i]}
+              for i in _span_controls(curve, s)],
         "x": {"latex": span_latex, "check": span_check, "ids": [f"x(u){where}"]},
     }
     return _json(out, ensure_ascii=False)

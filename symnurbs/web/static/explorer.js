@@ -255,14 +255,15 @@
       const d = S.drag;
       S.drag = null;
       if (!d || d.svg !== svg) return;
+      S.pressed = d.index !== null && !d.moved ? d.index : null;  // a point pressed without moving it
       if (d.index === null && ev.type === "pointerup" && Math.hypot(ev.clientX - d.x, ev.clientY - d.y) < 4) {
         addPoint(svg, ev, d);
       }
     };
     svg.addEventListener("pointerup", end);
     svg.addEventListener("pointercancel", end);
-    svg.addEventListener("dblclick", (ev) => {
-      if (ev.target.classList.contains("data-point")) removePoint(+ev.target.dataset.pointIndex);
+    svg.addEventListener("dblclick", () => {  // the pointer capture makes the svg the target: use the pressed point
+      if (S.pressed !== null && S.pressed !== undefined) { removePoint(S.pressed); S.pressed = null; }
     });
     svg.addEventListener("pointerleave", () => { if (!S.drag) setHover(null); });
   }
@@ -331,7 +332,8 @@
     if (!S.result) return;
     const knots = S.result.knots.map(G.dec), w = S.result.weights.map(G.dec);
     const p = S.result.degree;
-    const k = Math.min(+$("basis-k").value || p, p);
+    const chosen = parseInt($("basis-k").value, 10);
+    const k = Number.isInteger(chosen) ? Math.min(chosen, p) : p;
     const W = 800, H = 170, top = 8, bottom = 150;
     const X = (u) => 10 + u * (W - 20), Y = (v) => bottom - v * (bottom - top);
     for (const [id, fn, count] of [["basis", (u) => G.basisAll(knots, k, u), knots.length - 1 - k],
@@ -379,6 +381,21 @@
     $("points").tHead.innerHTML = `<tr><th>i</th>${AXES.slice(0, dim).map((a) => `<th>${a}</th>`).join("")}`
       + `${custom ? "<th>w<sub>i</sub></th>" : ""}<th></th></tr>`;
     const body = $("points").tBodies[0];
+    const shape = `${S.input.points.length}:${dim}:${custom}`;
+    if (body.dataset.shape === shape) {  // same rows: update the values in place, never the field being edited
+      S.input.points.forEach((q, i) => q.forEach((c, d) => {
+        const f = $(`q-${i}-${d}`);
+        if (f !== document.activeElement && f.value !== c) f.value = c;
+      }));
+      if (custom) S.input.weights.forEach((w, i) => {
+        const f = $(`w-${i}`);
+        if (f !== document.activeElement && f.value !== w) f.value = w;
+        const r = $(`ws-${i}`);
+        if (r !== document.activeElement) r.value = G.numberValue(w) || 1;
+      });
+      return;
+    }
+    body.dataset.shape = shape;
     const focused = document.activeElement && body.contains(document.activeElement) ? document.activeElement.id : null;
     body.innerHTML = "";
     S.input.points.forEach((q, i) => {
@@ -522,7 +539,7 @@
     const host = $("exact");
     host.innerHTML = "";
     $("exact-span").textContent = `— span ${d.span}: u ∈ [${d.interval.join(", ")}${d.span === S.result.coordinates.length - 1 ? "]" : ")"}`;
-    const items = [["H", d.H], ["U", d.U], ["w", d.w], ...d.P.map((p, i) => [`P${i}`, p]), ["x(u)", d.x]];
+    const items = [["H", d.H], ["U", d.U], ["w", d.w], ...d.P.map((p) => [`P${p.index}`, p]), ["x(u)", d.x]];
     for (const [name, q] of items) {
       const box = document.createElement("div");
       box.className = "quantity"; box.dataset.quantity = name;
