@@ -10,6 +10,7 @@ from __future__ import annotations
 import asyncio
 import io
 import json
+import os
 import random
 import subprocess
 import sys
@@ -18,8 +19,13 @@ from pathlib import Path
 
 import pytest
 
-starlette = pytest.importorskip("starlette", reason="the web extra (pip install 'symnurbs[web]') is not installed")
-from starlette.testclient import TestClient  # noqa: E402
+try:
+    from starlette.testclient import TestClient
+except ImportError:  # a failure under CI, a stated skip elsewhere
+    if os.environ.get("CI") == "true":
+        raise
+    pytest.skip("the web extra is not installed (pip install 'symnurbs[web]' httpx); CI never skips this",
+                allow_module_level=True)
 
 from symnurbs.cli import main  # noqa: E402
 from symnurbs.construction import thesis  # noqa: E402

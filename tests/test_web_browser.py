@@ -34,8 +34,8 @@ def session():
         urls += requested_urls(driver)
     finally:
         driver.quit()
-        status, out = stop_server(process)
-    assert status == 0 and "symnurbs explorer stopped" in out  # Ctrl-C stops it cleanly
+        status, out, err = stop_server(process)
+    assert status == 0 and "symnurbs explorer stopped" in out and "Traceback" not in err  # Ctrl-C stops it cleanly
     network = [u for u in urls if not u.startswith(("data:", "blob:", "chrome:", "about:", "devtools:"))]
     foreign = [u for u in network if not u.startswith(url)]
     assert network and not foreign, foreign

@@ -50,11 +50,11 @@ def start_server(*args: str):
     return process, line.split()[3]
 
 
-def stop_server(process) -> tuple[int, str]:
-    """Ctrl-C, as a user stops it: the exit status and the rest of its output."""
+def stop_server(process) -> tuple[int, str, str]:
+    """Ctrl-C, as a user stops it: the exit status and the rest of its output and errors."""
     process.send_signal(signal.SIGINT)
-    out, _ = process.communicate(timeout=60)
-    return process.returncode, out
+    out, err = process.communicate(timeout=60)
+    return process.returncode, out, err
 
 
 def start_browser(webdriver):

@@ -201,17 +201,22 @@
     });
   }
 
+  // The comb: teeth along -k (the curvature vector), scaled so that the 90th percentile
+  // of |k| draws at 8 % of the data's extent; a tooth is at most twice that long.
   function drawComb(svg, f) {
     const ks = S.samples.map(G.curvatureVector);
-    const size = Math.max(...ks.map((k) => Math.hypot(...k))) || 1;
+    const sizes = ks.map((k) => Math.hypot(...k)).filter(Number.isFinite).sort((a, b) => a - b);
+    const typical = sizes[Math.floor(0.9 * (sizes.length - 1))] || 1;
     const box = bounds(S.input.points[0].length);
     const extent = Math.max(...box.hi.map((h, d) => h - box.lo[d])) || 1;
-    const len = 0.15 * extent / size;
-    const tips = [];
+    const len = 0.08 * extent / typical;
+    const tips = S.samples.map((s, j) => {
+      const size = Math.hypot(...ks[j]);
+      const factor = size * len > 0.16 * extent ? 0.16 * extent / size : len;
+      return s.C.map((c, d) => c - factor * ks[j][d]);
+    });
     S.samples.forEach((s, j) => {
-      const tip = s.C.map((c, d) => c - len * ks[j][d]);
-      tips.push(tip);
-      const [X0, Y0] = f.to(s.C), [X1, Y1] = f.to(tip);
+      const [X0, Y0] = f.to(s.C), [X1, Y1] = f.to(tips[j]);
       el("line", { x1: X0, y1: Y0, x2: X1, y2: Y1, stroke: "#c9a", "stroke-width": 0.8, class: "comb" }, svg);
     });
     el("polyline", { points: tips.map((q) => f.to(q).join(",")).join(" "), fill: "none", stroke: "#a57", "stroke-width": 1 }, svg);
@@ -595,6 +600,8 @@
   // -- data sources, upload, downloads ----------------------------------------------------------
   function setPoints(points) {
     S.input.points = points;
+    S.hoverU = null;
+    $("hover").textContent = "hover the curve or the basis plots: u, C(u) certified, the nonzero N_i,p";
     if (Array.isArray(S.input.weights)) S.input.weights = "centroid";
     if (S.input.degree >= points.length) S.input.degree = Math.max(1, Math.min(3, points.length - 1));
     syncControls(); S.result = null; S.methods = null; draw(); schedule();
