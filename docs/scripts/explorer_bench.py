@@ -1,0 +1,101 @@
+"""The explorer's speed, measured in headless Chromium with the Performance API.
+
+    PYTHONPATH=. python docs/scripts/explorer_bench.py [--drags 15]
+
+For each data set it drags one point with real pointer events (Selenium), each drag
+a short move, and reads the page's own timings: performance.now() from the moment
+the moved input is sent to the moment the curve, the polygon and the basis plots
+are redrawn (``window.symnurbs.timings()``).  Beside each median it prints the time
+the library alone takes for the same construction in this process (interpolate and
+the JSON writer), so that the ratio says what the web layer adds on a loaded
+machine.  The nine-method overlay is timed from the toggle to its table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT))
+
+from web_browser import settle, start_browser, start_server, stop_server, wait_for  # noqa: E402
+
+import symnurbs  # noqa: E402
+from symnurbs.construction import thesis  # noqa: E402
+from symnurbs.io.json_contract import curve_to_dict  # noqa: E402
+
+
+def library_ms(points) -> float:
+    times = []
+    for _ in range(5):
+        t = time.perf_counter()
+        curve_to_dict(symnurbs.interpolate(points, 3), 15)
+        times.append((time.perf_counter() - t) * 1000)
+    return statistics.median(times)
+
+
+def drags(driver, points, count: int) -> list[float]:
+    from selenium.webdriver import ActionChains
+
+    driver.execute_script("window.symnurbs.setInput(arguments[0])", {"points": points, "degree": 3,
+                          "parametrization": "uniform", "knots": "uniform", "weights": "centroid"})
+    settle(driver)
+    before = len(driver.execute_script("return window.symnurbs.timings()"))
+    index = len(points) // 2
+    for j in range(count):
+        point = driver.find_element("css selector", f'svg.view [data-point-index="{index}"]')
+        dx = 6 if j % 2 == 0 else -6
+        ActionChains(driver).move_to_element(point).click_and_hold().move_by_offset(dx, dx).release().perform()
+        settle(driver)
+    return driver.execute_script("return window.symnurbs.timings()")[before:]
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--drags", type=int, default=15)
+    args = parser.parse_args()
+    from selenium import webdriver
+
+    process, url = start_server()
+    driver = start_browser(webdriver)
+    try:
+        driver.get(url)
+        settle(driver)
+        sets = {"thesis, 9 points": [[str(c) for c in q] for q in thesis.POINTS],
+                "50 points": [[str(i), str((i * 7) % 11)] for i in range(50)]}
+        print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}")
+        print("| data | drags | drag → redrawn, median (ms) | min | library alone, median (ms) | ratio |")
+        print("|---|---|---|---|---|---|")
+        for name, points in sets.items():
+            ms = drags(driver, points, args.drags)
+            lib = library_ms(points)
+            med = statistics.median(ms)
+            print(f"| {name} | {len(ms)} | {med:.0f} | {min(ms):.0f} | {lib:.0f} | {med / lib:.1f} |")
+        driver.execute_script("window.symnurbs.setInput(arguments[0])", {"points": sets["thesis, 9 points"],
+                              "degree": 3, "parametrization": "uniform", "knots": "uniform", "weights": "centroid"})
+        settle(driver)
+        driver.find_element("id", "show-methods").click()
+        wait_for(driver, "window.symnurbs.methods()", "the nine methods", limit=600)
+        ms = driver.execute_script("return window.symnurbs.methods().ms")
+        t = time.perf_counter()
+        symnurbs.io.json_contract  # noqa: B018
+        from symnurbs.quality.methods import compare_methods
+
+        compare_methods(thesis.POINTS, 3)
+        lib = (time.perf_counter() - t) * 1000
+        print(f"| nine methods + metrics, thesis | 1 | {ms:.0f} | {ms:.0f} | {lib:.0f} (compare_methods) | {ms / lib:.1f} |")
+        print(f"load average after: {os.getloadavg()[0]:.1f}")
+    finally:
+        driver.quit()
+        stop_server(process)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
