@@ -8,6 +8,7 @@ go to $SYMNURBS_SCREENSHOTS (default: symnurbs-screenshots in the temp directory
 from __future__ import annotations
 
 import pytest
+import sympy
 
 from web_browser import (browser_or_skip, requested_urls, screenshot, settle, start_browser, start_server, stop_server,
                          wait_for)
@@ -36,7 +37,7 @@ def session():
         driver.quit()
         status, out, err = stop_server(process)
     assert status == 0 and "symnurbs explorer stopped" in out and "Traceback" not in err  # Ctrl-C stops it cleanly
-    network = [u for u in urls if not u.startswith(("data:", "blob:", "chrome:", "about:", "devtools:"))]
+    network = [u for u in urls if not u.startswith(("data:", "blob:", "chrome:", "about:", "devtools:", "file:"))]
     foreign = [u for u in network if not u.startswith(url)]
     assert network and not foreign, foreign
 
@@ -262,3 +263,35 @@ def test_upload_a_bad_and_a_3d_csv(session, tmp_path):
     assert driver.execute_script("return document.querySelectorAll('svg.view').length") == 3
     assert "x–y, x–z and y–z views" in driver.find_element("id", "view-note").text
     screenshot(driver, "06-3d")
+
+
+def test_a_self_contained_page(session, tmp_path):
+    from symnurbs.cli import main
+
+    driver, url, urls = session
+    urls += requested_urls(driver)  # the server's part so far
+    data = tmp_path / "four.csv"
+    data.write_text("0 0\n1 2\n3 2\n4 0\n")
+    page = tmp_path / "four.html"
+    assert main(["page", str(data), "-o", str(page), "--degree", "2", "--weights", "unit"]) == 0
+    driver.get(page.as_uri())
+    state = settle(driver)
+    curve = symnurbs.interpolate([[0, 0], [1, 2], [3, 2], [4, 0]], 2, weights="unit")
+    assert state["result"] == curve_to_dict(curve, 15)
+    assert_screen_matches_library(driver, state)
+    driver.execute_script("window.symnurbs.hover(0.25)")
+    text = wait_for(driver, "document.getElementById('hover').textContent.includes('doubles') && "
+                    "document.getElementById('hover').textContent", "C(u) from the generated module")
+    shown = text.split("C(u) ≈ (")[1].split(")")[0].split(", ")
+    exact = curve("1/4")
+    assert [c.exact for c in exact] == [sympy.Rational(5, 8), sympy.Rational(27, 16)]
+    assert [float(x) for x in shown] == [float(c.decimal(17)) for c in exact]  # the module's doubles, to the last bit
+    driver.find_element("xpath", "//button[@class='explain-id' and text()='P[1].y']").click()
+    wait_for(driver, "window.symnurbs.lastExplain && window.symnurbs.lastExplain.id === 'P[1].y'", "explain P[1].y")
+    assert driver.execute_script("return document.querySelectorAll('#explain li').length") == \
+        len(symnurbs.explain("P[1].y", data=[[0, 0], [1, 2], [3, 2], [4, 0]], degree=2, weights="unit").steps)
+    page_urls = requested_urls(driver)
+    assert page_urls and all(u.startswith(("file:", "data:", "blob:")) for u in page_urls), page_urls
+    screenshot(driver, "07-page")
+    driver.get(url)
+    settle(driver)

@@ -34,7 +34,7 @@ class Source:
         (a bad file raises :class:`~symnurbs.errors.InputError` with its message)."""
         rows = read_table(path).rows
         as_points(rows)
-        return cls(Path(path).name, title or path, [[str(c) for c in row] for row in rows])
+        return cls(Path(path).name, title or Path(path).name, [[str(c) for c in row] for row in rows])
 
 
 def _text(value) -> str:

@@ -27,6 +27,39 @@
   };
 
   // -- requests: numbered, stale answers dropped ------------------------------------------
+  // A page written by `symnurbs page` carries its answers (window.SYMNURBS_FIXED): the
+  // curve, every span's panel, the derivations; C(u) comes from the generated JS module.
+  const FIXED = window.SYMNURBS_FIXED || null;
+  const sameInput = (a, b) => JSON.stringify([a.points, a.degree, a.parametrization, a.knots, a.weights])
+    === JSON.stringify([b.points, b.degree, b.parametrization, b.knots, b.weights]);
+  const refused = { error: "FixedPage", message: "this page is fixed to its data set; `symnurbs serve` explores others" };
+
+  function fixedAnswer(path, body) {
+    const ok = (data) => ({ status: 200, data });
+    if (path === "/api/curve") return sameInput(body, FIXED.input) ? ok(FIXED.result) : { status: 400, data: refused };
+    if (path === "/api/panel") return FIXED.panels[body.span] ? ok(FIXED.panels[body.span]) : { status: 400, data: refused };
+    if (path === "/api/explain") {
+      return FIXED.explains[body.id] ? ok(FIXED.explains[body.id])
+        : { status: 400, data: { error: "FixedPage", message: `this page carries no derivation of ${body.id}` } };
+    }
+    if (path === "/api/evaluate" && S.module) {
+      const u = G.numberValue(body.u), r = FIXED.result, p = r.degree;
+      const knots = r.knots.map(G.dec);
+      const spans = r.coordinates.map(G.spanOf);
+      const s = u >= 1 ? spans.length - 1 : spans.findIndex((x) => u >= x.a && u < x.b);
+      let lo = knots.length - 1;
+      while (lo > 0 && !(knots[lo] <= u && knots[lo + 1] > knots[lo])) lo--;
+      if (u >= 1) lo = knots.length - p - 2;
+      const nonzero = [];
+      if (u >= 1) nonzero.push(r.control_points.length - 1);
+      else for (let i = lo - p; i <= lo; i++) if (!(i === lo && u === knots[lo])) nonzero.push(i);
+      return ok({ u: body.u, span: s, interval: r.coordinates[s].span.map((x) => x.exact ?? x.decimal),
+                  point: S.module.evaluate(u).map((x) => ({ exact: null, decimal: x.toPrecision(15) })), nonzero,
+                  doubles: true });
+    }
+    return { status: 400, data: refused };
+  }
+
   let counter = 0;
   // keyed: the server ends this tab's older computation of the same kind (a drag's
   // outdated curve, a hover's outdated value); the nine methods' requests are not keyed.
@@ -34,6 +67,7 @@
     const rid = `${tab}:${++counter}`;
     const headers = { "Content-Type": "application/json", "X-Symnurbs-Request": rid };
     if (keyed) headers["X-Symnurbs-Tab"] = tab;
+    if (FIXED) return { ...fixedAnswer(path, clone(body)), rid, answered: rid };
     S.pending++;
     try {
       const r = await fetch(path, { method: "POST", body: JSON.stringify(body), headers });
@@ -133,9 +167,11 @@
     const views = viewsOf(dim);
     const host = $("views");
     host.classList.toggle("three", dim === 3);
-    $("view-note").textContent = dim === 3
-      ? "3-D data, shown as three projections: the x–y, x–z and y–z views (drag a point in any of them)."
-      : "2-D data: drag a point, click the empty plot to add one, double-click a point to remove it.";
+    $("view-note").textContent = (dim === 3
+      ? `3-D data, shown as three projections: the x–y, x–z and y–z views${FIXED ? "." : " (drag a point in any of them)."}`
+      : `2-D data${FIXED ? "." : ": drag a point, click the empty plot to add one, double-click a point to remove it."}`)
+      + (FIXED ? " This page is fixed to its data (written by symnurbs page): hover the curve and the basis plots, "
+        + "click an id for its derivation; symnurbs serve moves the points." : "");
     while (host.children.length > views.length) host.lastChild.remove();
     while (host.children.length < views.length) {
       const svg = el("svg", { class: "view", xmlns: SVG }, host);
@@ -234,6 +270,7 @@
     svg.addEventListener("pointerdown", (ev) => {
       const t = ev.target;
       const [a, b] = [+svg.dataset.axes[0], +svg.dataset.axes[1]];
+      if (FIXED) return;  // a fixed page: hover only
       if (t.classList.contains("data-point")) {
         S.drag = { svg, index: +t.dataset.pointIndex, a, b, moved: false, pointer: ev.pointerId };
         svg.setPointerCapture(ev.pointerId);
@@ -326,7 +363,8 @@
     if (my !== hoverSeq || r.status !== 200) return;
     const e = r.data;
     $("hover").textContent = `u = ${e.u}   (span ${e.span}: [${e.interval.join(", ")}${e.span === S.result.coordinates.length - 1 ? "]" : ")"})\n`
-      + `C(u) = (${e.point.map((c) => c.exact ?? c.decimal).join(", ")})   certified, ${e.point[0].exact ? "exact" : "every digit proven"}\n`
+      + (e.doubles ? `C(u) ≈ (${e.point.map((c) => c.decimal).join(", ")})   in doubles, by the generated JS module (symnurbs export --to js)\n`
+        : `C(u) = (${e.point.map((c) => c.exact ?? c.decimal).join(", ")})   certified, ${e.point[0].exact ? "exact" : "every digit proven"}\n`)
       + `nonzero: ${e.nonzero.map((i) => `N_${i},${S.input.degree}`).join(", ")} (and R_i,${S.input.degree} for the same i)`;
     for (const svg of $("views").children) drawView(svg, +svg.dataset.axes[0], +svg.dataset.axes[1], bounds(S.input.points[0].length));
   }
@@ -682,7 +720,22 @@
     explain,
   };
 
+  async function initFixed() {
+    const blob = URL.createObjectURL(new Blob([FIXED.module], { type: "text/javascript" }));
+    S.module = await import(blob);
+    Object.assign(S.input, clone(FIXED.input));
+    attachControls(); attachBasisHover();
+    $("source").replaceWith(Object.assign(document.createElement("b"), { textContent: `${FIXED.name}: ${FIXED.title}` }));
+    for (const id of ["upload", "download", "download-png", "download-format"]) $(id).closest("label, button").hidden = true;
+    for (const id of ["degree", "parametrization", "knots", "weights", "show-methods", "digits", "symbolic"]) $(id).disabled = true;
+    $("digits").value = String(FIXED.digits);
+    syncControls(); draw();
+    document.querySelectorAll("#points input, #points button").forEach((e) => { e.disabled = true; });
+    schedule();
+  }
+
   async function init() {
+    if (FIXED) return initFixed();
     const start = await fetch("/api/start").then((r) => r.json());
     S.limits = start.limits;
     S.input.points = start.points;
