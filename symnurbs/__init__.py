@@ -32,6 +32,7 @@ from .errors import SymnurbsError
 from .io import export as _export  # noqa: F401  (registers curve.to_geomdl(), to_scipy(), to_rhino(), to_dxf())
 from .io import latex as _latex_writer  # noqa: F401  (registers the LaTeX display hooks)
 from .kernel.real import Real
+from .web.widget import explore
 from .version import __version__ as __version__
 
 _former_paths.install()
@@ -53,6 +54,7 @@ __all__ = [
     "SymnurbsError",
     "errors",
     "thesis",
+    "explore",
 ]
 
 

@@ -295,3 +295,54 @@ def test_a_self_contained_page(session, tmp_path):
     screenshot(driver, "07-page")
     driver.get(url)
     settle(driver)
+
+
+WIDGET_HOST = """<!doctype html><meta charset="utf-8"><body><div id="host"></div><script type="module">
+const state = %s, listeners = {};
+window.sets = [];
+const model = {
+  get: (k) => state[k],
+  set: (k, v) => { state[k] = v; window.sets.push([k, JSON.parse(JSON.stringify(v))]); },
+  save_changes: () => {},
+  on: (ev, f) => { (listeners[ev] = listeners[ev] || []).push(f); },
+  off: () => {},
+};
+window.answer = (result) => { state.result = result; (listeners["change:result"] || []).forEach((f) => f()); };
+const source = %s;
+const module = await import(URL.createObjectURL(new Blob([source], {type: "text/javascript"})));
+module.default.render({model, el: document.getElementById("host")});
+window.rendered = true;
+</script>"""
+
+
+def test_the_widget_front_end(session, tmp_path):
+    """The anywidget front end with a model standing in for the comm: a real drag sets
+    the model's input; the Python side's answer to it redraws the curve."""
+    import json
+
+    from selenium.webdriver import ActionChains
+
+    driver, url, urls = session
+    urls += requested_urls(driver)
+    explorer = symnurbs.explore(thesis.POINTS)
+    host = tmp_path / "widget.html"
+    host.write_text(WIDGET_HOST % (json.dumps({"input": explorer.input, "result": explorer.result, "error": {}}),
+                                   json.dumps(explorer._esm)))
+    driver.get(host.as_uri())
+    wait_for(driver, "window.rendered && document.querySelector('.curve')", "the widget drawn")
+    point = driver.find_element("css selector", '[data-point-index="3"]')
+    ActionChains(driver).move_to_element(point).click_and_hold().move_by_offset(30, 20).pause(0.1) \
+        .move_by_offset(10, 10).release().perform()
+    sent = wait_for(driver, "window.sets.length && window.sets[window.sets.length - 1]", "the input sent")
+    assert sent[0] == "input"
+    moved = sent[1]["points"]
+    assert moved[3] != THESIS[3] and moved[:3] == THESIS[:3] and float(moved[3][0]) > 4
+    explorer.input = sent[1]  # the comm's work: Python computes the curve
+    assert explorer.points[3] == tuple(sympy.Rational(c) for c in moved[3])
+    driver.execute_script("window.answer(arguments[0])", explorer.result)
+    polygon = driver.execute_script("return document.querySelector('.control-polygon').getAttribute('points')")
+    assert len(polygon.split()) == 9
+    screenshot(driver, "08-widget")
+    assert all(u.startswith(("file:", "data:", "blob:")) for u in requested_urls(driver))
+    driver.get(url)
+    settle(driver)
