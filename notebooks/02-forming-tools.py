@@ -122,6 +122,26 @@ markdown_table(
 )
 
 # %% [markdown]
+# **Move the points yourself.** `symnurbs.explore` shows the curve with its control
+# polygon; drag a data point and the curve is rebuilt, exactly, in this kernel. Switch
+# the parametrization (`"uniform"`, `"chord"`, `"centripetal"`) and drag again: with
+# chord lengths, moving $\mathbf{Q}_2$ far away changes every $h_i$, with uniform
+# parameters none. (`symnurbs serve` is the same explorer in the browser, with the
+# basis functions and the formulas.)
+
+# %%
+explorer = symnurbs.explore(Q, degree=p, parametrization="chord")
+explorer
+
+# %% [markdown]
+# After dragging, the widget's state is exact Python again: the points as they are now
+# and the curve built from them (run this cell again after a drag).
+
+# %%
+display(Math(r"\mathbf{Q} = " + ", ".join(latex.point(q) for q in explorer.points)))
+Math(latex.vector(explorer.curve.parameters, name="H_t", digits=4))
+
+# %% [markdown]
 # ## 2.1 Knot vector (*uzlový vektor*)
 #
 # All three methods give a clamped vector: $u_0 = \dots = u_p = 0$ and

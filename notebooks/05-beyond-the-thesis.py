@@ -96,6 +96,19 @@ all(
 )
 
 # %% [markdown]
+# **Try a weight yourself.** The explorer below starts with $w_4 = 4$ and all other
+# weights 1; drag $\mathbf{Q}_4$ and watch $\mathbf{P}_4$ follow it closely, then set
+# another weight (the next cell) and drag again.
+
+# %%
+explorer = symnurbs.explore(Q, weights=[1, 1, 1, 1, 4, 1, 1, 1, 1])
+explorer
+
+# %%
+explorer.input = {**explorer.input, "weights": ["1", "1", "1", "1", "1/4", "1", "1", "1", "1"]}
+exact_point(explorer.curve.control_points[4]), explorer.points[4]
+
+# %% [markdown]
 # Multiplying *all* the weights by one factor changes nothing at all (Remark 1 of the
 # thesis: only the ratios of the weights matter):
 
