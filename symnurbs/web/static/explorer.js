@@ -358,6 +358,9 @@
     const s = sampleAt(u);
     if (s && s.span !== S.span) { S.span = s.span; loadPanel(); }
     const my = ++hoverSeq;
+    // the certified value once the cursor rests (120 ms), never while a curve is computed
+    await new Promise((done) => setTimeout(done, 120));
+    if (my !== hoverSeq || S.inFlight || S.drag || !S.resultInput) return;
     const uText = G.gridText(Math.min(1, Math.max(0, u)), 1e-4);
     const r = await post("/api/evaluate", { ...clone(S.resultInput), u: uText }, true);
     if (my !== hoverSeq || r.status !== 200) return;
