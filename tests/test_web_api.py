@@ -135,11 +135,12 @@ def test_evaluate_and_panel_agree_with_the_library(client):
     assert client.post("/api/evaluate", json={**THESIS_BODY, "u": "1"}).json()["nonzero"] == [8]
     p = client.post("/api/panel", json={**THESIS_BODY, "span": 2}).json()
     assert p["x"]["latex"] == latex.span_function(curve.coordinates()[2])
-    assert p["P"][4]["latex"] == "P_{4} = " + latex.point(curve.control_points[4])
+    assert [q["index"] for q in p["P"]] == [2, 3, 4, 5]  # the control points acting on [1/3, 1/2)
+    assert p["P"][2]["latex"] == "P_{4} = " + latex.point(curve.control_points[4])
     assert p["H"]["check"][3] == "H[3] = 3/8"
     assert p["x"]["check"][0].startswith("x(u)@[1/3,1/2].u^0 = ")
     two = client.post("/api/panel", json={**THESIS_BODY, "span": 2, "digits": 2}).json()
-    assert two["P"][1]["latex"] == "P_{1} = " + latex.point(curve.control_points[1], digits=2)
+    assert two["P"][0]["latex"] == "P_{2} = " + latex.point(curve.control_points[2], digits=2)
 
 
 def test_downloads_are_the_writers_output(client):

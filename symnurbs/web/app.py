@@ -140,17 +140,19 @@ def _extension(args: dict) -> str:
 
 
 def create_app(source: Source | None = None, *, workers: int = 2, budget: float = 30.0,
-               allowed_hosts=("127.0.0.1", "localhost", "[::1]")) -> Starlette:
+               allowed_hosts=("127.0.0.1", "localhost", "[::1]"), on_ready=None) -> Starlette:
     """The app; ``source`` is the starting data (default the thesis's), ``budget``
     the time budget of one computation in seconds.  ``allowed_hosts`` (None: any)
     are the Host headers it answers, so that another web site cannot reach it
-    through DNS rebinding."""
+    through DNS rebinding.  ``on_ready()`` is called once the workers are up."""
     pool = WorkerPool(workers, budget)
     start = source or Source.thesis()
 
     @asynccontextmanager
     async def lifespan(app):
         await pool.start()
+        if on_ready is not None:
+            on_ready()
         try:
             yield
         finally:

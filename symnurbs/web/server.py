@@ -71,16 +71,18 @@ def serve(source: Source | None = None, *, host: str = DEFAULT_HOST, port: int =
     if not loopback:
         print(f"symnurbs: warning: listening on {host}: the explorer is reachable by others on the network "
               "(it reads no files and runs no code, but anyone can make it compute)", file=sys.stderr)
-    app = create_app(source, workers=workers, budget=budget,
-                     allowed_hosts=("127.0.0.1", "localhost", "[::1]") if loopback else None)
-    config = uvicorn.Config(app, log_level="warning", lifespan="on", timeout_graceful_shutdown=3)
-    server = uvicorn.Server(config)
-    print(f"symnurbs explorer at {url} (starting data: {(source or Source.thesis()).title}); Ctrl-C stops it",
-          file=out, flush=True)
-    if open_browser:
-        webbrowser.open(url)
+
+    def ready() -> None:  # the workers are up: the page answers from now on
+        print(f"symnurbs explorer at {url} (starting data: {(source or Source.thesis()).title}); Ctrl-C stops it",
+              file=out, flush=True)
+        if open_browser:
+            webbrowser.open(url)
+
     try:
-        server.run(sockets=[sock])
+        app = create_app(source, workers=workers, budget=budget, on_ready=ready,
+                         allowed_hosts=("127.0.0.1", "localhost", "[::1]") if loopback else None)
+        config = uvicorn.Config(app, log_level="warning", lifespan="on", timeout_graceful_shutdown=3)
+        uvicorn.Server(config).run(sockets=[sock])
     except KeyboardInterrupt:
         pass
     finally:
