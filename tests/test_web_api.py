@@ -281,3 +281,14 @@ def test_a_newer_job_of_the_same_key_ends_the_older_one():
     assert json.loads(fast[1])["points"][2] == ["5", "7/2"]
     assert json.loads(other[1])["degree"] == 1
     assert Overtime.__doc__
+
+
+def test_preview_is_the_contracts_decimals(client):
+    body = {"points": [["0", "0"], ["1", "2"], ["3", "5/2"], ["4", "0"], ["6", "1"]], "parametrization": "centripetal"}
+    full = client.post("/api/curve", json=body).json()
+    preview = client.post("/api/preview", json=body).json()
+    decimals = lambda xs: [x["decimal"] for x in xs]  # noqa: E731
+    assert preview["knots"] == decimals(full["knots"]) and preview["weights"] == decimals(full["weights"])
+    assert preview["control_points"] == [decimals(p) for p in full["control_points"]]
+    assert preview["coordinates"] == [{"span": decimals(c["span"]), "numerators": [decimals(n) for n in c["numerators"]],
+                                       "denominator": decimals(c["denominator"])} for c in full["coordinates"]]

@@ -6,7 +6,7 @@ Hooks (POST, a JSON body; docs/explorer.md has the details):
   exactly what ``symnurbs interpolate --format json`` prints for that input;
 * ``/api/explain``  the same fields and ``"id"`` → ``symnurbs explain ID --format json``;
 * ``/api/compare``  ``{"points", "degree", "weights"}`` → ``symnurbs compare --format json``;
-* ``/api/evaluate`` (``"u"``), ``/api/panel`` (``"span"``, ``"digits"``, ``"symbolic"``),
+* ``/api/preview`` (the curve's certified decimals only, for drawing), ``/api/evaluate`` (``"u"``), ``/api/panel`` (``"span"``, ``"digits"``, ``"symbolic"``),
   ``/api/download`` (``"format"``), ``/api/parse`` (``{"text", "name"}``): the page's own.
 
 Every answer carries the header ``X-Symnurbs-Request`` with the request's own value
@@ -125,6 +125,7 @@ def _parse_input(body: dict) -> dict:
 
 _ENDPOINTS = {
     "curve": checks.curve_input,
+    "preview": checks.curve_input,
     "explain": checks.explain_input,
     "compare": checks.compare_input,
     "evaluate": _evaluate_input,
@@ -169,7 +170,9 @@ def create_app(source: Source | None = None, *, workers: int = 2, budget: float 
             except SymnurbsError as error:
                 return _error(400, type(error).__name__, str(error), checks.field_of(type(error).__name__), rid)
             tab = request.headers.get("x-symnurbs-tab", "")
-            key = (tab[:100], name) if tab and name in ("curve", "panel", "evaluate") else None
+            # one tab's newer curve (its decimals or its exact forms) ends the older one's computation
+            kind = "curve" if name == "preview" else name
+            key = (tab[:100], kind) if tab and kind in ("curve", "panel", "evaluate") else None
             try:
                 content_type, data = await pool.run(name, args, key=key)
             except JobError as error:

@@ -27,7 +27,7 @@ from ..io import latex, text
 from ..io.data_files import parse_table
 from ..io.export.formats import FORMATS, export
 from ..io.json_contract import curve_to_dict
-from ..kernel.real import to_fraction
+from ..kernel.real import Real, to_fraction
 from ..quality.methods import compare_methods, comparison_to_dict
 
 __all__ = ["JOBS", "run_job", "DIGITS"]
@@ -65,6 +65,26 @@ def _json(document, *, ensure_ascii: bool = True) -> tuple[str, bytes]:
 def curve_job(args: dict):
     """``symnurbs interpolate --format json``, the same bytes."""
     return _json(curve_to_dict(_curve(args), DIGITS))
+
+
+def preview_job(args: dict):
+    """What the page draws before the exact forms are ready: the certified decimals
+    (``DIGITS`` significant digits) of the knots, weights, control points and span
+    coefficients, as plain strings.  Not the JSON contract (that is ``curve``): no
+    exact text, which on irrational paths runs to megabytes (50 points with centroid
+    weights: 5 MB) and takes most of the time."""
+    curve = _curve(args)
+    d = lambda v: v.decimal(DIGITS)  # noqa: E731
+    return _json({
+        "degree": curve.degree, "dimension": curve.dimension,
+        "knots": [d(Real.from_expr(u)) for u in curve.knots],
+        "weights": [d(Real.from_expr(w)) for w in curve.weights],
+        "control_points": [[d(c) for c in p] for p in curve.control_points],
+        "coordinates": [{"span": [d(Real.from_expr(a)), d(Real.from_expr(b))],
+                         "numerators": [[d(c) for c in num] for num in piece.numerators],
+                         "denominator": [d(c) for c in piece.denominator]}
+                        for piece, (a, b) in zip(curve.coordinates(), curve.spans)],
+    })
 
 
 def explain_job(args: dict):
@@ -195,7 +215,7 @@ def thesis_job(args: dict):
     return _json({"points": [[str(c) for c in q] for q in thesis.POINTS]})
 
 
-JOBS = {"curve": curve_job, "explain": explain_job, "compare": compare_job, "evaluate": evaluate_job,
+JOBS = {"curve": curve_job, "preview": preview_job, "explain": explain_job, "compare": compare_job, "evaluate": evaluate_job,
         "panel": panel_job, "download": download_job, "parse": parse_job, "thesis": thesis_job}
 
 

@@ -16,7 +16,7 @@
     input: { points: [], degree: 3, parametrization: "uniform", knots: "uniform", weights: "centroid" },
     result: null, resultInput: null, error: null,
     seq: 0, inFlight: false, dirty: false, pending: 0,
-    span: 0, hoverU: null, panels: {}, methods: null, samples: [], drag: null, timings: [],
+    span: 0, hoverU: null, panels: {}, methods: null, samples: [], drag: null, timings: [], exactTimings: [], shown: null,
   };
   const clone = (x) => JSON.parse(JSON.stringify(x));
   const el = (name, attrs, parent) => {
@@ -36,7 +36,9 @@
 
   function fixedAnswer(path, body) {
     const ok = (data) => ({ status: 200, data });
-    if (path === "/api/curve") return sameInput(body, FIXED.input) ? ok(FIXED.result) : { status: 400, data: refused };
+    if (path === "/api/curve" || path === "/api/preview") {
+      return sameInput(body, FIXED.input) ? ok(FIXED.result) : { status: 400, data: refused };
+    }
     if (path === "/api/panel") return FIXED.panels[body.span] ? ok(FIXED.panels[body.span]) : { status: 400, data: refused };
     if (path === "/api/explain") {
       return FIXED.explains[body.id] ? ok(FIXED.explains[body.id])
@@ -99,27 +101,39 @@
     recompute();
   }
 
+  // Decimals first: /api/preview (the certified decimals) is drawn at once; the exact
+  // forms (/api/curve, the JSON contract) follow unless a newer input came meanwhile.
   async function recompute() {
     S.inFlight = true; S.dirty = false;
     const seq = ++S.seq;
     const input = clone(S.input);
     const t0 = performance.now();
     setStatus("computing…");
-    const r = await post("/api/curve", input, true);
+    const pv = await post("/api/preview", input, true);
     S.inFlight = false;
-    if (seq === S.seq && r.answered === r.rid) {  // the newest request's own answer
-      if (r.status === 200) {
-        S.result = r.data; S.resultInput = input; S.panels = {}; showErrors(null);
-        draw();
-        S.timings.push(performance.now() - t0);
-        performance.mark(`symnurbs-redrawn-${seq}`);
-        setStatus(`${input.points.length} points, redrawn in ${Math.round(performance.now() - t0)} ms`);
-        if (!S.dirty) { loadPanel(); if ($("show-methods").checked) loadMethods(); }
-      } else if (r.status !== 409) {
-        S.result = null; S.resultInput = input; showErrors(r.data); draw(); setStatus("error");
-      }
+    if (seq !== S.seq || pv.answered !== pv.rid || pv.status === 409) { if (S.dirty) schedule(); return; }
+    if (pv.status !== 200) {
+      S.result = null; S.shown = null; S.resultInput = input; showErrors(pv.data); draw(); setStatus("error");
+      if (S.dirty) schedule();
+      return;
     }
-    if (S.dirty) schedule();
+    S.shown = pv.data; showErrors(null);
+    draw();
+    S.timings.push(performance.now() - t0);
+    performance.mark(`symnurbs-redrawn-${seq}`);
+    setStatus(`${input.points.length} points, redrawn in ${Math.round(performance.now() - t0)} ms; exact forms…`);
+    if (S.dirty) { schedule(); return; }  // a newer input: skip this one's exact forms
+    const r = await post("/api/curve", input, true);
+    if (seq !== S.seq || r.answered !== r.rid || r.status === 409) return;
+    if (r.status === 200) {
+      S.result = r.data; S.resultInput = input; S.panels = {};
+      S.exactTimings.push(performance.now() - t0);
+      setStatus(`${input.points.length} points, redrawn in ${Math.round(S.timings[S.timings.length - 1])} ms, `
+        + `exact in ${Math.round(performance.now() - t0)} ms`);
+      loadPanel(); if ($("show-methods").checked) loadMethods();
+    } else {
+      S.result = null; S.resultInput = input; showErrors(r.data); setStatus("error");
+    }
   }
 
   function setStatus(t) { $("status").textContent = t; }
@@ -132,7 +146,7 @@
 
   function bounds(dim) {
     const pts = S.input.points.map((q) => q.map(G.numberValue)).filter((q) => q.every(Number.isFinite));
-    if (S.result) S.result.control_points.forEach((p) => pts.push(p.map(G.dec)));
+    if (S.shown) S.shown.control_points.forEach((p) => pts.push(p.map(G.dec)));
     const lo = [], hi = [];
     for (let d = 0; d < dim; d++) {
       lo.push(Math.min(...pts.map((q) => q[d]))); hi.push(Math.max(...pts.map((q) => q[d])));
@@ -177,7 +191,7 @@
       const svg = el("svg", { class: "view", xmlns: SVG }, host);
       attachView(svg);
     }
-    S.samples = S.result ? G.sampleCurve(S.result, 48) : [];
+    S.samples = S.shown ? G.sampleCurve(S.shown, 48) : [];
     const box = bounds(dim);
     views.forEach(([a, b], v) => drawView(host.children[v], a, b, box));
     drawBasis();
@@ -200,8 +214,8 @@
                                                            class: "method-curve", "data-method": j + 1 });
       });
     }
-    if (S.result) {
-      const r = S.result;
+    if (S.shown) {
+      const r = S.shown;
       if ($("show-polygon").checked) {
         const P = r.control_points.map((p) => p.map(G.dec));
         path(P, { stroke: "#3a7", "stroke-width": 1, class: "control-polygon" });
@@ -259,8 +273,8 @@
   }
 
   function sampleAt(u) {
-    if (!S.result) return null;
-    const pieces = S.result.coordinates.map(G.spanOf);
+    if (!S.shown) return null;
+    const pieces = S.shown.coordinates.map(G.spanOf);
     const j = Math.max(0, pieces.findIndex((s, k) => (u >= s.a && u < s.b) || k === pieces.length - 1));
     return { span: j, ...G.evalSpan(pieces[j], u) };
   }
@@ -272,7 +286,7 @@
       const [a, b] = [+svg.dataset.axes[0], +svg.dataset.axes[1]];
       if (FIXED) return;  // a fixed page: hover only
       if (t.classList.contains("data-point")) {
-        S.drag = { svg, index: +t.dataset.pointIndex, a, b, moved: false, pointer: ev.pointerId };
+        S.drag = { svg, index: +t.dataset.pointIndex, a, b, moved: false, pointer: ev.pointerId, x: ev.clientX, y: ev.clientY };
         svg.setPointerCapture(ev.pointerId);
         ev.preventDefault();
       } else {
@@ -282,6 +296,7 @@
     svg.addEventListener("pointermove", (ev) => {
       const d = S.drag;
       if (d && d.index !== null && d.svg === svg) {
+        if (!d.moved && Math.hypot(ev.clientX - d.x, ev.clientY - d.y) < 3) return;  // a click, not yet a drag
         const [x, y] = toData(svg, ev);
         const step = gridStep();
         const q = S.input.points[d.index];
@@ -360,12 +375,12 @@
     const my = ++hoverSeq;
     // the certified value once the cursor rests (120 ms), never while a curve is computed
     await new Promise((done) => setTimeout(done, 120));
-    if (my !== hoverSeq || S.inFlight || S.drag || !S.resultInput) return;
+    if (my !== hoverSeq || S.inFlight || S.drag || !S.resultInput || JSON.stringify(S.resultInput) !== JSON.stringify(S.input)) return;
     const uText = G.gridText(Math.min(1, Math.max(0, u)), 1e-4);
     const r = await post("/api/evaluate", { ...clone(S.resultInput), u: uText }, true);
     if (my !== hoverSeq || r.status !== 200) return;
     const e = r.data;
-    $("hover").textContent = `u = ${e.u}   (span ${e.span}: [${e.interval.join(", ")}${e.span === S.result.coordinates.length - 1 ? "]" : ")"})\n`
+    $("hover").textContent = `u = ${e.u}   (span ${e.span}: [${e.interval.join(", ")}${e.span === S.shown.coordinates.length - 1 ? "]" : ")"})\n`
       + (e.doubles ? `C(u) ≈ (${e.point.map((c) => c.decimal).join(", ")})   in doubles, by the generated JS module (symnurbs export --to js)\n`
         : `C(u) = (${e.point.map((c) => c.exact ?? c.decimal).join(", ")})   certified, ${e.point[0].exact ? "exact" : "every digit proven"}\n`)
       + `nonzero: ${e.nonzero.map((i) => `N_${i},${S.input.degree}`).join(", ")} (and R_i,${S.input.degree} for the same i)`;
@@ -375,9 +390,9 @@
   // -- basis functions ----------------------------------------------------------------------
   function drawBasis() {
     for (const id of ["basis", "rational"]) $(id).innerHTML = "";
-    if (!S.result) return;
-    const knots = S.result.knots.map(G.dec), w = S.result.weights.map(G.dec);
-    const p = S.result.degree;
+    if (!S.shown) return;
+    const knots = S.shown.knots.map(G.dec), w = S.shown.weights.map(G.dec);
+    const p = S.shown.degree;
     const chosen = parseInt($("basis-k").value, 10);
     const k = Number.isInteger(chosen) ? Math.min(chosen, p) : p;
     const W = 800, H = 170, top = 8, bottom = 150;
@@ -388,7 +403,7 @@
       el("rect", { x: 0, y: 0, width: W, height: H, fill: "#fff" }, svg);
       if (S.hoverU !== null) {
         const s = sampleAt(S.hoverU);
-        const piece = S.result.coordinates[s.span];
+        const piece = S.shown.coordinates[s.span];
         const a = G.dec(piece.span[0]), b = G.dec(piece.span[1]);
         el("rect", { x: X(a), y: top, width: X(b) - X(a), height: bottom - top, fill: "#fff3c4", class: "span-highlight" }, svg);
         el("line", { x1: X(S.hoverU), x2: X(S.hoverU), y1: top, y2: bottom, stroke: "#f90" }, svg);
@@ -645,7 +660,7 @@
     $("hover").textContent = "hover the curve or the basis plots: u, C(u) certified, the nonzero N_i,p";
     if (Array.isArray(S.input.weights)) S.input.weights = "centroid";
     if (S.input.degree >= points.length) S.input.degree = Math.max(1, Math.min(3, points.length - 1));
-    syncControls(); S.result = null; S.methods = null; draw(); schedule();
+    syncControls(); S.result = null; S.shown = null; S.methods = null; draw(); schedule();
     if ($("show-methods").checked) loadMethods();
   }
 
@@ -717,6 +732,7 @@
     settled,
     error: () => S.error,
     timings: () => S.timings.slice(),
+    exactTimings: () => S.exactTimings.slice(),
     methods: () => (S.methods ? { table: S.methods.table, ms: S.methods.ms } : null),
     setInput: (input) => { Object.assign(S.input, clone(input)); syncControls(); draw(); schedule(); },
     hover: (u) => setHover(u),

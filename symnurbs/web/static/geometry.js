@@ -1,9 +1,9 @@
 // symnurbs explorer: drawing geometry in floating point, from the certified decimals
-// of the /api/curve answer (the JSON contract).  For the picture only: every number the
+// of the /api/preview answer (plain strings) or of the /api/curve one (the JSON contract).  For the picture only: every number the
 // page shows as a value comes from the server, exact or certified.
 "use strict";
 (function () {
-  const dec = (num) => parseFloat(num.decimal);
+  const dec = (num) => parseFloat(typeof num === "string" ? num : num.decimal);  // a preview's string or a num
 
   // One span of the contract: {span: [a, b], numerators: [[c_0..c_p] per axis], denominator}.
   function spanOf(piece) {
