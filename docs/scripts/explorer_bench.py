@@ -5,7 +5,8 @@
 For each data set it drags one point with real pointer events (Selenium), each drag
 a short move, and reads the page's own timings: performance.now() from the moment
 the moved input is sent to the moment the curve, the polygon and the basis plots
-are redrawn (``window.symnurbs.timings()``).  Beside each median it prints the time
+are redrawn from the certified decimals (``window.symnurbs.timings()``), and to the
+moment the exact forms (the JSON contract) are in (``exactTimings()``).  Beside each median it prints the time
 the library alone takes for the same construction in this process (interpolate and
 the JSON writer), so that the ratio says what the web layer adds on a loaded
 machine.  The nine-method overlay is timed from the toggle to its table.
@@ -47,13 +48,15 @@ def drags(driver, points, count: int) -> list[float]:
                           "parametrization": "uniform", "knots": "uniform", "weights": "centroid"})
     settle(driver)
     before = len(driver.execute_script("return window.symnurbs.timings()"))
+    exact_before = len(driver.execute_script("return window.symnurbs.exactTimings()"))
     index = len(points) // 2
     for j in range(count):
         point = driver.find_element("css selector", f'svg.view [data-point-index="{index}"]')
         dx = 6 if j % 2 == 0 else -6
         ActionChains(driver).move_to_element(point).click_and_hold().move_by_offset(dx, dx).release().perform()
         settle(driver)
-    return driver.execute_script("return window.symnurbs.timings()")[before:]
+    return (driver.execute_script("return window.symnurbs.timings()")[before:],
+            driver.execute_script("return window.symnurbs.exactTimings()")[exact_before:])
 
 
 def main() -> int:
@@ -70,13 +73,15 @@ def main() -> int:
         sets = {"thesis, 9 points": [[str(c) for c in q] for q in thesis.POINTS],
                 "50 points": [[str(i), str((i * 7) % 11)] for i in range(50)]}
         print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}")
-        print("| data | drags | drag → redrawn, median (ms) | min | library alone, median (ms) | ratio |")
-        print("|---|---|---|---|---|---|")
+        print("| data | drags | drag → redrawn, median (ms) | min | → exact forms, median (ms) | library alone, "
+              "median (ms) | ratio redrawn / library |")
+        print("|---|---|---|---|---|---|---|")
         for name, points in sets.items():
-            ms = drags(driver, points, args.drags)
+            ms, exact = drags(driver, points, args.drags)
             lib = library_ms(points)
             med = statistics.median(ms)
-            print(f"| {name} | {len(ms)} | {med:.0f} | {min(ms):.0f} | {lib:.0f} | {med / lib:.1f} |")
+            print(f"| {name} | {len(ms)} | {med:.0f} | {min(ms):.0f} | {statistics.median(exact):.0f} | {lib:.0f} | "
+                  f"{med / lib:.1f} |")
         driver.execute_script("window.symnurbs.setInput(arguments[0])", {"points": sets["thesis, 9 points"],
                               "degree": 3, "parametrization": "uniform", "knots": "uniform", "weights": "centroid"})
         settle(driver)
@@ -89,7 +94,8 @@ def main() -> int:
 
         compare_methods(thesis.POINTS, 3)
         lib = (time.perf_counter() - t) * 1000
-        print(f"| nine methods + metrics, thesis | 1 | {ms:.0f} | {ms:.0f} | {lib:.0f} (compare_methods) | {ms / lib:.1f} |")
+        print(f"| nine methods + metrics, thesis | 1 | {ms:.0f} | {ms:.0f} | – | {lib:.0f} (compare_methods) | "
+              f"{ms / lib:.1f} |")
         print(f"load average after: {os.getloadavg()[0]:.1f}")
     finally:
         driver.quit()
