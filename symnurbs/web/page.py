@@ -74,6 +74,8 @@ def page_html(source: Source, degree: int = 3, parametrization: str = "uniform",
             f"<script>window.SYMNURBS_FIXED = {_script(json.dumps(fixed, ensure_ascii=False))};</script>",
         '<script src="static/explorer.js" defer></script>':
             f"<script>{_script((STATIC / 'explorer.js').read_text(encoding='utf-8'))}</script>",
+        '<script src="static/explorer-ui.js" defer></script>':
+            f"<script>{_script((STATIC / 'explorer-ui.js').read_text(encoding='utf-8'))}</script>",
     }
     for old, new in inline.items():
         if old not in html:
