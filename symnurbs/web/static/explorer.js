@@ -92,7 +92,9 @@
       if (e.dataset.for !== "upload" && e.dataset.for !== "methods") e.textContent = "";
     });
     S.error = err;
-    if (err) {
+    if (err) {  // nothing stale beside the message: the panel and the value under the cursor go
+      $("exact").innerHTML = ""; $("exact-span").textContent = "";
+      $("hover").textContent = "no curve for this input: see the message next to its control";
       const field = document.querySelector(`.error[data-for="${err.field || "points"}"]`);
       (field || document.querySelector('.error[data-for="points"]')).textContent = `${err.error}: ${err.message}`;
     }
