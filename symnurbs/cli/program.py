@@ -109,7 +109,7 @@ def _parser() -> argparse.ArgumentParser:
 #: status and raises :class:`SymnurbsError` on bad input.
 _COMMAND_MODULES: tuple[str, ...] = ("symnurbs.cli.check", "symnurbs.cli.latex", "symnurbs.cli.compare",
                                      "symnurbs.cli.explain", "symnurbs.cli.export", "symnurbs.cli.classroom",
-                                     "symnurbs.cli.study")
+                                     "symnurbs.cli.study", "symnurbs.cli.serve")
 
 
 def _run_interpolate(args) -> int:
