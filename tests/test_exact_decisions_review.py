@@ -118,7 +118,8 @@ def _reference_values(curve, ref):
     for i, P in enumerate(ref["control_points"]):
         for d in range(D):
             out[("control point", i, d)] = (P[d], cp_scale)
-            out[("homogeneous", i, d)] = (P[d] * ref["weights"][i], cp_scale * ref["weights"][i])
+            with mpmath.workdps(DPS):  # the product at the reference's precision, not at 15 digits
+                out[("homogeneous", i, d)] = (P[d] * ref["weights"][i], cp_scale * ref["weights"][i])
     for s, R in enumerate(ref["coordinates"]):
         den_scale = max(abs(x) for x in R["denominator"])
         for e, x in enumerate(R["denominator"]):
@@ -137,6 +138,8 @@ def _close(value, expected, scale):
             return abs(expected) <= TINY * scale
         if value.is_rational:
             return abs(mpmath.mpf(value.fraction.numerator) / value.fraction.denominator - expected) <= TINY * scale
+        if value.exact is None:  # tied by an affine relation to a certified value: its 40 digits
+            return abs(mpmath.mpf(value.decimal(40)) - expected) <= mpmath.mpf(10) ** -38 * scale
         got = mpmath.mpf(sympy.N(value.exact, DPS + 5))
         return abs(got - expected) <= TINY * scale
 

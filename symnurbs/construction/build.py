@@ -25,6 +25,7 @@ from .basis import nonempty_spans, span_polynomials
 from .collocation import check_schoenberg_whitney, collocation, construct, locate_parameters
 from .curve import Curve
 from .decide import reversal_of
+from .structure import find_structure
 from .exact_decision import ExactInputs
 from .exact_solve import rational_construction, root_sum_construction
 from .knots import KNOT_METHODS, check_knots, knot_vector
@@ -43,9 +44,6 @@ from .values import (
 from .weights import weight_radicands
 
 __all__ = ["interpolate"]
-
-
-
 
 
 def interpolate(
@@ -147,6 +145,9 @@ def interpolate(
         parameters=None if isinstance(parametrization, str) else hq,
         knots=None if isinstance(knots, str) else uq,
     )
+    data.structure = cache(lambda: find_structure(
+        qs, p, radicands, hq, uq, knots if isinstance(knots, str) else None,
+        knot_enclosures=lambda prec: enclose_forms(u_forms, prec), exact_knots=lambda: exact.knots))
     if isinstance(data, DeferredNumbers):  # RootSum weights on the rational band
         data.exact_inputs = cache(lambda: ExactInputs(band, uq, ws, qs, p, spans))
     elif not rational:

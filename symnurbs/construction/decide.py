@@ -28,16 +28,46 @@ import sympy
 
 from ..errors import CertificationError
 from ..kernel.interval import Interval, PrecisionTooLow
-from ..kernel.real import MAX_PRECISION, Real, certified_decimal, precisions, to_sympy
+from ..kernel.real import MAX_PRECISION, Real, UndecidedZero, certified_decimal, fraction_of, precisions, to_sympy
 from ..kernel.radical_field import FieldTooLarge
 from .exact_decision import is_zero_exactly
+from .structure import AffineValue
 from .symmetry import Reversal, find_reversal, symmetric_path
 from .weights import exact_weight
 
 if TYPE_CHECKING:
     from .values import Numbers
 
-__all__ = ["CertifiedValue", "forced_value", "reversal_of"]
+__all__ = ["CertifiedValue", "describe", "forced_value", "reversal_of"]
+
+_COORDINATES = "xyz"
+
+
+def describe(where: tuple | None) -> str | None:
+    """The value at ``where`` in words, for a message: ``P_3.y``, ``the u^2
+    coefficient of x(u)'s numerator on span 4``, …"""
+    if where is None:
+        return None
+    kind = where[0]
+
+    def coordinate(d):
+        return _COORDINATES[d] if d < len(_COORDINATES) else f"x_{d}"
+
+    if kind == "control point":
+        return f"P_{where[1]}.{coordinate(where[2])}"
+    if kind == "homogeneous":
+        return f"w_{where[1]}·P_{where[1]}.{coordinate(where[2])}"
+    if kind in ("numerator", "denominator"):
+        _, s, d, e = where
+        which = "the denominator" if d is None else f"the numerator of {coordinate(d)}(u)"
+        return f"the u^{e} coefficient of {which} on span {s}"
+    if kind == "derivative":
+        _, s, d, x, order = where
+        return f"{coordinate(d)}^({order})({x}) on span {s}"
+    if kind in ("basis", "rational"):
+        _, r, c = where
+        return f"{'N' if kind == 'basis' else 'R'}_{c},p(h_{r})"
+    return str(where)
 
 
 def reversal_of(points, degree: int, radicands, parameters=None, knots=None) -> Callable[[], Reversal | None]:
@@ -46,7 +76,9 @@ def reversal_of(points, degree: int, radicands, parameters=None, knots=None) -> 
     ``knots`` (None for a method of chapter 2) and the weights mirrored exactly."""
     @cache
     def reversal() -> Reversal | None:
-        return find_reversal(points, degree) if symmetric_path(parameters, knots, radicands) else None
+        if not symmetric_path(parameters, knots, radicands):
+            return None
+        return find_reversal(points, degree, equal_weights=all(r == radicands[0] for r in radicands))
 
     return reversal
 
@@ -61,6 +93,9 @@ def forced_value(numbers: Numbers, where: tuple) -> Real | None:
         _, s, d, e = where
         if s == 0 and e == 0:  # C(0) = Q_0 and the first span starts at u = 0
             return _weight_times(numbers, 0, Fraction(1) if d is None else numbers.points[0][d])
+    structural = _structural_value(numbers, where)
+    if structural is not None:
+        return structural
     reversal = getattr(numbers, "reversal", None)
     symmetry = reversal() if reversal is not None else None
     if symmetry is None:
@@ -86,6 +121,93 @@ def forced_value(numbers: Numbers, where: tuple) -> Real | None:
                 and symmetry.derivative_is_zero(d, order)):
             return Real.rational(0)
     return None
+
+
+def _structural_value(numbers: Numbers, where: tuple) -> Real | None:
+    """The value at ``where`` where the data's structure fixes it
+    (:mod:`~symnurbs.construction.structure`: affine relations, polynomial
+    precision, P = Q at degree 1 with knots at the parameters), else None."""
+    find = getattr(numbers, "structure", None)
+    structure = find() if find is not None else None
+    if structure is None:
+        return None
+    kind = where[0]
+    if kind in ("control point", "homogeneous"):
+        _, i, d = where
+        value = structure.control_point(i, d)
+        if value is None:
+            return _linked(numbers, structure, where)
+        if isinstance(value, Real):  # a blossom on irrational knots (equal weights)
+            return value if kind == "control point" else _weight_real(numbers, i) * value
+        if kind == "control point" or value == 0:
+            return Real.rational(value)
+        return _weight_times(numbers, i, value)
+    if kind == "numerator":
+        _, s, d, e = where
+        f = structure.numerator_polynomial(d)
+        if f is not None:  # equal weights: num_d = w·f on every span
+            c = f[e] if e < len(f) else Fraction(0)
+            return _weight_times(numbers, 0, c) if c else Real.rational(0)
+        c = structure.span_constant(numbers.spans[s], d)
+        if c is not None:  # num_d = c·den on this span
+            if c == 0 or (structure.equal_weights and e > 0):
+                return Real.rational(0)
+            if structure.equal_weights:
+                return _weight_times(numbers, 0, c)
+            return AffineValue(numbers.value_at(("denominator", s, None, e)), c)
+        return _linked(numbers, structure, where)
+    if kind == "derivative":
+        _, s, d, x, order = where
+        f = structure.numerator_polynomial(d)
+        if f is not None and x.is_Rational:
+            coefficients = list(f)
+            for _ in range(order):
+                coefficients = [k * a for k, a in enumerate(coefficients)][1:]
+            q = fraction_of(x)
+            return Real.rational(sum((a * q**k for k, a in enumerate(coefficients)), Fraction(0)))
+        c = structure.span_constant(numbers.spans[s], d)
+        if c is not None:
+            return Real.rational(c if order == 0 else 0)
+        return _linked(numbers, structure, where)
+    return None
+
+
+def _linked(numbers: Numbers, structure, where: tuple) -> Real | None:
+    """A value of a coordinate that an affine relation ties to the others
+    (x_d = Σ_f c_f·x_f + c_0): exact when every term is, and a·(the one other
+    value) + b when one term is not; else None."""
+    kind, d = where[0], where[2]
+    link = structure.links.get(d)
+    if link is None:
+        return None
+    terms, c0 = link
+    if kind == "control point":
+        constant = c0
+    elif kind == "derivative":
+        constant = c0 if where[4] == 0 else Fraction(0)
+    elif kind == "numerator":  # + c_0·den_e: zero for c_0 = 0, or den_e = 0 (equal weights, e ≥ 1)
+        constant = Fraction(0) if c0 == 0 or (structure.equal_weights and where[3] > 0) else None
+    else:  # homogeneous: + c_0·w_i
+        constant = Fraction(0) if c0 == 0 else None
+    if constant is None:
+        return None
+    unknown = []
+    for f, c in terms.items():
+        value = numbers.value_at(where[:2] + (f,) + where[3:])
+        q = value._rational
+        if q is None:
+            unknown.append((c, value))
+        else:
+            constant += c * q
+    if not unknown:
+        return Real.rational(constant)
+    if len(unknown) == 1:
+        return AffineValue(unknown[0][1], unknown[0][0], constant)
+    return None
+
+
+def _weight_real(numbers: Numbers, i: int) -> Real:
+    return _weight_times(numbers, i, Fraction(1))
 
 
 def _weight_times(numbers: Numbers, i: int, q: Fraction) -> Real:
@@ -165,9 +287,9 @@ class CertifiedValue(Real):
             return self._decimal_known(digits)
         try:
             text = Real.decimal(self, digits)
-        except CertificationError as error:
-            if not hasattr(error, "bound") or self._decide() is None:
-                raise
+        except UndecidedZero as error:
+            if self._decide() is None:
+                raise error.naming(describe(self._where)) from None
             return self._decimal_known(digits)
         if text == "0":  # only a point interval certifies "0": a proven zero
             self._rational, self._zero = Fraction(0), True

@@ -50,6 +50,7 @@ class Reversal:
     t: tuple[Fraction, ...]
     degree: int
     count: int
+    equal_weights: bool = False
 
     @property
     def dimension(self) -> int:
@@ -84,7 +85,9 @@ class Reversal:
     @cached_property
     def _span_equations(self) -> list[list[Fraction]]:
         """The rows of num* - A·num - t·den = 0 and den* - den = 0 on the middle
-        span, over the coefficient vector (num_0, …, num_{D-1}, den), p+1 each."""
+        span, over the coefficient vector (num_0, …, num_{D-1}, den), p+1 each;
+        with equal weights also den_e = 0 for e ≥ 1 (then 2·a_p = t·den_p = 0
+        for point symmetry at even p, say)."""
         D, order = self.dimension, self.degree + 1
         width = (D + 1) * order
         flip = [[Fraction(math.comb(k, e) * (-1) ** e) if k >= e else Fraction(0) for k in range(order)]
@@ -101,6 +104,11 @@ class Reversal:
                     row[D * order + e] -= self.t[d]
                 else:
                     row[D * order + e] -= 1
+                rows.append(row)
+        if self.equal_weights:  # den = w·Σ N_{i,p} = w: its coefficients of u^1 … u^p are 0
+            for e in range(1, order):
+                row = [Fraction(0)] * width
+                row[D * order + e] = Fraction(1)
                 rows.append(row)
         return rows
 
@@ -121,7 +129,7 @@ def _combination(rows: Sequence[Sequence[Fraction]], column: int) -> list[Fracti
     return y
 
 
-def find_reversal(points: Sequence[Point], degree: int) -> Reversal | None:
+def find_reversal(points: Sequence[Point], degree: int, equal_weights: bool = False) -> Reversal | None:
     """The rational isometry with Q_{n-i} = A·Q_i + t for all i, or None.
 
     On the directions the data span, A is fixed by the differences
@@ -159,7 +167,7 @@ def find_reversal(points: Sequence[Point], degree: int) -> Reversal | None:
             if sum((A[k][x] * A[k][y] for k in range(D)), Fraction(0)) != int(x == y):
                 return None  # not an isometry: distances, hence H, U and w, are not mirrored
     t = tuple(points[n][x] - sum((A[x][y] * points[0][y] for y in range(D)), Fraction(0)) for x in range(D))
-    return Reversal(A, t, degree, n + 1)
+    return Reversal(A, t, degree, n + 1, equal_weights)
 
 
 def symmetric_path(parameters: Sequence | None, knots: Sequence | None, radicands: Sequence[Fraction]) -> bool:

@@ -74,6 +74,20 @@ class Numbers:
 
     #: The curve's reversal symmetry, or None (:func:`~symnurbs.construction.decide.reversal_of`).
     reversal: Callable[[], Any] | None = None
+    #: The data's structure (:func:`~symnurbs.construction.structure.find_structure`), or None.
+    structure: Callable[[], Any] | None = None
+
+    def value_at(self, where: tuple) -> Real:
+        """The value at ``where`` (named as in
+        :func:`~symnurbs.construction.decide.forced_value`)."""
+        kind = where[0]
+        if kind == "control point":
+            return self.control_point(*where[1:])
+        if kind == "homogeneous":
+            return self.homogeneous(*where[1:])
+        if kind == "derivative":
+            return self.derivative_at(*where[1:])
+        return self._coefficient(*where[1:])
     #: The exact inputs of one value's zero test, or None
     #: (:class:`~symnurbs.construction.exact_decision.ExactInputs`).
     exact_inputs: Callable[[], Any] | None = None
@@ -106,6 +120,10 @@ class ExactNumbers(Numbers):
 
     def _control_point(self, i, d):
         return Real.quotient(self.c.homogeneous[i][d], self.w[i])
+
+    def _coefficient(self, s, d, e):
+        nums, den = self.c.pieces[s]
+        return Real.from_root_sum(den[e] if d is None else nums[d][e])
 
     def coordinates(self, spans):
         return tuple(
@@ -194,15 +212,17 @@ class DeferredNumbers(ExactNumbers):
     def _control_point(self, i, d):
         return self._forced(("control point", i, d), lambda: DeferredValue(self, "control point", i, d))
 
+    def _coefficient(self, s, d, e):
+        kind = "denominator" if d is None else "numerator"
+        return self._forced((kind, s, d, e), lambda: DeferredValue(self, kind, s, d, e))
+
     def coordinates(self, spans):
         order, dimension = self.degree + 1, len(self.points[0])
         return tuple(
             SpanFunction(
                 span,
-                tuple(tuple(self._forced(("numerator", s, d, e), lambda s=s, d=d, e=e: DeferredValue(
-                    self, "numerator", s, d, e)) for e in range(order)) for d in range(dimension)),
-                tuple(self._forced(("denominator", s, None, e), lambda s=s, e=e: DeferredValue(
-                    self, "denominator", s, None, e)) for e in range(order)),
+                tuple(tuple(self._coefficient(s, d, e) for e in range(order)) for d in range(dimension)),
+                tuple(self._coefficient(s, None, e) for e in range(order)),
             )
             for s, span in enumerate(spans)
         )
@@ -455,26 +475,24 @@ class CertifiedNumbers(Numbers):
             return self._real(lambda k, w: k.homogeneous[i][d], where=("control point", i, d))
         return self._real(lambda k, w: k.homogeneous[i][d] / w[i], where=("control point", i, d))
 
+    def _coefficient(self, s, d, e):
+        if d is None:
+            if self.equal_weight is not None:
+                return self._weight if e == 0 else Real.rational(0)
+            if self._exact_denominators_fn is not None:
+                return Real.from_root_sum(self._exact_denominators[s][e])
+            return self._real(lambda k, w: k.pieces[s][1][e], where=("denominator", s, None, e))
+        if self.equal_weight is not None:
+            return self._real(lambda k, w: k.pieces[s][0][d][e] * w[0], where=("numerator", s, d, e))
+        return self._real(lambda k, w: k.pieces[s][0][d][e], where=("numerator", s, d, e))
+
     def coordinates(self, spans):
         p = self.degree
-        equal = self.equal_weight is not None
-
-        def coefficient(s, d, e):
-            if d is None:
-                if equal:
-                    return self._weight if e == 0 else Real.rational(0)
-                if self._exact_denominators_fn is not None:
-                    return Real.from_root_sum(self._exact_denominators[s][e])
-                return self._real(lambda k, w: k.pieces[s][1][e], where=("denominator", s, None, e))
-            if equal:
-                return self._real(lambda k, w: k.pieces[s][0][d][e] * w[0], where=("numerator", s, d, e))
-            return self._real(lambda k, w: k.pieces[s][0][d][e], where=("numerator", s, d, e))
-
         return tuple(
             SpanFunction(
                 span,
-                tuple(tuple(coefficient(s, d, e) for e in range(p + 1)) for d in range(len(self.points[0]))),
-                tuple(coefficient(s, None, e) for e in range(p + 1)),
+                tuple(tuple(self._coefficient(s, d, e) for e in range(p + 1)) for d in range(len(self.points[0]))),
+                tuple(self._coefficient(s, None, e) for e in range(p + 1)),
             )
             for s, span in enumerate(spans)
         )

@@ -6,13 +6,15 @@
 ``exact`` is null only where the value was computed as a certified decimal.
 A value proven zero is ``{"exact": "0", "decimal": "0"}`` on every path (the
 certified path decides a value its enclosures cannot separate from zero
-exactly); a value that cannot be certified is an error, never printed.
+exactly).  A value whose zero decision is out of reach is flagged, never
+written as a proven 0: ``{"exact": null, "decimal": "0.000000000000",
+"zero_not_proven": true, "abs_bound": "1e-200"}`` (|x| < abs_bound proven).
 """
 
 from __future__ import annotations
 
 from ..construction.curve import Curve
-from ..kernel.real import Real
+from ..kernel.real import Real, UndecidedZero, power_above, undecided_decimal
 
 __all__ = ["number", "curve_to_dict"]
 
@@ -24,7 +26,11 @@ def number(value, digits: int) -> dict:
     cannot be certified (the CLI reports it and exits with status 2).
     """
     real = value if isinstance(value, Real) else Real.from_expr(value)
-    decimal = real.decimal(digits)
+    try:
+        decimal = real.decimal(digits)
+    except UndecidedZero as error:  # flagged: the proven fixed-point zeros and the bound
+        return {"exact": None, "decimal": undecided_decimal(error.bound, digits), "zero_not_proven": True,
+                "abs_bound": f"1e{power_above(error.bound)}"}
     exact = real.exact_text()
     if exact is None and decimal == "0":
         exact = "0"  # a certified "0" comes only from a proven zero (a point interval)

@@ -12,7 +12,7 @@ from typing import Sequence
 
 import sympy
 
-from ..kernel.real import DeferredReal, Real, as_real
+from ..kernel.real import DeferredReal, Real, UndecidedZero, as_real, undecided_text
 
 __all__ = ["show", "exact", "vector", "point", "polynomial", "matrix"]
 
@@ -36,11 +36,14 @@ def show(value, digits: int) -> str:
     readable account of a long curve must not cost.  ``--exact`` and
     :func:`exact` write the exact forms."""
     real = value if isinstance(value, Real) else Real.from_expr(value)
-    if isinstance(real, DeferredReal) and not real.is_built:
+    try:
+        if isinstance(real, DeferredReal) and not real.is_built:
+            return real.decimal(digits)
+        if real.is_rational:
+            return str(real.exact)
         return real.decimal(digits)
-    if real.is_rational:
-        return str(real.exact)
-    return real.decimal(digits)
+    except UndecidedZero as error:  # flagged, with the digits its bound proves
+        return undecided_text(error, digits)
 
 
 def vector(values: Sequence, digits: int) -> str:

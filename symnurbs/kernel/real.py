@@ -38,6 +38,10 @@ __all__ = [
     "fraction_text",
     "Real",
     "CertifiedOnlyError",
+    "UndecidedZero",
+    "undecided_decimal",
+    "undecided_text",
+    "power_above",
     "MAX_PRECISION",
 ]
 
@@ -121,6 +125,50 @@ def certified_decimal(interval: Interval, digits: int) -> str | None:
 def precisions(digits: int):
     """The working precisions, in bits, that certification tries in turn."""
     return ladder(int(digits * 3.33) + 40)
+
+
+class UndecidedZero(CertificationError):
+    """A value that enclosures cannot separate from zero and whose exact zero
+    decision is out of reach: ``bound`` is a proven bound on its absolute
+    value, ``what`` names the value where the caller knows it (``None``
+    otherwise).  The writers print it as the fixed-point zeros its bound proves,
+    flagged (:func:`undecided_text`); it is never written as a proven 0."""
+
+    def __init__(self, bound: Fraction, prec: int, what: str | None = None):
+        self.bound, self.prec, self.what = Fraction(bound), prec, what
+        name = f"{what}: " if what else ""
+        super().__init__(f"{name}cannot separate the value from zero: |x| <= {decimal_of_fraction(self.bound, 3)} "
+                         f"at {prec} bits (it may be exactly zero)")
+
+    def naming(self, what: str) -> UndecidedZero:
+        """The same error, naming the value."""
+        return UndecidedZero(self.bound, self.prec, what)
+
+
+def power_above(bound: Fraction) -> int:
+    """The least k with |x| <= bound < 10^k."""
+    if bound <= 0:
+        return -MAX_PRECISION
+    k = _floor_log10(bound) + 1
+    while Fraction(10) ** (k - 1) > bound:
+        k -= 1
+    while Fraction(10) ** k <= bound:
+        k += 1
+    return k
+
+
+def undecided_decimal(bound: Fraction, digits: int) -> str:
+    """The fixed-point text that every x with |x| <= bound rounds to: 0 to at
+    most ``digits`` places, all of them proven (0.5·10^-places > bound)."""
+    places = 0
+    while places < digits and Fraction(1, 2 * 10**(places + 1)) > bound:
+        places += 1
+    return "0" if places == 0 else "0." + "0" * places
+
+
+def undecided_text(error: UndecidedZero, digits: int) -> str:
+    """An undecided value as text: ``0.000000000000 (|x| < 1e-200, zero not proven)``."""
+    return f"{undecided_decimal(error.bound, digits)} (|x| < 1e{power_above(error.bound)}, zero not proven)"
 
 
 # -- enclosing exact SymPy expressions -------------------------------------------
@@ -299,13 +347,7 @@ class Real(RealProtocol, LatexDisplay):
             if text is not None:
                 return text
             if box.contains_zero() and count >= _ZERO_PATIENCE:
-                bound = max(abs(box.lo), abs(box.hi))
-                error = CertificationError(
-                    f"cannot separate the value from zero: |x| <= {decimal_of_fraction(bound, 3)} "
-                    f"at {box.prec} bits (it may be exactly zero)"
-                )
-                error.bound = bound
-                raise error
+                raise UndecidedZero(max(abs(box.lo), abs(box.hi)), box.prec)
         raise CertificationError(
             f"could not certify {digits} significant digits within {MAX_PRECISION} bits: "
             "the value cannot be separated from a rounding tie"
