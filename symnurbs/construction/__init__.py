@@ -14,6 +14,8 @@ In the order of the data flow:
 * :mod:`~symnurbs.construction.decide` -- the values the construction fixes, and exact decisions where
   enclosures cannot separate a value from zero;
 * :mod:`~symnurbs.construction.symmetry` -- reversal symmetries of the data and the values they fix;
+* :mod:`~symnurbs.construction.structure` -- what the data's structure fixes: affine relations,
+  polynomial precision, P = Q at degree 1 with the knots at the parameters;
 * :mod:`~symnurbs.construction.exact_decision` -- one value's exact zero test (a transposed banded solve);
 * :mod:`~symnurbs.construction.curve` -- :class:`Curve` and its coordinate functions;
 * :mod:`~symnurbs.construction.build` -- :func:`interpolate`, the entry point;

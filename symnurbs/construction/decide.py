@@ -28,7 +28,9 @@ import sympy
 
 from ..errors import CertificationError
 from ..kernel.interval import Interval, PrecisionTooLow
-from ..kernel.real import MAX_PRECISION, Real, UndecidedZero, certified_decimal, fraction_of, precisions, to_sympy
+from ..kernel.real import (
+    MAX_PRECISION, Real, UndecidedZero, certified_decimal, fraction_of, precisions, tie_of, to_sympy,
+)
 from ..kernel.radical_field import FieldTooLarge
 from .exact_decision import is_zero_exactly
 from .structure import AffineValue
@@ -295,16 +297,32 @@ class CertifiedValue(Real):
             self._rational, self._zero = Fraction(0), True
         return text
 
+    def _equals_rational(self, t: Fraction) -> bool | None:
+        """Whether the value is exactly t: the zero test of value - t."""
+        inputs = self._numbers.exact_inputs
+        if inputs is None or self._where is None:
+            return None
+        try:
+            return is_zero_exactly(inputs(), self._where, offset=t)
+        except FieldTooLarge:
+            return None
+
     def _decimal_known(self, digits: int) -> str:
         if self._rational is not None or self._zero:
             return Real.decimal(self, digits)
+        asked = False
         for prec in precisions(digits):  # proven nonzero: refine until the digits separate
             try:
-                text = certified_decimal(self._enclose(prec), digits)
+                box = self._enclose(prec)
+                text = certified_decimal(box, digits)
             except PrecisionTooLow:
                 continue
             if text is not None:
                 return text
+            if not asked and not box.contains_zero() and box.prec >= 2 * precisions(digits)[0]:
+                asked = True
+                if self._on_tie(tie_of(box, digits=digits)):
+                    return Real.decimal(self, digits)
         raise CertificationError(
             f"could not certify {digits} significant digits of a nonzero value within {MAX_PRECISION} bits"
         )

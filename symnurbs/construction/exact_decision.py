@@ -76,14 +76,18 @@ def _span_coefficients(inputs: ExactInputs, s: int, e: int) -> dict[int, Any]:
     return out
 
 
-def is_zero_exactly(inputs: ExactInputs, where: tuple) -> bool | None:
+def is_zero_exactly(inputs: ExactInputs, where: tuple, offset: Fraction | None = None) -> bool | None:
     """Whether the value at ``where`` is zero, exactly; None for a kind this
     cannot decide.  ``where`` as in :func:`~symnurbs.construction.decide.forced_value`,
-    plus ("basis" | "rational", r, c) for the matrix entries."""
+    plus ("basis" | "rational", r, c) for the matrix entries.  With ``offset``
+    t: whether the value equals the rational t (a rounding tie, say), by the
+    zero test of value - t (of X_i - t·w_i for a control point P_i = X_i/w_i)."""
     kind = where[0]
     band, w = inputs.band, inputs.weights
     zero = w[0] * 0
     if kind in ("basis", "rational"):
+        if offset is not None:
+            return None
         _, r, c = where
         lo, values = band[r]
         return not (lo <= c < lo + len(values)) or _zero(values[c - lo])
@@ -92,7 +96,7 @@ def is_zero_exactly(inputs: ExactInputs, where: tuple) -> bool | None:
         total = zero
         for i, c in _span_coefficients(inputs, s, e).items():
             total = total + w[i] * c
-        return _zero(total)
+        return _zero(_minus(total, offset))
     if kind in ("homogeneous", "control point"):
         _, i, d = where
         g = {i: band[0][1][0] / band[0][1][0]}  # the exact 1 of the band's number type
@@ -115,7 +119,17 @@ def is_zero_exactly(inputs: ExactInputs, where: tuple) -> bool | None:
             if not _zero(v):
                 at_h = at_h + w[lo + k] * v
         total = total + at_h * (y[r] * q)
-    return _zero(total)
+    if offset is not None and kind == "control point":
+        return _zero(total - w[where[1]] * offset)
+    return _zero(_minus(total, offset))
+
+
+def _minus(value, t: Fraction | None):
+    """value - t in value's own number type (RootSum or RadicalNumber)."""
+    if not t:
+        return value
+    basis = getattr(value, "basis", None)
+    return value - (basis.constant(Fraction(t)) if basis is not None else Fraction(t))
 
 
 def _zero(x) -> bool:

@@ -273,12 +273,14 @@ class AffineValue(Real):
             if self._b == 0:
                 zero = self._base.is_zero()
             else:
-                equals = getattr(self._base, "equals_rational", None)
-                zero = equals(-self._b / self._a) if equals is not None else None
+                zero = self._base._equals_rational(-self._b / self._a)
             if zero:
                 self._rational = Fraction(0)
             self._zero = zero
         return self._zero
+
+    def _equals_rational(self, t: Fraction) -> bool | None:
+        return self._base._equals_rational((t - self._b) / self._a)
 
     def decimal(self, digits: int = 15) -> str:
         if self._known() is not None or self._zero:

@@ -52,7 +52,9 @@ def weight_radicands(points: Sequence[Point], method: Weighting | Sequence = "ce
             if r == 0:
                 raise DegenerateDataError(
                     f"zero weight: Q_{i} = [{', '.join(map(str, points[i]))}] is the centroid T "
-                    "of the data, so its centroid weight sqrt(|Q_i T|) is 0"
+                    "of the data, so its centroid weight sqrt(|Q_i T|) is 0 and the system (5) is singular "
+                    "(point-symmetric data with an odd number of points have their middle point there); "
+                    "use --weights unit, or give positive weights explicitly (weights=[...] in the API)"
                 )
         return radicands
     return tuple(w**4 for w in check_weights(method, len(points)))

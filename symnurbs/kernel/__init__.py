@@ -18,6 +18,8 @@
 * :mod:`~symnurbs.kernel.real` -- exact input numbers, certified decimals and
   :class:`Real`, the value type of every derived number;
 * :mod:`~symnurbs.kernel.decimal_text` -- correctly rounded decimal text of exact rationals;
+* :mod:`~symnurbs.kernel.undecided` -- a zero out of reach (:class:`UndecidedZero`, written
+  flagged) and the rounding tie inside a tight enclosure;
 * :mod:`~symnurbs.kernel.real_protocol` -- what makes :class:`Real` a number: exact
   and certified arithmetic, proven order, ``hash`` consistent with ``==``, ``_sympy_``;
 * :mod:`~symnurbs.kernel.order` -- the exact sign of a − b for radical expressions;

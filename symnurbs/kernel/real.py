@@ -23,6 +23,7 @@ from .decimal_text import (  # noqa: F401  (re-exported: the decimal text of exa
 from .display import LatexDisplay
 from .interval import MAX_PRECISION, Interval, PrecisionTooLow, ladder
 from .real_protocol import _UNDECIDED, CertifiedOnlyError, RealProtocol, register
+from .undecided import UndecidedZero, power_above, tie_of, undecided_decimal, undecided_text
 
 __all__ = [
     "fraction_of",
@@ -41,6 +42,7 @@ __all__ = [
     "UndecidedZero",
     "undecided_decimal",
     "undecided_text",
+    "tie_of",
     "power_above",
     "MAX_PRECISION",
 ]
@@ -125,50 +127,6 @@ def certified_decimal(interval: Interval, digits: int) -> str | None:
 def precisions(digits: int):
     """The working precisions, in bits, that certification tries in turn."""
     return ladder(int(digits * 3.33) + 40)
-
-
-class UndecidedZero(CertificationError):
-    """A value that enclosures cannot separate from zero and whose exact zero
-    decision is out of reach: ``bound`` is a proven bound on its absolute
-    value, ``what`` names the value where the caller knows it (``None``
-    otherwise).  The writers print it as the fixed-point zeros its bound proves,
-    flagged (:func:`undecided_text`); it is never written as a proven 0."""
-
-    def __init__(self, bound: Fraction, prec: int, what: str | None = None):
-        self.bound, self.prec, self.what = Fraction(bound), prec, what
-        name = f"{what}: " if what else ""
-        super().__init__(f"{name}cannot separate the value from zero: |x| <= {decimal_of_fraction(self.bound, 3)} "
-                         f"at {prec} bits (it may be exactly zero)")
-
-    def naming(self, what: str) -> UndecidedZero:
-        """The same error, naming the value."""
-        return UndecidedZero(self.bound, self.prec, what)
-
-
-def power_above(bound: Fraction) -> int:
-    """The least k with |x| <= bound < 10^k."""
-    if bound <= 0:
-        return -MAX_PRECISION
-    k = _floor_log10(bound) + 1
-    while Fraction(10) ** (k - 1) > bound:
-        k -= 1
-    while Fraction(10) ** k <= bound:
-        k += 1
-    return k
-
-
-def undecided_decimal(bound: Fraction, digits: int) -> str:
-    """The fixed-point text that every x with |x| <= bound rounds to: 0 to at
-    most ``digits`` places, all of them proven (0.5·10^-places > bound)."""
-    places = 0
-    while places < digits and Fraction(1, 2 * 10**(places + 1)) > bound:
-        places += 1
-    return "0" if places == 0 else "0." + "0" * places
-
-
-def undecided_text(error: UndecidedZero, digits: int) -> str:
-    """An undecided value as text: ``0.000000000000 (|x| < 1e-200, zero not proven)``."""
-    return f"{undecided_decimal(error.bound, digits)} (|x| < 1e{power_above(error.bound)}, zero not proven)"
 
 
 # -- enclosing exact SymPy expressions -------------------------------------------
@@ -338,6 +296,7 @@ class Real(RealProtocol, LatexDisplay):
         if self._zero:
             return "0"
         tried = list(precisions(digits))
+        asked = False
         for count, prec in enumerate(tried):
             try:
                 box = self._enclose(prec)
@@ -346,12 +305,31 @@ class Real(RealProtocol, LatexDisplay):
             text = certified_decimal(box, digits)
             if text is not None:
                 return text
-            if box.contains_zero() and count >= _ZERO_PATIENCE:
-                raise UndecidedZero(max(abs(box.lo), abs(box.hi)), box.prec)
+            if box.contains_zero():
+                if count >= _ZERO_PATIENCE:
+                    raise UndecidedZero(max(abs(box.lo), abs(box.hi)), box.prec)
+            elif not asked and _tight(box, 2 * tried[0]):
+                asked = True
+                if self._on_tie(tie_of(box, digits=digits)):
+                    return decimal_of_fraction(self._rational, digits)
         raise CertificationError(
             f"could not certify {digits} significant digits within {MAX_PRECISION} bits: "
             "the value cannot be separated from a rounding tie"
         )
+
+    def _equals_rational(self, t: Fraction) -> bool | None:
+        """Hook: whether this value is exactly the rational t, decided exactly
+        (None: no exact test), for a value whose enclosures straddle the
+        rounding tie t."""
+        return None
+
+    def _on_tie(self, t: Fraction | None) -> bool:
+        """Whether the value is exactly the tie t (then it is that rational, and
+        rounds by the documented rule: to nearest, ties to even)."""
+        if t is None or not self._equals_rational(t):
+            return False
+        self._rational, self._zero = t, t == 0
+        return True
 
     def decimal_places(self, places: int) -> str:
         """Correctly rounded to ``places`` digits after the decimal point, every
@@ -365,13 +343,19 @@ class Real(RealProtocol, LatexDisplay):
             return round_places(self._rational, places)
         if self._zero:
             return round_places(Fraction(0), places)
-        for prec in precisions(places + 20):
+        tried, asked = list(precisions(places + 20)), False
+        for prec in tried:
             try:
-                text = certified_places(self._enclose(prec), places)
+                box = self._enclose(prec)
             except PrecisionTooLow:
                 continue
+            text = certified_places(box, places)
             if text is not None:
                 return text
+            if not asked and _tight(box, 2 * tried[0]):
+                asked = True
+                if self._on_tie(tie_of(box, places=places)):
+                    return round_places(self._rational, places)
         raise CertificationError(
             f"could not certify {places} decimal places within {MAX_PRECISION} bits: "
             "the value cannot be separated from a rounding tie"
@@ -422,9 +406,9 @@ def _tight(box: Interval, bits: int) -> bool:
     """Is the enclosure narrower than 2^-bits relative to its magnitude?  A tight
     enclosure that does not certify a rounding sits on (or extremely near) a
     rounding tie: an exact question, which more precision may never answer."""
-    if box.is_point_zero():
-        return True
     lo, hi = box.lo, box.hi
+    if lo == 0 and hi == 0:
+        return True
     return (hi - lo) * 2**bits <= max(abs(lo), abs(hi))
 
 

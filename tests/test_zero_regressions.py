@@ -1,0 +1,197 @@
+"""The minimal cases of issue 26 (items 1, 4, 5, 7) and the out-of-reach decision of
+issue 20 item 3, through the command line against the independent reference
+(tests/reference.py).
+
+* Undecided zeros of three more kinds, each now fixed by the data's structure
+  (construction/structure.py, construction/symmetry.py), not by a search: a
+  horizontal segment at degree 1, equal chords in 3-D at degree 1 (centripetal,
+  centroid knots), point symmetry about C != 0 at degree 4 and mirrored data about
+  x = 1 at degree 2 with 15 and 21 points (unit weights: den_e = 0 for e >= 1).
+* Rounding ties: a value exactly on a rounding boundary is the exact question
+  x - t = 0, then ties to even.
+* A decision out of reach (forced here by switching every exact decision off)
+  still gives the whole output, that value flagged and named.
+* The zero centroid weight of point-symmetric data with an odd number of points:
+  a refusal that says what to do."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+from fractions import Fraction as F
+
+import mpmath
+import pytest
+
+import reference
+import symnurbs.construction.decide as decide
+import symnurbs.construction.values as values
+from symnurbs import cli, interpolate
+from symnurbs.construction.decide import forced_value
+from symnurbs.kernel.real import UndecidedZero
+from test_structural_zeros import check, compare, run_json
+
+ZERO = {"exact": "0", "decimal": "0"}
+
+
+def run(args, tmp_path, points):
+    path = tmp_path / "points.json"
+    path.write_text(json.dumps([[str(c) for c in q] for q in points]))
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        status = cli.main([args[0], str(path), *args[1:]])
+    return status, out.getvalue(), err.getvalue()
+
+
+def forced_zero(points, degree, h, u, w, where) -> bool:
+    """Whether the structure (not a search) fixes the value at ``where`` to 0."""
+    value = forced_value(interpolate(points, degree, h, u, w)._data, where)
+    return value is not None and value.is_zero() is True
+
+
+# -- issue 26 item 4 ---------------------------------------------------------------------
+
+SEGMENT = [(0, 0), (6, 2), (9, 1), (12, 1), (13, 5), (19, 6), (22, 2), (25, 5)]  # Q_2, Q_3: y = 1
+
+
+@pytest.mark.parametrize("h", ["chord", "centripetal"])
+def test_horizontal_segment_at_degree_1(h, tmp_path):
+    data = run_json(SEGMENT, 1, h, "average", "unit", tmp_path)
+    compare(data, reference.reference_curve(SEGMENT, 1, h, "average", "unit", dps=50))
+    assert data["coordinates"][2]["numerators"][1][1] == ZERO  # y is constant on the span from Q_2 to Q_3
+    assert forced_zero(SEGMENT, 1, h, "average", "unit", ("numerator", 2, 1, 1))
+    # with centroid weights the span's y is 1·den there: tied to the denominator
+    check(SEGMENT, 1, h, "average", "centroid", tmp_path)
+
+
+EQUAL_CHORDS = [(2 * i, *((0, 0), (2, 1))[i % 2]) for i in range(10)]  # every chord (2, ±2, ±1): length 3
+
+
+def test_equal_chords_in_3d_at_degree_1(tmp_path):
+    data = run_json(EQUAL_CHORDS, 1, "centripetal", "centroid", "unit", tmp_path)
+    compare(data, reference.reference_curve(EQUAL_CHORDS, 1, "centripetal", "centroid", "unit", dps=50))
+    # x_i = 2i in uniform parameters: x(u) = 18u, its constant coefficients 0 on every span
+    assert all(piece["numerators"][0][0] == ZERO for piece in data["coordinates"])
+    assert forced_zero(EQUAL_CHORDS, 1, "centripetal", "centroid", "unit", ("numerator", 3, 0, 0))
+
+
+HALF = [(0, 0), (1, 3), (3, 1), (2, 5)]
+POINT_SYMMETRIC = HALF + [(1, 2)] + [(2 - x, 4 - y) for x, y in reversed(HALF)]  # about C = (1, 2)
+
+
+def test_point_symmetry_about_a_centre_at_degree_4(tmp_path):
+    data = run_json(POINT_SYMMETRIC, 4, "chord", "average", "unit", tmp_path)
+    compare(data, reference.reference_curve(POINT_SYMMETRIC, 4, "chord", "average", "unit", dps=50))
+    middle = len(data["coordinates"]) // 2  # 2·a_4 = t·den_4 and den_4 = 0 with equal weights
+    assert data["coordinates"][middle]["numerators"][0][4] == ZERO
+    assert data["coordinates"][middle]["numerators"][1][4] == ZERO
+    assert forced_zero(POINT_SYMMETRIC, 4, "chord", "average", "unit", ("numerator", middle, 1, 4))
+
+
+def mirrored_about_x_1(count):
+    half = [(-k - (k * 7) % 5, (k * k * 3) % 10) for k in range(count // 2)]
+    middle = [(1, 4)] if count % 2 else []
+    return half + middle + [(2 - x, y) for x, y in reversed(half)]
+
+
+@pytest.mark.parametrize("count", [15, 21])
+def test_mirrored_about_x_1_at_degree_2(count, tmp_path):
+    points = mirrored_about_x_1(count)
+    data = run_json(points, 2, "chord", "average", "unit", tmp_path)
+    compare(data, reference.reference_curve(points, 2, "chord", "average", "unit", dps=50))
+    middle = len(data["coordinates"]) // 2  # x(1-u) + x(u) = 2: the u² coefficient of x is 0
+    assert data["coordinates"][middle]["numerators"][0][2] == ZERO
+    assert forced_zero(points, 2, "chord", "average", "unit", ("numerator", middle, 0, 2))
+
+
+# -- issue 26 item 1: rounding ties ------------------------------------------------------
+
+TIE = [(0, "2.125"), (1, 3), (3, "2.125"), (4, 5)]
+TIE_POINTS = [(F(x), F(y)) for x, y in TIE]
+
+
+def test_tie_in_interpolate_and_latex(tmp_path):
+    status, out, err = run(["interpolate", "--degree", "1", "--param", "chord", "--knots", "average",
+                            "--weights", "unit", "--digits", "3"], tmp_path, TIE_POINTS)
+    assert status == 0, err
+    assert "P_2 = [3; 17/8]" in out  # P = Q at degree 1 with averaging knots
+    status, out, err = run(["latex", "--degree", "1", "--param", "chord", "--knots", "average",
+                            "--weights", "unit"], tmp_path, TIE_POINTS)
+    assert status == 0, err
+
+
+def test_tie_decided_exactly_without_the_structure(tmp_path, monkeypatch):
+    """With the structure switched off, P_2.y = 17/8 arrives as a certified value
+    whose enclosures straddle the tie 2.125: decided as the exact question
+    P_2.y - 2.125 = 0 (one transposed solve), then rounded to even: 2.12."""
+    monkeypatch.setattr(decide, "_structural_value", lambda numbers, where: None)
+    status, out, err = run(["interpolate", "--degree", "1", "--param", "chord", "--knots", "average",
+                            "--weights", "unit", "--digits", "3"], tmp_path, TIE_POINTS)
+    assert status == 0, err
+    assert "P_1 = [1.00; 3.00]" in out and "P_2 = [3.00; 2.12]" in out
+    status, out, err = run(["latex", "--degree", "1", "--param", "chord", "--knots", "average",
+                            "--weights", "unit"], tmp_path, TIE_POINTS)
+    assert status == 0, err
+    assert r"\left[3.00; 2.12\right]" in out
+    curve = interpolate(TIE_POINTS, 1, "chord", "average", "unit")
+    assert curve.control_points[2][1].decimal_places(2) == "2.12"
+    assert curve.control_points[2][1].fraction == F(17, 8)  # the tie, proven
+    assert curve.control_points[1][1].decimal(1) == "3"
+
+
+# -- issue 20 item 3: a decision out of reach ---------------------------------------------
+
+@pytest.fixture
+def out_of_reach(monkeypatch):
+    """Every exact decision switched off: the structure, symmetry, the value's own
+    test and the whole curve's exact construction."""
+    monkeypatch.setattr(decide, "_structural_value", lambda numbers, where: None)
+    monkeypatch.setattr(decide, "is_zero_exactly", lambda inputs, where, offset=None: None)
+    monkeypatch.setattr(values.CertifiedNumbers, "exact_construction", property(lambda self: None))
+    monkeypatch.setattr(values.Numbers, "reversal", None)
+
+
+def test_out_of_reach_still_prints_everything(out_of_reach, tmp_path):
+    args = ["--degree", "1", "--param", "chord", "--knots", "average", "--weights", "unit"]
+    status, out, err = run(["interpolate", *args, "--format", "json", "--digits", "12"], tmp_path, SEGMENT)
+    assert status == 0, err
+    data = json.loads(out)
+    flagged = data["coordinates"][2]["numerators"][1][1]
+    assert flagged["zero_not_proven"] is True and flagged["exact"] is None
+    assert flagged["decimal"] == "0.000000000000" and F(flagged["decimal"]) == 0
+    assert F(flagged["abs_bound"]) <= F(1, 10**150)
+    ref = reference.reference_curve(SEGMENT, 1, "chord", "average", "unit", dps=50)
+    flags = 0
+    with mpmath.workdps(60):  # each flagged value within its bound; then compared as the zero it is
+        for piece, theirs in zip(data["coordinates"], ref["coordinates"], strict=True):
+            for num, ref_num in zip(piece["numerators"], theirs["numerators"], strict=True):
+                for e, (ours, value) in enumerate(zip(num, ref_num, strict=True)):
+                    if ours.get("zero_not_proven"):
+                        assert abs(value) < max(mpmath.mpf(ours["abs_bound"]), mpmath.mpf("1e-40"))  # the reference: 50 digits
+                        num[e], flags = ZERO, flags + 1
+    assert flags >= 1
+    compare(data, ref)  # every other value is there and right
+    status, out, err = run(["interpolate", *args, "--digits", "12"], tmp_path, SEGMENT)
+    assert status == 0, err
+    assert "0.000000000000 (|x| < 1e-" in out and "zero not proven)" in out
+
+
+def test_out_of_reach_names_the_value(out_of_reach):
+    curve = interpolate(SEGMENT, 1, "chord", "average", "unit")
+    value = curve.coordinates()[2].numerators[1][1]
+    with pytest.raises(UndecidedZero, match=r"the u\^1 coefficient of the numerator of y\(u\) on span 2: "
+                                            "cannot separate the value from zero"):
+        value.decimal(15)
+
+
+# -- issue 26 item 7: zero centroid weights ----------------------------------------------
+
+def test_zero_centroid_weight_says_what_to_do(tmp_path):
+    points = [(0, 0), (1, 3), (2, 1), (3, -1), (4, 2)]  # point-symmetric about Q_2 = T
+    status, out, err = run(["interpolate"], tmp_path, points)
+    assert status == 2 and "Traceback" not in err
+    assert "zero weight: Q_2 = [2, 1] is the centroid T" in err
+    assert "--weights unit" in err and "explicit" in err
+    status, out, err = run(["interpolate", "--weights", "unit", "--format", "json"], tmp_path, points)
+    assert status == 0, err
