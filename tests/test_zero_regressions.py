@@ -195,3 +195,41 @@ def test_zero_centroid_weight_says_what_to_do(tmp_path):
     assert "--weights unit" in err and "explicit" in err
     status, out, err = run(["interpolate", "--weights", "unit", "--format", "json"], tmp_path, points)
     assert status == 0, err
+
+
+# -- issue 26 item 5: explain never writes an undecided value as a number it is not ------
+
+EXPLAIN = ["y(u)@2", "--degree", "1", "--param", "chord", "--knots", "average", "--weights", "unit"]
+
+
+def explain(tmp_path, fmt):
+    path = tmp_path / "points.json"
+    path.write_text(json.dumps([[str(c) for c in q] for q in SEGMENT]))
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(io.StringIO()):
+        status = cli.main(["explain", EXPLAIN[0], "--data", str(path), *EXPLAIN[1:], "--format", fmt])
+    assert status == 0
+    return out.getvalue()
+
+
+def _numbers(node):
+    if isinstance(node, dict):
+        if isinstance(node.get("decimal"), str):
+            yield node
+        for v in node.values():
+            yield from _numbers(v)
+    elif isinstance(node, list):
+        for v in node:
+            yield from _numbers(v)
+
+
+def test_explain_flags_an_undecided_value(out_of_reach, tmp_path):
+    data = json.loads(explain(tmp_path, "json"))
+    numbers = list(_numbers(data))
+    assert not any("not" in n["decimal"] for n in numbers)  # no "decimal" is prose
+    flagged = [n for n in numbers if n.get("zero_not_proven")]
+    assert flagged and all(F(n["decimal"]) == 0 and n["exact"] is None and n["abs_bound"] for n in flagged)
+    text = explain(tmp_path, "text")
+    assert "zero not proven)]u + 1.00000" in text.split("value:")[-1]  # the term is kept, flagged
+    latex = explain(tmp_path, "latex")
+    assert r"\text{0.000000 ($|x| < 10^{-" in latex

@@ -33,7 +33,7 @@ import sympy
 
 from ..construction.basis import U
 from ..errors import CertificationError, InputError, QuantityError
-from ..kernel.real import Real, decimal_of_fraction
+from ..kernel.real import Real, UndecidedZero, decimal_of_fraction, power_above, undecided_decimal, undecided_text
 from .quantities import Construction, quantity
 from .verdicts import as_real
 
@@ -106,6 +106,8 @@ def _is_one(x) -> bool:
 def _real_decimal(x: Real, digits: int) -> str:
     try:
         return x.decimal(digits)
+    except UndecidedZero as error:  # written flagged, with the digits its bound proves
+        return undecided_text(error, digits)
     except CertificationError as error:  # an exact zero that intervals cannot prove
         bound = getattr(error, "bound", None)
         bound = "?" if bound is None else decimal_of_fraction(Fraction(bound), 3)
@@ -118,7 +120,12 @@ def coefficients_polynomial(coefficients) -> sympy.Expr:
     terms = []
     for k, c in enumerate(coefficients):
         if isinstance(c, Real):
-            c = c.exact if c.exact is not None else sympy.Float(_real_decimal(c, 6).split(" ")[0], 6)
+            if c.exact is None:
+                text = _real_decimal(c, 6)
+                # an undecided value stays a term, flagged (a symbol named by its text), never dropped
+                c = sympy.Symbol(text) if " " in text else sympy.Float(text, 6)
+            else:
+                c = c.exact
         terms.append(sympy.sympify(c) * U**k)
     return sympy.Add(*terms)
 
@@ -249,7 +256,10 @@ def poly_text(expr) -> str:
         return "0"
     terms = []
     for k, c in sorted(found.items(), reverse=True):
-        text = sympy.sstr(c) if c.is_Rational else _decimal(c, 6) if not c.is_Float else sympy.sstr(c)
+        if c.is_Symbol:  # a flagged undecided coefficient (coefficients_polynomial)
+            text = f"[{c.name}]"
+        else:
+            text = sympy.sstr(c) if c.is_Rational else _decimal(c, 6) if not c.is_Float else sympy.sstr(c)
         negative = text.startswith("-")
         body = text[1:] if negative else text
         if k and body == "1":
@@ -283,6 +293,10 @@ def poly_latex(expr) -> str:
         return sympy.latex(from_terms(found), order="lex")
     expr = from_terms(found)
     text = poly_text(expr)
+    for c in found.values():
+        if c.is_Symbol:  # a flagged undecided coefficient: its text, upright
+            shown = re.sub(r"\|x\| < 1e(-?\d+)", r"$|x| < 10^{\1}$", c.name)  # math, not text-mode '<'
+            text = text.replace(f"[{c.name}]", rf"\left[\text{{{shown}}}\right]")
     return text.replace("*", r"\cdot ").replace("u^", "u^")
 
 
@@ -291,7 +305,11 @@ def number_json(value) -> dict:
     if isinstance(value, Real):
         exact = value.exact
         if exact is None:
-            return {"exact": None, "decimal": _real_decimal(value, DIGITS)}
+            try:
+                return {"exact": None, "decimal": value.decimal(DIGITS)}
+            except UndecidedZero as error:  # flagged: "decimal" stays a number
+                return {"exact": None, "decimal": undecided_decimal(error.bound, DIGITS), "zero_not_proven": True,
+                        "abs_bound": f"1e{power_above(error.bound)}"}
         value = exact
     expr = sympy.sympify(value)
     text = sympy.sstr(expr)
