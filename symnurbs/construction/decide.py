@@ -230,7 +230,7 @@ class CertifiedValue(Real):
     ``is_zero``, ``"0"`` everywhere); a value proven nonzero is refined until
     its digits separate."""
 
-    __slots__ = ("_numbers", "_exact_extract", "_where")
+    __slots__ = ("_numbers", "_exact_extract", "_where", "_undecided", "_tried")
 
     def __init__(self, numbers: Numbers, enclose: Callable[[int], Interval], exact_extract,
                  where: tuple | None = None):
@@ -238,11 +238,14 @@ class CertifiedValue(Real):
         self._numbers = numbers
         self._exact_extract = exact_extract
         self._where = where
+        self._undecided: UndecidedZero | None = None  # a decision out of reach, tried once
+        self._tried = False
 
     def _decide(self) -> bool | None:
         """Zero exactly?  None when there is no exact construction to ask."""
-        if self._zero is not None:
+        if self._zero is not None or self._tried:
             return self._zero
+        self._tried = True
         inputs = self._numbers.exact_inputs
         if inputs is not None and self._where is not None:
             try:
@@ -287,11 +290,14 @@ class CertifiedValue(Real):
     def decimal(self, digits: int = 15) -> str:
         if self._rational is not None or self._zero is not None:
             return self._decimal_known(digits)
+        if self._undecided is not None:
+            raise self._undecided
         try:
             text = Real.decimal(self, digits)
         except UndecidedZero as error:
             if self._decide() is None:
-                raise error.naming(describe(self._where)) from None
+                self._undecided = error.naming(describe(self._where))
+                raise self._undecided from None
             return self._decimal_known(digits)
         if text == "0":  # only a point interval certifies "0": a proven zero
             self._rational, self._zero = Fraction(0), True

@@ -50,10 +50,24 @@ def affine_relations(points: Sequence[Sequence[Fraction]]):
     ``constants[d] = c`` for x_d = c; ``links[d] = ({f: c_f}, c_0)`` for
     x_d = Σ_f c_f·x_f + c_0 over coordinates f that no relation fixes."""
     D = len(points[0])
-    # the null space of [Q | 1], columns in reverse order of the coordinates, so
-    # that each relation fixes the last coordinate it involves
+    # the relations of a growing set of points that spans the data affinely: a
+    # point that satisfies them all lies in the span (integer dot products); one
+    # that does not joins the set, at most D times.  Data of full rank stop at the
+    # first D+1 affinely independent points.
+    spanning = [0]
+    relations = _null_space(points, spanning, D)
+    for i in range(1, len(points)):
+        if not relations:
+            return {}, {}
+        if not all(_satisfies(points[i], r) for r in relations):
+            spanning.append(i)
+            relations = _null_space(points, spanning, D)
+    if not relations:
+        return {}, {}
+    # the null space of [Q | 1] on them, columns in reverse order of the
+    # coordinates, so that each relation fixes the last coordinate it involves
     order = list(reversed(range(D))) + [D]
-    system = [[Fraction(q[c]) if c < D else Fraction(1) for c in order] for q in points]
+    system = [[Fraction(points[i][c]) if c < D else Fraction(1) for c in order] for i in spanning]
     pivots = _gauss_jordan(system, D + 1)
     free = [k for k in range(D + 1) if k not in pivots]
     # basis of the null space: one vector per free column, in the reordered columns
@@ -83,6 +97,33 @@ def affine_relations(points: Sequence[Sequence[Fraction]]):
     return constants, links
 
 
+def _null_space(points, spanning, D) -> list[tuple[int, ...]]:
+    """Integer vectors (a_0, …, a_{D-1}, b) spanning the relations Σ a_d·x_d + b = 0
+    of the points ``spanning``."""
+    system = [[Fraction(points[i][c]) for c in range(D)] + [Fraction(1)] for i in spanning]
+    pivots = _gauss_jordan(system, D + 1)
+    out = []
+    for f in (k for k in range(D + 1) if k not in pivots):
+        v = [Fraction(0)] * (D + 1)
+        v[f] = Fraction(1)
+        for r, c in enumerate(pivots):
+            v[c] = -system[r][f]
+        scale = math.lcm(*(x.denominator for x in v))
+        out.append(tuple(int(x * scale) for x in v))
+    return out
+
+
+def _satisfies(q, relation) -> bool:
+    """Σ a_d·q_d + b = 0, in integers (times the lcm of q's denominators)."""
+    dens = [x.denominator for x in q]
+    scale = math.lcm(*dens) if any(d != 1 for d in dens) else 1
+    total = relation[-1] * scale
+    for a, x, d in zip(relation, q, dens):
+        if a:
+            total += a * x.numerator * (scale // d)
+    return total == 0
+
+
 def polynomial_fit(hs: Sequence[Fraction], values: Sequence[Fraction], degree: int) -> tuple[Fraction, ...] | None:
     """The coefficients (ascending) of the polynomial f of degree ≤ ``degree``
     with f(h_i) = values_i for every i, or None: Newton's divided differences on
@@ -101,8 +142,15 @@ def polynomial_fit(hs: Sequence[Fraction], values: Sequence[Fraction], degree: i
         shifted = [Fraction(0)] + coefficients  # times u
         coefficients = [s - xs[level] * c for s, c in zip(shifted, coefficients + [Fraction(0)])]
         coefficients[0] += newton[level]
-    for h, v in zip(hs, values):
-        if sum((c * h**e for e, c in enumerate(coefficients)), Fraction(0)) != v:
+    common = math.lcm(*(c.denominator for c in coefficients))
+    scaled = [int(c * common) for c in coefficients]  # f = Σ scaled_e·u^e / common
+    for h, v in zip(hs, values):  # common·b^k·f(a/b) = Σ scaled_e·a^e·b^(k-e), by Horner in integers
+        a, b = h.numerator, h.denominator
+        acc, power = scaled[k], 1
+        for e in range(k - 1, -1, -1):
+            power *= b
+            acc = acc * a + scaled[e] * power
+        if acc * v.denominator != common * power * v.numerator:
             return None
     while len(coefficients) > 1 and coefficients[-1] == 0:
         coefficients.pop()
