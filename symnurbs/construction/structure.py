@@ -39,7 +39,8 @@ import sympy
 
 from ..errors import CertificationError
 from ..kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow
-from ..kernel.real import Real, certified_decimal, precisions
+from ..kernel.order import compare
+from ..kernel.real import Real, UndecidedZero, certified_decimal, precisions
 from .symmetry import _gauss_jordan
 
 __all__ = ["Structure", "AffineValue", "find_structure", "affine_relations", "polynomial_fit", "blossom"]
@@ -218,7 +219,7 @@ class Structure:
                 def exact(i=i):
                     return sympy.expand(blossom(f, self.exact_knots()[i + 1:i + p + 1], sympy.Integer(1)))
 
-                value = Real(exact_fn=exact, enclose=enclose) if len(f) > 1 else Real.rational(f[0])
+                value = BlossomValue(exact, enclose) if len(f) > 1 else Real.rational(f[0])
                 if value.fraction is not None:
                     value = value.fraction
             self._blossoms[key] = value
@@ -266,6 +267,49 @@ def find_structure(points, degree: int, radicands, hq, uq, knot_method, *, knot_
                 polynomials[d] = f
     return Structure(tuple(points), degree, equal, identity, constants, links, polynomials,
                      tuple(uq) if uq is not None else None, knot_enclosures, exact_knots)
+
+
+class BlossomValue(Real):
+    """A control point by blossoming on irrational knots: certified decimals from
+    the knots' enclosures; the exact SymPy value (``.exact``, from the exact
+    knots, Θ(n²) terms on long curves) only on request, so that writers treat
+    it as the certified value it was (``exact_text`` None); where enclosures
+    cannot separate it from zero, :func:`~symnurbs.kernel.order.compare`
+    decides on the exact value."""
+
+    __slots__ = ()
+
+    def __init__(self, exact: Callable[[], sympy.Expr], enclose: Callable[[int], Interval]):
+        super().__init__(exact_fn=exact, enclose=enclose)
+
+    @property
+    def is_exact(self) -> bool:
+        return self._rational is not None
+
+    def exact_text(self) -> str | None:
+        return super().exact_text() if self._rational is not None else None
+
+    def is_zero(self) -> bool | None:
+        if self._zero is None:
+            for prec in precisions(15)[:2]:
+                try:
+                    if not self._enclose(prec).contains_zero():
+                        self._zero = False
+                        return False
+                except PrecisionTooLow:
+                    continue
+            self._zero = compare(self.exact, 0) == 0
+            if self._zero:
+                self._rational = Fraction(0)
+        return self._zero
+
+    def decimal(self, digits: int = 15) -> str:
+        try:
+            return Real.decimal(self, digits)
+        except UndecidedZero:
+            if not self.is_zero():
+                raise
+            return "0"
 
 
 class AffineValue(Real):
