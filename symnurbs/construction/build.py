@@ -147,7 +147,7 @@ def interpolate(
     )
     data.structure = cache(lambda: find_structure(
         qs, p, radicands, hq, uq, knots if isinstance(knots, str) else None,
-        knot_enclosures=lambda prec: enclose_forms(u_forms, prec), exact_knots=lambda: exact.knots))
+        knot_enclosures=cache(lambda prec: enclose_forms(u_forms, prec)), exact_knots=lambda: exact.knots))
     if isinstance(data, DeferredNumbers):  # RootSum weights on the rational band
         data.exact_inputs = cache(lambda: ExactInputs(band, uq, ws, qs, p, spans))
     elif not rational:
