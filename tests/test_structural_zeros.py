@@ -148,3 +148,51 @@ def test_a_blossom_on_irrational_knots_that_is_zero(tmp_path):
     data = run_json(points, 3, "uniform", "centroid", "unit", tmp_path)
     assert data["control_points"][4][0] == {"exact": "0", "decimal": "0"}
     compare(data, reference.reference_curve(points, 3, "uniform", "centroid", "unit", dps=50))
+
+
+# -- a seeded fuzz over structured shapes (run larger with STRUCTURE_FUZZ=N) ---------------
+
+def structured_case(rng: random.Random):
+    """Random data of a structured family, with random options."""
+    count = rng.randint(4, 9)
+    family = rng.choice(["constant", "collinear", "coplanar", "polynomial", "segment", "symmetric"])
+    dims = 3 if family in ("coplanar",) else rng.choice([2, 3])
+    def r():
+        return F(rng.randint(-40, 40), rng.choice([1, 1, 2, 4, 5]))
+    if family == "constant":
+        c, k = r(), rng.randrange(dims)
+        points = [tuple(c if d == k else r() for d in range(dims)) for _ in range(count)]
+    elif family == "collinear":
+        a, b = [r() for _ in range(dims)], [r() or 1 for _ in range(dims)]
+        ts = sorted({F(rng.randint(0, 60), rng.choice([1, 3])) for _ in range(count)})
+        points = [tuple(a[d] + t * b[d] for d in range(dims)) for t in ts]
+    elif family == "coplanar":
+        a, b, c = r(), r(), r()
+        xy = [(r(), r()) for _ in range(count)]
+        points = [(x, y, a * x + b * y + c) for x, y in xy]
+    elif family == "polynomial":  # x_i a polynomial of degree <= 2 in i
+        a, b, c = r(), r() or 1, F(rng.randint(-2, 2))
+        points = [(a + b * i + c * i * i, *[r() for _ in range(dims - 1)]) for i in range(count)]
+    elif family == "segment":
+        points = [tuple(r() for _ in range(dims)) for _ in range(count)]
+        k = rng.randrange(count - 1)
+        points[k + 1] = (points[k + 1][0], points[k][1], *points[k + 1][2:])
+    else:  # mirrored about x = c
+        c = F(rng.randint(-3, 3))
+        half = [tuple(r() for _ in range(dims)) for _ in range(count // 2)]
+        mid = [(c, *[r() for _ in range(dims - 1)])] if count % 2 else []
+        points = half + mid + [(2 * c - q[0], *q[1:]) for q in reversed(half)]
+    degree = rng.randint(1, min(3, len(points) - 1))
+    options = (rng.choice(["uniform", "chord", "centripetal"]), rng.choice(["uniform", "average", "centroid"]),
+               rng.choice(["unit", "unit", "centroid"]))
+    return family, points, degree, options
+
+
+@pytest.mark.parametrize("seed", range(int(__import__("os").environ.get("STRUCTURE_FUZZ", "8"))))
+def test_structured_fuzz_against_the_reference(seed, tmp_path):
+    family, points, degree, (h, u, w) = structured_case(random.Random(seed))
+    try:
+        ref = reference.reference_curve(points, degree, h, u, w, dps=50)
+    except ValueError:
+        return  # refused by the reference (singular, a zero chord or weight): test_json_vs_reference's ground
+    compare(run_json(points, degree, h, u, w, tmp_path), ref)
