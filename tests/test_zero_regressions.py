@@ -233,3 +233,18 @@ def test_explain_flags_an_undecided_value(out_of_reach, tmp_path):
     assert "zero not proven)]u + 1.00000" in text.split("value:")[-1]  # the term is kept, flagged
     latex = explain(tmp_path, "latex")
     assert r"\text{0.000000 ($|x| < 10^{-" in latex
+
+
+def test_tie_of_a_deferred_value_without_the_structure(monkeypatch):
+    """Rational parameters and knots with centroid weights (fourth roots): P_2.y =
+    17/8 is a deferred value whose enclosures straddle 2.125; its own exact test of
+    P_2.y - 17/8 = 0 decides it without the whole curve's exact form."""
+    monkeypatch.setattr(decide, "_structural_value", lambda numbers, where: None)
+    curve = interpolate(TIE_POINTS, 1, "uniform", "uniform", "centroid")
+    value = curve.control_points[2][1]
+    assert value.decimal(3) == "2.12" and value.decimal_places(2) == "2.12"
+    assert value.fraction == F(17, 8)
+    assert not curve._data.__dict__.get("c")  # the whole curve's exact construction was never built
+    ref = reference.reference_curve(TIE_POINTS, 1, "uniform", "uniform", "centroid", dps=50)
+    with mpmath.workdps(60):
+        assert abs(ref["control_points"][2][1] - mpmath.mpf(17) / 8) < mpmath.mpf("1e-40")

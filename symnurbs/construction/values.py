@@ -260,6 +260,11 @@ class DeferredValue(DeferredReal):
         inputs = self._numbers.exact_inputs
         return None if inputs is None else is_zero_exactly(inputs(), (self._kind, *self._where))
 
+    def _equals_rational(self, t: Fraction) -> bool | None:
+        """Whether the value is exactly t (a rounding tie): the zero test of value - t."""
+        inputs = self._numbers.exact_inputs
+        return None if inputs is None else is_zero_exactly(inputs(), (self._kind, *self._where), offset=t)
+
     def _enclose_at(self, prec: int) -> Interval:
         k, w = self._numbers._certified.at(prec)
         if self._kind == "homogeneous":

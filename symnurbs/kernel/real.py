@@ -492,7 +492,8 @@ class DeferredReal(Real):
     def enclosure(self, prec: int) -> Interval:
         return self._enclose_at(prec) if self._made is None else self._made.enclosure(prec)
 
-    def _from_enclosures(self, certify: Callable[[Interval], str | None], digits: int) -> str | None:
+    def _from_enclosures(self, certify: Callable[[Interval], str | None], digits: int,
+                         tie: Callable[[Interval], Fraction | None] | None = None) -> str | None:
         """The certified text from enclosures along the whole precision ladder, or
         None for the exact form to decide: after ``_ZERO_PATIENCE`` enclosures
         containing zero (an exact zero?), or at an enclosure tighter than twice
@@ -512,23 +513,31 @@ class DeferredReal(Real):
                 if count >= _ZERO_PATIENCE:
                     return None
             elif _tight(box, 2 * tried[0]):
+                if tie is not None and self._on_tie(tie(box)):
+                    return None  # the tie itself, exactly: the caller rounds the rational
                 return None
         return None
 
+    def _on_tie(self, t: Fraction | None) -> bool:
+        if t is None or self._made is not None or not self._equals_rational(t):
+            return False
+        self._made = Real.rational(t)
+        return True
+
     def decimal(self, digits: int = 15) -> str:
         return self._certify(lambda box: certified_decimal(box, digits), digits,
-                             lambda value: value.decimal(digits))
+                             lambda value: value.decimal(digits), lambda box: tie_of(box, digits=digits))
 
     def decimal_places(self, places: int) -> str:
         return self._certify(lambda box: certified_places(box, places), places + 20,
-                             lambda value: value.decimal_places(places))
+                             lambda value: value.decimal_places(places), lambda box: tie_of(box, places=places))
 
-    def _certify(self, certify, digits: int, exact_text) -> str:
+    def _certify(self, certify, digits: int, exact_text, tie=None) -> str:
         """Enclosures first; where they keep containing zero, this value's own
         exact zero test (:meth:`_decide_zero`): a zero is exact, a nonzero value
         is refined along the whole ladder; only a tie, or a value without its own
         test, builds the exact form."""
-        text = self._from_enclosures(certify, digits)
+        text = self._from_enclosures(certify, digits, tie)
         if text is not None:
             return text
         if self._made is None and self._zero_decided() is False:
