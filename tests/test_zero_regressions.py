@@ -57,7 +57,10 @@ SEGMENT = [(0, 0), (6, 2), (9, 1), (12, 1), (13, 5), (19, 6), (22, 2), (25, 5)] 
 
 @pytest.mark.parametrize("h", ["chord", "centripetal"])
 def test_horizontal_segment_at_degree_1(h, tmp_path):
-    data = run_json(SEGMENT, 1, h, "average", "unit", tmp_path)
+    status, out, err = run(["interpolate", "--degree", "1", "--param", h, "--knots", "average", "--weights", "unit",
+                            "--format", "json", "--digits", "12"], tmp_path, SEGMENT)
+    assert status == 0 and err == ""  # every value decided: no warning
+    data = json.loads(out)
     compare(data, reference.reference_curve(SEGMENT, 1, h, "average", "unit", dps=50))
     assert data["coordinates"][2]["numerators"][1][1] == ZERO  # y is constant on the span from Q_2 to Q_3
     assert forced_zero(SEGMENT, 1, h, "average", "unit", ("numerator", 2, 1, 1))
@@ -156,6 +159,7 @@ def test_out_of_reach_still_prints_everything(out_of_reach, tmp_path):
     args = ["--degree", "1", "--param", "chord", "--knots", "average", "--weights", "unit"]
     status, out, err = run(["interpolate", *args, "--format", "json", "--digits", "12"], tmp_path, SEGMENT)
     assert status == 0, err
+    assert "symnurbs: warning:" in err and "zero not proven" in err  # said on stderr too
     data = json.loads(out)
     flagged = data["coordinates"][2]["numerators"][1][1]
     assert flagged["zero_not_proven"] is True and flagged["exact"] is None
@@ -175,6 +179,7 @@ def test_out_of_reach_still_prints_everything(out_of_reach, tmp_path):
     status, out, err = run(["interpolate", *args, "--digits", "12"], tmp_path, SEGMENT)
     assert status == 0, err
     assert "0.000000000000 (|x| < 1e-" in out and "zero not proven)" in out
+    assert "symnurbs: warning:" in err
 
 
 def test_out_of_reach_names_the_value(out_of_reach):

@@ -109,12 +109,18 @@ def _run_interpolate(args) -> int:
         document = curve_to_dict(curve, args.digits)
         if args.symbolic_weights:
             document["symbolic_weights"] = symbolic_dict(curve, args.digits)
-        json.dump(document, sys.stdout, indent=1)
-        sys.stdout.write("\n")
-    elif args.symbolic_weights:
-        sys.stdout.write(symbolic_text(curve, args.digits))
+        output = json.dumps(document, indent=1) + "\n"
+        flagged = output.count('"zero_not_proven": true')
     else:
-        sys.stdout.write(exact_values(curve, args.digits) if args.exact else describe(curve, args.digits))
+        if args.symbolic_weights:
+            output = symbolic_text(curve, args.digits)
+        else:
+            output = exact_values(curve, args.digits) if args.exact else describe(curve, args.digits)
+        flagged = output.count("zero not proven)")
+    sys.stdout.write(output)
+    if flagged:  # docs/zeros.md: a decision out of reach is printed flagged, never as a proven 0
+        print(f"symnurbs: warning: {flagged} value(s) could not be proven zero or nonzero; they are written "
+              "with the digits their proven bound allows, flagged 'zero not proven'", file=sys.stderr)
     return 0
 
 
