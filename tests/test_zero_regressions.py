@@ -108,6 +108,22 @@ def test_mirrored_about_x_1_at_degree_2(count, tmp_path):
     assert forced_zero(points, 2, "chord", "average", "unit", ("numerator", middle, 0, 2))
 
 
+# decimal data mirrored about x = 1 (random, seeds 100 and 101): before the equal-weight
+# rows of the symmetry, both ended in "cannot separate the value from zero" after 65 and 53 s
+MIRRORED_15 = [("-19.02", "8.66"), ("-18.36", "-0.88"), ("-17.01", "-0.9"), ("-4.99", "-1.33"), ("-4.2", "4.11"), ("-3.6", "0.66"), ("-0.58", "-3.29"), ("1", "-3.81"), ("2.58", "-3.29"), ("5.6", "0.66"), ("6.2", "4.11"), ("6.99", "-1.33"), ("19.01", "-0.9"), ("20.36", "-0.88"), ("21.02", "8.66")]
+MIRRORED_21 = [("-18.56", "-6.13"), ("-18.18", "5.4"), ("-15.65", "9.42"), ("-15.6", "-5.57"), ("-14.09", "3.85"), ("-13.32", "2.75"), ("-12.49", "-0.57"), ("-10.42", "3.27"), ("-8.09", "-6.1"), ("-0.21", "8.48"), ("1", "-1.92"), ("2.21", "8.48"), ("10.09", "-6.1"), ("12.42", "3.27"), ("14.49", "-0.57"), ("15.32", "2.75"), ("16.09", "3.85"), ("17.6", "-5.57"), ("17.65", "9.42"), ("20.18", "5.4"), ("20.56", "-6.13")]
+
+
+@pytest.mark.parametrize("points", [MIRRORED_15, MIRRORED_21], ids=["15", "21"])
+def test_mirrored_decimal_data_about_x_1(points, tmp_path):
+    points = [(F(x), F(y)) for x, y in points]
+    assert len(points) in (15, 21) and all(F(2) - x == y[0] for (x, _), y in zip(points, reversed(points)))
+    data = run_json(points, 2, "chord", "average", "unit", tmp_path)
+    compare(data, reference.reference_curve(points, 2, "chord", "average", "unit", dps=50))
+    middle = len(data["coordinates"]) // 2
+    assert data["coordinates"][middle]["numerators"][0][2] == ZERO
+
+
 # -- issue 26 item 1: rounding ties ------------------------------------------------------
 
 TIE = [(0, "2.125"), (1, 3), (3, "2.125"), (4, 5)]
