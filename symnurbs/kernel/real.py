@@ -23,6 +23,7 @@ from .decimal_text import (  # noqa: F401  (re-exported: the decimal text of exa
 from .display import LatexDisplay
 from .interval import MAX_PRECISION, Interval, PrecisionTooLow, ladder
 from .real_protocol import _UNDECIDED, CertifiedOnlyError, RealProtocol, register
+from .undecided import UndecidedZero, power_above, tie_of, undecided_decimal, undecided_text
 
 __all__ = [
     "fraction_of",
@@ -38,6 +39,11 @@ __all__ = [
     "fraction_text",
     "Real",
     "CertifiedOnlyError",
+    "UndecidedZero",
+    "undecided_decimal",
+    "undecided_text",
+    "tie_of",
+    "power_above",
     "MAX_PRECISION",
 ]
 
@@ -290,6 +296,7 @@ class Real(RealProtocol, LatexDisplay):
         if self._zero:
             return "0"
         tried = list(precisions(digits))
+        asked = False
         for count, prec in enumerate(tried):
             try:
                 box = self._enclose(prec)
@@ -298,18 +305,31 @@ class Real(RealProtocol, LatexDisplay):
             text = certified_decimal(box, digits)
             if text is not None:
                 return text
-            if box.contains_zero() and count >= _ZERO_PATIENCE:
-                bound = max(abs(box.lo), abs(box.hi))
-                error = CertificationError(
-                    f"cannot separate the value from zero: |x| <= {decimal_of_fraction(bound, 3)} "
-                    f"at {box.prec} bits (it may be exactly zero)"
-                )
-                error.bound = bound
-                raise error
+            if box.contains_zero():
+                if count >= _ZERO_PATIENCE:
+                    raise UndecidedZero(max(abs(box.lo), abs(box.hi)), box.prec)
+            elif not asked and _tight(box, 2 * tried[0]):
+                asked = True
+                if self._on_tie(tie_of(box, digits=digits)):
+                    return decimal_of_fraction(self._rational, digits)
         raise CertificationError(
             f"could not certify {digits} significant digits within {MAX_PRECISION} bits: "
             "the value cannot be separated from a rounding tie"
         )
+
+    def _equals_rational(self, t: Fraction) -> bool | None:
+        """Hook: whether this value is exactly the rational t, decided exactly
+        (None: no exact test), for a value whose enclosures straddle the
+        rounding tie t."""
+        return None
+
+    def _on_tie(self, t: Fraction | None) -> bool:
+        """Whether the value is exactly the tie t (then it is that rational, and
+        rounds by the documented rule: to nearest, ties to even)."""
+        if t is None or not self._equals_rational(t):
+            return False
+        self._rational, self._zero = t, t == 0
+        return True
 
     def decimal_places(self, places: int) -> str:
         """Correctly rounded to ``places`` digits after the decimal point, every
@@ -323,13 +343,19 @@ class Real(RealProtocol, LatexDisplay):
             return round_places(self._rational, places)
         if self._zero:
             return round_places(Fraction(0), places)
-        for prec in precisions(places + 20):
+        tried, asked = list(precisions(places + 20)), False
+        for prec in tried:
             try:
-                text = certified_places(self._enclose(prec), places)
+                box = self._enclose(prec)
             except PrecisionTooLow:
                 continue
+            text = certified_places(box, places)
             if text is not None:
                 return text
+            if not asked and _tight(box, 2 * tried[0]):
+                asked = True
+                if self._on_tie(tie_of(box, places=places)):
+                    return round_places(self._rational, places)
         raise CertificationError(
             f"could not certify {places} decimal places within {MAX_PRECISION} bits: "
             "the value cannot be separated from a rounding tie"
@@ -380,9 +406,9 @@ def _tight(box: Interval, bits: int) -> bool:
     """Is the enclosure narrower than 2^-bits relative to its magnitude?  A tight
     enclosure that does not certify a rounding sits on (or extremely near) a
     rounding tie: an exact question, which more precision may never answer."""
-    if box.is_point_zero():
-        return True
     lo, hi = box.lo, box.hi
+    if lo == 0 and hi == 0:
+        return True
     return (hi - lo) * 2**bits <= max(abs(lo), abs(hi))
 
 
@@ -466,7 +492,8 @@ class DeferredReal(Real):
     def enclosure(self, prec: int) -> Interval:
         return self._enclose_at(prec) if self._made is None else self._made.enclosure(prec)
 
-    def _from_enclosures(self, certify: Callable[[Interval], str | None], digits: int) -> str | None:
+    def _from_enclosures(self, certify: Callable[[Interval], str | None], digits: int,
+                         tie: Callable[[Interval], Fraction | None] | None = None) -> str | None:
         """The certified text from enclosures along the whole precision ladder, or
         None for the exact form to decide: after ``_ZERO_PATIENCE`` enclosures
         containing zero (an exact zero?), or at an enclosure tighter than twice
@@ -486,23 +513,31 @@ class DeferredReal(Real):
                 if count >= _ZERO_PATIENCE:
                     return None
             elif _tight(box, 2 * tried[0]):
+                if tie is not None and self._on_tie(tie(box)):
+                    return None  # the tie itself, exactly: the caller rounds the rational
                 return None
         return None
 
+    def _on_tie(self, t: Fraction | None) -> bool:
+        if t is None or self._made is not None or not self._equals_rational(t):
+            return False
+        self._made = Real.rational(t)
+        return True
+
     def decimal(self, digits: int = 15) -> str:
         return self._certify(lambda box: certified_decimal(box, digits), digits,
-                             lambda value: value.decimal(digits))
+                             lambda value: value.decimal(digits), lambda box: tie_of(box, digits=digits))
 
     def decimal_places(self, places: int) -> str:
         return self._certify(lambda box: certified_places(box, places), places + 20,
-                             lambda value: value.decimal_places(places))
+                             lambda value: value.decimal_places(places), lambda box: tie_of(box, places=places))
 
-    def _certify(self, certify, digits: int, exact_text) -> str:
+    def _certify(self, certify, digits: int, exact_text, tie=None) -> str:
         """Enclosures first; where they keep containing zero, this value's own
         exact zero test (:meth:`_decide_zero`): a zero is exact, a nonzero value
         is refined along the whole ladder; only a tie, or a value without its own
         test, builds the exact form."""
-        text = self._from_enclosures(certify, digits)
+        text = self._from_enclosures(certify, digits, tie)
         if text is not None:
             return text
         if self._made is None and self._zero_decided() is False:
