@@ -148,7 +148,7 @@ def test_tie_decided_exactly_without_the_structure(tmp_path, monkeypatch):
     status, out, err = run(["interpolate", "--degree", "1", "--param", "chord", "--knots", "average",
                             "--weights", "unit", "--digits", "3"], tmp_path, TIE_POINTS)
     assert status == 0, err
-    assert "P_1 = [1.00; 3.00]" in out and "P_2 = [3.00; 2.12]" in out
+    assert "P_1 ≈ [1.00; 3.00]" in out and "P_2 ≈ [3.00; 2.12]" in out  # certified decimals, marked ≈
     status, out, err = run(["latex", "--degree", "1", "--param", "chord", "--knots", "average",
                             "--weights", "unit"], tmp_path, TIE_POINTS)
     assert status == 0, err
