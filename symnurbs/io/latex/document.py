@@ -279,7 +279,8 @@ def _approx(values, digits, decimal_comma) -> str:
     if all(as_real(v).fraction is not None and as_real(v).fraction.denominator == 1 for v in values):
         return ""
     places = FALLBACK_DIGITS if digits is None else digits
-    return r" \doteq " + Writer(places, decimal_comma).point([Real.certified(as_real(v).enclosure) for v in values])
+    w = Writer(places, decimal_comma)
+    return r" \doteq \left[" + "; ".join(w.decimal(v) for v in values) + r"\right]"
 
 
 def _weight_line(i: int, weight, weighting: str, digits, decimal_comma) -> str:

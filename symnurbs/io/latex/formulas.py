@@ -18,7 +18,7 @@ from .fit import Fitted, fit_all, fit_vector
 from .symbolic import SymbolicRational, symbolic_rational_basis
 from .symbolic import symbolic_weights as symbolic_weights_of
 from .layout import LINE, width
-from .typeset import AXES, FALLBACK_DIGITS, Form, Intervals, Writer, as_real
+from .typeset import AXES, FALLBACK_DIGITS, Form, Intervals, Writer, as_real, remembered
 
 __all__ = [
     "number", "point", "vector", "interval", "polynomial", "parameter_vector", "knot_vector", "weights", "basis_function",
@@ -192,10 +192,10 @@ def certified_rational_bases(curve: Curve, start: int = 0, **options) -> Fitted:
     coefficients = [[[as_real(c) for c in cs] for _, cs in f.pieces] for f in functions]
 
     def denominator(s: int, k: int) -> Real:
-        return Real.certified(lambda prec: sum(
+        return Real.certified(remembered(lambda prec: sum(
             (w.enclosure(prec) * cs[s][k].enclosure(prec) for w, cs in zip(ws, coefficients)
              if not cs[s][k].is_zero()),
-            Interval.enclose(0, prec)))
+            Interval.enclose(0, prec))))
 
     spans = functions[0].spans
     dens = [tuple(denominator(s, k) for k in range(curve.degree + 1)) for s in range(len(spans))]

@@ -13,7 +13,8 @@ import sympy
 
 from ...construction.basis import U
 from ...errors import LatexError
-from ...kernel.real import Real, fraction_of
+from ...kernel.interval import Interval
+from ...kernel.real import Real, enclose_expr, fraction_of
 from ...kernel.real import as_real as _as_real
 from .layout import LINE, Constants, Named, width
 
@@ -82,9 +83,50 @@ def as_real(value):
     """A :class:`Real`, or a :class:`Symbolic` for an expression in symbols."""
     if isinstance(value, Symbolic):
         return value
-    if isinstance(value, sympy.Basic) and value.free_symbols:
+    if isinstance(value, sympy.Basic) and _has_symbols(value):
         return Symbolic(value)
+    if isinstance(value, sympy.Basic) and not value.is_Rational:
+        return _expression_real(value)
     return _as_real(value, decide_zero=False)
+
+
+@functools.lru_cache(maxsize=8192)
+def _expression_real(expr: sympy.Expr) -> Real:
+    """An exact irrational SymPy number as a :class:`Real` whose enclosures are
+    remembered: a document rounds the same coefficient in several formulas and
+    fitting attempts."""
+    return Real(exact=expr, enclose=lambda prec: _enclose(expr, prec))
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _has_symbols(expr: sympy.Basic) -> bool:
+    """``bool(expr.free_symbols)``, each shared subexpression visited once (the
+    exact coefficients of centroid knots share their parts many times over)."""
+    return expr.is_Symbol or any(_has_symbols(a) for a in expr.args)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _enclose(expr: sympy.Expr, prec: int):
+    """:func:`~symnurbs.kernel.real.enclose_expr`, each shared subexpression
+    enclosed once per precision."""
+    if expr.is_Add:
+        total = Interval.enclose(0, prec)
+        for term in expr.args:
+            total = total + _enclose(term, prec)
+        return total
+    if expr.is_Mul:
+        product = Interval.enclose(1, prec)
+        for factor in expr.args:
+            product = product * _enclose(factor, prec)
+        return product
+    if expr.is_Pow and expr.exp.is_Integer:
+        return _enclose(expr.base, prec) ** int(expr.exp)
+    return enclose_expr(expr, prec)
+
+
+def remembered(enclose):
+    """``enclose`` (prec -> Interval) with its enclosures remembered."""
+    return functools.lru_cache(maxsize=64)(enclose)
 
 
 def _linear_num(expr: sympy.Expr) -> _Num:
@@ -141,6 +183,7 @@ def _reduce_root(radicand: int, index: int) -> tuple[int, int, int]:
             return outside, math.prod(p**e for p, e in factors.items()), index
 
 
+@functools.lru_cache(maxsize=8192)
 def _radical_terms(expr: sympy.Expr) -> list[tuple[Fraction, int, int]] | None:
     """``expr`` as Σ c_j·r_j^(1/k_j) (rational c_j, integers r_j), or ``None``
     when it is not such a combination (a quotient of sums, say)."""
@@ -192,7 +235,7 @@ def _exact_num(expr: sympy.Expr, writer=None) -> _Num:
         if len(terms) == 1 and terms[0][2] == 1:
             return _rational_num(terms[0][0])
         return _radical_num(terms)
-    negative = expr.could_extract_minus_sign()
+    negative = _leading_minus(expr)
     magnitude = -expr if negative else expr
     if writer is not None and writer.constants is not None:
         magnitude = writer.shrink(magnitude, writer.name_limit)
@@ -200,15 +243,55 @@ def _exact_num(expr: sympy.Expr, writer=None) -> _Num:
     return _Num(negative, _tex(magnitude), times=r" \cdot ", grouped=magnitude.is_Add, terms=terms)
 
 
+#: The most nodes of an exact expression that a document writes exactly; a longer one
+#: (the coefficients of basis functions on centroid knots of chord or centripetal
+#: parameters reach thousands) is written as its certified decimal, marked \doteq.
+EXACT_NODES = 150
+
+
+def _short(expr: sympy.Expr, limit: int = EXACT_NODES) -> bool:
+    """Whether ``expr`` has at most ``limit`` nodes."""
+    return _size(expr) <= limit
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _size(expr: sympy.Basic) -> int:
+    """The nodes of ``expr`` as a tree, counted up to :data:`EXACT_NODES` + 1."""
+    total = 1
+    for a in expr.args:
+        total += _size(a)
+        if total > EXACT_NODES:
+            return EXACT_NODES + 1
+    return total
+
+
+def _writable(expr: sympy.Expr) -> bool:
+    """Whether a document writes ``expr`` exactly: a rational combination of
+    radicals (its terms break across lines), or a short expression."""
+    return _radical_terms(expr) is not None or _short(expr)
+
+
+def _leading_minus(expr: sympy.Expr) -> bool:
+    """Whether ``expr`` prints with a leading minus (the first term of a sum in
+    :func:`_tex`'s order); ``could_extract_minus_sign`` orders the terms of a sum
+    numerically, seconds on a long one."""
+    first = sympy.Add.make_args(expr)[0]
+    return first.as_coeff_Mul()[0].is_negative is True
+
+
 @functools.lru_cache(maxsize=8192)
 def _tex(expr: sympy.Expr) -> str:
-    """sympy.latex, remembered: fitting a formula asks for the same subexpressions often."""
-    return sympy.latex(expr)
+    """sympy.latex, remembered: fitting a formula asks for the same subexpressions often.
+    The terms of a sum stay in SymPy's canonical order (``order="none"``): ordering
+    them as ``as_ordered_terms`` does evaluates every term numerically, which on the
+    nested radicals of centroid knots took most of the time of a document."""
+    return sympy.latex(expr, order="none")
 
 
 @functools.lru_cache(maxsize=8192)
 def _terms(expr: sympy.Expr) -> tuple:
-    return tuple(expr.as_ordered_terms())
+    """The terms of a sum, in the order :func:`_tex` prints them."""
+    return sympy.Add.make_args(expr)
 
 
 @functools.lru_cache(maxsize=8192)
@@ -271,7 +354,7 @@ class Writer:
             n = _linear_num(real.exact)
         elif real.is_rational:
             n = _rational_num(real.fraction)
-        elif self.digits is None and real.is_exact:
+        elif self.digits is None and real.is_exact and _writable(real.exact):
             n = _exact_num(real.exact, self)
         else:
             self.rounded, exact = True, False
@@ -295,6 +378,14 @@ class Writer:
 
     def number(self, value) -> str:
         return self.num(value).text()
+
+    def decimal(self, value) -> str:
+        """``value`` rounded to the writer's places even when it is rational (a
+        rational exactly, ties to even: no enclosure can separate 7.125 from the
+        tie between 7.12 and 7.13)."""
+        places = FALLBACK_DIGITS if self.digits is None else self.digits
+        self.rounded = True
+        return _decimal_num(as_real(value), places, self.decimal_comma).text()
 
     def point(self, values) -> str:
         return r"\left[" + "; ".join(self.number(v) for v in values) + r"\right]"
