@@ -13,7 +13,7 @@ EXTRAS ?= test
 # second time when the target is built, so that a target's own EXTRAS count.
 STAMP   = $(VENV)/.installed-$(EXTRAS)
 
-.PHONY: thesis test bench venv notebooks clean
+.PHONY: thesis test bench venv notebooks clean fuzz
 .SECONDEXPANSION:
 
 $(BIN)/python:
@@ -31,6 +31,12 @@ thesis: $$(STAMP)
 
 test: $$(STAMP)
 	$(BIN)/python -m pytest
+
+# The command-line fuzz of tests/test_fuzz.py at full size: SYMNURBS_FUZZ cases (default
+# 60) of 4 to 40 points, SYMNURBS_FUZZ_SEED to draw others; CI runs 3 small ones.
+SYMNURBS_FUZZ ?= 60
+fuzz: $$(STAMP)
+	SYMNURBS_FUZZ=$(SYMNURBS_FUZZ) $(BIN)/python -m pytest -o addopts="" -q -rxXf tests/test_fuzz.py
 
 # The notebooks are kept as jupytext scripts (notebooks/NN-name.py); the paired
 # .ipynb files are made here, are not tracked, and JupyterLab saves edits to both.

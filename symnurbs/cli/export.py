@@ -23,7 +23,7 @@ from ..construction.weights import WEIGHTINGS
 from ..errors import InputError
 from ..io.data_files import read_points
 from ..io.export.drawing import MAX_SAMPLES
-from ..io.export.formats import FORMATS, export
+from ..io.export.formats import FORMATS, export_measured, loss_message
 from .args import int_in_range
 
 __all__ = ["add_parser"]
@@ -52,14 +52,20 @@ def add_parser(commands) -> None:
     p.add_argument("--weights", choices=WEIGHTINGS, default="centroid", help="weights (default centroid)")
     p.add_argument("--samples", type=_SAMPLES, default=101, help="csv: number of rows (default 101)")
     p.add_argument("--polygons", action="store_true", help="svg: draw the data and control polygons too")
+    p.add_argument("--strict", action="store_true",
+                   help="refuse (exit 2) instead of warning when the export's measured floating-point error exceeds "
+                   "1e-9 of the data's size (1e-5 for GLSL's single precision)")
     p.set_defaults(run=_run)
 
 
 def _run(args) -> int:
     rows = thesis.POINTS if args.source == "thesis" else read_points(args.source, stdin=sys.stdin)
     curve = interpolate(rows, args.degree, parametrization=args.param, knots=args.knots, weights=args.weights)
-    out = export(curve, args.to, name=args.name, samples=args.samples, polygons=args.polygons)
+    out, measured = export_measured(curve, args.to, name=args.name, samples=args.samples, polygons=args.polygons,
+                                    strict=args.strict)
     _write(args.output, out)
+    if measured is not None and not measured.ok:
+        print(f"symnurbs: warning: {loss_message(args.to, measured)}", file=sys.stderr)
     return 0
 
 

@@ -27,9 +27,12 @@ import sympy
 
 from ...errors import InputError, UnsupportedCurveError
 from ...version import __version__
-from . import numbers
+import textwrap
 
-__all__ = ["c_source", "js_source", "glsl_source", "python_source", "check_name", "horner"]
+from . import accuracy, bspline_code, numbers
+from .accuracy import Accuracy
+
+__all__ = ["c_source", "js_source", "glsl_source", "python_source", "check_name", "horner", "choose_form"]
 
 _T = sympy.Symbol("t")
 
@@ -86,14 +89,31 @@ def horner(coefficients, t: sympy.Symbol = _T) -> sympy.Expr:
     return expr
 
 
-def _header(curve, comment: str, name: str) -> str:
+def _header(curve, comment: str, name: str, measured: Accuracy | None = None) -> str:
+    if measured is not None and measured.form == "bspline":
+        form = (f"{comment}   B-spline form: the knots, the control points (w_i P_i, w_i) rounded once to doubles,\n"
+                f"{comment}   de Boor's algorithm (the per-span power form loses this curve in doubles).\n")
+    else:
+        form = (f"{comment}   Per span s: C(u) = N(t) / D(t), t = u - u_s, Horner form; coefficients are the\n"
+                f"{comment}   exact ones, re-expanded about u_s and rounded once to doubles.\n")
+    error = ""
+    if measured is not None:
+        words = measured.describe() + ("" if measured.ok else f"; MORE THAN {measured.tolerance:g} OF THE DATA'S SIZE")
+        error = "".join(f"{comment}   {line}\n" for line in textwrap.wrap(words[0].upper() + words[1:] + ".", 88))
     return (
         f"{comment} {name}: a simple clamped interpolating NURBS curve (symnurbs {__version__}):\n"
         f"{comment}   degree {curve.degree}, {len(curve.points)} points, dimension {curve.dimension}, "
         f"{curve.parametrization} parameters, {curve.knot_vector} knots, {curve.weighting} weights.\n"
-        f"{comment}   Per span s: C(u) = N(t) / D(t), t = u - u_s, Horner form; coefficients are the\n"
-        f"{comment}   exact ones, re-expanded about u_s and rounded once to doubles.\n"
+        + form + error
     )
+
+
+def choose_form(curve) -> Accuracy:
+    """The measured accuracy of the form the code exporters write: the per-span
+    power form, or the B-spline form where that is more accurate and the power form
+    is not within tolerance (:func:`.accuracy.best_double_form`)."""
+    power, bspline = accuracy.best_double_form(curve)
+    return bspline if bspline is not None and bspline.error < power.error else power
 
 
 def _list(values, printer, per_line: int = 4, indent: str = "    ") -> str:
@@ -102,19 +122,27 @@ def _list(values, printer, per_line: int = 4, indent: str = "    ") -> str:
     return (",\n" + indent).join(lines)
 
 
-def c_source(curve, name: str = "curve") -> str:
-    """One self-contained C99 file defining ``NAME_DIMENSION`` and ``NAME_eval``."""
+def c_source(curve, name: str = "curve", measured: Accuracy | None = None) -> str:
+    """One self-contained C99 file defining ``NAME_DIMENSION`` and ``NAME_eval``;
+    ``measured`` (default: :func:`choose_form`) picks the form and is stated in the header."""
     from sympy.printing.c import ccode  # the printers load on first use (import symnurbs stays quick)
 
     name = check_name(name)
-    data = numbers.spans(numbers.checked_curve(curve))
+    measured = choose_form(numbers.checked_curve(curve)) if measured is None else measured
+    low, high = numbers.bounds(curve)
+    opening = [
+        "/*",
+        *[" *" + line[2:] for line in _header(curve, "//", name, measured).splitlines()],
+        f" * int {name}_eval(double u, double *point): writes {name}_DIMENSION doubles to point",
+        f" * and returns 0 for u in [{low!r}, {high!r}]; outside (or NaN) it returns 1.",
+        " */",
+    ]
+    if measured.form == "bspline":
+        return "\n".join(opening + bspline_code.c_body(curve, name))
+    data = numbers.spans(curve)
     d, count = data.dimension, len(data.starts)
     out = [
-        "/*",
-        *[" *" + line[2:] for line in _header(curve, "//", name).splitlines()],
-        f" * int {name}_eval(double u, double *point): writes {name}_DIMENSION doubles to point",
-        f" * and returns 0 for u in [{data.low!r}, {data.high!r}]; outside (or NaN) it returns 1.",
-        " */",
+        *opening,
         f"#define {name}_DIMENSION {d}",
         "",
         f"static const double {name}_starts[{count}] = {{",
@@ -142,17 +170,23 @@ def c_source(curve, name: str = "curve") -> str:
     return "\n".join(out)
 
 
-def js_source(curve, name: str = "curve") -> str:
+def js_source(curve, name: str = "curve", measured: Accuracy | None = None) -> str:
     """An ES module exporting ``evaluate(u)`` (an array of coordinates)."""
     from sympy.printing.jscode import jscode
 
     name = check_name(name)
-    data = numbers.spans(numbers.checked_curve(curve))
-    d = data.dimension
-    out = [
-        _header(curve, "//", name).rstrip("\n"),
+    measured = choose_form(numbers.checked_curve(curve)) if measured is None else measured
+    opening = [
+        _header(curve, "//", name, measured).rstrip("\n"),
         "// evaluate(u) returns [x, y(, z)] for u in [low, high] and throws a RangeError outside.",
         "",
+    ]
+    if measured.form == "bspline":
+        return "\n".join(opening + bspline_code.js_body(curve))
+    data = numbers.spans(curve)
+    d = data.dimension
+    out = [
+        *opening,
         f"export const dimension = {d};",
         f"export const low = {jscode(_number(data.low))};",
         f"export const high = {jscode(_number(data.high))};",
@@ -185,19 +219,21 @@ def js_source(curve, name: str = "curve") -> str:
     return "\n".join(out)
 
 
-def glsl_source(curve, name: str = "curve") -> str:
-    """GLSL (3.30 core / ES 3.00): ``const float NAME_starts[]`` and ``vecD NAME_eval(float u)``."""
+def glsl_source(curve, name: str = "curve", measured: Accuracy | None = None) -> str:
+    """GLSL (3.30 core / ES 3.00): ``const float NAME_starts[]`` and ``vecD NAME_eval(float u)``;
+    ``measured`` (default: the power form in single precision) is stated in the header."""
     from sympy.printing.glsl import glsl_code
 
     name = check_name(name)
     curve = numbers.checked_curve(curve, max_dimension=4, target="GLSL")
+    if curve.dimension < 2:
+        raise UnsupportedCurveError(f"GLSL has vectors of 2 to 4 components, got a {curve.dimension}-D curve")
+    measured = accuracy.measure(curve, "power32") if measured is None else measured
     data = numbers.spans(curve)
     d, count = data.dimension, len(data.starts)
-    if d < 2:
-        raise UnsupportedCurveError(f"GLSL has vectors of 2 to 4 components, got a {d}-D curve")
     vec = f"vec{d}"
     out = [
-        _header(curve, "//", name).rstrip("\n"),
+        _header(curve, "//", name, measured).rstrip("\n"),
         f"// {vec} {name}_eval(float u): u is clamped to [{data.low!r}, {data.high!r}]; single precision.",
         "",
         f"const float {name}_starts[{count}] = float[{count}](",
@@ -221,26 +257,32 @@ def glsl_source(curve, name: str = "curve") -> str:
     return "\n".join(out)
 
 
-def python_source(curve, name: str = "curve") -> str:
+def python_source(curve, name: str = "curve", measured: Accuracy | None = None) -> str:
     """A Python module (it needs NumPy) with a vectorised ``evaluate(u)``."""
     from sympy.printing.pycode import pycode
 
     name = check_name(name)
-    data = numbers.spans(numbers.checked_curve(curve))
+    measured = choose_form(numbers.checked_curve(curve)) if measured is None else measured
+    opening = [
+        '"""' + f"{name}: generated by symnurbs {__version__}; evaluate(u) needs NumPy.",
+        "",
+        _header(curve, "", name, measured).replace("\n ", "\n").strip(),
+        "",
+        "evaluate(u): an array of u in [LOW, HIGH] gives shape (len(u), DIMENSION), a scalar",
+        "(DIMENSION,); a value outside raises ValueError.",
+        '"""',
+        "",
+    ]
+    if measured.form == "bspline":
+        return "\n".join(opening + bspline_code.python_body(curve))
+    data = numbers.spans(curve)
     d, order = data.dimension, data.degree + 1
     c = [sympy.Symbol(f"c{k}") for k in range(order)]
     rows = []
     for polys in data.polynomials:
         rows.append("    [" + ", ".join("[" + ", ".join(pycode(_number(x)) for x in poly) + "]" for poly in polys) + "],")
     out = [
-        '"""' + f"{name}: generated by symnurbs {__version__}; evaluate(u) needs NumPy.",
-        "",
-        _header(curve, "", name).replace("\n ", "\n").strip(),
-        "",
-        "evaluate(u): an array of u in [LOW, HIGH] gives shape (len(u), DIMENSION), a scalar",
-        "(DIMENSION,); a value outside raises ValueError.",
-        '"""',
-        "",
+        *opening,
         "import numpy",
         "",
         '__all__ = ["evaluate", "DIMENSION", "LOW", "HIGH"]',

@@ -3,6 +3,7 @@ chapter 3."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
@@ -11,7 +12,7 @@ from ...construction.curve import Curve
 from ...errors import LatexError
 from ...kernel.real import Real
 from .derivations import derivations_section
-from .fit import Fitted, fit_all, fit_vector, where
+from .fit import Fitted, fit_all, fit_vector, rows_of, where
 from .formulas import (
     basis_build,
     certified_rational_bases,
@@ -19,11 +20,11 @@ from .formulas import (
     escape,
     rational_build,
 )
-from .layout import width
+from .layout import DEFINED, LINE, width
 from .matrices import fit_system, fit_tables
 from .symbolic import symbolic_rational_basis
 from .symbolic import symbolic_weights as symbolic_weights_of
-from .typeset import FALLBACK_DIGITS, Form, Intervals, Writer, as_real
+from .typeset import EXACT_NODES, FALLBACK_DIGITS, Form, Intervals, Writer, as_real
 
 __all__ = ["document", "thesis_document"]
 
@@ -39,6 +40,7 @@ _PREAMBLE = r"""\documentclass[a4paper,11pt]{article}
 \setlength{\topmargin}{-1.5cm}
 \setcounter{MaxMatrixCols}{%d}
 \allowdisplaybreaks
+\setlength{\jot}{6pt}
 """
 
 #: The thesis's subscripts of H for its three parametrizations (eq. (15)–(17)).
@@ -80,6 +82,16 @@ def document(curves: Curve | Mapping[str, Curve], *, title: str = "Simple clampe
             raise LatexError(f"the curves of one document must share points and degree; {name!r} does not")
     doc = _Document(named, _by_knots(named), dict(digits=digits, decimal_comma=decimal_comma),
                     intervals, form, digits if matrix_digits is None else matrix_digits, bool(symbolic_weights))
+    token = DEFINED.set({})
+    try:
+        return _written(doc, first, title, derivations, digits, matrix_digits, intervals, form, symbolic_weights,
+                        decimal_comma)
+    finally:
+        DEFINED.reset(token)
+
+
+def _written(doc, first, title, derivations, digits, matrix_digits, intervals, form, symbolic_weights,
+             decimal_comma) -> str:
     parts = [
         _PREAMBLE % max(10, len(first.points)),
         r"\begin{document}",
@@ -97,7 +109,16 @@ def document(curves: Curve | Mapping[str, Curve], *, title: str = "Simple clampe
         r"\end{document}",
         "",
     ]
-    return "\n".join(parts)
+    text = "\n".join(parts)
+    zeros = _ZERO_NOTE if _ROUNDED_ZERO.search(text) else ""
+    return text.replace(_ZEROS, zeros, 1)
+
+
+#: Where the numbers note says how to read a rounded zero, if the document has one.
+_ZEROS = "%<zeros>"
+_ROUNDED_ZERO = re.compile(r"(?<![\d.,}])0(?:\.|\{,\})0+(?!\d)")
+_ZERO_NOTE = (r" An exact $0$ is zero; a rounded $0.00$ is a value that rounds to zero at the places shown "
+              "(it may be small but not zero).")
 
 
 @dataclass
@@ -115,6 +136,8 @@ class _Document:
 
     def shown(self, fitted: Fitted) -> Fitted:
         self.count = max(self.count, fitted.count)
+        if fitted.constants is not None:
+            DEFINED.get().update(fitted.constants.names)
         return fitted
 
     @property
@@ -143,12 +166,14 @@ class _Document:
 
     def introduction(self) -> list[str]:
         c, w = self.first, self._writer()
-        points = ", ".join(rf"$\mathbf{{Q}}_{{{i}}} = {w.point(q)}$" for i, q in enumerate(c.points))
+        points = [rf"\mathbf{{Q}}_{{{i}}} = {w.point(q)}" for i, q in enumerate(c.points)]
+        rows = rows_of(points, r", \quad ", LINE, LINE)  # inline math would not break inside [x; y]
         out = [
             f"A simple clamped interpolating NURBS curve of degree ${c.degree}$ through the "
-            f"${len(c.points)}$ data points {points}.",
+            f"${len(c.points)}$ data points",
+            r"\begin{gather*}", " \\\\\n".join(rows) + ".", r"\end{gather*}",
             "",
-            _numbers_note(self.opts["digits"], self.matrix_digits),
+            _numbers_note(self.opts["digits"], self.matrix_digits) + _ZEROS,
         ]
         if self.symbolic:
             out[-1] += (r" The weights are written as the symbols $w_0, \dots, w_{" + str(len(c.points) - 1)
@@ -296,7 +321,8 @@ def _weight_line(i: int, weight, weighting: str, digits, decimal_comma) -> str:
 def _numbers_note(digits, matrix_digits) -> str:
     if digits is None:
         text = (r"Every number is exact where it has an exact value; a number known only as a certified "
-                rf"decimal is rounded to {FALLBACK_DIGITS} decimal places (marked $\doteq$).")
+                rf"decimal, or whose exact expression has more than {EXACT_NODES} nodes, is rounded to "
+                rf"{FALLBACK_DIGITS} decimal places (marked $\doteq$).")
     else:
         text = (r"Rational numbers are exact; every other number is rounded correctly to "
                 rf"{digits} decimal places, each digit certified by interval arithmetic (marked $\doteq$).")

@@ -11,6 +11,7 @@ part -- so a formula whose estimate is under :data:`LINE` fits on the page.
 from __future__ import annotations
 
 import re
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 
 import sympy
@@ -136,6 +137,11 @@ class Named(sympy.Symbol):
         return self.name
 
 
+#: The constants a document has defined so far (value -> name), while it is written:
+#: each is defined once per document and later formulas use its name.
+DEFINED: ContextVar[dict | None] = ContextVar("DEFINED", default=None)
+
+
 @dataclass
 class Constants:
     """The named constants of one formula or section: each value named once, its
@@ -155,7 +161,10 @@ class Constants:
         next ``\\gamma_{n}``) with the definition ``prefix terms suffix``."""
         if key in self.names:
             return self.names[key]
-        taken = set(self.names.values())
+        earlier = DEFINED.get()
+        if earlier is not None and key in earlier:
+            return earlier[key]  # defined in an earlier section of the document
+        taken = set(self.names.values()) | set(earlier.values() if earlier is not None else ())
         if suggested is None or suggested in taken:
             while True:
                 self.count += 1
@@ -179,6 +188,11 @@ def definition_lines(name: str, relation: str, prefix: str, terms, suffix: str =
     """``name &= prefix t_1 + t_2 + … suffix`` as rows of an ``align*``, breaking the
     sum between terms so that every row fits :data:`LINE`."""
     head = width(name) + width(relation) + 4.0
+    if len(terms) == 1 and not prefix and not suffix and width(terms[0][1]) > LINE - head:
+        digits = number_rows(terms[0][1], LINE - head - 30.0)
+        if digits is not None:
+            sign = "-" if terms[0][0] else ""
+            return [rf"{name} &{relation} {sign}{digits[0]}"] + [rf"&\qquad {row}" for row in digits[1:]]
     rows = pack(terms, LINE - head - width(prefix), LINE - head - 22.0, width(suffix))
     if len(rows) == 1:
         return [rf"{name} &{relation} {prefix}{rows[0]}{suffix}"]
@@ -188,6 +202,32 @@ def definition_lines(name: str, relation: str, prefix: str, terms, suffix: str =
     out += [rf"&\qquad {row}" for row in rows[1:-1]]
     out.append(rf"&\qquad {rows[-1]}{tail}")
     return out
+
+
+_RATIONAL = re.compile(r"^(?:\\frac\{(\d+)\}\{(\d+)\}|(\d+))$")
+
+
+def number_rows(body: str, room: float) -> list[str] | None:
+    """An integer or ``\\frac{N}{D}`` too long for a line as rows of at most ``room``
+    pt: the digits of N, then ``/`` and the digits of D, a row that continues a
+    number ending in ``\\dots`` and the next starting with it; ``None`` for any other
+    LaTeX."""
+    match = _RATIONAL.match(body)
+    if match is None:
+        return None
+    numerator, denominator, integer = match.groups()
+    per_row = max(1, int((room - 2 * width(r"\dots")) / width("0")))
+    rows = _digit_rows(integer or numerator, per_row)
+    if denominator is not None:
+        below = _digit_rows(denominator, per_row)
+        rows += [r"\big/ " + below[0], *below[1:]]
+    return rows
+
+
+def _digit_rows(digits: str, per_row: int) -> list[str]:
+    chunks = [digits[k:k + per_row] for k in range(0, len(digits), per_row)]
+    return [(r"\dots" if k else "") + chunk + (r"\dots" if k < len(chunks) - 1 else "")
+            for k, chunk in enumerate(chunks)]
 
 
 def pack(terms, first: float, rest: float, last: float = 0.0) -> list[str]:

@@ -19,6 +19,7 @@ __all__ = ["matrix", "collocation_matrix", "collocation_system", "control_point_
 
 _COLSEP = 10.0  # 2\arraycolsep
 _PARENS = 16.0  # the two delimiters of a pmatrix and their spacing
+_TABLE_ROWS = 24  # the rows of one tabular of Table 1: a page holds them with fractions
 _MAX_BLOCKS = 1  # more blocks only when naming the entries cannot make the matrix fit
 
 
@@ -57,7 +58,8 @@ def _blocks(widths: list[float], room: float) -> list[list[int]]:
 def _matrix_texts(w: Writer, rows, label: str, symbol: str, room: float):
     """(texts, width, blocks): the matrix as one pmatrix, or as its blocks of columns."""
     cells = [[w.number(v) for v in row] for row in rows]
-    widths = [max(width(row[j], inline=True) for row in cells) for j in range(len(cells[0]))]
+    # 1.5 pt a column of slack: the estimate fell 9 pt short on a 14-column matrix
+    widths = [max(width(row[j], inline=True) for row in cells) + 1.5 for j in range(len(cells[0]))]
     blocks = _blocks(widths, room)
     if len(blocks) > 1:
         blocks = _blocks(widths, room - width(rf"{symbol}_{{1}} = \quad \text{{columns }} j = 10, \dots, 14"))
@@ -150,15 +152,18 @@ def fit_table(curves: Curve | Mapping[str, Curve], options: dict, start: int = 0
 
     def build(w: Writer):
         cells = [[w.point(column[i]) for column in points] for i in range(size)]
-        lines = []
-        if any(columns):
-            lines.append(" & ".join([""] + [escape(name) for name in columns]) + r" \\ \hline")
-        lines += [" & ".join([label.format(i)] + [f"${cell}$" for cell in row]) + r" \\"
-                  for i, row in enumerate(cells)]
+        head = [" & ".join([""] + [escape(name) for name in columns]) + r" \\ \hline"] if any(columns) else []
+        # stacked fractions of adjacent rows would touch: rows with a fraction get 4 pt more
+        gap = r"[4pt]" if any(r"\frac" in cell for row in cells for cell in row) else ""
+        lines = [" & ".join([label.format(i)] + [f"${cell}$" for cell in row]) + r" \\" + gap
+                 for i, row in enumerate(cells)]
         spec = "c|" + "c" * len(columns)
         wide = 30.0 + sum(max(max(width(row[j], inline=True) for row in cells), 6.0 * len(name)) + 12.0
                           for j, name in enumerate(columns))
-        return "\n".join([rf"\begin{{tabular}}{{{spec}}}", *lines, r"\end{tabular}"]), wide
+        # a tabular cannot break across pages: a long table is several, one after another
+        parts = [lines[k:k + _TABLE_ROWS] for k in range(0, len(lines), _TABLE_ROWS)]
+        tables = ["\n".join([rf"\begin{{tabular}}{{{spec}}}", *head, *part, r"\end{tabular}"]) for part in parts]
+        return "\n\n".join(tables), wide
 
     return fit_all([build], options, start=start)
 
