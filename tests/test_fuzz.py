@@ -424,3 +424,52 @@ def test_an_export_that_loses_the_curve_warns_and_strict_refuses(tmp_path):
     assert status == 2 and out == "" and "loses this curve" in err and err.count("\n") == 1
     status, err = run_bytes(tmp_path / "samples.csv", "export", str(data), *options, "--to", "csv", "--strict")
     assert status == 0 and err == ""  # certified samples lose nothing
+
+
+#: 8 points in 3-D of size 10⁶, degree 5, centripetal parameters, average knots: the
+#: knots are nested radicals, and the exact expansion of the basis took 47 s.
+NESTED = ("369373.2,521049.8,-579719.0;612159.5,-148802.1,-957354.7;182685.8,762874.1,857761.3;"
+          "162682.0,841232.7,326584.2;-40394.5,-961034.2,921339.9;-762818.0,-267034.3,380789.4;"
+          "864894.7,-383451.0,748694.0;-175491.4,-789967.0,-603217.3")
+
+
+def test_basis_functions_on_irrational_knots_are_certified_and_agree_with_the_exact_ones():
+    import sympy
+
+    from symnurbs.construction.basis import basis_functions
+    from symnurbs.io.latex.certified import certified_basis_functions
+
+    curve = interpolate([tuple(map(Fraction, q)) for q in WALK], 3, parametrization="chord", knots="centroid")
+    exact, certified = basis_functions(curve.knots, 3, lower=True), certified_basis_functions(curve.knots, 3, lower=True)
+    for k in range(4):
+        for e, c in zip(exact[k], certified[k]):
+            assert (e.index, e.degree) == (c.index, c.degree)
+            for (span, ours), (span2, theirs) in zip(e.pieces, c.pieces):
+                assert span == span2
+                for x, y in zip(ours, theirs):
+                    box = y.enclosure(200) if hasattr(y, "enclosure") else None
+                    value = sympy.N(x, 60)
+                    if box is None:
+                        assert x == 0 and y == 0
+                    else:
+                        assert box.lo - Fraction(1, 10**50) <= Fraction(str(value)) <= box.hi + Fraction(1, 10**50)
+
+
+def test_a_document_on_nested_radical_knots_compiles_without_overfull_boxes(tmp_path):
+    curve = interpolate(parse(NESTED), 5, parametrization="centripetal", knots="average")
+    text = latex.document(curve, digits=None)
+    assert "computed in interval arithmetic" in text
+    tex = tmp_path / "nested.tex"
+    tex.write_text(text, encoding="utf-8")
+    assert_compiles_without_overfull(tex)
+
+
+def test_a_cases_taller_than_a_page_is_written_a_case_a_row():
+    from symnurbs.io.latex.document import _case_rows, _too_tall
+
+    rows = [rf"\dfrac{{{k}u}}{{u + {k}}}, & u \in \langle {k}, {k + 1})" for k in range(30)]
+    text = r"x(u) \doteq \begin{cases} " + r" \\ ".join(rows) + r" \end{cases}"
+    assert _too_tall(text) and not _too_tall(r"x(u) \doteq \begin{cases} " + r" \\ ".join(rows[:5]) + r" \end{cases}")
+    written = _case_rows(text)
+    assert written.startswith(r"\begin{align*}") and written.count(r"\\") == 29 and "cases" not in written
+    assert r"& x(u) \doteq \dfrac{0u}{u + 0}, \quad u \in \langle 0, 1);" in written

@@ -258,7 +258,7 @@ def _cases_rows(env: str) -> list[_Node]:
     out: list[_Node] = []
     rows = _case_texts(env)
     for k, row in enumerate(rows):
-        out += parse(row.replace("&", r",\quad "))
+        out += parse(re.sub(r",?\s*&", r",\\quad ", row, count=1))
         if k < len(rows) - 1:
             out += [_Node("atom", ";"), _Node("break")]
     return out

@@ -11,6 +11,8 @@ from ...construction.basis import basis_functions
 from ...construction.curve import Curve
 from ...errors import LatexError
 from ...kernel.real import Real
+from .breaking import display
+from .certified import certified_basis_functions
 from .derivations import derivations_section
 from .fit import Fitted, fit_all, fit_vector, rows_of, where
 from .formulas import (
@@ -173,7 +175,8 @@ class _Document:
             f"${len(c.points)}$ data points",
             r"\begin{gather*}", " \\\\\n".join(rows) + ".", r"\end{gather*}",
             "",
-            _numbers_note(self.opts["digits"], self.matrix_digits) + _ZEROS,
+            _numbers_note(self.opts["digits"], self.matrix_digits,
+                          any(not all(u.is_Rational for u in g.knots) for _, g in self.groups)) + _ZEROS,
         ]
         if self.symbolic:
             out[-1] += (r" The weights are written as the symbols $w_0, \dots, w_{" + str(len(c.points) - 1)
@@ -207,7 +210,9 @@ class _Document:
                "on each nonempty knot span."]
         for names, c in self.groups:
             out += self._group_heading(names)
-            for k, functions in basis_functions(c.knots, c.degree, lower=True).items():
+            exact = all(u.is_Rational for u in c.knots)  # else in interval arithmetic (.certified)
+            for k, functions in (basis_functions if exact else certified_basis_functions)(c.knots, c.degree,
+                                                                                           lower=True).items():
                 out.append(rf"\subsubsection*{{Degree {k}}}" if len(self.groups) > 1 else rf"\subsection*{{Degree {k}}}")
                 out += _displays(self.shown(fit_all([basis_build(f) for f in functions], self.fopts, start=self.count)))
         return out
@@ -217,8 +222,8 @@ class _Document:
         size = len(c.points)
         digits, comma = self.opts["digits"], self.opts["decimal_comma"]
         out = [r"\section{Weights and rational basis functions}", "Thesis section 3.4, Def.~5 and 13, eq. (13)--(14).",
-               rf"\[ \mathbf{{T}} = \frac{{1}}{{{size}}} \sum_{{i=0}}^{{{size - 1}}} \mathbf{{Q}}_i = "
-               rf"{w.point(c.centroid)}{_approx(c.centroid, digits, comma)} \]"]
+               display(rf"\mathbf{{T}} = \frac{{1}}{{{size}}} \sum_{{i=0}}^{{{size - 1}}} \mathbf{{Q}}_i = "
+                       rf"{w.point(c.centroid)}{_approx(c.centroid, digits, comma)}")]
         for names, g in self.groups:
             out += self._group_heading(names)
             lines = [_weight_line(i, x, g.weighting, digits, comma) for i, x in enumerate(g.weights)]
@@ -276,8 +281,47 @@ def _rational_path(curve: Curve) -> bool:
 
 
 def _displays(fitted: Fitted) -> list[str]:
-    """Each formula as a display, then the definitions of its named constants."""
-    return [rf"\[ {text} \]" for text in fitted.texts] + _where(fitted)
+    """Each formula as a display, then the definitions of its named constants; a
+    formula that naming could not fit (short numbers, many of them) broken into the
+    rows of an ``align*`` (:func:`.breaking.display`)."""
+    out = []
+    for text in fitted.texts:
+        if _too_tall(text):
+            out.append(_case_rows(text))
+        elif not fitted.fits:
+            out.append(display(text))
+        else:
+            out.append(rf"\[ {text} \]")
+    return out + _where(fitted)
+
+
+#: The height (pt) from which a ``cases`` is written a case a row: a display cannot
+#: break across pages, and the text is 24 cm (683 pt) high.
+_PAGE = 560.0
+_CASE_ROWS = re.compile(r"\\\\(?:\[[^\]]*\])?")
+
+
+def _cases_body(text: str) -> tuple[str, list[str]] | None:
+    head, found, rest = text.partition(r"\begin{cases}")
+    if not found or r"\begin{cases}" in rest:
+        return None
+    return head, [row.strip() for row in _CASE_ROWS.split(rest.rsplit(r"\end{cases}", 1)[0])]
+
+
+def _too_tall(text: str) -> bool:
+    """Whether the ``cases`` of ``text`` is taller than :data:`_PAGE` (an estimate:
+    a row of displayed fractions 30 pt, another 15 pt)."""
+    parts = _cases_body(text)
+    return parts is not None and sum(30.0 if r"\dfrac" in row else 15.0 for row in parts[1]) > _PAGE
+
+
+def _case_rows(text: str) -> str:
+    r"""``f(u) = \begin{cases} …`` as an ``align*`` of one case a row, which may
+    break across pages."""
+    head, rows = _cases_body(text)
+    rows = [re.sub(r",?\s*&", r", \\quad", row, count=1) for row in rows]
+    lines = [f"& {head}{rows[0]};"] + [rf"&\qquad {row};" for row in rows[1:-1]] + [rf"&\qquad {rows[-1]}"]
+    return "\\begin{align*}\n" + " \\\\\n".join(lines) + "\n\\end{align*}"
 
 
 def _where(fitted: Fitted) -> list[str]:
@@ -318,11 +362,14 @@ def _weight_line(i: int, weight, weighting: str, digits, decimal_comma) -> str:
     return rf"w_{{{i}}} &= {rhs}"
 
 
-def _numbers_note(digits, matrix_digits) -> str:
+def _numbers_note(digits, matrix_digits, irrational_knots: bool = False) -> str:
     if digits is None:
         text = (r"Every number is exact where it has an exact value; a number known only as a certified "
                 rf"decimal, or whose exact expression has more than {EXACT_NODES} nodes, is rounded to "
                 rf"{FALLBACK_DIGITS} decimal places (marked $\doteq$).")
+        if irrational_knots:
+            text += (" The knots are irrational: the basis functions are computed in interval arithmetic, "
+                     "their coefficients certified decimals.")
     else:
         text = (r"Rational numbers are exact; every other number is rounded correctly to "
                 rf"{digits} decimal places, each digit certified by interval arithmetic (marked $\doteq$).")

@@ -14,6 +14,7 @@ from ...kernel.real import Real
 import sympy
 
 from ...errors import UnsupportedCurveError
+from .certified import certified_basis_functions
 from .fit import Fitted, fit_all, fit_vector
 from .symbolic import SymbolicRational, symbolic_rational_basis
 from .symbolic import symbolic_weights as symbolic_weights_of
@@ -105,7 +106,8 @@ def basis_function(function: BasisFunction, *, form: Form = "factored", interval
 def basis_build(function: BasisFunction):
     """The builder of N_{i,k} for :func:`~.fit.fit_all`."""
     def build(w: Writer):
-        rows = [(coefficients, w.polynomial(coefficients), a, b) for (a, b), coefficients in function.pieces]
+        rows = [(None if any(isinstance(c, Real) for c in coefficients) else coefficients,  # certified: no merging
+                 w.polynomial(coefficients), a, b) for (a, b), coefficients in function.pieces]
         return w.cases(f"N_{{{function.index},{function.degree}}}(u)", rows), w.width
     return build
 
@@ -187,7 +189,7 @@ def certified_rational_bases(curve: Curve, start: int = 0, **options) -> Fitted:
     """The R_{i,p} of a curve on irrational knots, with the denominators
     Σ_j w_j N_{j,p} summed in interval arithmetic: expanding them in SymPy, as
     :func:`~symnurbs.rational.rational_basis_functions` does, takes too long there."""
-    functions = basis_functions(curve.knots, curve.degree)
+    functions = certified_basis_functions(curve.knots, curve.degree)
     ws = [as_real(x) for x in curve.weights]
     coefficients = [[[as_real(c) for c in cs] for _, cs in f.pieces] for f in functions]
 

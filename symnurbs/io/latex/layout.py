@@ -193,11 +193,16 @@ def definition_lines(name: str, relation: str, prefix: str, terms, suffix: str =
         if digits is not None:
             sign = "-" if terms[0][0] else ""
             return [rf"{name} &{relation} {sign}{digits[0]}"] + [rf"&\qquad {row}" for row in digits[1:]]
-    rows = pack(terms, LINE - head - width(prefix), LINE - head - 22.0, width(suffix))
-    if len(rows) == 1:
+    first = LINE - head - width(prefix)
+    # a prefix and first term too wide together: the sum starts on the second row
+    alone = bool(prefix) and bool(terms) and width(("-" if terms[0][0] else "") + terms[0][1]) > first
+    rows = pack(terms, LINE - head - 22.0 if alone else first, LINE - head - 22.0, width(suffix))
+    if len(rows) == 1 and not alone:
         return [rf"{name} &{relation} {prefix}{rows[0]}{suffix}"]
     big = prefix.replace(r"\left(", r"\Bigl(").replace(r"\bigl(", r"\Bigl(")
     tail = suffix.replace(r"\right)", r"\Bigr)").replace(r"\bigr)", r"\Bigr)")
+    if alone:
+        rows = ["", *rows]
     out = [rf"{name} &{relation} {big}{rows[0]}"]
     out += [rf"&\qquad {row}" for row in rows[1:-1]]
     out.append(rf"&\qquad {rows[-1]}{tail}")
@@ -250,7 +255,12 @@ def pack(terms, first: float, rest: float, last: float = 0.0) -> list[str]:
             current, used, limit = f"{sign} {body}", width(f"{sign} {body}"), rest
         else:
             current, used = current + piece, used + w
-    if current and used + last > limit and rows:
-        pass  # the closing delimiter is narrow; a row of its own would look worse
+    if current and used + last > limit:
+        # the closing delimiter does not fit: the last term starts a row of its own
+        negative, body = terms[-1]
+        piece = f" {'-' if negative else '+'} {body}"
+        if current.endswith(piece) and current != piece:
+            rows.append(current[: -len(piece)])
+            current = piece.lstrip()
     rows.append(current or "0")
     return rows

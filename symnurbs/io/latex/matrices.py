@@ -37,7 +37,9 @@ def _combined(fitted: Fitted) -> str:
 
 
 def _pmatrix(cells: Sequence[Sequence[str]]) -> str:
-    body = r" \\ ".join(" & ".join(row) for row in cells)
+    # stacked fractions of adjacent rows would touch: 3 pt more between rows with fractions
+    gap = r" \\[3pt] " if any(r"\frac" in cell for row in cells for cell in row) else r" \\ "
+    body = gap.join(" & ".join(row) for row in cells)
     return rf"\begin{{pmatrix}} {body} \end{{pmatrix}}"
 
 
