@@ -473,3 +473,23 @@ def test_a_cases_taller_than_a_page_is_written_a_case_a_row():
     written = _case_rows(text)
     assert written.startswith(r"\begin{align*}") and written.count(r"\\") == 29 and "cases" not in written
     assert r"& x(u) \doteq \dfrac{0u}{u + 0}, \quad u \in \langle 0, 1);" in written
+
+
+def test_a_definition_whose_prefix_and_first_term_do_not_fit_together_starts_the_sum_below():
+    prefix, suffix = r"\frac{1}{14761896812541648000000000000000000}\left(", r"\right)"
+    terms = [(False, r"177543812547354162343545\sqrt[4]{1643318603327429}"),
+             (True, r"5526341100000\sqrt[4]{2262931889100029}"),
+             (False, r"607168212243216000\sqrt[4]{3553937540676229}")]
+    rows = definition_lines("a_{7,2}", "=", prefix, terms, suffix)
+    assert rows[0] == r"a_{7,2} &= \frac{1}{14761896812541648000000000000000000}\Bigl("
+    assert all(width(r) <= LINE for r in rows) and rows[-1].endswith(r"\Bigr)")
+
+
+def test_a_wide_centroid_is_broken_before_its_decimals(tmp_path):
+    points = [(3 * 10**9 + 3 * i + 1, 2 * 10**9 - 11 * i ** 2 + 1, 5 * 10**9 + 13 * i + 3) for i in range(8)]
+    text = latex.document(interpolate(points, 1, weights="unit"), digits=None)
+    centroid = text[text.index(r"\mathbf{T} ="):]
+    assert " \\\\\n" in centroid[:centroid.index(r"\doteq")]  # the decimals on a row of their own
+    tex = tmp_path / "wide.tex"
+    tex.write_text(text, encoding="utf-8")
+    assert_compiles_without_overfull(tex)
