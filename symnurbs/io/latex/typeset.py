@@ -11,7 +11,6 @@ from typing import Literal, Sequence
 
 import sympy
 
-from ...construction.basis import U
 from ...errors import LatexError
 from ...kernel.interval import Interval
 from ...kernel.real import Real, enclose_expr, fraction_of
@@ -520,18 +519,25 @@ def _exponent(k: int) -> str:
 
 def _linear_power(reals: Sequence[Real]) -> tuple[Fraction, tuple[int, int], int] | None:
     """(c, (b, a), k) when the rational polynomial is c·(a·u + b)^k with k ≥ 2 and
-    b ≠ 0 (``sympy.factor_list``: integer, primitive a·u + b with a > 0)."""
+    b ≠ 0 (a·u + b integer and primitive, a > 0): the polynomial equals its leading
+    coefficient times (u - r)^k, r = -c_{k-1} / (k·c_k), exactly (no factoring:
+    ``sympy.factor_list`` took most of the time of a document of 40 points)."""
     if not all(c.is_rational for c in reals):
         return None
-    expr = sympy.Add(*[sympy.Rational(c.fraction.numerator, c.fraction.denominator) * U**k for k, c in enumerate(reals)])
-    if expr == 0:
+    return _power_of_linear(tuple(c.fraction for c in reals))
+
+
+@functools.lru_cache(maxsize=8192)
+def _power_of_linear(cs: tuple) -> tuple[Fraction, tuple[int, int], int] | None:
+    cs = list(cs)
+    while cs and cs[-1] == 0:
+        cs.pop()
+    k = len(cs) - 1
+    if k < 2:
         return None
-    c, factors = sympy.factor_list(expr, U)
-    if len(factors) != 1:
+    lead = cs[k]
+    r = -cs[k - 1] / (k * lead)
+    if r == 0 or any(cs[j] != lead * math.comb(k, j) * (-r) ** (k - j) for j in range(k + 1)):
         return None
-    base, k = factors[0]
-    poly = sympy.Poly(base, U)
-    if poly.degree() != 1 or k < 2 or poly.eval(0) == 0:
-        return None
-    a, b = (int(x) for x in poly.all_coeffs())
-    return fraction_of(c), (b, a), k
+    a, b = r.denominator, -r.numerator  # u - r = (a·u + b) / a
+    return lead / Fraction(a) ** k, (b, a), k
