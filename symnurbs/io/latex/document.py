@@ -3,6 +3,7 @@ chapter 3."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
@@ -10,8 +11,10 @@ from ...construction.basis import basis_functions
 from ...construction.curve import Curve
 from ...errors import LatexError
 from ...kernel.real import Real
+from .breaking import display
+from .certified import certified_basis_functions
 from .derivations import derivations_section
-from .fit import Fitted, fit_all, fit_vector, where
+from .fit import Fitted, fit_all, fit_vector, rows_of, where
 from .formulas import (
     basis_build,
     certified_rational_bases,
@@ -19,11 +22,11 @@ from .formulas import (
     escape,
     rational_build,
 )
-from .layout import width
+from .layout import DEFINED, LINE, width
 from .matrices import fit_system, fit_tables
 from .symbolic import symbolic_rational_basis
 from .symbolic import symbolic_weights as symbolic_weights_of
-from .typeset import FALLBACK_DIGITS, Form, Intervals, Writer, as_real
+from .typeset import EXACT_NODES, FALLBACK_DIGITS, Form, Intervals, Writer, as_real
 
 __all__ = ["document", "thesis_document"]
 
@@ -39,6 +42,7 @@ _PREAMBLE = r"""\documentclass[a4paper,11pt]{article}
 \setlength{\topmargin}{-1.5cm}
 \setcounter{MaxMatrixCols}{%d}
 \allowdisplaybreaks
+\setlength{\jot}{6pt}
 """
 
 #: The thesis's subscripts of H for its three parametrizations (eq. (15)–(17)).
@@ -80,6 +84,16 @@ def document(curves: Curve | Mapping[str, Curve], *, title: str = "Simple clampe
             raise LatexError(f"the curves of one document must share points and degree; {name!r} does not")
     doc = _Document(named, _by_knots(named), dict(digits=digits, decimal_comma=decimal_comma),
                     intervals, form, digits if matrix_digits is None else matrix_digits, bool(symbolic_weights))
+    token = DEFINED.set({})
+    try:
+        return _written(doc, first, title, derivations, digits, matrix_digits, intervals, form, symbolic_weights,
+                        decimal_comma)
+    finally:
+        DEFINED.reset(token)
+
+
+def _written(doc, first, title, derivations, digits, matrix_digits, intervals, form, symbolic_weights,
+             decimal_comma) -> str:
     parts = [
         _PREAMBLE % max(10, len(first.points)),
         r"\begin{document}",
@@ -97,7 +111,16 @@ def document(curves: Curve | Mapping[str, Curve], *, title: str = "Simple clampe
         r"\end{document}",
         "",
     ]
-    return "\n".join(parts)
+    text = "\n".join(parts)
+    zeros = _ZERO_NOTE if _ROUNDED_ZERO.search(text) else ""
+    return text.replace(_ZEROS, zeros, 1)
+
+
+#: Where the numbers note says how to read a rounded zero, if the document has one.
+_ZEROS = "%<zeros>"
+_ROUNDED_ZERO = re.compile(r"(?<![\d.,}])0(?:\.|\{,\})0+(?!\d)")
+_ZERO_NOTE = (r" An exact $0$ is zero; a rounded $0.00$ is a value that rounds to zero at the places shown "
+              "(it may be small but not zero).")
 
 
 @dataclass
@@ -115,6 +138,8 @@ class _Document:
 
     def shown(self, fitted: Fitted) -> Fitted:
         self.count = max(self.count, fitted.count)
+        if fitted.constants is not None:
+            DEFINED.get().update(fitted.constants.names)
         return fitted
 
     @property
@@ -143,12 +168,15 @@ class _Document:
 
     def introduction(self) -> list[str]:
         c, w = self.first, self._writer()
-        points = ", ".join(rf"$\mathbf{{Q}}_{{{i}}} = {w.point(q)}$" for i, q in enumerate(c.points))
+        points = [rf"\mathbf{{Q}}_{{{i}}} = {w.point(q)}" for i, q in enumerate(c.points)]
+        rows = rows_of(points, r", \quad ", LINE, LINE)  # inline math would not break inside [x; y]
         out = [
             f"A simple clamped interpolating NURBS curve of degree ${c.degree}$ through the "
-            f"${len(c.points)}$ data points {points}.",
+            f"${len(c.points)}$ data points",
+            r"\begin{gather*}", " \\\\\n".join(rows) + ".", r"\end{gather*}",
             "",
-            _numbers_note(self.opts["digits"], self.matrix_digits),
+            _numbers_note(self.opts["digits"], self.matrix_digits,
+                          any(not all(u.is_Rational for u in g.knots) for _, g in self.groups)) + _ZEROS,
         ]
         if self.symbolic:
             out[-1] += (r" The weights are written as the symbols $w_0, \dots, w_{" + str(len(c.points) - 1)
@@ -182,7 +210,9 @@ class _Document:
                "on each nonempty knot span."]
         for names, c in self.groups:
             out += self._group_heading(names)
-            for k, functions in basis_functions(c.knots, c.degree, lower=True).items():
+            exact = all(u.is_Rational for u in c.knots)  # else in interval arithmetic (.certified)
+            for k, functions in (basis_functions if exact else certified_basis_functions)(c.knots, c.degree,
+                                                                                           lower=True).items():
                 out.append(rf"\subsubsection*{{Degree {k}}}" if len(self.groups) > 1 else rf"\subsection*{{Degree {k}}}")
                 out += _displays(self.shown(fit_all([basis_build(f) for f in functions], self.fopts, start=self.count)))
         return out
@@ -192,8 +222,8 @@ class _Document:
         size = len(c.points)
         digits, comma = self.opts["digits"], self.opts["decimal_comma"]
         out = [r"\section{Weights and rational basis functions}", "Thesis section 3.4, Def.~5 and 13, eq. (13)--(14).",
-               rf"\[ \mathbf{{T}} = \frac{{1}}{{{size}}} \sum_{{i=0}}^{{{size - 1}}} \mathbf{{Q}}_i = "
-               rf"{w.point(c.centroid)}{_approx(c.centroid, digits, comma)} \]"]
+               display(rf"\mathbf{{T}} = \frac{{1}}{{{size}}} \sum_{{i=0}}^{{{size - 1}}} \mathbf{{Q}}_i = "
+                       rf"{w.point(c.centroid)}{_approx(c.centroid, digits, comma)}")]
         for names, g in self.groups:
             out += self._group_heading(names)
             lines = [_weight_line(i, x, g.weighting, digits, comma) for i, x in enumerate(g.weights)]
@@ -251,8 +281,47 @@ def _rational_path(curve: Curve) -> bool:
 
 
 def _displays(fitted: Fitted) -> list[str]:
-    """Each formula as a display, then the definitions of its named constants."""
-    return [rf"\[ {text} \]" for text in fitted.texts] + _where(fitted)
+    """Each formula as a display, then the definitions of its named constants; a
+    formula that naming could not fit (short numbers, many of them) broken into the
+    rows of an ``align*`` (:func:`.breaking.display`)."""
+    out = []
+    for text in fitted.texts:
+        if _too_tall(text):
+            out.append(_case_rows(text))
+        elif not fitted.fits:
+            out.append(display(text))
+        else:
+            out.append(rf"\[ {text} \]")
+    return out + _where(fitted)
+
+
+#: The height (pt) from which a ``cases`` is written a case a row: a display cannot
+#: break across pages, and the text is 24 cm (683 pt) high.
+_PAGE = 560.0
+_CASE_ROWS = re.compile(r"\\\\(?:\[[^\]]*\])?")
+
+
+def _cases_body(text: str) -> tuple[str, list[str]] | None:
+    head, found, rest = text.partition(r"\begin{cases}")
+    if not found or r"\begin{cases}" in rest:
+        return None
+    return head, [row.strip() for row in _CASE_ROWS.split(rest.rsplit(r"\end{cases}", 1)[0])]
+
+
+def _too_tall(text: str) -> bool:
+    """Whether the ``cases`` of ``text`` is taller than :data:`_PAGE` (an estimate:
+    a row of displayed fractions 30 pt, another 15 pt)."""
+    parts = _cases_body(text)
+    return parts is not None and sum(30.0 if r"\dfrac" in row else 15.0 for row in parts[1]) > _PAGE
+
+
+def _case_rows(text: str) -> str:
+    r"""``f(u) = \begin{cases} …`` as an ``align*`` of one case a row, which may
+    break across pages."""
+    head, rows = _cases_body(text)
+    rows = [re.sub(r",?\s*&", r", \\quad", row, count=1) for row in rows]
+    lines = [f"& {head}{rows[0]};"] + [rf"&\qquad {row};" for row in rows[1:-1]] + [rf"&\qquad {rows[-1]}"]
+    return "\\begin{align*}\n" + " \\\\\n".join(lines) + "\n\\end{align*}"
 
 
 def _where(fitted: Fitted) -> list[str]:
@@ -279,7 +348,8 @@ def _approx(values, digits, decimal_comma) -> str:
     if all(as_real(v).fraction is not None and as_real(v).fraction.denominator == 1 for v in values):
         return ""
     places = FALLBACK_DIGITS if digits is None else digits
-    return r" \doteq " + Writer(places, decimal_comma).point([Real.certified(as_real(v).enclosure) for v in values])
+    w = Writer(places, decimal_comma)
+    return r" \doteq \left[" + "; ".join(w.decimal(v) for v in values) + r"\right]"
 
 
 def _weight_line(i: int, weight, weighting: str, digits, decimal_comma) -> str:
@@ -292,10 +362,14 @@ def _weight_line(i: int, weight, weighting: str, digits, decimal_comma) -> str:
     return rf"w_{{{i}}} &= {rhs}"
 
 
-def _numbers_note(digits, matrix_digits) -> str:
+def _numbers_note(digits, matrix_digits, irrational_knots: bool = False) -> str:
     if digits is None:
         text = (r"Every number is exact where it has an exact value; a number known only as a certified "
-                rf"decimal is rounded to {FALLBACK_DIGITS} decimal places (marked $\doteq$).")
+                rf"decimal, or whose exact expression has more than {EXACT_NODES} nodes, is rounded to "
+                rf"{FALLBACK_DIGITS} decimal places (marked $\doteq$).")
+        if irrational_knots:
+            text += (" The knots are irrational: the basis functions are computed in interval arithmetic, "
+                     "their coefficients certified decimals.")
     else:
         text = (r"Rational numbers are exact; every other number is rounded correctly to "
                 rf"{digits} decimal places, each digit certified by interval arithmetic (marked $\doteq$).")
