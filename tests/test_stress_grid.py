@@ -40,6 +40,7 @@ import functools
 import io
 import itertools
 import json
+import re
 import subprocess
 import sys
 from fractions import Fraction
@@ -288,10 +289,12 @@ def _text_numbers(text: str) -> dict:
         line = line.strip()
         for key, start in (("parameters", "parameter vector H"), ("knots", "knot vector U"),
                            ("weights", "weights w")):
-            if line.startswith(start):
-                found[key] = line.split("= (", 1)[1].rstrip(")").split("; ")
+            if line.startswith(start) and "(" in line.partition(")")[2]:  # a vector on its line, after = or ≈
+                found[key] = re.split(r"[=≈] \(", line, maxsplit=1)[1].rstrip(")").split("; ")
+        if re.match(r"w_\d+ = ", line):  # one weight a line: exact, with its certified decimal after ≈
+            found.setdefault("weights", []).append(line.split(" = ", 1)[1].rpartition("≈ ")[2])
         if line.startswith("P_"):
-            found.setdefault("P", []).append(line.split("= [", 1)[1].rstrip("]").split("; "))
+            found.setdefault("P", []).append(re.split(r"[=≈] \[", line, maxsplit=1)[1].rstrip("]").split("; "))
     return found
 
 
@@ -369,7 +372,7 @@ def _check_value(record, theirs, floor, where):
     15 decimal places (the quantity's documented form), against the reference;
     a nonzero value must not print as zero."""
     assert "value" in record, (where, record)
-    text = record["value"]
+    text = record["value"].rpartition("≈ ")[2]  # an exact form, where short, stands before its decimal
     q = _exact_fraction(record["exact"]) if record.get("exact") is not None else None
     if q is not None:
         assert abs(mpmath.mpf(q.numerator) / q.denominator - theirs) <= floor + abs(theirs) * mpmath.mpf(10) ** (
