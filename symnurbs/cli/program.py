@@ -126,9 +126,9 @@ def describe(curve: Curve, digits: int) -> str:
         "",
         "data points Q_i:",
         *[f"  Q_{i} = {text.point(q, d)}" for i, q in enumerate(curve.points)],
-        f"parameter vector H ({curve.parametrization}) = {text.vector(curve.parameters, d)}",
-        f"knot vector U ({curve.knot_vector}) = {text.vector(curve.knots, d)}",
-        f"weights w ({curve.weighting}) = {text.vector(curve.weights, d)}",
+        f"parameter vector H ({curve.parametrization}) = {text.vector(curve.parameter_values, d)}",
+        f"knot vector U ({curve.knot_vector}) = {text.vector(curve.knot_values, d)}",
+        f"weights w ({curve.weighting}) = {text.vector(curve.weight_values, d)}",
         "control points P_i:",
         *[f"  P_{i} = {text.point(p, d)}" for i, p in enumerate(curve.control_points)],
         "coordinate functions on each span:",
@@ -163,14 +163,13 @@ def exact_values(curve: Curve, digits: int) -> str:
         return f"{name} = {exact}" if exact is not None else f"{name} ≈ {text.show(value, digits)}"
 
     out += [line(f"Q[{i}].{axes[d]}", c) for i, q in enumerate(curve.points) for d, c in enumerate(q)]
-    out += [line(f"H[{i}]", h) for i, h in enumerate(curve.parameters)]
-    out += [line(f"U[{i}]", u) for i, u in enumerate(curve.knots)]
+    out += [line(f"H[{i}]", h) for i, h in enumerate(curve.parameter_values)]
+    out += [line(f"U[{i}]", u) for i, u in enumerate(curve.knot_values)]
     out += [line(f"T.{axes[d]}", c) for d, c in enumerate(curve.centroid)]
-    out += [line(f"w[{i}]", w) for i, w in enumerate(curve.weights)]
+    out += [line(f"w[{i}]", w) for i, w in enumerate(curve.weight_values)]
     out += [line(f"P[{i}].{axes[d]}", c) for i, p in enumerate(curve.control_points) for d, c in enumerate(p)]
-    for s, piece in enumerate(curve.coordinates()):
-        a, b = piece.span
-        where = f"@[{a},{b}]" if a.is_Rational and b.is_Rational else f"@{s}"
+    for s, (piece, (a, b)) in enumerate(zip(curve.coordinates(), curve.span_values)):
+        where = f"@[{text.exact(a)},{text.exact(b)}]" if a.is_rational and b.is_rational else f"@{s}"
         for d, numerator in enumerate(piece.numerators):
             out += [line(f"{axes[d]}(u){where}.u^{k}", c) for k, c in enumerate(numerator)]
         out += [line(f"x(u){where}.den.u^{k}", c) for k, c in enumerate(piece.denominator)]
@@ -181,8 +180,7 @@ def exact_values(curve: Curve, digits: int) -> str:
 def _coordinate_lines(curve: Curve, digits: int) -> list[str]:
     lines = []
     spans = curve.coordinates()
-    for s, piece in enumerate(spans):
-        a, b = piece.span
+    for s, (piece, (a, b)) in enumerate(zip(spans, curve.span_values)):
         where = text.interval(a, b, closed=s == len(spans) - 1)
         den = text.polynomial(piece.denominator, digits)
         for axis, num in zip(_AXES if curve.dimension <= 4 else [f"x{k}" for k in range(curve.dimension)], piece.numerators):

@@ -40,6 +40,7 @@ from .values import (
     rational_band,
     rational_enclosures,
 )
+from .vector_values import vector_values, weight_values
 from .weights import weight_radicands
 
 __all__ = ["interpolate"]
@@ -81,7 +82,7 @@ def interpolate(
     weight_name, radicands = _weights(qs, weights)
     # the exact values as Fractions where a vector is rational (all its roots in one class)
     hq, uq = rational_values(h_forms), rational_values(u_forms)
-    exact = _ExactVectors(qs, p, parametrization, knots, hq, uq)
+    exact = _ExactVectors(qs, p, parametrization, knots, hq, uq, h_forms, u_forms, radicands)
 
     rational = hq is not None and uq is not None
     if rational:
@@ -238,9 +239,21 @@ class _ExactVectors:
     ``curve.knots``): on irrational paths they have Θ(n²) terms, which the
     construction itself never needs."""
 
-    def __init__(self, qs, p, parametrization, knots, hq, uq):
+    def __init__(self, qs, p, parametrization, knots, hq, uq, h_forms, u_forms, radicands):
         self._args = (qs, p, parametrization, knots)
         self._hq, self._uq = hq, uq
+        self._forms = (h_forms, u_forms, radicands)
+
+    @cached_property
+    def parameter_values(self) -> tuple[Real, ...]:
+        return vector_values(self._forms[0], self._hq, lambda: self.parameters)
+
+    @cached_property
+    def knot_values(self) -> tuple[Real, ...]:
+        return vector_values(self._forms[1], self._uq, lambda: self.knots)
+
+    def weight_values(self, exact) -> tuple[Real, ...]:
+        return weight_values(self._forms[2], exact)
 
     @cached_property
     def parameters(self) -> tuple[sympy.Expr, ...]:

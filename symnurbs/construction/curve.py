@@ -129,6 +129,29 @@ class Curve(LatexDisplay):
         """U as exact SymPy numbers."""
         return self._vectors.knots
 
+    @property
+    def parameter_values(self) -> tuple[Real, ...]:
+        """H as :class:`Real`\\ s (:mod:`~symnurbs.construction.vector_values`): certified
+        decimals from shared enclosures and exact text without SymPy, the values
+        every writer reads; ``.exact`` is ``parameters[i]``."""
+        return self._vectors.parameter_values
+
+    @property
+    def knot_values(self) -> tuple[Real, ...]:
+        """U as :class:`Real`\\ s, as :attr:`parameter_values`."""
+        return self._vectors.knot_values
+
+    @cached_property
+    def weight_values(self) -> tuple[Real, ...]:
+        """w as :class:`Real`\\ s, as :attr:`parameter_values`."""
+        return self._vectors.weight_values(lambda: self.weights)
+
+    @property
+    def span_values(self) -> tuple[tuple[Real, Real], ...]:
+        """The ends of each nonempty span (those of :meth:`coordinates`) as :class:`Real`\\ s."""
+        u = self.knot_values
+        return tuple((u[j], u[j + 1]) for j in self._data.spans)
+
     @cached_property
     def weights(self) -> tuple[sympy.Expr, ...]:
         """w_i as exact SymPy numbers, r_i^(1/4) (built on first use: SymPy

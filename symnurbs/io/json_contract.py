@@ -41,9 +41,9 @@ def curve_to_dict(curve: Curve, digits: int = 15) -> dict:
         "knot_vector": curve.knot_vector,
         "weighting": curve.weighting,
         "points": [[num(c) for c in q] for q in curve.points],
-        "parameters": [num(h) for h in curve.parameters],
-        "knots": [num(u) for u in curve.knots],
-        "weights": [num(w) for w in curve.weights],
+        "parameters": [num(h) for h in curve.parameter_values],
+        "knots": [num(u) for u in curve.knot_values],
+        "weights": [num(w) for w in curve.weight_values],
         "control_points": [[num(c) for c in p] for p in curve.control_points],
         "coordinates": [
             {
@@ -51,6 +51,6 @@ def curve_to_dict(curve: Curve, digits: int = 15) -> dict:
                 "numerators": [[num(c) for c in numerator] for numerator in piece.numerators],
                 "denominator": [num(c) for c in piece.denominator],
             }
-            for piece, (a, b) in zip(curve.coordinates(), curve.spans)
+            for piece, (a, b) in zip(curve.coordinates(), curve.span_values)
         ],
     }

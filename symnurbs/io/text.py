@@ -12,7 +12,7 @@ from typing import Sequence
 
 import sympy
 
-from ..kernel.real import DeferredReal, Real, as_real
+from ..kernel.real import DeferredReal, Real, as_real, fraction_text
 
 __all__ = ["show", "exact", "vector", "point", "polynomial", "matrix"]
 
@@ -39,7 +39,7 @@ def show(value, digits: int) -> str:
     if isinstance(real, DeferredReal) and not real.is_built:
         return real.decimal(digits)
     if real.is_rational:
-        return str(real.exact)
+        return fraction_text(real.fraction)  # never str(): exact rationals of long curves pass 4300 digits
     return real.decimal(digits)
 
 
