@@ -380,4 +380,4 @@ def test_a_20000_digit_rational(lowest_limit):
     assert sympy.sympify(x) == sympy.Rational(n, d)
     assert Real.rational(Fraction(1, 10**20000)).decimal(3) == "1.00e-20000"
     assert Real.rational(10**5000 - 1).decimal(3) == "1.00e5000"
-    assert Real.rational(10**5000 - 1).decimal(5000) == "9" * 5000
+    assert Real.rational(10**5000 - 1).decimal(5000) == "9" * 5000 + "."  # a decimal shows its point (issue 26)

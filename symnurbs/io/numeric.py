@@ -28,7 +28,7 @@ from typing import Callable
 
 from ..errors import ParameterError
 from ..kernel.interval import Interval
-from ..kernel.real import Real, fraction_of
+from ..kernel.real import Real
 
 __all__ = ["evaluator", "span_coefficients"]
 
@@ -57,11 +57,11 @@ def span_coefficients(curve, *, prec: int = 128) -> tuple[list[float], list[list
     the denominator, the coefficients of the polynomial in t = u - a (ascending),
     as doubles.  Raises the working precision until every coefficient is known to
     far better than double precision."""
-    pieces = curve.coordinates()
+    pieces = tuple(zip(curve.coordinates(), curve.span_values))
     while True:
         starts, table, ok = [], [], True
-        for piece in pieces:
-            a = _start(piece.span[0], prec)
+        for piece, (knot, _) in pieces:
+            a = _start(knot, prec)
             a_exact = Fraction(a)
             polys = []
             for coefficients in (*piece.numerators, piece.denominator):
@@ -76,11 +76,11 @@ def span_coefficients(curve, *, prec: int = 128) -> tuple[list[float], list[list
         prec *= 2
 
 
-def _start(knot, prec: int) -> float:
+def _start(knot: Real, prec: int) -> float:
     """A double next to the knot (any double would do: the shift is exact)."""
-    if knot.is_Rational:
-        return float(fraction_of(knot))
-    return Real.from_expr(knot).enclosure(prec).mid()
+    if knot.is_rational:
+        return float(knot.fraction)
+    return knot.enclosure(prec).mid()
 
 
 def evaluator(curve, *, prec: int = 128) -> Callable:
@@ -95,7 +95,7 @@ def evaluator(curve, *, prec: int = 128) -> Callable:
     coefficients = np.array(table)  # (spans, dimension + 1, degree + 1)
     spans, rows, order = coefficients.shape
     dimension = rows - 1
-    low, high = float(curve.knots[0]), float(curve.knots[-1])
+    low, high = float(curve.knot_values[0]), float(curve.knot_values[-1])
 
     def horner(c, t):
         acc = np.broadcast_to(c[order - 1], t.shape).copy()

@@ -127,7 +127,18 @@ def round_significant(x: Fraction, digits: int) -> tuple[int, int, int]:
 
 def format_decimal(rounded: tuple[int, int, int], digits: int) -> str:
     """Format ``round_significant``'s result: positional for moderate exponents,
-    scientific (``1.25e-9``) otherwise; trailing zeros kept, they are significant."""
+    scientific (``1.25e-9``) otherwise; trailing zeros kept, they are significant.
+
+    A rounded decimal always shows a decimal point or an exponent, so it never
+    reads as an exact integer: where its last significant digit is the units
+    digit it ends in a point, as C's ``%#g`` writes it (15 digits of
+    -349062710776895.47 are ``-349062710776895.``; 3 digits of 123.4 ``123.``).
+
+    >>> format_decimal(round_significant(Fraction(-34906271077689547, 100), 15), 15)
+    '-349062710776895.'
+    >>> format_decimal(round_significant(Fraction(1234, 10), 3), 3), format_decimal((1, 125, -11), 3)
+    ('123.', '1.25e-9')
+    """
     sign, mantissa, e = rounded
     if mantissa == 0:
         return "0"
@@ -137,8 +148,8 @@ def format_decimal(rounded: tuple[int, int, int], digits: int) -> str:
     if -6 < point <= digits:
         if point <= 0:
             return f"{lead}0.{'0' * -point}{text}"
-        if point >= len(text):
-            return f"{lead}{text}{'0' * (point - len(text))}"
+        if point >= len(text):  # the units digit is the last significant one (len(text) == digits)
+            return f"{lead}{text}{'0' * (point - len(text))}."
         return f"{lead}{text[:point]}.{text[point:]}"
     body = text[0] + ("." + text[1:] if len(text) > 1 else "")
     return f"{lead}{body}e{point - 1}"
