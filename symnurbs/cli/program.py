@@ -25,7 +25,9 @@ from ..construction.weights import WEIGHTINGS
 from ..errors import InputError, SymnurbsError
 from ..io import text
 from ..io.data_files import read_points
+from ..io.advice import construction_warnings
 from ..io.json_contract import curve_to_dict
+from ..io.progress import Progress, ticking
 from .args import int_in_range
 from .symbolic import symbolic_dict, symbolic_text
 
@@ -86,6 +88,11 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--symbolic-weights", action="store_true",
                    help="write w_i·P_i and x(u), y(u) with the weights as symbols w_0 … w_n, each defined once "
                         "(rational parameters and knots only)")
+    p.add_argument("--irrational", choices=("exact", "decimal"), default="exact",
+                   help="JSON: irrational values with their exact string (default) or as certified decimals only "
+                        "('exact': null; for long curves, whose exact strings grow as n^2 or n^3)")
+    p.add_argument("--quiet", action="store_true", help="no progress on standard error (shown at a terminal "
+                                                        "for work over 2 s)")
     p.set_defaults(run=_run_interpolate)
 
     for name in _COMMAND_MODULES:
@@ -101,38 +108,52 @@ _COMMAND_MODULES: tuple[str, ...] = ("symnurbs.cli.check", "symnurbs.cli.latex",
 
 
 def _run_interpolate(args) -> int:
-    rows = thesis.POINTS if args.file == "thesis" else read_points(args.file, stdin=sys.stdin)
-    curve = interpolate(rows, args.degree, parametrization=args.param, knots=args.knots, weights=args.weights)
     if args.symbolic_weights and args.exact:
         raise InputError("--symbolic-weights and --exact are two different text forms; choose one")
-    if args.format == "json":
-        document = curve_to_dict(curve, args.digits)
-        if args.symbolic_weights:
-            document["symbolic_weights"] = symbolic_dict(curve, args.digits)
+    rows = thesis.POINTS if args.file == "thesis" else read_points(args.file, stdin=sys.stdin)
+    progress = Progress(quiet=args.quiet)
+    progress.phase(f"interpolating {len(rows):,} points")
+    with progress:
+        curve = interpolate(rows, args.degree, parametrization=args.param, knots=args.knots, weights=args.weights)
+        progress.phase("measuring the control points")
+        json_exact = args.format == "json" and args.irrational == "exact"
+        warnings = construction_warnings(curve, args.digits, exact_strings=json_exact)
+        for warning in warnings:
+            progress.message(f"symnurbs: warning: {warning}")
+        if args.format == "json":
+            document = curve_to_dict(curve, args.digits, irrational=args.irrational == "exact", warnings=warnings,
+                                     progress=progress)
+            if args.symbolic_weights:
+                document["symbolic_weights"] = symbolic_dict(curve, args.digits)
+        elif args.symbolic_weights:
+            output = symbolic_text(curve, args.digits)
+        else:
+            output = exact_values(curve, args.digits, progress) if args.exact else describe(curve, args.digits,
+                                                                                              progress)
+    if args.format == "json":  # after the progress line is gone
         json.dump(document, sys.stdout, indent=1)
-        sys.stdout.write("\n")
-    elif args.symbolic_weights:
-        sys.stdout.write(symbolic_text(curve, args.digits))
-    else:
-        sys.stdout.write(exact_values(curve, args.digits) if args.exact else describe(curve, args.digits))
+        output = "\n"
+    sys.stdout.write(output)
     return 0
 
 
-def describe(curve: Curve, digits: int) -> str:
-    """A readable account of one construction."""
+def describe(curve: Curve, digits: int, progress: Progress | None = None) -> str:
+    """A readable account of one construction (``progress`` counts its values)."""
+    if progress is not None:
+        progress.phase("certifying and writing values", _value_count(curve))
     d = digits
     out = [
         f"{curve!r}",
         "",
         "data points Q_i:",
-        *[f"  Q_{i} = {text.point(q, d)}" for i, q in enumerate(curve.points)],
+        *[f"  Q_{i} = {text.point(q, d)}" for i, q in enumerate(ticking(curve.points, progress))],
         f"parameter vector H ({curve.parametrization}) = {text.vector(curve.parameter_values, d)}",
         f"knot vector U ({curve.knot_vector}) = {text.vector(curve.knot_values, d)}",
         f"weights w ({curve.weighting}) = {text.vector(curve.weight_values, d)}",
         "control points P_i:",
-        *[f"  P_{i} = {text.point(p, d)}" for i, p in enumerate(curve.control_points)],
+        *[f"  P_{i} = {text.point(p, d)}" for i, p in enumerate(ticking(curve.control_points, progress))],
         "coordinate functions on each span:",
-        *_coordinate_lines(curve, d),
+        *_coordinate_lines(curve, d, progress),
         "",
     ]
     return "\n".join(out)
@@ -141,7 +162,7 @@ def describe(curve: Curve, digits: int) -> str:
 _AXES = "xyzw"
 
 
-def exact_values(curve: Curve, digits: int) -> str:
+def exact_values(curve: Curve, digits: int, progress: Progress | None = None) -> str:
     """Every value of one construction on a line ``ID = VALUE``: the ids of
     ``symnurbs check``, the exact value in its plain-math notation, so that
     ``symnurbs check --data FILE [the same options] ID VALUE`` says ``exact``.  A
@@ -158,7 +179,14 @@ def exact_values(curve: Curve, digits: int) -> str:
             "curve.exact_control_points() builds exact control points"
         )
 
+    if progress is not None:
+        n, dim, order = len(curve.points), curve.dimension, curve.degree + 1
+        progress.phase("writing exact values", n * dim + n + len(curve.knot_values) + dim + n + n * dim
+                       + len(curve.span_values) * (dim + 1) * order)
+
     def line(name: str, value) -> str:
+        if progress is not None:
+            progress.tick()
         exact = text.exact(value)
         return f"{name} = {exact}" if exact is not None else f"{name} ≈ {text.show(value, digits)}"
 
@@ -177,10 +205,15 @@ def exact_values(curve: Curve, digits: int) -> str:
     return "\n".join(out)
 
 
-def _coordinate_lines(curve: Curve, digits: int) -> list[str]:
+def _value_count(curve: Curve) -> int:
+    """Points, control points and spans: the units a long account is counted in."""
+    return 2 * len(curve.points) + len(curve.span_values)
+
+
+def _coordinate_lines(curve: Curve, digits: int, progress: Progress | None = None) -> list[str]:
     lines = []
     spans = curve.coordinates()
-    for s, (piece, (a, b)) in enumerate(zip(spans, curve.span_values)):
+    for s, (piece, (a, b)) in enumerate(ticking(zip(spans, curve.span_values), progress)):
         where = text.interval(a, b, closed=s == len(spans) - 1)
         den = text.polynomial(piece.denominator, digits)
         for axis, num in zip(_AXES if curve.dimension <= 4 else [f"x{k}" for k in range(curve.dimension)], piece.numerators):

@@ -3,7 +3,10 @@
     num = {"exact": "<string sympy.sympify parses to the exact value>" | null,
            "decimal": "<correctly rounded to `digits` significant digits>"}
 
-``exact`` is null only where the value was computed as a certified decimal.
+``exact`` is null only where the value was computed as a certified decimal, or,
+with ``--irrational decimal``, where it is not known rational without its exact
+form.  ``"warnings"`` lists what the construction should not hide (control points
+far beyond the data: an ill-conditioned system), as ``symnurbs.io.advice`` finds it.
 A value proven zero is ``{"exact": "0", "decimal": "0"}`` on every path (the
 certified path decides a value its enclosures cannot separate from zero
 exactly); a value that cannot be certified is an error, never printed.
@@ -11,35 +14,61 @@ exactly); a value that cannot be certified is an error, never printed.
 
 from __future__ import annotations
 
+from typing import Sequence
+
 from ..construction.curve import Curve
-from ..kernel.real import Real
+from ..kernel.real import DeferredReal, Real, fraction_text
+from .progress import Progress
 
 __all__ = ["number", "curve_to_dict"]
 
 
-def number(value, digits: int) -> dict:
+def number(value, digits: int, *, irrational: bool = True) -> dict:
     """One ``num`` object for a :class:`Real` or an exact SymPy number.
+
+    ``irrational=False`` writes exact strings only of values known rational
+    without building an exact form (a deferred value's form has Θ(n) terms of
+    Θ(n) digits); the others get ``"exact": null`` and their certified decimal.
 
     Raises :class:`~symnurbs.errors.CertificationError` for a value whose digits
     cannot be certified (the CLI reports it and exits with status 2).
     """
     real = value if isinstance(value, Real) else Real.from_expr(value)
     decimal = real.decimal(digits)
-    exact = real.exact_text()
+    if irrational:
+        exact = real.exact_text()
+    elif isinstance(real, DeferredReal) and not real.is_built:
+        exact = None
+    else:
+        exact = fraction_text(real.fraction) if real.is_rational else None
     if exact is None and decimal == "0":
         exact = "0"  # a certified "0" comes only from a proven zero (a point interval)
     return {"exact": exact, "decimal": decimal}
 
 
-def curve_to_dict(curve: Curve, digits: int = 15) -> dict:
-    """The whole construction as the documented JSON object."""
-    num = lambda v: number(v, digits)  # noqa: E731
+def curve_to_dict(curve: Curve, digits: int = 15, *, irrational: bool = True, warnings: Sequence[str] = (),
+                  progress: Progress | None = None) -> dict:
+    """The whole construction as the documented JSON object.  ``irrational`` as
+    for :func:`number`; ``warnings`` go to ``"warnings"``; ``progress`` counts
+    every value written."""
+    def num(v):
+        if progress is not None:
+            progress.tick()
+        return number(v, digits, irrational=irrational)
+
+    if progress is not None:
+        order = curve.degree + 1
+        spans = len(curve.span_values)
+        n, dim = len(curve.points), curve.dimension
+        progress.phase("certifying and writing values",
+                       n * dim + n + len(curve.knot_values) + n + n * dim + spans * (2 + (dim + 1) * order))
     return {
         "degree": curve.degree,
         "dimension": curve.dimension,
         "parametrization": curve.parametrization,
         "knot_vector": curve.knot_vector,
         "weighting": curve.weighting,
+        "warnings": list(warnings),
         "points": [[num(c) for c in q] for q in curve.points],
         "parameters": [num(h) for h in curve.parameter_values],
         "knots": [num(u) for u in curve.knot_values],
