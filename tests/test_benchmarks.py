@@ -18,7 +18,8 @@ def test_harness_runs_every_case_at_a_tiny_size(capsys):
     assert main(["--tiny", "--repeat", "1"]) == 0
     out = capsys.readouterr().out
     assert out.startswith("machine: ")
-    for case in ("1a ", "1b ", "2 ", "3 ", "4 ", "5 ", "7 ", "8 ", "9 ", "10 growth", "10 peak memory", "11 ", "12 "):
+    for case in ("1a ", "1b ", "2 ", "3 ", "4 ", "5 ", "7 ", "8 ", "9 ", "10 growth", "10 peak memory", "11 ", "12 ",
+                 "13 interpolate", "13 growth"):
         assert f"| {case}" in out
     # the exactness checks inside the harness hold even at toy sizes
     assert "equal to bspline_basis_set on every interior span: yes" in out

@@ -1,0 +1,147 @@
+"""Case 13: the commands users run, end to end (issue 20, item 2).
+
+Each command runs as a cold subprocess (``python -m symnurbs interpolate FILE
+…``), its wall time against the API time for the same values in a process of
+its own (imports and data excluded) plus a cold ``python -c 'import sympy'``:
+target ≤ 1.5×.  ``interpolate`` in text and JSON on averaging knots for
+uniform, chord-length and centripetal parameters with centroid and unit
+weights; JSON from 400 points with ``--irrational decimal`` (the exact strings
+of fourth-root values grow as n³: 3.7 GB at 400 points); unit weights up to
+2,000 points (their exact answer grows quadratically: 300 MB of text at 2,000).
+The growth t(10,000)/t(2,000) of the certified rows is held to ≤ 5.5.
+
+``python -m benchmarks.commands api FORMAT N PARAM WEIGHTS IRRATIONAL`` is the
+API side: it prints ``{"seconds": t}``.
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from .harness import Result
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _data_file(directory: Path, n: int) -> Path:
+    path = directory / f"points{n}.csv"
+    if not path.exists():
+        path.write_text("".join(f"{i},{(7 * i * i) % 13}/3\n" for i in range(n)))
+    return path
+
+
+def api(fmt: str, n: int, parametrization: str, weights: str, irrational: bool) -> float:
+    """The same values through the API: every value's certified decimal (15
+    digits) or exact rational text, and, for JSON with exact strings, every exact
+    string; the seconds it takes, from the points on."""
+    import symnurbs
+    from symnurbs.kernel.real import DeferredReal, fraction_text
+
+    data = [(i, f"{(7 * i * i) % 13}/3") for i in range(n)]
+    start = time.perf_counter()
+    curve = symnurbs.interpolate(data, 3, parametrization, "average", weights)
+    values = [c for q in curve.points for c in q]
+    values += [*curve.parameter_values, *curve.knot_values, *curve.weight_values]
+    values += [c for p in curve.control_points for c in p]
+    for piece, ends in zip(curve.coordinates(), curve.span_values):
+        values += [*ends, *(c for num in piece.numerators for c in num), *piece.denominator]
+    for v in values:
+        real = v if isinstance(v, symnurbs.Real) else symnurbs.Real.from_expr(v)
+        if fmt == "json":
+            real.decimal(15)
+            if irrational:
+                real.exact_text()
+            elif not isinstance(real, DeferredReal) and real.is_rational:
+                fraction_text(real.fraction)
+        elif not isinstance(real, DeferredReal) and real.is_rational:
+            fraction_text(real.fraction)
+        else:
+            real.decimal(15)
+    return time.perf_counter() - start
+
+
+def _run(argv: list[str], timeout: float) -> float | str:
+    start = time.perf_counter()
+    try:
+        done = subprocess.run(argv, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                              timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return f"did not finish in {timeout:g} s"
+    if done.returncode != 0:
+        return "failed: " + ((done.stderr.strip().splitlines() or ["no message"])[-1])[:120]
+    return time.perf_counter() - start
+
+
+def _api_seconds(fmt, n, parametrization, weights, irrational, timeout) -> float | str:
+    argv = [sys.executable, "-m", "benchmarks.commands", "api", fmt, str(n), parametrization, weights,
+            "1" if irrational else "0"]
+    try:
+        done = subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return f"did not finish in {timeout:g} s"
+    if done.returncode != 0:
+        return "failed: " + ((done.stderr.strip().splitlines() or ["no message"])[-1])[:120]
+    return json.loads(done.stdout.strip().splitlines()[-1])["seconds"]
+
+
+def _median(values: list) -> float | str:
+    numbers = [v for v in values if isinstance(v, float)]
+    return statistics.median(numbers) if len(numbers) == len(values) else next(v for v in values
+                                                                                if not isinstance(v, float))
+
+
+def case_13(sizes, repeat: int) -> list[Result]:
+    counts = sizes.command_points
+    timeout = sizes.timeout
+    rounds = lambda n: repeat if n <= 400 else 1  # noqa: E731
+    sympy_cold = statistics.median(_run([sys.executable, "-c", "import sympy"], timeout) for _ in range(3))
+    results, certified = [], {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for fmt in ("text", "json"):
+            for weights in ("centroid", "unit"):
+                for parametrization in ("uniform", "chord", "centripetal"):
+                    for n in counts:
+                        if weights == "unit" and n > sizes.unit_limit:
+                            continue
+                        if not sizes.cold and ((fmt == "text") != (weights == "unit") or parametrization != "chord"):
+                            continue  # toy sizes (the smoke test): a few commands only
+                        irrational = fmt == "json" and n < 400
+                        argv = [sys.executable, "-m", "symnurbs", "interpolate", str(_data_file(Path(tmp), n)),
+                                "--param", parametrization, "--knots", "average", "--weights", weights,
+                                "--format", fmt, "--quiet"] + ([] if irrational or fmt == "text"
+                                                              else ["--irrational", "decimal"])
+                        ours = _median([_run(argv, timeout) for _ in range(rounds(n))])
+                        theirs = _median([_api_seconds(fmt, n, parametrization, weights, irrational, timeout)
+                                          for _ in range(rounds(n))])
+                        name = (f"13 interpolate {n:,} pts {fmt}{'' if irrational or fmt == 'text' else ' (--irrational decimal)'}, "
+                                f"{parametrization} H, average U, {weights} w vs API + import sympy")
+                        if isinstance(ours, str) or isinstance(theirs, str):
+                            results.append(Result(name, None, None, ours if isinstance(ours, str) else theirs,
+                                                  "≤ 1.5×", False))
+                            continue
+                        peer = theirs + sympy_cold
+                        ratio = ours / peer
+                        results.append(Result(name, ours, peer, f"{ratio:.3g}× API + import", "≤ 1.5×",
+                                              ratio <= 1.5))
+                        if weights == "centroid":
+                            certified[(fmt, parametrization, n)] = ours
+        small, large = sizes.command_growth
+        for (fmt, parametrization, n), t in sorted(certified.items()):
+            if n == large and (fmt, parametrization, small) in certified:
+                growth = t / certified[(fmt, parametrization, small)]
+                results.append(Result(f"13 growth {large:,}/{small:,} pts {fmt}, {parametrization} H, centroid w",
+                                      t, certified[(fmt, parametrization, small)],
+                                      f"t({large})/t({small}) = {growth:.3g}", "≤ 5.5", growth <= 5.5))
+    return results
+
+
+if __name__ == "__main__":
+    if sys.argv[1] == "api":
+        fmt, n, parametrization, weights, irrational = sys.argv[2:7]
+        print(json.dumps({"seconds": api(fmt, int(n), parametrization, weights, irrational == "1")}))
