@@ -43,6 +43,7 @@ notebooks: $$(STAMP)
 
 bench: EXTRAS = test,bench
 bench: $$(STAMP)
+	SYMNURBS_SLOW=1 $(BIN)/python -m pytest -n 0 tests/test_commands_at_scale.py
 	$(BIN)/python -m benchmarks --write-readme
 
 clean:

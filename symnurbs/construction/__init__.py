@@ -16,6 +16,7 @@ In the order of the data flow:
 * :mod:`~symnurbs.construction.symmetry` -- reversal symmetries of the data and the values they fix;
 * :mod:`~symnurbs.construction.exact_decision` -- one value's exact zero test (a transposed banded solve);
 * :mod:`~symnurbs.construction.curve` -- :class:`Curve` and its coordinate functions;
+* :mod:`~symnurbs.construction.vector_values` -- H, U and w as :class:`Real` values for the writers;
 * :mod:`~symnurbs.construction.build` -- :func:`interpolate`, the entry point;
 * :mod:`~symnurbs.construction.thesis` -- the worked example of chapter 3.
 

@@ -6,7 +6,9 @@
 * :mod:`~symnurbs.io.latex` -- LaTeX formulas and documents (it registers the
   LaTeX display of :mod:`symnurbs.kernel.display`);
 * :mod:`~symnurbs.io.plotting` -- matplotlib figures (optional dependency);
-* :mod:`~symnurbs.io.numeric` -- a NumPy evaluator of an exact curve (optional).
+* :mod:`~symnurbs.io.numeric` -- a NumPy evaluator of an exact curve (optional);
+* :mod:`~symnurbs.io.advice` -- warnings on a construction (control points far beyond the data);
+* :mod:`~symnurbs.io.progress` -- progress of long work on standard error, at a terminal only.
 
 It builds on every layer below it and is used by the CLI; the optional
 dependencies are imported only inside the functions that need them.

@@ -18,6 +18,7 @@
 * :mod:`~symnurbs.kernel.real` -- exact input numbers, certified decimals and
   :class:`Real`, the value type of every derived number;
 * :mod:`~symnurbs.kernel.decimal_text` -- correctly rounded decimal text of exact rationals;
+* :mod:`~symnurbs.kernel.form_text` -- exact text and shared enclosures of the lazy root forms;
 * :mod:`~symnurbs.kernel.real_protocol` -- what makes :class:`Real` a number: exact
   and certified arithmetic, proven order, ``hash`` consistent with ``==``, ``_sympy_``;
 * :mod:`~symnurbs.kernel.order` -- the exact sign of a − b for radical expressions;
