@@ -49,13 +49,15 @@ class Sizes:
     command_points: tuple[int, ...] = (9, 50, 400, 2_000, 10_000)
     command_growth: tuple[int, int] = (2_000, 10_000)
     unit_limit: int = 2_000
+    #: issue 20, item 6: the moonshot against SciPy (benchmarks.commands.case_14)
+    moonshot_points: tuple[int, ...] = (400, 12_800, 100_000)
 
 
 FULL = Sizes()
 TINY = Sizes(interior_knots=6, spline_points=(5, 8), growth=(6, 12), samples=1000, geomdl_points=12, cold=False,
              boundary_points=8, min_seconds=0.0, irrational_points=12, uniform_growth=(6, 24),
              chord_growth=(6, 24), text_points=8, timeout=120.0, command_points=(6, 12),
-             command_growth=(6, 12), unit_limit=6)
+             command_growth=(6, 12), unit_limit=6, moonshot_points=(12,))
 
 
 # -- data ----------------------------------------------------------------------
@@ -406,7 +408,7 @@ def case_11(sizes: Sizes, repeat: int) -> list[Result]:
 
 
 from .growth import case_10, case_12  # noqa: E402  (growth measures in processes of its own)
-from .commands import case_13  # noqa: E402  (the commands as cold subprocesses)
+from .commands import case_13, case_14  # noqa: E402  (the commands as cold subprocesses; the moonshot)
 
 CASES = (case_1, case_2, case_3, case_4, case_5, case_6, case_7, case_8, case_9, case_10, case_11, case_12,
-         case_13)
+         case_13, case_14)

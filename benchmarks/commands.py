@@ -145,3 +145,48 @@ if __name__ == "__main__":
     if sys.argv[1] == "api":
         fmt, n, parametrization, weights, irrational = sys.argv[2:7]
         print(json.dumps({"seconds": api(fmt, int(n), parametrization, weights, irrational == "1")}))
+
+
+# -- 14. the moonshot: 10^5 points against SciPy (issue 20, item 6) ----------------------------
+
+
+def _scipy_seconds(n: int) -> float:
+    """SciPy's float interpolating spline through the same points (cubic, its own
+    not-a-knot knots): the physical limit certified values are compared with."""
+    import numpy as np
+    from scipy.interpolate import make_interp_spline
+
+    data = np.array([(i, ((7 * i * i) % 13) / 3) for i in range(n)], dtype=float)
+    u = np.linspace(0.0, 1.0, n)
+    times = []
+    for _ in range(5):
+        start = time.perf_counter()
+        make_interp_spline(u, data, k=3)
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def case_14(sizes, repeat: int) -> list[Result]:
+    """Every control point certified to 15 digits (uniform H and U, centroid
+    weights), each size in a process of its own, against SciPy's float solve;
+    the targets of 10^5 points: ≤ 60 s and ≤ 1 GB."""
+    from .growth import measure
+
+    rows = []
+    for n in sizes.moonshot_points:
+        ours = measure("uniform-control", n, sizes.timeout)
+        peer = _scipy_seconds(n)
+        name = f"14 {n:,} pts, 15 digits of every control point vs scipy make_interp_spline"
+        if ours.value is None:
+            rows.append(Result(name, None, peer, ours.failure, "(info)", None))
+            continue
+        last = n == sizes.moonshot_points[-1]
+        rows.append(Result(name, ours.value, peer, f"{ours.value / peer:.3g}× slower",
+                           "≤ 60 s" if last else "(info)", ours.value <= 60 if last else None))
+    n = sizes.moonshot_points[-1]
+    peak = measure("uniform-control", n, sizes.timeout, memory=True)
+    rows.append(Result(f"14 peak memory {n:,} pts, 15 digits of every control point", None, None,
+                       peak.failure or "tracemalloc peak", "≤ 1 GB",
+                       None if peak.value is None else peak.value <= 2**30,
+                       cells=("—" if peak.value is None else f"{peak.value / 2**20:.0f} MB", "—")))
+    return rows
