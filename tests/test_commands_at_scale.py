@@ -279,9 +279,15 @@ def test_no_warning_on_the_thesis_data():
             assert true - Fraction(1, 10**15) <= largest <= true + Fraction(1, 10**15)
 
 
-def test_no_warning_for_short_exact_strings():
-    curve = interpolate(points(20), 3)
-    assert construction_warnings(curve, exact_strings=True) == []
+def test_long_exact_strings_are_announced():
+    """Centroid weights on rational H and U: the exact strings grow as n³; from
+    150 points JSON says so and names --irrational decimal (without building them)."""
+    assert construction_warnings(interpolate(points(20), 3, knots="average"), exact_strings=True) == []
+    curve = interpolate(points(150), 3, knots="average")
+    warnings = construction_warnings(curve, exact_strings=True)
+    assert len(warnings) == 1 and "--irrational decimal" in warnings[0]
+    assert construction_warnings(curve) == []  # certified decimals only: nothing to announce
+    assert not curve.control_points[5][1].is_built
 
 
 def _under_a_terminal(tmp_path, *options):
