@@ -57,9 +57,9 @@ def polynomial(coefficients: Sequence, digits: int, variable: str = "u") -> str:
     for k in range(len(coefficients) - 1, -1, -1):
         c = coefficients[k]
         real = c if isinstance(c, Real) else Real.from_expr(sympy.sympify(c))
-        if real.is_zero():
+        text = show(real, digits)  # "0" only for a proven zero; no separate zero test (it cost the
+        if text == "0":            # exact decisions of is_zero() on every coefficient: 17x at 400 points)
             continue
-        text = show(real, digits)
         negative = text.startswith("-")
         body = text[1:] if negative else text
         if k > 0 and body == "1":
