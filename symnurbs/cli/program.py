@@ -27,7 +27,9 @@ from ..io import text
 from ..kernel import notation
 from ..kernel.notation import sub
 from ..io.data_files import decimal_commas, read_points
+from ..io.advice import construction_warnings
 from ..io.json_contract import curve_to_dict
+from ..io.progress import Progress, ticking
 from .args import int_in_range
 from .symbolic import symbolic_dict, symbolic_text
 
@@ -92,6 +94,11 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--symbolic-weights", action="store_true",
                    help="write w_i·P_i and x(u), y(u) with the weights as symbols w_0 … w_n, each defined once "
                         "(rational parameters and knots only)")
+    p.add_argument("--irrational", choices=("exact", "decimal"), default="exact",
+                   help="JSON: irrational values with their exact string (default) or as certified decimals only "
+                        "('exact': null; for long curves, whose exact strings grow as n^2 or n^3)")
+    p.add_argument("--quiet", action="store_true", help="no progress on standard error (shown at a terminal "
+                                                        "for work over 2 s)")
     p.set_defaults(run=_run_interpolate)
 
     for name in _COMMAND_MODULES:
@@ -113,21 +120,33 @@ _COMMAND_MODULES: tuple[str, ...] = ("symnurbs.cli.check", "symnurbs.cli.latex",
 
 
 def _run_interpolate(args) -> int:
-    rows = thesis.POINTS if args.file == "thesis" else read_points(args.file, stdin=sys.stdin)
-    curve = interpolate(rows, args.degree, parametrization=args.param, knots=args.knots, weights=args.weights)
     if args.symbolic_weights and args.exact:
         raise InputError("--symbolic-weights and --exact are two different text forms; choose one")
-    if args.format == "json":
-        document = curve_to_dict(curve, args.digits)
-        if args.symbolic_weights:
-            document["symbolic_weights"] = symbolic_dict(curve, args.digits)
-        output = json.dumps(document, indent=1) + "\n"
-        flagged = output.count('"zero_not_proven": true')
-    else:
-        if args.symbolic_weights:
+    rows = thesis.POINTS if args.file == "thesis" else read_points(args.file, stdin=sys.stdin)
+    progress = Progress(quiet=args.quiet)
+    progress.phase(f"interpolating {len(rows):,} points")
+    with progress:
+        curve = interpolate(rows, args.degree, parametrization=args.param, knots=args.knots, weights=args.weights)
+        progress.phase("measuring the control points")
+        json_exact = args.format == "json" and args.irrational == "exact"
+        warnings = construction_warnings(curve, args.digits, exact_strings=json_exact)
+        for warning in warnings:
+            progress.message(f"symnurbs: warning: {warning}")
+        if args.format == "json":
+            document = curve_to_dict(curve, args.digits, irrational=args.irrational == "exact", warnings=warnings,
+                                     progress=progress)
+            if args.symbolic_weights:
+                document["symbolic_weights"] = symbolic_dict(curve, args.digits)
+        elif args.symbolic_weights:
             output = symbolic_text(curve, args.digits)
         else:
-            output = exact_values(curve, args.digits) if args.exact else describe(curve, args.digits)
+            output = exact_values(curve, args.digits, progress) if args.exact else describe(curve, args.digits,
+                                                                                              progress)
+    if args.format == "json":  # after the progress line is gone
+        json.dump(document, sys.stdout, indent=1)
+        output = "\n"
+        flagged = _flagged(document)
+    else:
         flagged = output.count("zero not proven)")
     sys.stdout.write(output)
     if flagged:  # docs/zeros.md: a decision out of reach is printed flagged, never as a proven 0
@@ -136,21 +155,24 @@ def _run_interpolate(args) -> int:
     return 0
 
 
-def describe(curve: Curve, digits: int) -> str:
-    """A readable account of one construction."""
+def describe(curve: Curve, digits: int, progress: Progress | None = None) -> str:
+    """A readable account of one construction (``progress`` counts its values)."""
+    if progress is not None:
+        progress.phase("certifying and writing values", _value_count(curve))
     d = digits
     out = [
         f"{curve!r}",
         "",
         "data points Q_i:",
-        *[f"  {sub('Q', i)} = {text.point(q, d)}" for i, q in enumerate(curve.points)],
-        f"parameter vector H ({curve.parametrization}) {_vector_relation(curve.parameters, d)}",
-        f"knot vector U ({curve.knot_vector}) {_vector_relation(curve.knots, d)}",
+        *[f"  {sub('Q', i)} = {text.point(q, d)}" for i, q in enumerate(ticking(curve.points, progress))],
+        f"parameter vector H ({curve.parametrization}) {_vector_relation(curve.parameter_values, d)}",
+        f"knot vector U ({curve.knot_vector}) {_vector_relation(curve.knot_values, d)}",
         *_weight_lines(curve, d),
         "control points P_i:",
-        *[f"  {sub('P', i)} {_vector_relation(p, d, text.point)}" for i, p in enumerate(curve.control_points)],
+        *[f"  {sub('P', i)} {_vector_relation(p, d, text.point)}"
+          for i, p in enumerate(ticking(curve.control_points, progress))],
         "coordinate functions on each span:",
-        *_coordinate_lines(curve, d),
+        *_coordinate_lines(curve, d, progress),
         "",
     ]
     return "\n".join(out)
@@ -159,7 +181,7 @@ def describe(curve: Curve, digits: int) -> str:
 _AXES = "xyzw"
 
 
-def exact_values(curve: Curve, digits: int) -> str:
+def exact_values(curve: Curve, digits: int, progress: Progress | None = None) -> str:
     """Every value of one construction on a line ``ID = VALUE``: the ids of
     ``symnurbs check``, the exact value in its plain-math notation, so that
     ``symnurbs check --data FILE [the same options] ID VALUE`` says ``exact``.  A
@@ -176,19 +198,25 @@ def exact_values(curve: Curve, digits: int) -> str:
             "curve.exact_control_points() builds exact control points"
         )
 
+    if progress is not None:
+        n, dim, order = len(curve.points), curve.dimension, curve.degree + 1
+        progress.phase("writing exact values", n * dim + n + len(curve.knot_values) + dim + n + n * dim
+                       + len(curve.span_values) * (dim + 1) * order)
+
     def line(name: str, value) -> str:
+        if progress is not None:
+            progress.tick()
         exact = text.exact(value)
         return f"{name} = {exact}" if exact is not None else f"{name} ≈ {text.show(value, digits)}"
 
     out += [line(f"Q[{i}].{axes[d]}", c) for i, q in enumerate(curve.points) for d, c in enumerate(q)]
-    out += [line(f"H[{i}]", h) for i, h in enumerate(curve.parameters)]
-    out += [line(f"U[{i}]", u) for i, u in enumerate(curve.knots)]
+    out += [line(f"H[{i}]", h) for i, h in enumerate(curve.parameter_values)]
+    out += [line(f"U[{i}]", u) for i, u in enumerate(curve.knot_values)]
     out += [line(f"T.{axes[d]}", c) for d, c in enumerate(curve.centroid)]
-    out += [line(f"w[{i}]", w) for i, w in enumerate(curve.weights)]
+    out += [line(f"w[{i}]", w) for i, w in enumerate(curve.weight_values)]
     out += [line(f"P[{i}].{axes[d]}", c) for i, p in enumerate(curve.control_points) for d, c in enumerate(p)]
-    for s, piece in enumerate(curve.coordinates()):
-        a, b = piece.span
-        where = f"@[{a},{b}]" if a.is_Rational and b.is_Rational else f"@{s}"
+    for s, (piece, (a, b)) in enumerate(zip(curve.coordinates(), curve.span_values)):
+        where = f"@[{text.exact(a)},{text.exact(b)}]" if a.is_rational and b.is_rational else f"@{s}"
         for d, numerator in enumerate(piece.numerators):
             out += [line(f"{axes[d]}(u){where}.u^{k}", c) for k, c in enumerate(numerator)]
         out += [line(f"x(u){where}.den.u^{k}", c) for k, c in enumerate(piece.denominator)]
@@ -196,11 +224,15 @@ def exact_values(curve: Curve, digits: int) -> str:
     return "\n".join(out)
 
 
-def _coordinate_lines(curve: Curve, digits: int) -> list[str]:
+def _value_count(curve: Curve) -> int:
+    """Points, control points and spans: the units a long account is counted in."""
+    return 2 * len(curve.points) + len(curve.span_values)
+
+
+def _coordinate_lines(curve: Curve, digits: int, progress: Progress | None = None) -> list[str]:
     lines = []
     spans = curve.coordinates()
-    for s, piece in enumerate(spans):
-        a, b = piece.span
+    for s, (piece, (a, b)) in enumerate(ticking(zip(spans, curve.span_values), progress)):
         where = text.interval(a, b, closed=s == len(spans) - 1)
         for axis, num in zip(_AXES if curve.dimension <= 4 else [f"x{k}" for k in range(curve.dimension)], piece.numerators):
             relation = "=" if all(text.shown_exact(c) for c in (*num, *piece.denominator)) else "≈"
@@ -273,10 +305,20 @@ def _run_thesis(args) -> int:
 
 def _weight_lines(curve: Curve, digits: int) -> list[str]:
     """The weights: one vector when rational, else one a line, exact with the decimal beside it."""
-    if all(text.shown_exact(w) for w in curve.weights):
-        return [f"weights w ({curve.weighting}) = {text.vector(curve.weights, digits)}"]
+    weights = curve.weight_values
+    if all(text.shown_exact(w) for w in weights):
+        return [f"weights w ({curve.weighting}) = {text.vector(weights, digits)}"]
     return [f"weights w_i ({curve.weighting}):",
-            *[f"  {sub('w', i)} = {text.value(w, digits)}" for i, w in enumerate(curve.weights)]]
+            *[f"  {sub('w', i)} = {text.value(w, digits)}" for i, w in enumerate(weights)]]
+
+
+def _flagged(document) -> int:
+    """How many numbers of a JSON document are flagged ``zero_not_proven``."""
+    if isinstance(document, dict):
+        return int(document.get("zero_not_proven") is True) + sum(_flagged(v) for v in document.values())
+    if isinstance(document, list):
+        return sum(_flagged(v) for v in document)
+    return 0
 
 
 def _vector_relation(values, digits: int, write=text.vector) -> str:

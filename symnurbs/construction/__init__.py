@@ -18,6 +18,7 @@ In the order of the data flow:
   polynomial precision, P = Q at degree 1 with the knots at the parameters;
 * :mod:`~symnurbs.construction.exact_decision` -- one value's exact zero test (a transposed banded solve);
 * :mod:`~symnurbs.construction.curve` -- :class:`Curve` and its coordinate functions;
+* :mod:`~symnurbs.construction.vector_values` -- H, U and w as :class:`Real` values for the writers;
 * :mod:`~symnurbs.construction.build` -- :func:`interpolate`, the entry point;
 * :mod:`~symnurbs.construction.thesis` -- the worked example of chapter 3.
 

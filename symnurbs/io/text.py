@@ -13,7 +13,7 @@ from typing import Sequence
 import sympy
 
 from ..kernel import notation
-from ..kernel.real import DeferredReal, Real, UndecidedZero, as_real, undecided_text
+from ..kernel.real import DeferredReal, Real, UndecidedZero, as_real, fraction_text, undecided_text
 
 __all__ = ["show", "exact", "vector", "point", "polynomial", "matrix", "fixed", "fixed_point", "labelled_matrix",
            "quotient", "shown_exact", "value"]
@@ -42,7 +42,7 @@ def show(value, digits: int) -> str:
         if isinstance(real, DeferredReal) and not real.is_built:
             return real.decimal(digits)
         if real.is_rational:
-            return str(real.exact)
+            return fraction_text(real.fraction)  # never str(): exact rationals of long curves pass 4300 digits
         return real.decimal(digits)
     except UndecidedZero as error:  # flagged, with the digits its bound proves
         return undecided_text(error, digits)
@@ -64,7 +64,7 @@ def value(value, digits: int) -> str:
     :func:`show` never builds one."""
     real = value if isinstance(value, Real) else Real.from_expr(value)
     if real.is_rational:
-        return str(real.exact)
+        return fraction_text(real.fraction)  # never str(): exact rationals of long curves pass 4300 digits
     return notation.value_text(exact(real), real.decimal(digits))
 
 
@@ -82,9 +82,9 @@ def polynomial(coefficients: Sequence, digits: int, variable: str = "u") -> str:
     for k in range(len(coefficients) - 1, -1, -1):
         c = coefficients[k]
         real = c if isinstance(c, Real) else Real.from_expr(sympy.sympify(c))
-        if real.is_zero():
+        text = show(real, digits)  # "0" only for a proven zero; no separate zero test (it cost the
+        if text == "0":            # exact decisions of is_zero() on every coefficient: 17x at 400 points)
             continue
-        text = show(real, digits)
         negative = text.startswith("-")
         body = text[1:] if negative else text
         if k > 0 and body == "1":
