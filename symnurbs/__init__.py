@@ -55,13 +55,3 @@ __all__ = [
     "thesis",
 ]
 
-
-def __getattr__(name: str):
-    """``symnurbs.latex`` and the other former module paths as attributes, imported
-    on first use (see :mod:`symnurbs._former_paths`)."""
-    import importlib
-
-    if f"{__name__}.{name}" in _former_paths.MOVED or name in ("kernel", "construction", "checking", "quality", "io",
-                                                               "cli"):
-        return importlib.import_module(f"{__name__}.{name}")
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -1,10 +1,10 @@
-"""Import paths of modules that moved into the layered subpackages.
+"""The last former module path: ``symnurbs.numeric``, the 0.1 name of
+:mod:`symnurbs.io.numeric`, which that module's own doctest still imports.
 
-Until version 0.1 every module lived directly in ``symnurbs/``; code written then
-imports, say, ``symnurbs.latex`` or ``from symnurbs.numbers import Real``.  Those
-paths keep working: a finder on ``sys.meta_path`` answers each former name with
-the module now at its new place -- the same module object, not a copy, so
-``symnurbs.latex is symnurbs.io.latex``.  New code should use the new paths.
+Every other 0.1 path (``symnurbs.latex``, ``symnurbs.numbers``, ...) is gone; code
+imports the layered paths.  Once the doctest reads ``from symnurbs.io.numeric
+import evaluator``, this module and its two lines in ``symnurbs/__init__.py`` go
+too.  A finder on ``sys.meta_path`` answers the name with the module itself.
 """
 
 from __future__ import annotations
@@ -15,28 +15,7 @@ import importlib.machinery
 import sys
 
 #: former module path -> where the module is now
-MOVED = {
-    "symnurbs.numbers": "symnurbs.kernel.real",
-    "symnurbs.compare": "symnurbs.kernel.order",
-    "symnurbs.points": "symnurbs.construction.points",
-    "symnurbs.parametrization": "symnurbs.construction.parameters",
-    "symnurbs.knots": "symnurbs.construction.knots",
-    "symnurbs.weights": "symnurbs.construction.weights",
-    "symnurbs.basis": "symnurbs.construction.basis",
-    "symnurbs.rational": "symnurbs.construction.rational_basis",
-    "symnurbs.interpolation": "symnurbs.construction.collocation",
-    "symnurbs.curve": "symnurbs.construction.curve",
-    "symnurbs.thesis": "symnurbs.construction.thesis",
-    "symnurbs.formula": "symnurbs.checking.formula",
-    "symnurbs.verify": "symnurbs.checking.verify",
-    "symnurbs.report": "symnurbs.checking.report",
-    "symnurbs.compare_methods": "symnurbs.quality.methods",
-    "symnurbs.latex": "symnurbs.io.latex",
-    "symnurbs.text": "symnurbs.io.text",
-    "symnurbs.serialize": "symnurbs.io.json_contract",
-    "symnurbs.plotting": "symnurbs.io.plotting",
-    "symnurbs.numeric": "symnurbs.io.numeric",
-}
+MOVED = {"symnurbs.numeric": "symnurbs.io.numeric"}
 
 
 class _Alias(importlib.abc.MetaPathFinder, importlib.abc.Loader):

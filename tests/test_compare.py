@@ -17,11 +17,11 @@ from mpmath.libmp import to_rational
 import symnurbs
 from symnurbs import thesis
 from symnurbs.cli import main
-from symnurbs.compare_methods import GROUP_ORDER, METRICS, THESIS_GROUPS, compare_methods, comparison_to_dict
+from symnurbs.quality.methods import GROUP_ORDER, METRICS, THESIS_GROUPS, compare_methods, comparison_to_dict
 from symnurbs.errors import DegenerateDataError, DegreeError, SingularSystemError
 from symnurbs.quality.methods import failure_cause
 from symnurbs.cli.compare import render_markdown, render_text
-from symnurbs.numbers import decimal_of_fraction
+from symnurbs.kernel.real import decimal_of_fraction
 
 #: Degree 2, centroid knots: Schoenberg–Whitney fails for uniform and centripetal
 #: parameters (methods 7 and 9), as tests/test_reference.py shows for method 7.

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 from symnurbs import Real
 from symnurbs.errors import CertificationError
-from symnurbs.numbers import round_places
+from symnurbs.kernel.real import round_places
 
 
 def test_round_places_by_hand():

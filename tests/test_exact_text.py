@@ -21,7 +21,7 @@ import sympy
 from symnurbs import cli
 from symnurbs.checking.formula import parse
 from symnurbs.kernel.radicals import RootBasis
-from symnurbs.verify import Construction, check
+from symnurbs.checking.verify import Construction, check
 
 import reference
 

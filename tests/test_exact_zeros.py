@@ -24,7 +24,7 @@ import sympy
 import reference
 from symnurbs import cli, interpolate
 from symnurbs.errors import SingularSystemError
-from symnurbs.numbers import decimal_of_fraction
+from symnurbs.kernel.real import decimal_of_fraction
 
 DIGITS = 12
 DATA = {

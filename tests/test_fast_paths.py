@@ -14,8 +14,8 @@ from hypothesis import given, settings, strategies as st
 import symnurbs
 from symnurbs.kernel.interval import Interval
 from symnurbs.kernel.radicals import RootBasis
-from symnurbs.interpolation import construct
-from symnurbs.numbers import Real
+from symnurbs.construction.collocation import construct
+from symnurbs.kernel.real import Real
 
 from strategies import curves_data
 
@@ -185,7 +185,7 @@ def test_measured_guard_chooses_one_working_precision():
 
 
 def test_forecast_loss_is_zero_without_coupling():
-    from symnurbs.interpolation import forecast_loss
+    from symnurbs.construction.collocation import forecast_loss
 
     rows = [(r, [Fraction(1, 2)]) for r in range(5)]
     assert forecast_loss(rows, [[Fraction(r + 1)] for r in range(5)]) <= 1  # one rounding per division

@@ -12,9 +12,9 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from symnurbs.basis import U as u
+from symnurbs import u
 from symnurbs.errors import FormulaSyntaxError, SymnurbsError
-from symnurbs.formula import MAX_LENGTH, parse
+from symnurbs.checking.formula import MAX_LENGTH, parse
 
 R = sympy.Rational
 
@@ -146,7 +146,7 @@ def test_user_text_never_reaches_eval_or_sympify(monkeypatch):
     still work: the grammar builds SymPy objects itself."""
     import sympy.parsing.sympy_parser as sympy_parser
 
-    from symnurbs import verify
+    from symnurbs.checking import verify
 
     def forbidden(*args, **kwargs):
         raise AssertionError(f"user text reached an evaluator: {args!r}")

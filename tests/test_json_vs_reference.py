@@ -15,7 +15,7 @@ from hypothesis import given, settings
 
 import reference
 from symnurbs import cli
-from symnurbs.numbers import decimal_of_fraction
+from symnurbs.kernel.real import decimal_of_fraction
 from strategies import point_sets
 
 DIGITS = 12

@@ -24,8 +24,8 @@ from lark import Tree
 from sympy.parsing.latex import parse_latex
 
 import symnurbs
-from symnurbs import latex
-from symnurbs.basis import U
+from symnurbs.io import latex
+from symnurbs import u as U
 from symnurbs.cli import main
 from symnurbs.errors import LatexError
 

@@ -16,7 +16,7 @@ import pytest
 import sympy
 
 import symnurbs
-from symnurbs import latex
+from symnurbs.io import latex
 from symnurbs.checking.explain import explain
 from symnurbs.checking.quantities import Construction, quantity
 from symnurbs.cli import main

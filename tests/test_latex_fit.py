@@ -22,7 +22,7 @@ import pytest
 import sympy
 
 import symnurbs
-from symnurbs import latex
+from symnurbs.io import latex
 from symnurbs.cli import main
 from symnurbs.errors import UnsupportedCurveError
 from symnurbs.io.latex.layout import width

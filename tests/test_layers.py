@@ -1,7 +1,7 @@
 """The package's architecture, as docs/design.md states it: layered subpackages,
 imports only downwards (lazy imports included), no private names across
-subpackages, no import cycles, no module over 600 lines, and the former flat
-module paths still importable."""
+subpackages, no import cycles, no module over 600 lines, and the documented
+import paths."""
 
 from __future__ import annotations
 
@@ -12,7 +12,6 @@ from pathlib import Path
 import pytest
 
 import symnurbs
-from symnurbs import _former_paths
 
 PACKAGE = Path(symnurbs.__file__).parent
 
@@ -157,20 +156,18 @@ def test_subpackages_state_their_purpose_and_names():
             assert hasattr(module, name), f"symnurbs.{layer}.{name}"
 
 
-@pytest.mark.parametrize("former, now", sorted(_former_paths.MOVED.items()))
-def test_former_paths_are_the_modules_themselves(former, now):
-    assert importlib.import_module(former) is importlib.import_module(now)
-    leaf = former.rpartition(".")[2]
-    assert getattr(symnurbs, leaf) is importlib.import_module(now)
-
-
-def test_documented_former_imports():
-    from symnurbs.basis import U  # noqa: F401
-    from symnurbs.interpolation import forecast_loss  # noqa: F401
-    from symnurbs.numbers import Real
-
+def test_documented_imports():
     from symnurbs.cli import main
     from symnurbs.io import read_points  # noqa: F401
+    from symnurbs.kernel.real import Real
     from symnurbs.quality import measure  # noqa: F401
 
     assert Real is symnurbs.Real and callable(main)
+
+
+def test_the_0_1_module_paths_are_gone():
+    for former in ("symnurbs.latex", "symnurbs.numbers", "symnurbs.verify", "symnurbs.compare_methods",
+                   "symnurbs.interpolation", "symnurbs.basis"):
+        with pytest.raises(ModuleNotFoundError):
+            importlib.import_module(former)
+    assert not hasattr(symnurbs, "latex") and not hasattr(symnurbs, "compare_methods")

@@ -9,7 +9,7 @@ from hypothesis import given, strategies as st
 
 from symnurbs.kernel.interval import Interval
 from symnurbs.errors import InputError
-from symnurbs.numbers import Real, certified_decimal, decimal_of_fraction, enclose_expr, to_fraction
+from symnurbs.kernel.real import Real, certified_decimal, decimal_of_fraction, enclose_expr, to_fraction
 
 
 @pytest.mark.parametrize(

@@ -8,7 +8,7 @@ import sympy
 
 import symnurbs
 from symnurbs.errors import ParameterError
-from symnurbs.numeric import evaluator
+from symnurbs.io.numeric import evaluator
 
 
 @pytest.fixture(scope="module")

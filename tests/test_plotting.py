@@ -11,10 +11,10 @@ import matplotlib.image
 import numpy as np
 import pytest
 
-from symnurbs import plotting
-from symnurbs.compare_methods import METRICS, compare_methods
+from symnurbs.io import plotting
+from symnurbs.quality.methods import METRICS, compare_methods
 from symnurbs.cli import main
-from symnurbs.knots import KNOT_METHODS
+from symnurbs.construction.knots import KNOT_METHODS
 
 from test_compare import SINGULAR
 
@@ -68,7 +68,7 @@ def test_parametrization_colours_are_drawn(figures):
 
 def test_math_modules_never_import_matplotlib():
     code = (
-        "import sys, symnurbs, symnurbs.quality, symnurbs.compare_methods, symnurbs.plotting, symnurbs.cli;"
+        "import sys, symnurbs, symnurbs.quality, symnurbs.quality.methods, symnurbs.io.plotting, symnurbs.cli;"
         "symnurbs.cli.program._parser();"
         "print(sorted(m for m in sys.modules if m.split('.')[0] == 'matplotlib'))"
     )

@@ -15,7 +15,7 @@ import sympy
 import reference as ref
 import symnurbs
 from symnurbs import quality, thesis
-from symnurbs.basis import U
+from symnurbs import u as U
 
 # -- data -----------------------------------------------------------------------------
 

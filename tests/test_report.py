@@ -16,10 +16,10 @@ import pytest
 from mpmath import mp, mpf
 
 from symnurbs import cli
-from symnurbs.basis import U as u
-from symnurbs.formula import parse
-from symnurbs.report import COMMAND, Report, thesis_report
-from symnurbs.verify import load_transcription
+from symnurbs import u
+from symnurbs.checking.formula import parse
+from symnurbs.checking.report import COMMAND, Report, thesis_report
+from symnurbs.checking.verify import load_transcription
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reference as ref  # noqa: E402

@@ -5,14 +5,13 @@ documents citing only source files that exist."""
 from __future__ import annotations
 
 import ast
+import importlib
 import re
 import subprocess
 from pathlib import Path
 
 import pytest
 
-import symnurbs
-from symnurbs._former_paths import MOVED
 
 ROOT = Path(__file__).resolve().parent.parent
 #: Tab and newline are the only control characters a text file here may hold.
@@ -60,25 +59,35 @@ def test_the_check_finds_a_bel(tmp_path):
     assert not CONTROL.search("tabs\tand text ($\\approx$)")
 
 
+def _is_module(name: str) -> bool:
+    """Whether ``symnurbs.a.b`` is a module file of the package (no import, no finder)."""
+    path = ROOT.joinpath(*name.split("."))
+    return path.with_suffix(".py").is_file() or (path / "__init__.py").is_file()
+
+
 def _former_imports(source: str) -> list[str]:
+    """The symnurbs modules the source imports that are no module of the package
+    (the flat paths of 0.1, say ``symnurbs.latex``)."""
     found = []
     for node in ast.walk(ast.parse(source)):
         if isinstance(node, ast.Import):
-            found += [a.name for a in node.names if a.name in MOVED]
-        elif isinstance(node, ast.ImportFrom) and node.module:
-            if node.module in MOVED:
+            found += [a.name for a in node.names if a.name.startswith("symnurbs.") and not _is_module(a.name)]
+        elif isinstance(node, ast.ImportFrom) and node.module and node.module.split(".")[0] == "symnurbs":
+            if not _is_module(node.module):
                 found.append(node.module)
-            elif node.module == "symnurbs":
-                # `from symnurbs import latex` reaches the former path unless the name is exported
-                found += [f"symnurbs.{a.name}" for a in node.names
-                          if f"symnurbs.{a.name}" in MOVED and a.name not in symnurbs.__all__]
+            else:
+                # `from symnurbs.io import latex`: a name the package neither exports nor holds as a module
+                package = importlib.import_module(node.module)
+                found += [f"{node.module}.{a.name}" for a in node.names
+                          if not hasattr(package, a.name) and not _is_module(f"{node.module}.{a.name}")]
     return found
 
 
 def test_notebooks_import_the_current_module_paths():
     notebooks = sorted((ROOT / "notebooks").glob("[0-9][0-9]-*.py"))
     assert len(notebooks) >= 5
-    bad = {p.name: _former_imports(p.read_text(encoding="utf-8")) for p in notebooks}
+    sources = notebooks + sorted((ROOT / "tests").glob("*.py")) + sorted((ROOT / "docs" / "scripts").glob("*.py"))
+    bad = {p.name: _former_imports(p.read_text(encoding="utf-8")) for p in sources}
     assert not any(bad.values()), bad
     assert _former_imports("from symnurbs import latex\nimport symnurbs.plotting\n") == [
         "symnurbs.latex", "symnurbs.plotting"]

@@ -51,7 +51,7 @@ import reference
 from test_latex import pdflatex_or_skip
 from symnurbs import cli, interpolate
 from symnurbs.errors import DegenerateDataError, DegreeError, SingularSystemError, SymnurbsError
-from symnurbs.numbers import decimal_of_fraction
+from symnurbs.kernel.real import decimal_of_fraction
 
 DIGITS = 12
 REF_DPS = 40  # the reference's digits; "near" data needs more (values 1e-60 of a group of size 1)

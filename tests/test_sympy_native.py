@@ -52,14 +52,11 @@ def _spans(knots):
 # -- the symbol ------------------------------------------------------------------
 
 
-def test_u_is_the_plain_symbol_and_the_former_name_too():
+def test_u_is_the_plain_symbol():
     assert symnurbs.u == PLAIN and symnurbs.u.assumptions0 == PLAIN.assumptions0
-    from symnurbs.basis import U  # the former module path
+    from symnurbs.construction.basis import u
 
-    assert U is symnurbs.u
-    from symnurbs.construction.basis import U as current
-
-    assert current is symnurbs.u
+    assert u is symnurbs.u
 
 
 def test_subs_with_a_plain_symbol_acts():

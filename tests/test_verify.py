@@ -14,8 +14,8 @@ import sympy
 from symnurbs import cli
 from symnurbs.kernel.interval import Interval
 from symnurbs.errors import FormulaSyntaxError, QuantityError
-from symnurbs.numbers import Real
-from symnurbs.verify import (Alternative, Construction, check, judge_number, quantity, quantity_ids,
+from symnurbs.kernel.real import Real
+from symnurbs.checking.verify import (Alternative, Construction, check, judge_number, quantity, quantity_ids,
                              round_decimals, rounded_alternatives)
 
 # The small curve of the hand derivation: Q = (0,0), (1,2), (3,2), (4,0), degree 2,

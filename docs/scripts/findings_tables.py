@@ -9,9 +9,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from symnurbs import thesis
-from symnurbs.compare_methods import METRICS, compare_methods
+from symnurbs.quality.methods import METRICS, compare_methods
 from symnurbs.io import read_points
-from symnurbs.numbers import Real
+from symnurbs.kernel.real import Real
 
 DATA = Path(__file__).resolve().parent.parent / "data"
 SETS = {
