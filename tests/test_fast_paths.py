@@ -184,13 +184,6 @@ def test_measured_guard_chooses_one_working_precision():
     assert unguessed_runs[2] == 178 + unguessed._guard
 
 
-def test_forecast_loss_is_zero_without_coupling():
-    from symnurbs.construction.collocation import forecast_loss
-
-    rows = [(r, [Fraction(1, 2)]) for r in range(5)]
-    assert forecast_loss(rows, [[Fraction(r + 1)] for r in range(5)]) <= 1  # one rounding per division
-
-
 def test_measured_guard_ignores_exact_zeros():
     """Symmetric data: the middle control point has x = 0 exactly, an enclosure
     containing zero at every precision; the measured loss must not take it for

@@ -1,5 +1,5 @@
-"""The fraction-free banded solver and the common-denominator form of RootSum,
-against SymPy's dense exact linear algebra and plain Fraction arithmetic."""
+"""The banded sweep, Bareiss's elimination (tests/bareiss.py, the sweep's
+independent check) and the common-denominator form of RootSum, against SymPy's dense exact linear algebra and plain Fraction arithmetic."""
 
 import math
 from fractions import Fraction
@@ -8,8 +8,10 @@ import pytest
 import sympy
 from hypothesis import given, settings, strategies as st
 
+from bareiss import solve_banded_integral, without_content  # tests/bareiss.py: the independent check
+
 from symnurbs.kernel.banded_sweep import solve_banded_sweep
-from symnurbs.kernel.fraction_free import integral_rows, solve_banded_integral, without_content
+from symnurbs.kernel.fraction_free import integral_rows
 from symnurbs.kernel.radicals import RootBasis, RootSum
 from symnurbs.errors import SingularSystemError
 

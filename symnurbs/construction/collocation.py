@@ -25,7 +25,6 @@ cannot separate from zero.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from collections.abc import Sequence
 from typing import Any, Callable
@@ -38,7 +37,7 @@ from ..kernel.verified_band import verified_solve
 from .basis import basis_values, span_polynomials
 
 __all__ = [
-    "Row", "locate_parameters", "check_schoenberg_whitney", "solve_banded", "forecast_loss", "collocation",
+    "Row", "locate_parameters", "check_schoenberg_whitney", "solve_banded", "collocation",
     "construct", "solve_and_combine", "Lazy",
 ]
 
@@ -136,72 +135,9 @@ def solve_banded(rows: list[tuple[int, list]], rhs: list[list]) -> list[list]:
     return x
 
 
-#: The forecast ignores solution entries this much smaller than their
-#: column's largest (floating point cannot tell them from an exact zero), and
-#: never asks for more than this many extra bits.
-_NEGLIGIBLE, MAX_GUARD = 1e-9, 1024
-
-
-class _Forecast:
-    """A floating midpoint with a radius in units of the last place, for
-    :func:`forecast_loss`: values with radius 0 are exact (the matrix, the
-    multipliers); a sum, difference or quotient involving an inexact value
-    adds one unit of its result, a product only carries the operands' radii."""
-
-    __slots__ = ("m", "r")
-
-    def __init__(self, m: float, r: float = 0.0):
-        self.m, self.r = m, r
-
-    def _rounded(self, m: float, r: float, *operands: _Forecast) -> _Forecast:
-        return _Forecast(m, r + abs(m) if any(o.r for o in operands) else 0.0)
-
-    def __add__(self, other: _Forecast) -> _Forecast:
-        return self._rounded(self.m + other.m, self.r + other.r, self, other)
-
-    def __sub__(self, other: _Forecast) -> _Forecast:
-        return self._rounded(self.m - other.m, self.r + other.r, self, other)
-
-    def __mul__(self, other: _Forecast) -> _Forecast:
-        return _Forecast(self.m * other.m, abs(self.m) * other.r + abs(other.m) * self.r)
-
-    def __truediv__(self, other: _Forecast) -> _Forecast:
-        m = self.m / other.m
-        return self._rounded(m, self.r / abs(other.m) + abs(m) * other.r / abs(other.m), self, other)
-
-    def is_point_zero(self) -> bool:
-        return self.m == 0 and self.r == 0
-
-
-def forecast_loss(rows: Sequence[tuple[int, Sequence]], rhs: Sequence[Sequence]) -> int:
-    """A floating-point forecast of how many bits :func:`solve_banded` loses in
-    interval arithmetic (never used for a result; the construction's interval
-    solve is :func:`~symnurbs.kernel.verified_band.verified_solve`, whose loss is
-    measured instead, see :class:`~symnurbs.construction.values.CertifiedNumbers`).
-
-    Interval elimination cannot cancel: every update b_r − f·b_k adds |f| times
-    the width of b_k, and on the long collocation systems of unevenly placed
-    knots those widths grow along the band.  This runs :func:`solve_banded`
-    itself on :class:`_Forecast` values (the right-hand sides one unit in the
-    last place wide) and returns log2(radius / |value|) at the worst solution
-    entry, rounded up.  Entries below ``_NEGLIGIBLE`` times their column's
-    largest are left out (an exact zero comes out of floating point as rounding
-    noise, and one tiny entry should not raise the precision of all the others;
-    its decimals simply try the next precision), and the result is at most
-    ``MAX_GUARD``; 0 when floating point cannot tell (overflow, a zero pivot).
-    """
-    try:
-        band = [(lo, [_Forecast(float(v)) for v in values]) for lo, values in rows]
-        right = [[_Forecast(float(x), abs(float(x))) for x in r] for r in rhs]
-        x = solve_banded(band, right)
-        scales = [max(abs(row[d].m) for row in x) for d in range(len(x[0]) if x else 0)]
-        worst = max((v.r / abs(v.m) for row in x for v, s in zip(row, scales)
-                     if abs(v.m) > _NEGLIGIBLE * s), default=1.0)
-    except (ArithmeticError, ValueError, IndexError):
-        return 0
-    if not math.isfinite(worst) or worst <= 1:
-        return 0
-    return min(math.ceil(math.log2(worst)), MAX_GUARD)
+#: The most extra bits the certified solve ever adds to its working precision
+#: (see :class:`~symnurbs.construction.values.CertifiedNumbers`).
+MAX_GUARD = 1024
 
 
 def _is_zero(value: Any) -> bool:

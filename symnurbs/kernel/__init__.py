@@ -3,7 +3,7 @@
 * :mod:`~symnurbs.kernel.interval` -- rigorous intervals at explicit precision
   (:class:`Interval`, over mpmath's outward-rounded kernels);
 * :mod:`~symnurbs.kernel.rationals` -- the fastest exact rational type at hand
-  (SymPy's ground type: gmpy2, python-flint or pure Python);
+  (SymPy's ground type: gmpy2 or pure Python);
 * :mod:`~symnurbs.kernel.radicals` -- exact Q-combinations of fourth roots
   (:class:`RootBasis`, :class:`RootSum`), the field of the centroid weights;
 * :mod:`~symnurbs.kernel.radical_field` -- exact arithmetic in the field of the fourth

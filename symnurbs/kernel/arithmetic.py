@@ -1,6 +1,8 @@
-"""The few operations that differ between the number types the construction runs
-on: exact SymPy expressions (the API's exact values), ``Fraction`` (the fast
-rational path) and :class:`~symnurbs._interval.Interval` (certified decimals)."""
+"""How a number type makes a constant, a square root and a fourth root of a
+rational, the three operations in which the parameter and knot vectors are
+generic: :data:`EXACT` for SymPy expressions (the API's exact values);
+``root_forms.FORMS`` and ``RadicalField.arithmetic`` give the lazy and the
+field forms."""
 
 from __future__ import annotations
 
@@ -10,9 +12,7 @@ from typing import Any, Callable
 
 import sympy
 
-from .interval import Interval
-
-__all__ = ["Arithmetic", "EXACT", "interval_arithmetic"]
+__all__ = ["Arithmetic", "EXACT"]
 
 
 @dataclass(frozen=True)
@@ -34,10 +34,3 @@ EXACT = Arithmetic(
     root4=lambda q: sympy.Pow(_sympy_constant(q), sympy.Rational(1, 4)),
 )
 
-
-def interval_arithmetic(prec: int) -> Arithmetic:
-    return Arithmetic(
-        constant=lambda q: Interval.enclose(q, prec),
-        sqrt=lambda q: Interval.enclose(q, prec).sqrt(),
-        root4=lambda q: Interval.enclose(q, prec).sqrt().sqrt(),
-    )

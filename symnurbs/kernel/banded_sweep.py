@@ -31,8 +31,9 @@ products of a Θ(n)-bit number by a small one, each linear in the size:
    and every step is linear in the size of the numbers.
 
 The result is (d, Y) with X = Y / d and gcd(d, every entry of Y) = 1, for the
-banded shapes :func:`~.fraction_free.solve_banded_integral` takes; unlike
-elimination without pivoting it needs only det A != 0.
+banded shapes of the collocation system (rows sorted by first column, each
+row's last column non-decreasing); unlike Bareiss's elimination without pivoting
+(tests/bareiss.py, the tests' check of this sweep) it needs only det A != 0.
 """
 
 from __future__ import annotations

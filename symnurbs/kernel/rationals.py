@@ -1,8 +1,8 @@
 """The fastest exact rational type at hand, for the inner loops of the rational
 paths.
 
-It is SymPy's ground type for the domain QQ: ``gmpy2.mpq`` or python-flint's
-``fmpq`` when one of them is installed (``pip install symnurbs[fast]``), else
+It is SymPy's ground type for the domain QQ: ``gmpy2.mpq`` when gmpy2 is
+installed (``pip install symnurbs[fast]``), else
 SymPy's pure-Python ``PythonMPQ``, which is leaner than ``fractions.Fraction``.
 Values cross back to ``Fraction`` and SymPy numbers only at the edges, without a
 second normalisation (every type here keeps its values in lowest terms).
@@ -22,18 +22,12 @@ MPQ = _QQ.dtype
 
 
 def _integer_gcd():
-    """The gcd of two Python ints by the library behind SymPy's ground types
-    (GMP's through gmpy2, FLINT's through python-flint: about 2× CPython's at
-    20,000 bits), as a Python int; CPython's own otherwise."""
-    name = _QQ.dtype.__module__
-    if name.startswith("gmpy2"):
+    """The gcd of two Python ints by GMP when SymPy's ground types are gmpy2's
+    (about 2× CPython's at 20,000 bits), as a Python int; CPython's own otherwise."""
+    if _QQ.dtype.__module__.startswith("gmpy2"):
         import gmpy2
 
         return lambda a, b: int(gmpy2.gcd(a, b))
-    if name.startswith("flint"):
-        import flint
-
-        return lambda a, b: int(flint.fmpz(a).gcd(flint.fmpz(b)))
     return math.gcd
 
 

@@ -37,7 +37,7 @@ from ..kernel.real import Real, enclose_expr, fraction_of
 __all__ = ["COEFFICIENT_BITS", "WORKING_DIGITS", "FIX", "NumericForm", "SpanForm", "numeric", "span_form",
            "length_exponent", "exponent2",
            "polygon_length", "speed_polynomial", "determinant_polynomial", "integrate", "quadrature_method",
-           "to_mpf", "midpoint", "jet", "float_jet", "dot", "to_fixed", "from_fixed", "fx_eval", "fx_mul",
+           "to_mpf", "midpoint", "jet", "float_jet", "to_fixed", "from_fixed", "fx_eval", "fx_mul",
            "fx_div", "fx_sqrt", "DISTANCE_RESOLUTION"]
 
 #: Precision, in bits, of the coefficient enclosures the numeric work starts from (≈ 60 digits).
@@ -220,10 +220,6 @@ class NumericForm:
         x·2^(power·scale), exactly (lengths 1, bending energy and curvature −1)."""
         return x if x is None or not mpmath.isfinite(x) else mpmath.ldexp(x, power * self.scale)
 
-    def rescale(self, x: mpf, power: int = 1) -> mpf:
-        """The inverse of :meth:`unscale`: a value in the data's units at unit size."""
-        return x if x is None or not mpmath.isfinite(x) else mpmath.ldexp(x, -power * self.scale)
-
 
 def exponent2(x: Fraction) -> int:
     """floor(log2 x) of a positive rational, exactly (bit lengths, no float)."""
@@ -271,10 +267,6 @@ def numeric(curve) -> NumericForm:
     if curve not in _NUMERIC:
         _NUMERIC[curve] = NumericForm(curve)
     return _NUMERIC[curve]
-
-
-def dot(a, b) -> mpf:
-    return mpmath.fsum(x * y for x, y in zip(a, b))
 
 
 def integrate(function: Callable[[mpf], mpf], lo: mpf, hi: mpf, depth: int = 0,
