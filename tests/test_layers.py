@@ -100,43 +100,87 @@ def test_no_private_name_crosses_a_subpackage():
     assert not crossing, "\n".join(crossing)
 
 
-def test_no_import_cycles():
-    """Module-level imports only: a cycle there breaks imports in some order."""
-    graph: dict[str, set[str]] = {}
-    for path, parts in _modules():
-        name = ".".join(("symnurbs", *parts)).removesuffix(".__init__")
-        tree = ast.parse(path.read_text())
-        top = [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))]
-        deps = set()
-        for module, names, _ in _imports(path, parts):
-            deps.add(module)
-        # keep only the imports made at module level
-        lines = {n.lineno for n in top}
-        deps = {m for m, _, line in _imports(path, parts) if line in lines}
-        graph[name] = {d for d in deps if d != name}
+def _import_graph(module_level_only: bool) -> dict[str, set[str]]:
+    """Module -> the symnurbs modules it imports: every import (at module level,
+    in a function, under ``if TYPE_CHECKING``), or the module-level ones only.
+    ``from .pkg import name`` counts as an import of ``pkg.name`` when that is a
+    module, else of ``pkg``; a package's own ``__init__`` (loaded before any of its
+    modules) is no dependency of them."""
+    modules = {".".join(("symnurbs", *parts)).removesuffix(".__init__"): (path, parts) for path, parts in _modules()}
 
     def resolve(module: str) -> str | None:
-        while module and module not in graph:
+        while module and module not in modules:
             module = module.rpartition(".")[0]
         return module or None
 
-    state: dict[str, int] = {}
+    graph: dict[str, set[str]] = {}
+    for name, (path, parts) in modules.items():
+        top = {n.lineno for n in ast.parse(path.read_text()).body if isinstance(n, (ast.Import, ast.ImportFrom))}
+        deps = set()
+        for module, names, line in _imports(path, parts):
+            if module_level_only and line not in top:
+                continue
+            submodules = [f"{module}.{n}" for n in names if f"{module}.{n}" in modules]
+            for target in submodules or [resolve(module)]:
+                if target and target != name and not name.startswith(target + "."):
+                    deps.add(target)
+        graph[name] = deps
+    return graph
 
-    def visit(node: str, stack: list[str]):
-        state[node] = 1
+
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan), each
+    sorted: every import cycle lies inside one."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    found: list[list[str]] = []
+
+    def visit(node: str) -> None:
+        index[node] = low[node] = len(index)
+        stack.append(node)
         for dep in sorted(graph[node]):
-            target = resolve(dep)
-            if target is None or target == node or node.startswith(target + "."):
-                continue  # a package's own __init__ is loaded first by construction
-            if state.get(target) == 1:
-                raise AssertionError("import cycle: " + " -> ".join(stack[stack.index(target):] + [target]))
-            if target not in state:
-                visit(target, stack + [target])
-        state[node] = 2
+            if dep not in index:
+                visit(dep)
+                low[node] = min(low[node], low[dep])
+            elif dep in stack:
+                low[node] = min(low[node], index[dep])
+        if low[node] == index[node]:
+            component = []
+            while True:
+                member = stack.pop()
+                component.append(member)
+                if member == node:
+                    break
+            if len(component) > 1:
+                found.append(sorted(component))
 
-    for name in sorted(graph):
-        if name not in state:
-            visit(name, [name])
+    for node in sorted(graph):
+        if node not in index:
+            visit(node)
+    return sorted(found)
+
+
+def test_the_cycle_finder_sees_a_cycle():
+    graph = {"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}, "e": set()}
+    assert _cycles(graph) == [["a", "b", "c"]]
+    assert _cycles({"a": {"b"}, "b": set()}) == []
+
+
+def test_no_import_cycles_at_module_level():
+    """A cycle of module-level imports breaks imports in some order."""
+    assert not _cycles(_import_graph(module_level_only=True))
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "two cycles through lazy and TYPE_CHECKING imports (issue 21, item 6): checking "
+    "explain -> derive_basis, derive_data, derive_system -> explain; construction "
+    "values -> decide -> exact_decision -> values, and curve -> values (TYPE_CHECKING) -> curve"))
+def test_no_import_cycles():
+    """Every import counts (in functions and under TYPE_CHECKING too): a cycle
+    there ties the modules together however late one of them imports."""
+    cycles = _cycles(_import_graph(module_level_only=False))
+    assert not cycles, "import cycles: " + "; ".join(" <-> ".join(c) for c in cycles)
 
 
 @pytest.mark.parametrize("path", [p for p, _ in _modules()], ids=lambda p: str(p.relative_to(PACKAGE)))
