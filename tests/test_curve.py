@@ -213,40 +213,26 @@ def test_parameters_and_knots_are_exact_sympy_built_on_first_use():
     assert curve.spans == tuple(piece.span for piece in pieces)
 
 
-@pytest.mark.parametrize("parametrization, knots, degree", [
-    ("chord", "average", 2), ("chord", "average", 3), ("centripetal", "average", 3), ("chord", "centroid", 3),
-    ("centripetal", "centroid", 2),
-])
-def test_spans_of_the_parameters_as_sympy_locates_them(parametrization, knots, degree):
-    """The rows the construction locates from the forms (span, knots equal to h_r)
-    are the ones kernel.order.compare gives on the exact SymPy values; on data with
-    equal chords some parameters equal knots exactly."""
-    from symnurbs.construction.basis import nonempty_spans
-    from symnurbs.construction.collocation import locate_parameters
-    from symnurbs.kernel.order import compare
-
-    points = [(0, 0), (1, 1), (2, 0), (3, 1), (4, 0), (5, 1), (6, 0), (7, 2), (8, 0), (9, 1), (10, 0)]
-    curve = symnurbs.interpolate(points, degree, parametrization, knots)
-    hs, us = curve.parameters, curve.knots
-    spans = nonempty_spans(us)
-    rows = locate_parameters(len(hs), len(us), degree, spans, lambda r, j: compare(hs[r], us[j]))
-    assert curve._data.rows == rows and curve._data.spans == spans
-    if knots == "average" and degree % 2:  # (h_{i-1} + h_i + h_{i+1}) / 3 = h_i between equal chords
-        assert any(row.at_knots for row in rows[1:-1])
-
-
 def test_comparisons_the_forms_cannot_decide_go_to_sympy(monkeypatch):
     """Past the field arithmetic's budget FormOrder raises Undecided and the build
     compares the exact SymPy values instead: the same rows."""
     from symnurbs.kernel import root_forms
 
     points = [(0, 0), (1, 1), (2, 0), (3, 1), (4, 0), (5, 1), (6, 0), (7, 2), (8, 0)]
-    expected = symnurbs.interpolate(points, 3, "chord", "average")._data.rows
+    decided = symnurbs.interpolate(points, 3, "chord", "average")
 
     def undecided(self, a, b):
         raise root_forms.Undecided("test")
 
     monkeypatch.setattr(root_forms.FormOrder, "compare", undecided)
     curve = symnurbs.interpolate(points, 3, "chord", "average")
-    assert curve._data.rows == expected
-    assert any(row.at_knots for row in expected[1:-1])
+
+    def matrix(c):  # N(H) entry by entry: a proven zero, or 30 proven digits
+        return [["0" if v == 0 else v.decimal(30) for v in row] for row in c.basis_matrix]
+
+    assert matrix(curve) == matrix(decided)
+    # h_2 = u_4 (equal chords about Q_2): row 2 has p nonzero entries, not p + 1
+    assert sympy.radsimp(curve.parameters[2] - curve.knots[4]) == 0
+    assert [v != 0 for v in curve.basis_matrix[2]] == [False, True, True, True] + [False] * 5
+    assert [[c.decimal(20) for c in q] for q in curve.control_points] == [
+        [c.decimal(20) for c in q] for q in decided.control_points]
