@@ -15,7 +15,7 @@ EXTRAS ?= test
 # second time when the target is built, so that a target's own EXTRAS count.
 STAMP   = $(VENV)/.installed-$(EXTRAS)
 
-.PHONY: thesis test bench venv notebooks notebooks-run docs clean
+.PHONY: thesis test bench venv notebooks notebooks-run docs mutants clean
 .SECONDEXPANSION:
 
 $(BIN)/python:
@@ -67,6 +67,13 @@ bench: EXTRAS = test,bench
 bench: $$(STAMP)
 	$(BIN)/python -m benchmarks --write-readme
 
+# Mutation testing (mutmut) of four small modules over the tests that cover them
+# ([tool.mutmut] in pyproject.toml); the score and the survivors are in docs/design.md.
+mutants: EXTRAS = test,mutants
+mutants: $$(STAMP)
+	$(BIN)/mutmut run --max-children 1
+	$(BIN)/mutmut results
+
 clean:
-	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis notebooks/*.ipynb notebooks/.ipynb_checkpoints \
+	rm -rf $(VENV) build mutants *.egg-info .pytest_cache .hypothesis notebooks/*.ipynb notebooks/.ipynb_checkpoints \
 	       docs/_build docs/notebooks docs/jupyter_execute

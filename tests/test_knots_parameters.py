@@ -58,21 +58,26 @@ def test_vectors_agree_with_the_reference(parametrization, knots, degree):
 
 
 @pytest.mark.parametrize("call, error, message", [
-    (lambda: parameter_vector([(1, 2)]), errors.InputError, "at least 2 points, got 1"),
-    (lambda: parameter_vector([(0, 0), (1, 1)], "arc"), errors.MethodError, "unknown parametrization 'arc'"),
+    (lambda: parameter_vector([(1, 2)]), errors.InputError, "a parameter vector needs at least 2 points, got 1"),
+    (lambda: parameter_vector([(0, 0), (1, 1)], "arc"), errors.MethodError,
+     "unknown parametrization 'arc'; expected one of uniform, chord, centripetal"),
     (lambda: parameter_vector([(0, 0), (1, 1), (1, 1)], "chord"), errors.DegenerateDataError,
-     r"zero chord: Q_1 and Q_2 are the same point \[1, 1\]"),
+     r"zero chord: Q_1 and Q_2 are the same point \[1, 1\]; "
+     "chord-length and centripetal parameters need distinct consecutive points"),
     (lambda: parameter_vector([(2, 3)] * 3, "centripetal"), errors.DegenerateDataError,
      r"all 3 points are equal to \[2, 3\]"),
     (lambda: knot_vector(WAVE, 2, "average"), errors.MethodError, "averaging knots need the parameter vector"),
     (lambda: knot_vector(WAVE, 2, "average", parameters=[0, 1]), errors.ParameterError,
-     "need 7 parameter values .one per point., got 2"),
-    (lambda: knot_vector(WAVE, 2, "even"), errors.MethodError, "unknown knot vector 'even'"),
+     r"averaging knots need 7 parameter values \(one per point\), got 2"),
+    (lambda: knot_vector(WAVE, 2, "average", parameters="chord"), errors.ParameterError,
+     "parameters must be a sequence of numbers, got the string 'chord'"),
+    (lambda: knot_vector(WAVE, 2, "even"), errors.MethodError,
+     "unknown knot vector 'even'; expected one of uniform, average, centroid"),
     (lambda: knot_vector([(0, 0), (1, 0), (0, 0), (-1, 0), (0, 0)], 3, "centroid"), errors.DegenerateDataError,
-     "all centroids T_i coincide"),
+     "centroid knots are undefined: all centroids T_i coincide, so L = 0"),
 ])
 def test_bad_input_names_the_problem(call, error, message):
-    with pytest.raises(error, match=message):
+    with pytest.raises(error, match=f"^{message}$"):
         call()
 
 
@@ -81,6 +86,9 @@ def test_bad_input_names_the_problem(call, error, message):
     ([R(1, 10), R(1, 3), R(2, 3), 1], "from h_0 = 0 to h_n = 1, got h_0 = 1/10 and h_n = 1"),
     ([0, R(1, 3), R(2, 3), R(9, 10)], "got h_0 = 0 and h_n = 9/10"),
     ([0, R(2, 3), R(2, 3), 1], "increase strictly: h_1 = 2/3 >= h_2 = 2/3"),
+    ([0, 0, R(1, 2), 1], "increase strictly: h_0 = 0 >= h_1 = 0"),
+    (5, "^parametrization must be one of uniform, chord, centripetal or a sequence of numbers, got 5 of type int$"),
+    ([0, "x", R(1, 2), 1], "^parameter must be a decimal or a fraction such as 7/2, got 'x'$"),
 ])
 def test_explicit_parameters_are_checked(parameters, message):
     with pytest.raises(errors.ParameterError, match=message):
@@ -92,10 +100,35 @@ def test_explicit_parameters_are_checked(parameters, message):
     ([0, 0, R(1, 2), R(1, 3), 1, 1, 1], "must not decrease: u_2 = 1/2 > u_3 = 1/3"),
     ([0, 0, R(1, 10), R(1, 2), 1, 1, 1], "clamped on .0, 1.: the first 3 equal to 0"),
     ([0, 0, 0, R(1, 2), 1, 1, R(11, 10)], "the last 3 equal to 1"),
+    ([0, 0, 0, R(1, 2), R(9, 10), 1, 1], "the last 3 equal to 1"),
+    ([0, -1, 0, R(1, 2), 1, 1, 1], "must not decrease: u_0 = 0 > u_1 = -1"),
+    (5, "^knots must be one of uniform, average, centroid or a sequence of numbers, got 5 of type int$"),
+    ([0, 0, 0, "x", 1, 1, 1], "^knot must be a decimal or a fraction such as 7/2, got 'x'$"),
 ])
 def test_explicit_knots_are_checked(knots, message):
     with pytest.raises(errors.KnotVectorError, match=message):
         symnurbs.interpolate([(0, 0), (1, 2), (2, 1), (3, 3)], 2, "uniform", knots)
+
+
+@pytest.mark.parametrize("knots, message", [
+    ([0, 0, 0, 0, R(1, 2), 1, 1, 1], "^interior knot 0 repeats an end knot$"),
+    ([0, 0, 0, R(1, 2), 1, 1, 1, 1], "^interior knot 1 repeats an end knot$"),
+    ([0, 0, 0, R(1, 4), R(1, 2), R(1, 2), R(1, 2), 1, 1, 1],
+     "^interior knot 1/2 has multiplicity 3, more than the degree 2$"),
+    ([0, 0, 0, R(1, 2), R(1, 2), R(1, 2), R(3, 4), 1, 1, 1],
+     "^interior knot 1/2 has multiplicity 3, more than the degree 2$"),
+])
+def test_interior_knots_are_checked(knots, message):
+    points = [(0, 0), (1, 2), (2, 1), (3, 3), (4, 0), (5, 2), (6, 1)][:len(knots) - 3]
+    with pytest.raises(errors.KnotVectorError, match=message):
+        symnurbs.interpolate(points, 2, "uniform", knots)
+
+
+def test_an_interior_knot_of_multiplicity_p_is_allowed():
+    curve = symnurbs.interpolate([(0, 0), (1, 2), (2, 1), (3, 3), (4, 0)], 2, "uniform",
+                                 [0, 0, 0, R(1, 2), R(1, 2), 1, 1, 1])
+    assert curve.knots == (0, 0, 0, R(1, 2), R(1, 2), 1, 1, 1)
+    assert tuple(curve.control_points[0]) == (0, 0) and tuple(curve.control_points[-1]) == (4, 0)
 
 
 def test_explicit_vectors_are_used_as_given():
