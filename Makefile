@@ -3,7 +3,8 @@
 # executes them headless and keeps their outputs, `make docs` builds the HTML
 # documentation into docs/_build/html, `make bench` runs the side-by-side
 # benchmarks against SymPy, SciPy and geomdl and rewrites their table in
-# docs/performance.md.
+# docs/performance.md. `make mutants` runs mutation testing of four small modules
+# (mutmut; the score and the survivors are in docs/design.md).
 # All create a local virtual environment in .venv and install the project into it,
 # once for each set of extras, and again only when pyproject.toml changes.
 PYTHON ?= python3
