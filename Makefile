@@ -3,7 +3,8 @@
 # executes them headless and keeps their outputs, `make docs` builds the HTML
 # documentation into docs/_build/html, `make bench` runs the side-by-side
 # benchmarks against SymPy, SciPy and geomdl and rewrites their table in
-# docs/performance.md.
+# docs/performance.md. `make mutants` runs mutation testing of four small modules
+# (mutmut; the score and the survivors are in docs/design.md).
 # All create a local virtual environment in .venv and install the project into it,
 # once for each set of extras, and again only when pyproject.toml changes.
 PYTHON ?= python3
@@ -15,7 +16,7 @@ EXTRAS ?= test
 # second time when the target is built, so that a target's own EXTRAS count.
 STAMP   = $(VENV)/.installed-$(EXTRAS)
 
-.PHONY: thesis test bench venv notebooks notebooks-run docs clean classroom-seeds fuzz
+.PHONY: thesis test bench venv notebooks notebooks-run docs clean classroom-seeds fuzz mutants
 .SECONDEXPANSION:
 
 $(BIN)/python:
@@ -79,6 +80,13 @@ bench: $$(STAMP)
 	SYMNURBS_SLOW=1 $(BIN)/python -m pytest -n 0 tests/test_commands_at_scale.py
 	$(BIN)/python -m benchmarks --write-readme
 
+# Mutation testing (mutmut) of four small modules over the tests that cover them
+# ([tool.mutmut] in pyproject.toml); the score and the survivors are in docs/design.md.
+mutants: EXTRAS = test,mutants
+mutants: $$(STAMP)
+	$(BIN)/mutmut run --max-children 1
+	$(BIN)/mutmut results
+
 clean:
-	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis notebooks/*.ipynb notebooks/.ipynb_checkpoints \
+	rm -rf $(VENV) build mutants *.egg-info .pytest_cache .hypothesis notebooks/*.ipynb notebooks/.ipynb_checkpoints \
 	       docs/_build docs/notebooks docs/jupyter_execute
