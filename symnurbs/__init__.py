@@ -19,7 +19,7 @@ The package is layered; each layer imports only the ones before it:
 layers, the data flow and the number policy.
 """
 
-from . import _former_paths, errors
+from . import errors
 from .checking.explain import Derivation, explain
 from .construction import thesis
 from .construction.basis import BasisFunction, basis_functions, u
@@ -35,7 +35,6 @@ from .kernel.real import Real
 from .web.widget import explore
 from .version import __version__ as __version__
 
-_former_paths.install()
 
 __all__ = [
     "u",

@@ -63,8 +63,8 @@ def _layer_of(module: str) -> str | None:
 
 def _internal_modules():
     for path, parts in _modules():
-        if parts in (("__init__",), ("__main__",), ("_former_paths",)):
-            continue  # the facade and the compatibility table may see every layer
+        if parts in (("__init__",), ("__main__",)):
+            continue  # the facade may see every layer
         yield path, parts
 
 
@@ -211,7 +211,7 @@ def test_documented_imports():
 
 def test_the_0_1_module_paths_are_gone():
     for former in ("symnurbs.latex", "symnurbs.numbers", "symnurbs.verify", "symnurbs.compare_methods",
-                   "symnurbs.interpolation", "symnurbs.basis"):
+                   "symnurbs.interpolation", "symnurbs.basis", "symnurbs.numeric"):
         with pytest.raises(ModuleNotFoundError):
             importlib.import_module(former)
     assert not hasattr(symnurbs, "latex") and not hasattr(symnurbs, "compare_methods")

@@ -12,7 +12,7 @@ float coefficients are within an ulp of the exact ones and the evaluation is as
 well conditioned as a local B-spline evaluation.
 
 >>> import symnurbs
->>> from symnurbs.numeric import evaluator
+>>> from symnurbs.io.numeric import evaluator
 >>> curve = symnurbs.interpolate([(0, 0), (1, 2), (3, 2), (4, 0)], degree=2, weights="unit")
 >>> f = evaluator(curve)
 >>> [round(float(v), 12) for v in f(1/3)]  # C(h_1) = Q_1
