@@ -99,12 +99,17 @@ def same(printed: str, expected, *, exact: bool = False) -> bool:
 # -- JSON ---------------------------------------------------------------------------
 
 
+def _irrational_text(text: str) -> bool:
+    """An exact string that is not a rational: a product, a power (^ in the one notation) or a root."""
+    return any(mark in text for mark in ("*", "^", "sqrt"))
+
+
 def check_json(document: dict, expected: dict, n: int, *, exact_strings: bool) -> None:
     def agree(num, value, exact_rational=False):
         assert DECIMAL.match(num["decimal"]), num
         assert same(num["decimal"], value), (num, value)
         text = num["exact"]
-        if text is not None and "*" not in text:  # rational: the exact string itself
+        if text is not None and not _irrational_text(text):  # rational: the exact string itself
             assert same(text, value, exact=True), (num, value)
         return True
 
@@ -121,7 +126,7 @@ def check_json(document: dict, expected: dict, n: int, *, exact_strings: bool) -
         for ours, theirs in zip(mine["numerators"], piece["numerators"]):
             assert all(agree(a, b) for a, b in zip(ours, theirs))
     irrational = [num["exact"] for num in document["parameters"][1:-1] + document["knots"][4:-4]
-                  + document["weights"] if num["exact"] is not None and "*" in num["exact"]]
+                  + document["weights"] if num["exact"] is not None and _irrational_text(num["exact"])]
     if exact_strings and document["parametrization"] != "uniform":
         assert irrational
         for text, value in zip(irrational[::97], (document["parameters"][1:-1])[::97]):
@@ -176,21 +181,34 @@ def _polynomial(text: str) -> dict[int, str]:
 
 
 def check_text(output: str, expected: dict, n: int) -> None:
+    """The text account in the one notation (docs/notation.md): a vector after ``=``
+    (exact) or ``≈`` (certified decimals); irrational weights one a line, the exact
+    form before its decimal; x(u) as ``(N) / (D)``, or ``N`` alone where D is 1."""
     lines = output.splitlines()
-    vector = {line.split(" (")[0]: line.split(" = ", 1)[1].strip("()").split("; ")
-              for line in lines if line.startswith(("parameter vector", "knot vector", "weights w"))}
+    vector = {}
+    for line in lines:
+        if line.startswith(("parameter vector", "knot vector", "weights w")) and re.search(r"[=≈] \(", line):
+            vector[line.split(" (")[0]] = re.split(r"[=≈] \(", line, maxsplit=1)[1].rstrip(")").split("; ")
+    weights = [line.split(" = ", 1)[1].rpartition("≈ ")[2] for line in lines if re.match(r"  w_(\d|\{\d+\}) = ", line)]
+    if weights:
+        vector["weights w"] = weights
     for name, key in (("parameter vector H", "parameters"), ("knot vector U", "knots"), ("weights w", "weights")):
         assert len(vector[name]) == len(expected[key])
         assert all(same(a, b) for a, b in zip(vector[name], expected[key])), name
-    shown = [line.split(" = ", 1)[1].strip("[]").split("; ") for line in lines if line.startswith("  P_")]
+    shown = [re.split(r"[=≈] \[", line, maxsplit=1)[1].rstrip("]").split("; ") for line in lines
+             if line.startswith("  P_")]
     assert len(shown) == n
     for ours, theirs in zip(shown, expected["control_points"]):
         assert all(same(a, b) for a, b in zip(ours, theirs)), (ours, theirs)
-    functions = [line for line in lines if re.match(r"  [xy]\(u\) = ", line)]
+    functions = [line for line in lines if re.match(r"  [xy]\(u\) [=≈] ", line)]
     assert len(functions) == 2 * (n - 3)
     for s, piece in expected["coordinates"].items():
         for d in range(2):
-            numerator, denominator = functions[2 * s + d].split(" = ", 1)[1].split(",  u ∈ ")[0].split(") / (")
+            body = re.split(r"\) [=≈] ", functions[2 * s + d], maxsplit=1)[1].split(",  u ∈ ")[0]
+            if ") / (" in body:
+                numerator, denominator = body.split(") / (")
+            else:  # the denominator is 1 (unit weights): not written
+                numerator, denominator = body, "1"
             for printed, coefficients in ((numerator.lstrip("("), piece["numerators"][d]),
                                           (denominator.rstrip(")"), piece["denominator"])):
                 terms = _polynomial(printed)

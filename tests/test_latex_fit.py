@@ -221,7 +221,7 @@ def test_symbolic_rational_basis_is_the_thesis_form():
     numerator, denominator = split_dfrac(cases_rows(main_text)[0][0])
     assert numerator == r"-w_{0}(6u - 1)^3"  # w_0·N_{0,3}, as section 3.4 writes it
     # the denominator is Σ_j w_j N_{j,3}(u) on the first span, the w_j symbols
-    expected = sum(sympy.Symbol(f"w_{{{j}}}") * f.polynomial(0, symnurbs.basis.U) for j, f in enumerate(curve.basis()))
+    expected = sum(sympy.Symbol(f"w_{{{j}}}") * f.polynomial(0, symnurbs.u) for j, f in enumerate(curve.basis()))
     assert sympy.expand(parse(denominator).subs(values) - expected) == 0
 
 

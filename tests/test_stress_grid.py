@@ -291,7 +291,7 @@ def _text_numbers(text: str) -> dict:
                            ("weights", "weights w")):
             if line.startswith(start) and "(" in line.partition(")")[2]:  # a vector on its line, after = or ≈
                 found[key] = re.split(r"[=≈] \(", line, maxsplit=1)[1].rstrip(")").split("; ")
-        if re.match(r"w_\d+ = ", line):  # one weight a line: exact, with its certified decimal after ≈
+        if re.match(r"w_(\d|\{\d+\}) = ", line):  # one weight a line: exact, with its certified decimal after ≈
             found.setdefault("weights", []).append(line.split(" = ", 1)[1].rpartition("≈ ")[2])
         if line.startswith("P_"):
             found.setdefault("P", []).append(re.split(r"[=≈] \[", line, maxsplit=1)[1].rstrip("]").split("; "))

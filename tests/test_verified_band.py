@@ -278,7 +278,10 @@ def _decimal(x, digits):
     rounded = d.quantize(Decimal(1).scaleb(exponent), rounding=ROUND_HALF_EVEN)
     if rounded.adjusted() != d.adjusted():  # 9.99… rounded up to the next power of ten
         rounded = rounded.quantize(Decimal(1).scaleb(exponent + 1), rounding=ROUND_HALF_EVEN)
-    return format(rounded, "f") if -6 < rounded.adjusted() + 1 <= digits else _scientific(rounded, digits)
+    if not -6 < rounded.adjusted() + 1 <= digits:
+        return _scientific(rounded, digits)
+    text = format(rounded, "f")
+    return text if "." in text else text + "."  # a decimal always shows its point (never reads as an integer)
 
 
 def _scientific(d, digits):

@@ -156,7 +156,7 @@ def test_tie_decided_exactly_without_the_structure(tmp_path, monkeypatch):
     curve = interpolate(TIE_POINTS, 1, "chord", "average", "unit")
     assert curve.control_points[2][1].decimal_places(2) == "2.12"
     assert curve.control_points[2][1].fraction == F(17, 8)  # the tie, proven
-    assert curve.control_points[1][1].decimal(1) == "3"
+    assert curve.control_points[1][1].decimal(1) == "3."  # a certified decimal, marked by its point
 
 
 # -- issue 20 item 3: a decision out of reach ---------------------------------------------
