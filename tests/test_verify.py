@@ -324,3 +324,18 @@ def test_cli_check_bad_input_exits_2_with_one_line(capsys):
     assert status == 2 and "unknown quantity id" in err
     status, _, err = run(capsys, "check")
     assert status == 2 and "give a quantity id" in err
+
+
+def test_a_latex_decimal_comma_claim_is_judged_like_a_plain_one(capsys):
+    """``2{,}54`` (LaTeX's decimal comma) is the number 2,54: the same verdict and the
+    same misprint notes as the plain claim, never a traceback (it raised ValueError in
+    the misprint notes before)."""
+    from symnurbs.cli import main
+
+    for latex, plain in (("2{,}54", "2,54"), ("2{,}35", "2,35")):
+        assert main(["check", "w[0]", latex]) == 1
+        judged_latex = capsys.readouterr().out.replace(latex, plain)
+        assert main(["check", "w[0]", plain]) == 1
+        assert judged_latex == capsys.readouterr().out
+    assert main(["check", "w[0]", "2{,}35"]) == 1
+    assert "two adjacent digits swapped (2.35 for 2.53)" in capsys.readouterr().out

@@ -318,13 +318,19 @@ def _with_slip_kinds(result: Check) -> Check:
     return replace(result, coefficients=coefficients)
 
 
+def _point_decimal(printed: str) -> str:
+    """A printed decimal with a point: ``2,54`` and LaTeX's ``2{,}54`` are 2.54."""
+    return printed.replace("{,}", ".").replace(",", ".")
+
+
 def _slip_kinds(c: Coefficient) -> tuple[str, ...]:
     """Typical misprints of one printed number: truncation instead of rounding,
     a shifted decimal point, two swapped digits, a lost minus sign."""
     if c.verdict not in (SLIP, WRONG) or c.computed is None:
         return ()
     notes = []
-    printed = Fraction(c.printed.replace(",", "."))
+    shown = _point_decimal(c.printed)
+    printed = Fraction(shown)
     if c.verdict == SLIP and printed == truncate(c.computed, c.decimals):
         notes.append(f"the exact value truncated, not rounded, to {c.decimals} decimals")
     for factor, places in ((Fraction(1, 10), 1), (Fraction(10), -1)):
@@ -333,7 +339,7 @@ def _slip_kinds(c: Coefficient) -> tuple[str, ...]:
             notes.append(f"the digits of {round_decimals(c.computed, k)} with the decimal point shifted by one place")
     if printed != 0 and classify(c.computed, -printed, c.decimals) in (EXACT, ROUNDED):
         notes.append("the sign is wrong")
-    correct, shown = round_decimals(c.computed, c.decimals), c.printed.replace(",", ".")
+    correct = round_decimals(c.computed, c.decimals)
     if len(correct) == len(shown) and correct != shown:
         where = [j for j, (x, y) in enumerate(zip(correct, shown)) if x != y]
         if len(where) == 2 and where[1] == where[0] + 1 and correct[where[0]] == shown[where[1]] \
