@@ -17,7 +17,7 @@ import sympy
 
 from . import numbers
 
-__all__ = ["c_body", "js_body", "python_body"]
+__all__ = ["c_body", "js_body", "python_body", "PYTHON_EVALUATE_OPENING"]
 
 
 def _number(x: float) -> sympy.Float:
@@ -139,6 +139,19 @@ def js_body(curve) -> list[str]:
     ]
 
 
+#: The opening of the generated Python ``evaluate(u)`` of both forms (power and
+#: B-spline): u as a float array, and a u outside [LOW, HIGH] refused.
+PYTHON_EVALUATE_OPENING = [
+    "def evaluate(u):",
+    "    u = numpy.asarray(u, dtype=float)",
+    "    scalar = u.ndim == 0",
+    "    flat = numpy.atleast_1d(u).ravel()",
+    "    outside = ~((flat >= LOW) & (flat <= HIGH))",
+    "    if outside.any():",
+    '        raise ValueError(f"u must lie in [{LOW}, {HIGH}], got {flat[outside][0]!r}")',
+]
+
+
 def python_body(curve) -> list[str]:
     from sympy.printing.pycode import pycode
 
@@ -162,13 +175,7 @@ def python_body(curve) -> list[str]:
         "])",
         "",
         "",
-        "def evaluate(u):",
-        "    u = numpy.asarray(u, dtype=float)",
-        "    scalar = u.ndim == 0",
-        "    flat = numpy.atleast_1d(u).ravel()",
-        "    outside = ~((flat >= LOW) & (flat <= HIGH))",
-        "    if outside.any():",
-        '        raise ValueError(f"u must lie in [{LOW}, {HIGH}], got {flat[outside][0]!r}")',
+        *PYTHON_EVALUATE_OPENING,
         f"    k = numpy.clip(numpy.searchsorted(KNOTS, flat, side='right') - 1, DEGREE, {n - 1})",
         "    v = [POINTS[k - DEGREE + j] for j in range(DEGREE + 1)]",
         "    for r in range(1, DEGREE + 1):",
