@@ -15,9 +15,15 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+from typing import Callable, Iterable, TypeVar
+
 from mpmath.libmp import from_int, libmpi, mpf_cmp, mpf_sign, to_rational
 
-__all__ = ["Interval", "PrecisionTooLow", "MAX_PRECISION", "ladder"]
+from ..errors import CertificationError
+
+__all__ = ["Interval", "PrecisionTooLow", "MAX_PRECISION", "ladder", "at_rising_precision"]
+
+T = TypeVar("T")
 
 #: The highest working precision, in bits, any certification tries.
 MAX_PRECISION = 1 << 14
@@ -35,6 +41,57 @@ def ladder(start: int, stop: int = MAX_PRECISION, factor: int = 2) -> tuple[int,
         steps.append(prec)
         prec *= factor
     return tuple(steps)
+
+
+def at_rising_precision(
+    compute: Callable[[int], T | None],
+    *,
+    start: int = 64,
+    precisions: Iterable[int] | None = None,
+    decide: Callable[[], T | None] | None = None,
+    decide_after: int | None = None,
+    what: str | None = None,
+    because: str | None = None,
+) -> T | None:
+    """The one precision loop of every certification: the first answer of
+    ``compute(prec)`` at rising working precisions, then the value's own exact
+    decision.
+
+    The precisions are ``ladder(start)`` (or the ``precisions`` given).
+    ``compute(prec)`` returns its answer, or ``None`` where that precision does
+    not settle it; a computation that loses too much (:class:`PrecisionTooLow`)
+    counts as ``None``.  ``decide()`` -- the exact decision (a zero test) that
+    enclosures cannot make -- is asked once: after ``decide_after`` precisions,
+    or when the ladder ends; an answer that is not ``None`` is returned.
+    Without an answer: a :class:`CertificationError` naming ``what`` (and
+    ``because``), or ``None`` when ``what`` is None.
+
+    >>> at_rising_precision(lambda prec: prec if prec >= 200 else None)
+    256
+    >>> at_rising_precision(lambda prec: None, precisions=(64, 128), decide=lambda: "exact")
+    'exact'
+    """
+    asked = decide is None
+    for count, prec in enumerate(ladder(start) if precisions is None else precisions, 1):
+        try:
+            answer = compute(prec)
+        except PrecisionTooLow:
+            answer = None
+        if answer is not None:
+            return answer
+        if not asked and count == decide_after:
+            asked, answer = True, decide()
+            if answer is not None:
+                return answer
+    if not asked:
+        answer = decide()
+        if answer is not None:
+            return answer
+    if what is not None:
+        reason = f": {because}" if because else ""
+        raise CertificationError(f"could not certify {what} within {MAX_PRECISION} bits{reason}")
+    return None
+
 
 _ZERO = from_int(0)
 
@@ -124,6 +181,9 @@ class Interval:
 
     def __neg__(self):
         return Interval(libmpi.mpi_neg(self._mpi), self.prec)
+
+    def __abs__(self):
+        return Interval(libmpi.mpi_abs(self._mpi, self.prec), self.prec)
 
     def __pow__(self, exponent: int):
         if not isinstance(exponent, int):
