@@ -1,7 +1,8 @@
 """The number kernel: exact and certified arithmetic, with no knowledge of curves.
 
 * :mod:`~symnurbs.kernel.interval` -- rigorous intervals at explicit precision
-  (:class:`Interval`, over mpmath's outward-rounded kernels);
+  (:class:`Interval`, over mpmath's outward-rounded kernels) and the one precision
+  loop of certification (:func:`at_rising_precision`);
 * :mod:`~symnurbs.kernel.rationals` -- the fastest exact rational type at hand
   (SymPy's ground type: gmpy2 or pure Python);
 * :mod:`~symnurbs.kernel.radicals` -- exact Q-combinations of fourth roots
@@ -16,13 +17,12 @@
   totally nonnegative systems (point solve, interval residual, bound on |A⁻¹|);
 * :mod:`~symnurbs.kernel.arithmetic` -- the operations that differ between number types;
 * :mod:`~symnurbs.kernel.real` -- exact input numbers, certified decimals and
-  :class:`Real`, the value type of every derived number;
+  :class:`Real`, the value type of every derived number (a package: ``convert`` →
+  ``decimals`` → ``protocol``, what makes a Real a number → ``value``);
 * :mod:`~symnurbs.kernel.decimal_text` -- correctly rounded decimal text of exact rationals;
 * :mod:`~symnurbs.kernel.undecided` -- a zero out of reach (:class:`UndecidedZero`, written
   flagged) and the rounding tie inside a tight enclosure;
 * :mod:`~symnurbs.kernel.form_text` -- exact text and shared enclosures of the lazy root forms;
-* :mod:`~symnurbs.kernel.real_protocol` -- what makes :class:`Real` a number: exact
-  and certified arithmetic, proven order, ``hash`` consistent with ``==``, ``_sympy_``;
 * :mod:`~symnurbs.kernel.order` -- the exact sign of a − b for radical expressions;
 * :mod:`~symnurbs.kernel.display` -- the LaTeX display protocol the output layer fills;
 * :mod:`~symnurbs.kernel.notation` -- the one plain-text notation of every writer (``^``,

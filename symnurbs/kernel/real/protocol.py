@@ -1,9 +1,10 @@
 """The number protocol of :class:`~symnurbs.kernel.real.Real`: arithmetic,
 order, equality, hashing, ``repr`` and the conversion to SymPy.
 
-Mixed into ``Real`` as :class:`RealProtocol`; :mod:`symnurbs.kernel.real`
-registers its classes here with :func:`register` (this module does not import
-it, so there is no import cycle).
+:class:`RealProtocol` is the base of ``Real``, written against two operations
+the value class provides (this module does not import it): ``_operand(x)``,
+another operand as a Real, and ``_lift(operands, op)``, an operation applied
+to Reals.
 
 * Arithmetic (``+ - * /``, ``**`` with an integer exponent, unary ``-``,
   ``abs``) combines Reals, ints, Fractions, Decimals and real radical SymPy
@@ -29,38 +30,28 @@ it, so there is no import cycle).
 from __future__ import annotations
 
 import operator
-from decimal import Decimal
 from fractions import Fraction
 
 import sympy
-from mpmath.libmp import libmpi
 
-from ..errors import CertificationError, InputError
-from .interval import Interval, PrecisionTooLow
+from ...errors import CertificationError
+from ..decimal_text import decimal_of_fraction, fraction_text
+from ..interval import MAX_PRECISION, at_rising_precision
+from .convert import exact_is_zero, rational_of_expr
+from .decimals import patience, precisions
 
-__all__ = ["CertifiedOnlyError", "RealProtocol", "register"]
-
-#: Filled by :func:`register`: the classes and functions of symnurbs.kernel.real.
-Real = DeferredReal = enclose_expr = precisions = decimal_of_fraction = fraction_text = fraction_of = None
-MAX_PRECISION = 0
-_ZERO_PATIENCE = 0
-
-
-def register(namespace: dict) -> None:
-    """Called once by :mod:`symnurbs.kernel.real` with its globals()."""
-    names = ("Real", "DeferredReal", "enclose_expr", "precisions", "decimal_of_fraction", "fraction_text",
-             "fraction_of", "MAX_PRECISION", "_ZERO_PATIENCE")
-    globals().update({name: namespace[name] for name in names})
-
+__all__ = ["CertifiedOnlyError", "RealProtocol"]
 
 #: Enclosure precisions tried before an exact value's exact zero test.
 _EXACT_ZERO_AFTER = 2
 #: The longest exact text ``repr`` shows in full.
 _REPR_LIMIT = 2000
-#: The hash of every irrational exact Real (see :meth:`Real.__hash__`).
+#: The hash of every irrational exact Real (see :meth:`RealProtocol.__hash__`).
 _IRRATIONAL_HASH = 0x5EED_1EE7
-_UNDECIDED = object()
-_CERTIFIED = object()
+#: :meth:`RealProtocol._rational_value` of a value known only by its enclosures.
+CERTIFIED = object()
+#: The answer that ends a precision loop without a result.
+_GIVE_UP = object()
 
 
 class CertifiedOnlyError(CertificationError, sympy.SympifyError):
@@ -68,7 +59,7 @@ class CertifiedOnlyError(CertificationError, sympy.SympifyError):
     (``sympy.sympify(x)``).  A ``SympifyError`` too, so that SymPy's operators
     return ``NotImplemented`` and the Real's own (certified) ones take over."""
 
-    def __init__(self, value: Real):
+    def __init__(self, value):
         try:
             shown = f"≈{value.decimal(15)}"
         except CertificationError:
@@ -85,48 +76,6 @@ class CertifiedOnlyError(CertificationError, sympy.SympifyError):
         return self.args[0]
 
 
-def _operand(value, *, quiet: bool = False) -> Real | None:
-    """The other operand of an operation as a Real, exactly; ``None`` for a type
-    Real does not combine with (the operator then returns NotImplemented).  A
-    float, a boolean or an inexact SymPy number raises TypeError, or gives
-    ``None`` when ``quiet`` (for ``==``, which must not raise)."""
-    if isinstance(value, Real):
-        return value
-    if isinstance(value, (bool, float)) or (isinstance(value, sympy.Basic) and value.has(sympy.Float)):
-        if quiet:
-            return None
-        kind = "boolean" if isinstance(value, bool) else "float"
-        raise TypeError(
-            f"a Real does not combine with the {kind} {value!r}: "
-            + ("a boolean is not a number" if kind == "boolean" else
-               "a float would bring binary rounding into exact arithmetic; convert it "
-               "explicitly, e.g. Fraction(repr(x)) for its shortest decimal or Fraction(x) "
-               "for its exact binary value")
-        )
-    if isinstance(value, (int, Fraction)):
-        return Real.rational(value)
-    if isinstance(value, Decimal):
-        if not value.is_finite():
-            if quiet:
-                return None
-            raise InputError(f"a Real does not combine with the non-finite Decimal {value}")
-        return Real.rational(Fraction(value))
-    if isinstance(value, sympy.Basic) and value.is_number:
-        if value.is_Rational:
-            return Real.rational(fraction_of(value))
-        try:
-            enclose_expr(value, 32)
-        except (NotImplementedError, PrecisionTooLow):
-            if quiet:
-                return None
-            raise InputError(
-                f"a Real combines with real radical SymPy numbers only, got {value!r} "
-                "(symnurbs cannot enclose it rigorously)"
-            ) from None
-        return Real.from_expr(value)
-    return None
-
-
 def _integer_exponent(value) -> int | None:
     if isinstance(value, bool):
         return None
@@ -136,47 +85,21 @@ def _integer_exponent(value) -> int | None:
         return int(value)
     if isinstance(value, Fraction) and value.denominator == 1:
         return value.numerator
-    if isinstance(value, Real) and value._rational is not None and value._rational.denominator == 1:
+    if isinstance(value, RealProtocol) and value._rational is not None and value._rational.denominator == 1:
         return value._rational.numerator
     return None
 
 
-def _check_divisor(x: Real) -> None:
+def _check_divisor(x: RealProtocol) -> None:
     """ZeroDivisionError for a divisor proven zero.  An exact divisor is decided
-    (see :meth:`Real.sign`); a certified-only one is only checked for a proven
-    zero, its enclosures containing zero otherwise fail at each precision."""
+    (see :meth:`RealProtocol.sign`); a certified-only one is only checked for a
+    proven zero, its enclosures containing zero otherwise fail at each precision."""
     if x.is_zero() or (x.is_exact and x.sign() == 0):
         raise ZeroDivisionError(f"division by {x!r}, which is exactly zero")
 
 
-def _built(x: Real) -> Real:
-    return x._value() if isinstance(x, DeferredReal) else x
-
-
-def _lift(operands: tuple, op, *, zero: bool | None = None) -> Real:
-    """``op`` applied to Reals: exactly on rationals, on the exact SymPy forms
-    when every operand has one (lazily while a deferred operand is not built),
-    and on enclosures otherwise; the enclosures of the result are ``op`` of the
-    operands' enclosures (Interval arithmetic) in every case."""
-    operands = tuple(x._made if isinstance(x, DeferredReal) and x._made is not None else x for x in operands)
-    if all(x._rational is not None for x in operands):
-        return Real.rational(op(*[x._rational for x in operands]))
-
-    def enclose(prec: int) -> Interval:
-        return op(*[x.enclosure(prec) for x in operands])
-
-    if all(x.is_exact for x in operands):
-        if any(isinstance(x, DeferredReal) for x in operands):
-            return DeferredReal(lambda: _lift(tuple(_built(x) for x in operands), op), enclose)
-        expr = op(*[x.exact for x in operands])
-        if expr.is_Rational:
-            return Real.rational(fraction_of(expr))
-        return Real(exact=expr, enclose=enclose, zero=zero)
-    return Real.certified(enclose, zero=zero)
-
-
-def _compare(a: Real, b: Real) -> int:
-    """The sign of a - b, proven (rationals directly, otherwise :meth:`Real.sign`)."""
+def _compare(a: RealProtocol, b: RealProtocol) -> int:
+    """The sign of a - b, proven (rationals directly, otherwise :meth:`RealProtocol.sign`)."""
     if a is b:
         return 0
     if a._rational is not None and b._rational is not None:
@@ -184,14 +107,22 @@ def _compare(a: Real, b: Real) -> int:
     return (a - b).sign()
 
 
-def _abs_interval(box: Interval) -> Interval:
-    return Interval(libmpi.mpi_abs(box._mpi, box.prec), box.prec)
-
-
 class RealProtocol:
     """The number protocol of Real (see the module docstring)."""
 
     __slots__ = ()
+
+    # -- what the value class provides -------------------------------------------
+    @staticmethod
+    def _operand(value, *, quiet: bool = False):
+        """The other operand of an operation as a Real, exactly; ``None`` for a
+        type Real does not combine with (the operator then returns NotImplemented)."""
+        raise NotImplementedError
+
+    @staticmethod
+    def _lift(operands: tuple, op, *, zero: bool | None = None):
+        """``op`` applied to Reals, exactly where they are exact."""
+        raise NotImplementedError
 
     # -- SymPy -----------------------------------------------------------------
     def _sympy_(self) -> sympy.Expr:
@@ -211,11 +142,11 @@ class RealProtocol:
     def _rational_value(self):
         """The value as a Fraction if it is rational, ``None`` if it is proven (or,
         for a SymPy expression that ``simplify`` does not reduce to a rational,
-        taken as) irrational, ``_CERTIFIED`` if only enclosures are known.
-        Decided once; ``==`` and ``hash`` both go through it, so they agree."""
-        if self._decided is _UNDECIDED:  # decided once: a hash never changes
-            self._decided = self._decide_rational()
-        return self._decided
+        taken as) irrational, ``CERTIFIED`` if only enclosures are known.
+        Decided once (memoised); ``==`` and ``hash`` both go through it, so they agree."""
+        if self._memo_rationality is None:  # decided once: a hash never changes
+            self._memo_rationality = (self._decide_rational(),)
+        return self._memo_rationality[0]
 
     def _decide_rational(self):
         if self._rational is not None:
@@ -228,14 +159,8 @@ class RealProtocol:
             # classes are linearly independent over Q)
             return None
         if not self.is_exact:
-            return _CERTIFIED
-        expr = self.exact
-        if expr.is_Rational:
-            return fraction_of(expr)
-        if expr.is_rational is False:
-            return None
-        simple = sympy.simplify(expr)
-        return fraction_of(simple) if simple.is_Rational else None
+            return CERTIFIED
+        return rational_of_expr(self.exact)
 
     def __eq__(self, other) -> bool:
         """Proven equality.  A rational compares by value; two irrational exact
@@ -244,18 +169,16 @@ class RealProtocol:
         numbers but never prove them equal."""
         if self is other:
             return True
-        o = _operand(other, quiet=True)
+        o = self._operand(other, quiet=True)
         if o is None:
             return NotImplemented
         if self._rational is None or o._rational is None:
-            try:  # separated at 64 bits: unequal, without an exact form
-                x, y = self.enclosure(64), o.enclosure(64)
-                if x < y or x > y:
-                    return False
-            except PrecisionTooLow:
-                pass
+            # separated at 64 bits: unequal, without an exact form
+            if at_rising_precision(lambda prec: _separated(self.enclosure(prec), o.enclosure(prec)),
+                                   precisions=(64,)):
+                return False
         a, b = self._rational_value(), o._rational_value()
-        if a is _CERTIFIED or b is _CERTIFIED:
+        if a is CERTIFIED or b is CERTIFIED:
             return False
         if a is not None or b is not None:
             return a == b
@@ -271,7 +194,7 @@ class RealProtocol:
         by value, and no cheap canonical form exists); a certified-only value,
         equal only to itself, hashes by identity."""
         value = self._rational_value()
-        if value is _CERTIFIED:
+        if value is CERTIFIED:
             return object.__hash__(self)
         if value is None:
             return _IRRATIONAL_HASH
@@ -288,22 +211,27 @@ class RealProtocol:
             return (self._rational > 0) - (self._rational < 0)
         if self._zero:
             return 0
-        box = None
-        for count, prec in enumerate(precisions(0)):
-            try:
-                box = self.enclosure(prec)
-            except PrecisionTooLow:
-                box = None
-            if box is not None:
-                s = box.sign()
-                if s is not None:
-                    return s
-            if count + 1 == _EXACT_ZERO_AFTER and self.is_exact and self._exact_is_zero():
-                return 0
-            if count >= _ZERO_PATIENCE and not self.is_exact and box is not None:
-                break
+        tried = precisions(0)
+        last = [None]  # the last enclosure (None where its precision was too low)
+
+        def attempt(prec: int):
+            last[0] = None
+            box = last[0] = self.enclosure(prec)
+            if box.sign() is not None:
+                return box.sign()
+            if prec >= patience(tried) and not self.is_exact:
+                return _GIVE_UP
+            return None
+
+        def exact_zero():
+            return 0 if self.is_exact and self._exact_is_zero() else None
+
+        s = at_rising_precision(attempt, precisions=tried, decide=exact_zero, decide_after=_EXACT_ZERO_AFTER)
+        if s is not None and s is not _GIVE_UP:
+            return s
         if self.is_zero():
             return 0
+        box = last[0]
         if box is not None and box.contains_zero():
             bound = max(abs(box.lo), abs(box.hi))
             error = CertificationError(
@@ -315,15 +243,10 @@ class RealProtocol:
         raise CertificationError(f"cannot decide the sign of {self!r} within {MAX_PRECISION} bits")
 
     def _exact_is_zero(self) -> bool:
-        expr = self.exact
-        if expr.is_Rational:
-            return expr == 0
-        if expr.is_zero is not None:
-            return bool(expr.is_zero)
-        return sympy.simplify(expr) == 0
+        return exact_is_zero(self.exact)
 
     def _order(self, other, test):
-        o = _operand(other)
+        o = self._operand(other)
         if o is None:
             return NotImplemented
         return test(_compare(self, o))
@@ -345,15 +268,15 @@ class RealProtocol:
     # A float (or a SymPy Float) is refused with a TypeError: it would bring
     # binary rounding into exact arithmetic; convert it explicitly.
     def _binary(self, other, op, reflected=False):
-        o = _operand(other)
+        o = self._operand(other)
         if o is None:
             return NotImplemented
         a, b = (o, self) if reflected else (self, o)
         if a is b and op is operator.sub:
-            return Real.rational(0)  # x - x is exactly zero, even for a certified-only x
+            return self._operand(0)  # x - x is exactly zero, even for a certified-only x
         if op is operator.truediv:
             _check_divisor(b)
-        return _lift((a, b), op)
+        return self._lift((a, b), op)
 
     def __add__(self, other):
         return self._binary(other, operator.add)
@@ -384,32 +307,32 @@ class RealProtocol:
         if n is None:
             return NotImplemented
         if n == 0:
-            return Real.rational(1)
+            return self._operand(1)
         if n < 0:
             _check_divisor(self)
-        return _lift((self,), lambda x: x**n, zero=True if self._zero else None)
+        return self._lift((self,), lambda x: x**n, zero=True if self._zero else None)
 
     def __rpow__(self, base):
         n = _integer_exponent(self)
-        o = _operand(base)
+        o = self._operand(base)
         if n is None or o is None:
             return NotImplemented
         return o**n
 
     def __neg__(self):
-        return _lift((self,), operator.neg, zero=self._zero)
+        return self._lift((self,), operator.neg, zero=self._zero)
 
     def __pos__(self):
         return self
 
     def __abs__(self):
         if self._rational is not None:
-            return Real.rational(abs(self._rational))
+            return self._operand(abs(self._rational))
         if self._zero:
             return self
         if self.is_exact:
             return self if self.sign() >= 0 else -self
-        return Real.certified(lambda prec: _abs_interval(self.enclosure(prec)))
+        return self._lift((self,), abs)  # certified-only: the absolute value of its enclosures
 
     # -- display ---------------------------------------------------------------
     def __repr__(self) -> str:
@@ -434,3 +357,8 @@ class RealProtocol:
             return f"≈{self.decimal(15)}"
         except CertificationError:
             return "<uncertified>"
+
+
+def _separated(x, y) -> bool | None:
+    """True where two enclosures do not overlap (None: they may be equal)."""
+    return True if (x < y or x > y) else None

@@ -1,165 +1,104 @@
-"""Exact input numbers, certified decimals, and the :class:`Real` value type.
+"""The value type :class:`Real` and its lazily built kind :class:`DeferredReal`.
 
-Number policy (docs/design.md): input becomes exact (ints and fractions as they are,
-decimal strings by their decimal meaning, floats by their shortest repr); an
-irrational result is either an exact SymPy expression or a *certified decimal*,
-computed in interval arithmetic at a precision raised until every printed digit is
-proven.  Decimals are correctly rounded (to nearest, ties to even).
+A Real is known exactly (a rational, or a SymPy value) or as a certified limit
+of intervals; its decimals are correctly rounded and every digit is proven,
+through the one precision loop :func:`~symnurbs.kernel.interval.at_rising_precision`.
+The top part of :mod:`symnurbs.kernel.real`: it builds on
+:mod:`~symnurbs.kernel.real.convert`, :mod:`~symnurbs.kernel.real.decimals` and
+:mod:`~symnurbs.kernel.real.protocol`, and none of them imports it.
 """
 
 from __future__ import annotations
 
-import math
 from decimal import Decimal
 from fractions import Fraction
 from typing import Callable
 
 import sympy
 
-from ..errors import CertificationError, InputError
-from .decimal_text import (  # noqa: F401  (re-exported: the decimal text of exact rationals)
-    _floor_log10, decimal_of_fraction, format_decimal, fraction_text, int_text, round_places, round_significant,
-)
-from .display import LatexDisplay
-from .interval import MAX_PRECISION, Interval, PrecisionTooLow, ladder
-from .real_protocol import _UNDECIDED, CertifiedOnlyError, RealProtocol, register
-from .undecided import UndecidedZero, power_above, tie_of, undecided_decimal, undecided_text
+from ...errors import InputError
+from ..decimal_text import decimal_of_fraction, fraction_text, round_places
+from ..display import LatexDisplay
+from ..interval import Interval, PrecisionTooLow, at_rising_precision
+from ..undecided import UndecidedZero, tie_of
+from .convert import enclose_expr, fraction_of, to_sympy
+from .decimals import certified_decimal, certified_places, patience, precisions, tight
+from .protocol import RealProtocol
 
-__all__ = [
-    "fraction_of",
-    "as_real",
-    "to_fraction",
-    "to_sympy",
-    "round_significant",
-    "format_decimal",
-    "round_places",
-    "certified_decimal",
-    "enclose_expr",
-    "int_text",
-    "fraction_text",
-    "Real",
-    "CertifiedOnlyError",
-    "UndecidedZero",
-    "undecided_decimal",
-    "undecided_text",
-    "tie_of",
-    "power_above",
-    "MAX_PRECISION",
-]
+__all__ = ["Real", "DeferredReal", "as_real"]
 
-#: The highest working precision, in bits, that certification tries.
-#: Doublings of the precision after which a value whose enclosure still contains
-#: zero is reported as indistinguishable from zero, with its proven bound.
-_ZERO_PATIENCE = 3
+#: Precisions of a deferred value's enclosures tried before its exact zero test.
+_DEFERRED_TRIES = 2
+#: The answer that ends a precision loop without a result.
+_GIVE_UP = object()
 
 
-def fraction_of(value: sympy.Rational) -> Fraction:
-    """A SymPy rational as a ``Fraction`` (both are in lowest terms: no gcd)."""
-    return Fraction(int(value.p), int(value.q))
-
-
-def to_fraction(value, *, what: str = "coordinate") -> Fraction:
-    """Convert one input number to an exact ``Fraction``.
-
-    >>> to_fraction("3.5"), to_fraction("7/2"), to_fraction(0.1), to_fraction(3)
-    (Fraction(7, 2), Fraction(7, 2), Fraction(1, 10), Fraction(3, 1))
-    """
-    if isinstance(value, bool):
-        raise InputError(f"{what} must be a number, got the boolean {value!r}")
-    if isinstance(value, Fraction):
+def _operand(value, *, quiet: bool = False) -> Real | None:
+    """The other operand of an operation as a Real, exactly; ``None`` for a type
+    Real does not combine with (the operator then returns NotImplemented).  A
+    float, a boolean or an inexact SymPy number raises TypeError, or gives
+    ``None`` when ``quiet`` (for ``==``, which must not raise)."""
+    if isinstance(value, Real):
         return value
-    if isinstance(value, int):
-        return Fraction(value)
-    if isinstance(value, float):
-        if not math.isfinite(value):
-            raise InputError(f"{what} must be finite, got {value!r}")
-        return Fraction(repr(value))
+    if isinstance(value, (bool, float)) or (isinstance(value, sympy.Basic) and value.has(sympy.Float)):
+        if quiet:
+            return None
+        kind = "boolean" if isinstance(value, bool) else "float"
+        raise TypeError(
+            f"a Real does not combine with the {kind} {value!r}: "
+            + ("a boolean is not a number" if kind == "boolean" else
+               "a float would bring binary rounding into exact arithmetic; convert it "
+               "explicitly, e.g. Fraction(repr(x)) for its shortest decimal or Fraction(x) "
+               "for its exact binary value")
+        )
+    if isinstance(value, (int, Fraction)):
+        return Real.rational(value)
     if isinstance(value, Decimal):
         if not value.is_finite():
-            raise InputError(f"{what} must be finite, got {value}")
-        return Fraction(value)
-    if isinstance(value, sympy.Rational):
-        return fraction_of(value)
-    if isinstance(value, str):
-        text = value.strip()
-        if text.lower().lstrip("+-") in {"nan", "inf", "infinity"}:
-            raise InputError(f"{what} must be finite, got {value!r}")
+            if quiet:
+                return None
+            raise InputError(f"a Real does not combine with the non-finite Decimal {value}")
+        return Real.rational(Fraction(value))
+    if isinstance(value, sympy.Basic) and value.is_number:
+        if value.is_Rational:
+            return Real.rational(fraction_of(value))
         try:
-            return Fraction(text)
-        except (ValueError, ZeroDivisionError):
+            enclose_expr(value, 32)
+        except (NotImplementedError, PrecisionTooLow):
+            if quiet:
+                return None
             raise InputError(
-                f"{what} must be a decimal or a fraction such as 7/2, got {value!r}"
+                f"a Real combines with real radical SymPy numbers only, got {value!r} "
+                "(symnurbs cannot enclose it rigorously)"
             ) from None
-    raise InputError(f"{what} must be a number, got {value!r} of type {type(value).__name__}")
+        return Real.from_expr(value)
+    return None
 
 
-def to_sympy(value: Fraction | int) -> sympy.Rational:
-    """The SymPy rational of an exact rational."""
-    if isinstance(value, int):
-        return sympy.Integer(value)
-    return sympy.Rational(value.numerator, value.denominator)
+def _built(x: Real) -> Real:
+    return x._value() if isinstance(x, DeferredReal) else x
 
 
-def certified_places(interval: Interval, places: int) -> str | None:
-    """The ``places``-decimal rounding shared by every point of ``interval``, or
-    ``None`` if the interval is too wide to tell."""
-    lo, hi = round_places(interval.lo, places), round_places(interval.hi, places)
-    if lo != hi:
-        return None
-    return lo
+def _lift(operands: tuple, op, *, zero: bool | None = None) -> Real:
+    """``op`` applied to Reals: exactly on rationals, on the exact SymPy forms
+    when every operand has one (lazily while a deferred operand is not built),
+    and on enclosures otherwise; the enclosures of the result are ``op`` of the
+    operands' enclosures (Interval arithmetic) in every case."""
+    operands = tuple(x._made if isinstance(x, DeferredReal) and x._made is not None else x for x in operands)
+    if all(x._rational is not None for x in operands):
+        return Real.rational(op(*[x._rational for x in operands]))
 
+    def enclose(prec: int) -> Interval:
+        return op(*[x.enclosure(prec) for x in operands])
 
-def certified_decimal(interval: Interval, digits: int) -> str | None:
-    """The decimal every point of ``interval`` rounds to, or ``None`` if the
-    interval is too wide to tell (rounding to nearest is monotone, so agreement
-    of the endpoints proves every digit)."""
-    if interval.is_point_zero():
-        return "0"
-    if interval.contains_zero():
-        return None
-    lo = round_significant(interval.lo, digits)
-    hi = round_significant(interval.hi, digits)
-    if lo != hi:
-        return None
-    return format_decimal(lo, digits)
-
-
-def precisions(digits: int):
-    """The working precisions, in bits, that certification tries in turn."""
-    return ladder(int(digits * 3.33) + 40)
-
-
-# -- enclosing exact SymPy expressions -------------------------------------------
-
-
-def enclose_expr(expr: sympy.Expr, prec: int) -> Interval:
-    """A rigorous enclosure of a real radical expression (rationals, sums,
-    products, integer powers and roots of index 2^k) at ``prec`` bits."""
-    if expr.is_Rational:
-        return Interval.enclose(fraction_of(expr), prec)
-    if expr.is_Add:
-        total = Interval.enclose(0, prec)
-        for term in expr.args:
-            total = total + enclose_expr(term, prec)
-        return total
-    if expr.is_Mul:
-        product = Interval.enclose(1, prec)
-        for factor in expr.args:
-            product = product * enclose_expr(factor, prec)
-        return product
-    if expr.is_Pow and expr.exp.is_Rational:
-        base = enclose_expr(expr.base, prec)
-        p, q = int(expr.exp.p), int(expr.exp.q)
-        while q % 2 == 0:
-            base = base.sqrt()
-            q //= 2
-        if q != 1:
-            raise NotImplementedError(f"cannot enclose a root of index {expr.exp.q}: {expr}")
-        return base**p
-    raise NotImplementedError(f"cannot enclose {expr!r}")
-
-
-# -- the value type --------------------------------------------------------------
+    if all(x.is_exact for x in operands):
+        if any(isinstance(x, DeferredReal) for x in operands):
+            return DeferredReal(lambda: _lift(tuple(_built(x) for x in operands), op), enclose)
+        expr = op(*[x.exact for x in operands])
+        if expr.is_Rational:
+            return Real.rational(fraction_of(expr))
+        return Real(exact=expr, enclose=enclose, zero=zero)
+    return Real.certified(enclose, zero=zero)
 
 
 class Real(RealProtocol, LatexDisplay):
@@ -170,7 +109,8 @@ class Real(RealProtocol, LatexDisplay):
     is proven; ``enclosure(prec)`` is a rigorous interval.
     """
 
-    __slots__ = ("_rational", "_exact", "_exact_fn", "_enclose", "_zero", "_ratio", "_text_fn", "_decided")
+    __slots__ = ("_rational", "_exact", "_exact_fn", "_enclose", "_zero", "_ratio", "_text_fn",
+                 "_memo_rationality")
 
     def __init__(
         self,
@@ -190,7 +130,7 @@ class Real(RealProtocol, LatexDisplay):
         self._exact_fn = exact_fn
         self._enclose = enclose
         self._zero = True if rational == 0 and rational is not None else zero
-        self._decided = _UNDECIDED
+        self._memo_rationality: tuple | None = None
 
     # constructors
     @classmethod
@@ -206,7 +146,7 @@ class Real(RealProtocol, LatexDisplay):
 
     @classmethod
     def from_root_sum(cls, value) -> Real:
-        """The exact value of a :class:`~symnurbs._radicals.RootSum`."""
+        """The exact value of a :class:`~symnurbs.kernel.radicals.RootSum`."""
         q = value.rational_value()
         if q is not None:
             return cls(rational=q)
@@ -215,7 +155,7 @@ class Real(RealProtocol, LatexDisplay):
 
     @classmethod
     def quotient(cls, num, den) -> Real:
-        """The exact value num/den of two :class:`~symnurbs._radicals.RootSum`s (den != 0)."""
+        """The exact value num/den of two :class:`~symnurbs.kernel.radicals.RootSum`s (den != 0)."""
         a, b = num.rational_value(), den.rational_value()
         if a is not None and b is not None:
             return cls(rational=a / b)
@@ -246,6 +186,10 @@ class Real(RealProtocol, LatexDisplay):
     def certified(cls, enclose: Callable[[int], Interval], *, zero: bool | None = None) -> Real:
         """A value delivered only through its enclosures."""
         return cls(enclose=enclose, zero=zero)
+
+    # what the number protocol is written against
+    _operand = staticmethod(_operand)
+    _lift = staticmethod(_lift)
 
     # views
     @property
@@ -295,27 +239,50 @@ class Real(RealProtocol, LatexDisplay):
             return decimal_of_fraction(self._rational, digits)
         if self._zero:
             return "0"
-        tried = list(precisions(digits))
+        return self._certified(lambda box: certified_decimal(box, digits), precisions(digits),
+                               lambda box: tie_of(box, digits=digits), lambda q: decimal_of_fraction(q, digits),
+                               f"{digits} significant digits", zero_patience=True)
+
+    def decimal_places(self, places: int) -> str:
+        """Correctly rounded to ``places`` digits after the decimal point, every
+        digit proven (see :func:`round_places`): the endpoints of an enclosure
+        round alike, and rounding is monotone, so every point between does too.
+
+        >>> Real.from_expr(sympy.sqrt(2)).decimal_places(3), Real.rational(Fraction(1, 8)).decimal_places(2)
+        ('1.414', '0.12')
+        """
+        if self._rational is not None:
+            return round_places(self._rational, places)
+        if self._zero:
+            return round_places(Fraction(0), places)
+        return self._certified(lambda box: certified_places(box, places), precisions(places + 20),
+                               lambda box: tie_of(box, places=places), lambda q: round_places(q, places),
+                               f"{places} decimal places", zero_patience=False)
+
+    def _certified(self, read, tried, tie, rounded, what: str, *, zero_patience: bool) -> str:
+        """The text ``read`` certifies from an enclosure, at rising precision.  An
+        enclosure that keeps containing zero (``zero_patience``) ends in
+        :class:`UndecidedZero`; the first tight one that does not certify asks
+        whether the value is exactly the rounding tie (then ``rounded(tie)``)."""
         asked = False
-        for count, prec in enumerate(tried):
-            try:
-                box = self._enclose(prec)
-            except PrecisionTooLow:
-                continue
-            text = certified_decimal(box, digits)
+
+        def attempt(prec: int) -> str | None:
+            nonlocal asked
+            box = self._enclose(prec)
+            text = read(box)
             if text is not None:
                 return text
-            if box.contains_zero():
-                if count >= _ZERO_PATIENCE:
+            if zero_patience and box.contains_zero():
+                if prec >= patience(tried):
                     raise UndecidedZero(max(abs(box.lo), abs(box.hi)), box.prec)
-            elif not asked and _tight(box, 2 * tried[0]):
+            elif not asked and tight(box, 2 * tried[0]):
                 asked = True
-                if self._on_tie(tie_of(box, digits=digits)):
-                    return decimal_of_fraction(self._rational, digits)
-        raise CertificationError(
-            f"could not certify {digits} significant digits within {MAX_PRECISION} bits: "
-            "the value cannot be separated from a rounding tie"
-        )
+                if self._on_tie(tie(box)):
+                    return rounded(self._rational)
+            return None
+
+        return at_rising_precision(attempt, precisions=tried, what=what,
+                                   because="the value cannot be separated from a rounding tie")
 
     def _equals_rational(self, t: Fraction) -> bool | None:
         """Hook: whether this value is exactly the rational t, decided exactly
@@ -331,49 +298,18 @@ class Real(RealProtocol, LatexDisplay):
         self._rational, self._zero = t, t == 0
         return True
 
-    def decimal_places(self, places: int) -> str:
-        """Correctly rounded to ``places`` digits after the decimal point, every
-        digit proven (see :func:`round_places`): the endpoints of an enclosure
-        round alike, and rounding is monotone, so every point between does too.
-
-        >>> Real.from_expr(sympy.sqrt(2)).decimal_places(3), Real.rational(Fraction(1, 8)).decimal_places(2)
-        ('1.414', '0.12')
-        """
-        if self._rational is not None:
-            return round_places(self._rational, places)
-        if self._zero:
-            return round_places(Fraction(0), places)
-        tried, asked = list(precisions(places + 20)), False
-        for prec in tried:
-            try:
-                box = self._enclose(prec)
-            except PrecisionTooLow:
-                continue
-            text = certified_places(box, places)
-            if text is not None:
-                return text
-            if not asked and _tight(box, 2 * tried[0]):
-                asked = True
-                if self._on_tie(tie_of(box, places=places)):
-                    return round_places(self._rational, places)
-        raise CertificationError(
-            f"could not certify {places} decimal places within {MAX_PRECISION} bits: "
-            "the value cannot be separated from a rounding tie"
-        )
-
     def __float__(self) -> float:
         """The nearest float (an explicit, inexact conversion): the float both
         ends of an enclosure round to, so rounded once, correctly."""
         if self._rational is not None:
             return float(self._rational)
-        for prec in precisions(17):
-            try:
-                box = self.enclosure(prec)
-            except PrecisionTooLow:
-                continue
-            if float(box.lo) == float(box.hi):
-                return float(box.lo)
-        return float(self.decimal(17))
+
+        def rounded(prec: int) -> float | None:
+            box = self.enclosure(prec)
+            return float(box.lo) if float(box.lo) == float(box.hi) else None
+
+        nearest = at_rising_precision(rounded, precisions=precisions(17))
+        return float(self.decimal(17)) if nearest is None else nearest
 
 
 def as_real(value, *, decide_zero: bool = True) -> Real:
@@ -396,20 +332,6 @@ def as_real(value, *, decide_zero: bool = True) -> Real:
     if decide_zero:
         return Real.from_expr(value)
     return Real(exact=value, enclose=lambda prec: enclose_expr(value, prec))
-
-
-#: Precisions of a deferred value's enclosures tried before its exact zero test.
-_DEFERRED_TRIES = 2
-
-
-def _tight(box: Interval, bits: int) -> bool:
-    """Is the enclosure narrower than 2^-bits relative to its magnitude?  A tight
-    enclosure that does not certify a rounding sits on (or extremely near) a
-    rounding tie: an exact question, which more precision may never answer."""
-    lo, hi = box.lo, box.hi
-    if lo == 0 and hi == 0:
-        return True
-    return (hi - lo) * 2**bits <= max(abs(lo), abs(hi))
 
 
 class DeferredReal(Real):
@@ -478,45 +400,41 @@ class DeferredReal(Real):
 
     def is_zero(self) -> bool | None:
         if self._made is None:
-            for prec in list(precisions(15))[:_DEFERRED_TRIES]:
-                try:
-                    if not self._enclose_at(prec).contains_zero():
-                        return False
-                except PrecisionTooLow:
-                    continue
-            zero = self._zero_decided()
-            if zero is not None:
-                return zero
+            separated = at_rising_precision(lambda prec: False if not self._enclose_at(prec).contains_zero() else None,
+                                            precisions=precisions(15)[:_DEFERRED_TRIES], decide=self._zero_decided)
+            if separated is not None:
+                return separated
         return self._value().is_zero()
 
     def enclosure(self, prec: int) -> Interval:
         return self._enclose_at(prec) if self._made is None else self._made.enclosure(prec)
 
-    def _from_enclosures(self, certify: Callable[[Interval], str | None], digits: int,
-                         tie: Callable[[Interval], Fraction | None] | None = None) -> str | None:
+    def _from_enclosures(self, read: Callable[[Interval], str | None], digits: int,
+                         tie: Callable[[Interval], Fraction | None]) -> str | None:
         """The certified text from enclosures along the whole precision ladder, or
-        None for the exact form to decide: after ``_ZERO_PATIENCE`` enclosures
+        None for the exact form to decide: after ``ZERO_PATIENCE`` enclosures
         containing zero (an exact zero?), or at an enclosure tighter than twice
-        the ladder's first precision that still does not certify (a tie?)."""
+        the ladder's first precision that still does not certify (a tie?: when
+        the value is the tie, it is built as that rational)."""
         if self._made is not None:
             return None
         tried = precisions(digits)
-        for count, prec in enumerate(tried):
-            try:
-                box = self._enclose_at(prec)
-            except PrecisionTooLow:
-                continue
-            text = certify(box)
+
+        def attempt(prec: int):
+            box = self._enclose_at(prec)
+            text = read(box)
             if text is not None:
                 return text
             if box.contains_zero():
-                if count >= _ZERO_PATIENCE:
-                    return None
-            elif _tight(box, 2 * tried[0]):
-                if tie is not None and self._on_tie(tie(box)):
-                    return None  # the tie itself, exactly: the caller rounds the rational
-                return None
-        return None
+                if prec >= patience(tried):
+                    return _GIVE_UP
+            elif tight(box, 2 * tried[0]):
+                self._on_tie(tie(box))
+                return _GIVE_UP
+            return None
+
+        text = at_rising_precision(attempt, precisions=tried)
+        return None if text is _GIVE_UP else text
 
     def _on_tie(self, t: Fraction | None) -> bool:
         if t is None or self._made is not None or not self._equals_rational(t):
@@ -532,22 +450,18 @@ class DeferredReal(Real):
         return self._certify(lambda box: certified_places(box, places), places + 20,
                              lambda value: value.decimal_places(places), lambda box: tie_of(box, places=places))
 
-    def _certify(self, certify, digits: int, exact_text, tie=None) -> str:
+    def _certify(self, read, digits: int, exact_text, tie) -> str:
         """Enclosures first; where they keep containing zero, this value's own
         exact zero test (:meth:`_decide_zero`): a zero is exact, a nonzero value
         is refined along the whole ladder; only a tie, or a value without its own
         test, builds the exact form."""
-        text = self._from_enclosures(certify, digits, tie)
+        text = self._from_enclosures(read, digits, tie)
         if text is not None:
             return text
         if self._made is None and self._zero_decided() is False:
-            for prec in precisions(digits):
-                try:
-                    text = certify(self._enclose_at(prec))
-                except PrecisionTooLow:
-                    continue
-                if text is not None:
-                    return text
+            text = at_rising_precision(lambda prec: read(self._enclose_at(prec)), precisions=precisions(digits))
+            if text is not None:
+                return text
         return exact_text(self._value())
 
     def exact_text(self) -> str | None:
@@ -559,5 +473,3 @@ class DeferredReal(Real):
     def sign(self) -> int:
         return super().sign() if self._made is None else self._made.sign()
 
-
-register(globals())
