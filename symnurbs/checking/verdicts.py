@@ -10,12 +10,12 @@ from __future__ import annotations
 
 import re
 from fractions import Fraction
-from typing import Iterable, Sequence
+from typing import Callable, Iterable, Sequence, TypeVar
 
 import sympy
 
 from ..errors import CertificationError
-from ..kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow, ladder
+from ..kernel.interval import MAX_PRECISION, Interval, at_rising_precision, ladder
 from ..kernel.notation import SHORT, is_rational_text, plain, value_text
 from ..kernel.real import (
     Real,
@@ -46,14 +46,14 @@ def worst_verdict(verdicts: Iterable[str]) -> str:
 #: Working precisions, in bits, for every enclosure: one fixed sequence, so that a
 #: certified curve computes its construction once per precision for all checks.
 _PRECISIONS = ladder(128, MAX_PRECISION)
+#: The answer of an exact value's third enclosure that does not settle its sign.
+_UNSETTLED = object()
+T = TypeVar("T")
 
 
-def _enclosures(x: Real):
-    for prec in _PRECISIONS:
-        try:
-            yield x.enclosure(prec)
-        except PrecisionTooLow:
-            continue
+def _first(x: Real, read: Callable[[Interval], T | None]) -> T | None:
+    """The first answer ``read`` gives on x's enclosures at the rising precisions."""
+    return at_rising_precision(lambda prec: read(x.enclosure(prec)), precisions=_PRECISIONS)
 
 
 def exact_sign(x: Real) -> int:
@@ -62,12 +62,17 @@ def exact_sign(x: Real) -> int:
         return (x.fraction > 0) - (x.fraction < 0)
     if x.is_zero():
         return 0
-    for i, interval in enumerate(_enclosures(x)):
+    enclosed = 0  # an exact value gets three enclosures before its exact test
+
+    def read(interval: Interval):
+        nonlocal enclosed
+        enclosed += 1
         sign = interval.sign()
-        if sign is not None:
-            return sign
-        if i == 2 and x.is_exact:
-            break
+        return sign if sign is not None or enclosed < 3 or not x.is_exact else _UNSETTLED
+
+    sign = _first(x, read)
+    if sign is not None and sign is not _UNSETTLED:
+        return sign
     exact = x.exact
     if exact is not None and (sympy.expand(exact) == 0 or exact.equals(0)):
         return 0
@@ -157,10 +162,7 @@ def truncate(x: Real, k: int) -> Fraction | None:
     cut = lambda q: Fraction(int(q * scale), scale)  # noqa: E731  int() truncates towards zero
     if x.fraction is not None:
         return cut(x.fraction)
-    for interval in _enclosures(x):
-        if cut(interval.lo) == cut(interval.hi):
-            return cut(interval.lo)
-    return None
+    return _first(x, lambda interval: cut(interval.lo) if cut(interval.lo) == cut(interval.hi) else None)
 
 
 def classify(x: Real, printed: Fraction, k: int) -> str:
@@ -170,7 +172,7 @@ def classify(x: Real, printed: Fraction, k: int) -> str:
     if x.fraction is not None:
         diff = abs(x.fraction - printed)
         return EXACT if diff == 0 else ROUNDED if diff <= half else SLIP if diff <= step else WRONG
-    for interval in _enclosures(x):
+    def verdict(interval: Interval) -> str | None:
         lo, hi = interval.lo - printed, interval.hi - printed
         low = lo if lo > 0 else -hi if hi < 0 else Fraction(0)
         high = max(abs(lo), abs(hi))
@@ -180,7 +182,12 @@ def classify(x: Real, printed: Fraction, k: int) -> str:
             return SLIP
         if low > step:
             return WRONG
-    raise CertificationError(f"cannot decide how {printed} compares with {x!r}: it is too close to a boundary")
+        return None
+
+    found = _first(x, verdict)
+    if found is None:
+        raise CertificationError(f"cannot decide how {printed} compares with {x!r}: it is too close to a boundary")
+    return found
 
 
 def exact_text_of(x: Real, show: bool = True) -> str | None:

@@ -20,7 +20,7 @@ from fractions import Fraction
 
 from ..construction.curve import Curve
 from ..kernel.decimal_text import decimal_of_fraction
-from ..kernel.interval import PrecisionTooLow
+from ..kernel.interval import at_rising_precision
 from ..kernel.real import DeferredReal, fraction_of, precisions
 
 __all__ = ["LARGE_FACTOR", "construction_warnings", "size_ratio"]
@@ -44,20 +44,22 @@ def size_ratio(curve: Curve, digits: int = 15) -> tuple[Fraction, Fraction, Frac
     if not size:
         return None
     centre = [(h + lo) / 2 for h, lo in zip(highs, lows)]
-    largest = Fraction(0)
-    for prec in precisions(digits):
-        try:
-            for point in curve.control_points:
-                for c, m in zip(point, centre):
-                    if not isinstance(c, DeferredReal) and c.is_rational:  # (a deferred one would build)
-                        largest = max(largest, abs(c.fraction - m))
-                        continue
-                    box = c.enclosure(prec)
-                    largest = max(largest, abs(box.lo - m), abs(box.hi - m))
-        except PrecisionTooLow:
-            continue
-        return largest, size, largest / size
-    return None
+    largest = Fraction(0)  # (a bound from a precision that ran out still bounds)
+
+    def bound(prec: int) -> Fraction:
+        nonlocal largest
+        for point in curve.control_points:
+            for c, m in zip(point, centre):
+                if not isinstance(c, DeferredReal) and c.is_rational:  # (a deferred one would build)
+                    largest = max(largest, abs(c.fraction - m))
+                    continue
+                box = c.enclosure(prec)
+                largest = max(largest, abs(box.lo - m), abs(box.hi - m))
+        return largest
+
+    if at_rising_precision(bound, precisions=precisions(digits)) is None:
+        return None
+    return largest, size, largest / size
 
 
 def construction_warnings(curve: Curve, digits: int = 15, *, exact_strings: bool = False) -> list[str]:

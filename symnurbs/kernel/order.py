@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import sympy
 
-from .interval import PrecisionTooLow, ladder
+from .interval import at_rising_precision, ladder
 from .real import enclose_expr
 
 __all__ = ["compare"]
@@ -29,15 +29,11 @@ def compare(a, b) -> int:
     difference = a - b
     if difference.is_Rational:
         return int(bool(difference > 0)) - int(bool(difference < 0))
-    for k, prec in enumerate(_PRECISIONS):
-        try:
-            sign = enclose_expr(difference, prec).sign()
-        except PrecisionTooLow:
-            continue
-        if sign is not None:
-            return sign
-        if k == 0 and _vanishes_expanded(difference):
-            return 0  # equal values are common (equal chords); prove it before raising the precision
+    # equal values are common (equal chords): after the first precision, prove it before raising it
+    sign = at_rising_precision(lambda prec: enclose_expr(difference, prec).sign(), precisions=_PRECISIONS,
+                               decide=lambda: 0 if _vanishes_expanded(difference) else None, decide_after=1)
+    if sign is not None:
+        return sign
     if sympy.simplify(difference) == 0:
         return 0
     raise ArithmeticError(f"cannot decide the sign of {difference}")

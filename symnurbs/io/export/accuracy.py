@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 from ...errors import CertificationError
-from ...kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow
+from ...kernel.interval import Interval, at_rising_precision
 from ...kernel.real import as_real
 from . import numbers
 
@@ -87,20 +87,20 @@ def _certified(curve, us, prec: int = 256) -> list[list[float]]:
     """C(u) at each double u, to far better than a double: de Boor's algorithm in
     interval arithmetic on enclosures of the exact knots and homogeneous control
     points (rigorous; the precision doubles until every value is tight)."""
-    while True:
+    def evaluate(prec: int) -> list[list[float]] | None:
         knots = [as_real(u).enclosure(prec) for u in curve.knots]
         points = [[as_real(x).enclosure(prec) for x in p] + [as_real(w).enclosure(prec)]
                   for p, w in zip(curve.homogeneous_control_points, curve.weights)]
-        try:
-            boxes = [de_boor(knots, points, curve.degree, Interval.enclose(Fraction(u), prec),
-                             key=lambda x: x.mid()) for u in us]
-        except PrecisionTooLow:
-            boxes = None
-        if boxes is not None and all(_tight(b) for point in boxes for b in point):
+        boxes = [de_boor(knots, points, curve.degree, Interval.enclose(Fraction(u), prec),
+                         key=lambda x: x.mid()) for u in us]
+        if all(_tight(b) for point in boxes for b in point):
             return [[b.mid() for b in point] for point in boxes]
-        if prec >= MAX_PRECISION:
-            raise CertificationError("cannot evaluate the curve precisely enough to measure an export's error")
-        prec *= 2
+        return None
+
+    values = at_rising_precision(evaluate, start=prec)
+    if values is None:
+        raise CertificationError("cannot evaluate the curve precisely enough to measure an export's error")
+    return values
 
 
 def _tight(box: Interval) -> bool:
