@@ -107,10 +107,17 @@ class Real(RealProtocol, LatexDisplay):
     ``exact`` is the SymPy value, or ``None`` where the value is delivered only as
     a certified decimal.  ``decimal(digits)`` is correctly rounded and every digit
     is proven; ``enclosure(prec)`` is a rigorous interval.
+
+    A value, not a container: what it is given (``_exact``, ``_exact_fn``,
+    ``_enclose``, ``_ratio``, ``_text_fn``) never changes after ``__init__``.
+    ``_rational`` and ``_zero`` are what is known of it -- given, or decided
+    once later by an exact question (:meth:`_settle`: a rounding tie, a zero
+    test), unknown → known, never revised.  The ``_memo_`` fields are caches
+    of what the value already determines.
     """
 
     __slots__ = ("_rational", "_exact", "_exact_fn", "_enclose", "_zero", "_ratio", "_text_fn",
-                 "_memo_rationality")
+                 "_memo_exact", "_memo_rationality")
 
     def __init__(
         self,
@@ -130,6 +137,7 @@ class Real(RealProtocol, LatexDisplay):
         self._exact_fn = exact_fn
         self._enclose = enclose
         self._zero = True if rational == 0 and rational is not None else zero
+        self._memo_exact: sympy.Expr | None = None  # exact_fn's value, once asked
         self._memo_rationality: tuple | None = None
 
     # constructors
@@ -196,9 +204,11 @@ class Real(RealProtocol, LatexDisplay):
     def exact(self) -> sympy.Expr | None:
         if self._rational is not None:
             return to_sympy(self._rational)
-        if self._exact is None and self._exact_fn is not None:
-            self._exact = self._exact_fn()
-        return self._exact
+        if self._exact is not None:
+            return self._exact
+        if self._memo_exact is None and self._exact_fn is not None:
+            self._memo_exact = self._exact_fn()
+        return self._memo_exact
 
     def exact_text(self) -> str | None:
         """The exact value as a string that ``sympy.sympify`` parses back, or None."""
@@ -295,8 +305,19 @@ class Real(RealProtocol, LatexDisplay):
         rounds by the documented rule: to nearest, ties to even)."""
         if t is None or not self._equals_rational(t):
             return False
-        self._rational, self._zero = t, t == 0
+        self._settle(t)
         return True
+
+    def _settle(self, rational: Fraction | None = None, *, zero: bool | None = None) -> None:
+        """Record what an exact question proved: this value is ``rational``, or
+        it is (not) zero.  The one place where what is known of a Real grows
+        after ``__init__``; subclasses that decide exactly record through it."""
+        if zero:
+            rational = Fraction(0)
+        if rational is not None:
+            self._rational, self._zero = rational, rational == 0
+        elif zero is not None:
+            self._zero = zero
 
     def __float__(self) -> float:
         """The nearest float (an explicit, inexact conversion): the float both
@@ -345,7 +366,7 @@ class DeferredReal(Real):
     rounding tie (it may be the tie).  Need of precision alone never builds it.
     """
 
-    __slots__ = ("_make", "_made")
+    __slots__ = ("_make", "_made")  # _made: the exact form, once built or decided (a memo)
 
     def __init__(self, make: Callable[[], Real] | None, enclose: Callable[[int], Interval] | None):
         super().__init__(enclose=enclose)
