@@ -158,7 +158,7 @@ def test_only_init_and_settle_write_what_is_known_of_a_real():
                         if isinstance(t, ast.Attribute) and isinstance(t.value, ast.Name) and t.value.id == "self":
                             if func.name in ("__init__", "_settle") or t.attr.startswith("_memo_"):
                                 continue
-                            if t.attr == "_made" and func.name in ("_value", "_zero_decided", "_on_tie"):
+                            if t.attr == "_made" and func.name == "_value":
                                 continue
                             writers.append(f"{path.name}:{node.lineno} {func.name} writes {t.attr}")
     assert not writers, writers

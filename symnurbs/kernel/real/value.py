@@ -416,7 +416,7 @@ class DeferredReal(Real):
     def _zero_decided(self) -> bool | None:
         zero = self._decide_zero()
         if zero:
-            self._made = Real.rational(0)
+            self._settle(zero=True)
         return zero
 
     def is_zero(self) -> bool | None:
@@ -460,8 +460,15 @@ class DeferredReal(Real):
     def _on_tie(self, t: Fraction | None) -> bool:
         if t is None or self._made is not None or not self._equals_rational(t):
             return False
-        self._made = Real.rational(t)
+        self._settle(t)
         return True
+
+    def _settle(self, rational: Fraction | None = None, *, zero: bool | None = None) -> None:
+        """A deferred value proven rational (a zero, a tie) is built as that rational."""
+        if zero:
+            rational = Fraction(0)
+        if rational is not None:
+            self._made = Real.rational(rational)
 
     def decimal(self, digits: int = 15) -> str:
         return self._certify(lambda box: certified_decimal(box, digits), digits,
