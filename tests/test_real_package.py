@@ -142,7 +142,7 @@ def test_using_a_value_leaves_what_it_was_given_unchanged():
 
 
 def test_only_init_and_settle_write_what_is_known_of_a_real():
-    """``_rational`` and ``_zero`` grow only through ``__init__`` and ``_settle``;
+    """``_rational`` and ``_zero`` grow only through ``__init__`` and ``settle``;
     everything else a method writes is a ``_memo_`` field (DeferredReal's
     ``_made``, its exact form once built, likewise)."""
     writers = []
@@ -156,7 +156,7 @@ def test_only_init_and_settle_write_what_is_known_of_a_real():
                 for target in targets:
                     for t in (target.elts if isinstance(target, ast.Tuple) else [target]):
                         if isinstance(t, ast.Attribute) and isinstance(t.value, ast.Name) and t.value.id == "self":
-                            if func.name in ("__init__", "_settle") or t.attr.startswith("_memo_"):
+                            if func.name in ("__init__", "settle") or t.attr.startswith("_memo_"):
                                 continue
                             if t.attr == "_made" and func.name == "_value":
                                 continue
@@ -186,3 +186,19 @@ def test_deferred_values_still_certify_without_building():
     value = DeferredReal(lambda: pytest.fail("built"), lambda prec: Interval.enclose(2, prec).sqrt())
     assert value.decimal(40) == "1.414213562373095048801688724209698078570"
     assert value.decimal_places(5) == "1.41421" and value.is_zero() is False and not value.is_built
+
+
+def test_settle_records_a_decision_and_known_zero_reads_it_without_computing():
+    x = Real.certified(lambda prec: pytest.fail("enclosed"))
+    assert x.known_zero is None
+    x.settle(zero=False)
+    assert x.known_zero is False and x.fraction is None
+    y = Real.certified(lambda prec: pytest.fail("enclosed"))
+    y.settle(zero=True)
+    assert y.known_zero is True and y.fraction == 0 and y.decimal(5) == "0"
+    z = Real.certified(lambda prec: pytest.fail("enclosed"))
+    z.settle(rational=Fraction(3, 8))
+    assert z.fraction == Fraction(3, 8) and z.decimal(2) == "0.38" and z.known_zero is False
+    d = DeferredReal(lambda: pytest.fail("built"), lambda prec: pytest.fail("enclosed"))
+    d.settle(zero=True)
+    assert d.is_built and d.is_zero() and d.decimal(3) == "0"

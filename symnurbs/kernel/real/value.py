@@ -111,7 +111,7 @@ class Real(RealProtocol, LatexDisplay):
     A value, not a container: what it is given (``_exact``, ``_exact_fn``,
     ``_enclose``, ``_ratio``, ``_text_fn``) never changes after ``__init__``.
     ``_rational`` and ``_zero`` are what is known of it -- given, or decided
-    once later by an exact question (:meth:`_settle`: a rounding tie, a zero
+    once later by an exact question (:meth:`settle`: a rounding tie, a zero
     test), unknown → known, never revised.  The ``_memo_`` fields are caches
     of what the value already determines.
     """
@@ -305,19 +305,28 @@ class Real(RealProtocol, LatexDisplay):
         rounds by the documented rule: to nearest, ties to even)."""
         if t is None or not self._equals_rational(t):
             return False
-        self._settle(t)
+        self.settle(rational=t)
         return True
 
-    def _settle(self, rational: Fraction | None = None, *, zero: bool | None = None) -> None:
-        """Record what an exact question proved: this value is ``rational``, or
-        it is (not) zero.  The one place where what is known of a Real grows
-        after ``__init__``; subclasses that decide exactly record through it."""
-        if zero:
-            rational = Fraction(0)
+    # -- the hook for subclasses that decide exactly by their own means ----------
+    def settle(self, *, rational: Fraction | None = None, zero: bool | None = None) -> None:
+        """Record what an exact decision proved about this value: that it is the
+        rational ``rational``, or (``zero``) whether it is zero -- a proven zero
+        is the rational 0.  Nothing given records nothing.  The one place where
+        what is known of a Real grows after ``__init__`` (a rounding tie, a zero
+        test); for the subclasses whose values decide themselves (the
+        construction's certified values)."""
         if rational is not None:
-            self._rational, self._zero = rational, rational == 0
+            self._rational, self._zero = Fraction(rational), rational == 0
         elif zero is not None:
+            if zero:
+                self._rational = Fraction(0)
             self._zero = zero
+
+    @property
+    def known_zero(self) -> bool | None:
+        """Whether the value is zero as far as proven so far (None: undecided); computes nothing."""
+        return self._zero
 
     def __float__(self) -> float:
         """The nearest float (an explicit, inexact conversion): the float both
@@ -416,7 +425,7 @@ class DeferredReal(Real):
     def _zero_decided(self) -> bool | None:
         zero = self._decide_zero()
         if zero:
-            self._settle(zero=True)
+            self.settle(zero=True)
         return zero
 
     def is_zero(self) -> bool | None:
@@ -460,10 +469,10 @@ class DeferredReal(Real):
     def _on_tie(self, t: Fraction | None) -> bool:
         if t is None or self._made is not None or not self._equals_rational(t):
             return False
-        self._settle(t)
+        self.settle(rational=t)
         return True
 
-    def _settle(self, rational: Fraction | None = None, *, zero: bool | None = None) -> None:
+    def settle(self, *, rational: Fraction | None = None, zero: bool | None = None) -> None:
         """A deferred value proven rational (a zero, a tie) is built as that rational."""
         if zero:
             rational = Fraction(0)
