@@ -71,8 +71,18 @@ def at_rising_precision(
     >>> at_rising_precision(lambda prec: None, precisions=(64, 128), decide=lambda: "exact")
     'exact'
     """
-    asked = decide is None
-    for count, prec in enumerate(ladder(start) if precisions is None else precisions, 1):
+    tried = ladder(start) if precisions is None else precisions
+    if decide is None:  # (the common case, kept lean: every certified decimal passes here)
+        for prec in tried:
+            try:
+                answer = compute(prec)
+            except PrecisionTooLow:
+                continue
+            if answer is not None:
+                return answer
+        return _without_answer(what, because)
+    asked = False
+    for count, prec in enumerate(tried, 1):
         try:
             answer = compute(prec)
         except PrecisionTooLow:
@@ -87,6 +97,10 @@ def at_rising_precision(
         answer = decide()
         if answer is not None:
             return answer
+    return _without_answer(what, because)
+
+
+def _without_answer(what: str | None, because: str | None) -> None:
     if what is not None:
         reason = f": {because}" if because else ""
         raise CertificationError(f"could not certify {what} within {MAX_PRECISION} bits{reason}")

@@ -249,9 +249,7 @@ class Real(RealProtocol, LatexDisplay):
             return decimal_of_fraction(self._rational, digits)
         if self._zero:
             return "0"
-        return self._certified(lambda box: certified_decimal(box, digits), precisions(digits),
-                               lambda box: tie_of(box, digits=digits), lambda q: decimal_of_fraction(q, digits),
-                               f"{digits} significant digits", zero_patience=True)
+        return self._certified(digits=digits)
 
     def decimal_places(self, places: int) -> str:
         """Correctly rounded to ``places`` digits after the decimal point, every
@@ -265,34 +263,42 @@ class Real(RealProtocol, LatexDisplay):
             return round_places(self._rational, places)
         if self._zero:
             return round_places(Fraction(0), places)
-        return self._certified(lambda box: certified_places(box, places), precisions(places + 20),
-                               lambda box: tie_of(box, places=places), lambda q: round_places(q, places),
-                               f"{places} decimal places", zero_patience=False)
+        return self._certified(places=places)
 
-    def _certified(self, read, tried, tie, rounded, what: str, *, zero_patience: bool) -> str:
-        """The text ``read`` certifies from an enclosure, at rising precision.  An
-        enclosure that keeps containing zero (``zero_patience``) ends in
-        :class:`UndecidedZero`; the first tight one that does not certify asks
-        whether the value is exactly the rounding tie (then ``rounded(tie)``)."""
+    def _certified(self, *, digits: int | None = None, places: int | None = None) -> str:
+        """``digits`` significant digits (or ``places`` decimal places) certified
+        from enclosures at rising precision.  For digits, an enclosure that keeps
+        containing zero ends in :class:`UndecidedZero`; the first tight enclosure
+        that does not certify asks whether the value is exactly the rounding tie
+        (then it is that rational, rounded by the documented rule)."""
+        tried = precisions(digits) if places is None else precisions(places + 20)
         asked = False
 
         def attempt(prec: int) -> str | None:
             nonlocal asked
             box = self._enclose(prec)
-            text = read(box)
-            if text is not None:
-                return text
-            if zero_patience and box.contains_zero():
-                if prec >= patience(tried):
-                    raise UndecidedZero(max(abs(box.lo), abs(box.hi)), box.prec)
-            elif not asked and tight(box, 2 * tried[0]):
+            if places is None:
+                text = certified_decimal(box, digits)
+                if text is not None:
+                    return text
+                if box.contains_zero():
+                    if prec >= patience(tried):
+                        raise UndecidedZero(max(abs(box.lo), abs(box.hi)), box.prec)
+                    return None
+            else:
+                text = certified_places(box, places)
+                if text is not None:
+                    return text
+            if not asked and tight(box, 2 * tried[0]):
                 asked = True
-                if self._on_tie(tie(box)):
-                    return rounded(self._rational)
+                if self._on_tie(tie_of(box, digits=digits, places=places)):
+                    q = self._rational
+                    return decimal_of_fraction(q, digits) if places is None else round_places(q, places)
             return None
 
-        return at_rising_precision(attempt, precisions=tried, what=what,
-                                   because="the value cannot be separated from a rounding tie")
+        return at_rising_precision(
+            attempt, precisions=tried, what=f"{digits} significant digits" if places is None else f"{places} decimal places",
+            because="the value cannot be separated from a rounding tie")
 
     def _equals_rational(self, t: Fraction) -> bool | None:
         """Hook: whether this value is exactly the rational t, decided exactly
