@@ -15,7 +15,7 @@ from fractions import Fraction
 
 import sympy
 
-from ..construction.basis import U
+from ..construction.basis import u as U
 from ..errors import FormulaSyntaxError
 from ..kernel.real import Real, to_sympy
 from .formula import Formula, Neg, Node, Number, Power, Product, Sum, Var

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import sympy
 
-from ..construction.basis import U, nonempty_spans
+from ..construction.basis import u as U, nonempty_spans
 from ..kernel.notation import simplified
 from ..kernel.order import compare
 from ..kernel.real import Real

@@ -14,7 +14,7 @@ from functools import lru_cache
 
 import sympy
 
-from ..construction.basis import U
+from ..construction.basis import u as U
 from ..kernel.interval import Interval
 from ..kernel.order import compare
 from ..kernel.real import Real, enclose_expr

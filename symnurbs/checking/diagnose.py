@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import sympy
 
-from ..construction.basis import U, nonempty_spans
+from ..construction.basis import u as U, nonempty_spans
 from ..kernel.notation import tidy
 from .derive_basis import span_triangle
 from .derive_data import groups

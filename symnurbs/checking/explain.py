@@ -31,7 +31,7 @@ from typing import Any, Sequence
 
 import sympy
 
-from ..construction.basis import U
+from ..construction.basis import u as U
 from ..errors import CertificationError, InputError, QuantityError
 from ..kernel.notation import SHORT, latex_value, plain, tidy, value_text
 from ..kernel.real import Real, UndecidedZero, decimal_of_fraction, power_above, undecided_decimal, undecided_text

@@ -50,7 +50,7 @@ from typing import Callable, Union
 
 import sympy
 
-from ..construction.basis import U
+from ..construction.basis import u as U
 from ..errors import FormulaSyntaxError
 
 __all__ = ["parse", "Formula", "Number", "MAX_LENGTH", "MAX_DEGREE"]

@@ -11,7 +11,7 @@ from functools import lru_cache
 import sympy
 
 from ..construction import thesis
-from ..construction.basis import U, basis_functions
+from ..construction.basis import u as U, basis_functions
 from ..construction.build import interpolate
 from ..construction.knots import knot_vector
 from ..construction.parameters import parameter_vector

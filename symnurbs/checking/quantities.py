@@ -17,7 +17,7 @@ from typing import Callable, Sequence
 import sympy
 
 from ..construction import thesis
-from ..construction.basis import U, basis_functions
+from ..construction.basis import u as U, basis_functions
 from ..construction.build import interpolate
 from ..construction.curve import Curve
 from ..construction.parameters import PARAMETRIZATIONS

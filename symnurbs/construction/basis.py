@@ -21,13 +21,12 @@ from ..kernel.rationals import MPQ, rational
 from ..kernel.real import to_fraction
 from .points import as_sequence
 
-__all__ = ["BasisFunction", "basis_functions", "nonempty_spans", "span_polynomials", "basis_values", "u", "U"]
+__all__ = ["BasisFunction", "basis_functions", "nonempty_spans", "span_polynomials", "basis_values", "u"]
 
 #: The default variable of every function of u that symnurbs returns: a plain
 #: ``Symbol('u')`` without assumptions, so that ``expr.subs(sympy.Symbol('u'), v)``
 #: and ``lambdify(sympy.Symbol('u'), expr)`` work on it.  Exported as ``symnurbs.u``.
 u = sympy.Symbol("u")
-U = u  # the former name, the same symbol
 
 
 def variable(symbol) -> sympy.Symbol:

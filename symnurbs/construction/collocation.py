@@ -146,8 +146,10 @@ def _is_zero(value: Any) -> bool:
 
 
 @dataclass(frozen=True)
-class Construction:
-    """The raw results of one run of the construction in one number type."""
+class SolvedSystem:
+    """The system (5) set up and solved in one number type, with the coordinate
+    functions formed from its solution: the raw numbers a curve's values read
+    (not checking's ``Construction``, which names a curve's inputs)."""
 
     band: tuple[tuple[int, tuple], ...]  # N(H): (first column, values) per row
     denominators_at_h: tuple  # W(h_r) = Σ_k N_k(h_r) w_k
@@ -173,7 +175,7 @@ def collocation(hs, us, ws, points, degree: int, rows: Sequence[Row]) -> tuple[l
     return band, at_h, rhs
 
 
-def construct(hs, us, ws, points, degree: int, rows: Sequence[Row], spans: Sequence[int]) -> Construction:
+def construct(hs, us, ws, points, degree: int, rows: Sequence[Row], spans: Sequence[int]) -> SolvedSystem:
     """Collocation matrix, solution and coordinate functions for one number type
     (in intervals the coordinate functions are formed span by span on first use)."""
     band, at_h, rhs = collocation(hs, us, ws, points, degree, rows)
@@ -184,7 +186,7 @@ def construct(hs, us, ws, points, degree: int, rows: Sequence[Row], spans: Seque
     return solve_and_combine(band, at_h, rhs, polys, ws, degree, spans)
 
 
-def solve_and_combine(band, at_h, rhs, polys: Sequence, ws, degree: int, spans: Sequence[int]) -> Construction:
+def solve_and_combine(band, at_h, rhs, polys: Sequence, ws, degree: int, spans: Sequence[int]) -> SolvedSystem:
     """Solve N·(D·P) = diag(W(h))·Q and form the coordinate functions (20)–(21)
     on each span from its basis polynomials ``polys[s]`` (N_{j-p,p}..N_{j,p} for
     the span j = spans[s]).  In intervals the solve is verified
@@ -208,7 +210,7 @@ def solve_and_combine(band, at_h, rhs, polys: Sequence, ws, degree: int, spans: 
         return numerators, denominator
 
     pieces = Lazy(len(spans), piece) if interval else tuple(piece(s) for s in range(len(spans)))
-    return Construction(tuple(band), tuple(at_h), tuple(tuple(x) for x in homogeneous), pieces)
+    return SolvedSystem(tuple(band), tuple(at_h), tuple(tuple(x) for x in homogeneous), pieces)
 
 
 def _is_interval(rhs) -> bool:

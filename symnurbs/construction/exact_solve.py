@@ -41,7 +41,7 @@ from ..kernel.banded_sweep import solve_banded_sweep
 from ..kernel.fraction_free import integral_rows
 from ..kernel.rationals import MPQ, coprime, fraction, gcd, mpq
 from .basis import span_polynomials
-from .collocation import Construction, Row, collocation
+from .collocation import SolvedSystem, Row, collocation
 
 __all__ = ["rational_construction", "root_sum_construction"]
 
@@ -83,7 +83,7 @@ def _lowest(n: int, d: int) -> Fraction:
 def rational_construction(
     hs: Sequence[Fraction], us: Sequence[Fraction], ws: Sequence[Fraction],
     points: Sequence[Sequence[Fraction]], degree: int, rows: Sequence[Row], spans: Sequence[int],
-) -> Construction:
+) -> SolvedSystem:
     """:func:`~symnurbs.interpolation.construct` for rational H, U and w; every
     number of the result is a ``Fraction``."""
     p = degree
@@ -103,7 +103,7 @@ def rational_construction(
             tuple(_lowest(values[k], common) for common, values in by_power) for k in range(len(points[0]))
         )
         pieces.append((numerators, tuple(fraction(c) for c in denominator)))
-    return Construction(
+    return SolvedSystem(
         tuple((lo, tuple(fraction(v) for v in values)) for lo, values in band),
         tuple(fraction(x) for x in at_h),
         tuple(tuple(_lowest(y, d) for y in row) for row in solution),
@@ -114,7 +114,7 @@ def rational_construction(
 def root_sum_construction(
     hs: Sequence[Fraction], us: Sequence[Fraction], weights: Sequence, space,
     points: Sequence[Sequence[Fraction]], degree: int, rows: Sequence[Row], spans: Sequence[int],
-) -> Construction:
+) -> SolvedSystem:
     """:func:`~symnurbs.interpolation.construct` for rational H and U with
     weights in the Q-span of fourth roots (``weights`` are RootSums of one term
     each, over ``space``).
@@ -174,7 +174,7 @@ def root_sum_construction(
             for e in range(p + 1)
         )
         pieces.append((numerators, denominator))
-    return Construction(
+    return SolvedSystem(
         tuple((lo, tuple(fraction(v) for v in values)) for lo, values in band),
         at_h, homogeneous, tuple(pieces),
     )

@@ -27,10 +27,10 @@ from ..kernel.rationals import MPQ, fraction, mpq
 from ..kernel.real import (
     DeferredReal, Real, enclose_expr, fraction_of, precisions,
 )
-from .basis import U, span_polynomials
+from .basis import span_polynomials, variable
 from ..kernel.radical_field import FieldTooLarge
 from .collocation import (
-    Construction,
+    SolvedSystem,
     Lazy,
     Row,
     collocation,
@@ -100,7 +100,7 @@ class Numbers:
 
 
 class ExactNumbers(Numbers):
-    def __init__(self, *args, construction: Construction, weights):
+    def __init__(self, *args, construction: SolvedSystem, weights):
         super().__init__(*args, exact=True)
         self.c = construction
         self.w = weights  # RootSum per weight
@@ -148,7 +148,7 @@ class ExactNumbers(Numbers):
             if all(c is not None for c in rational):  # rational weights: the derivative is rational
                 split = len(nums[d])
                 return Real.rational(derivative_enclosure(rational[:split], rational[split:], fraction_of(x), order))
-        u = U
+        u = variable(None)
         numerator = sympy.Add(*[c.to_sympy() * u**k for k, c in enumerate(nums[d])])
         denominator = sympy.Add(*[c.to_sympy() * u**k for k, c in enumerate(den)])
 
@@ -196,7 +196,7 @@ class DeferredNumbers(ExactNumbers):
         return [sum((self.w[lo + k] * v for k, v in enumerate(values)), zero) for lo, values in self._band]
 
     @cached_property
-    def c(self) -> Construction:
+    def c(self) -> SolvedSystem:
         return self._build()
 
     def _value(self, r, c):
@@ -278,7 +278,7 @@ class DeferredValue(DeferredReal):
         return den[e] if d is None else nums[d][e]
 
 
-def over_rationals(c: Construction, space: RootBasis) -> Construction:
+def over_rationals(c: SolvedSystem, space: RootBasis) -> SolvedSystem:
     """A construction in ``Fraction`` values with its derived numbers as RootSums of
     the class of 1 (class 0 of ``space``), as :class:`ExactNumbers` reads them."""
 
@@ -288,7 +288,7 @@ def over_rationals(c: Construction, space: RootBasis) -> Construction:
     def poly(coefficients):
         return tuple(root_sum(x) for x in coefficients)
 
-    return Construction(
+    return SolvedSystem(
         c.band,
         tuple(root_sum(x) for x in c.denominators_at_h),
         tuple(poly(row) for row in c.homogeneous),
@@ -388,7 +388,7 @@ class CertifiedNumbers(Numbers):
             self._measured = self._guard_fn() if self._guard_fn is not None else first_guess(len(self.points))
         return self._measured
 
-    def at(self, prec: int) -> tuple[Construction, list[Interval]]:
+    def at(self, prec: int) -> tuple[SolvedSystem, list[Interval]]:
         if prec not in self._cache:
             finer = [q for q, r in self._cache.items() if q > prec and not isinstance(r, ArithmeticError)]
             self._cache[prec] = self._cache[min(finer)] if finer else self._construct(prec)

@@ -15,7 +15,7 @@ from fractions import Fraction
 
 import sympy
 
-from ..construction.basis import U
+from ..construction.basis import u as U
 from ..construction.curve import Curve
 from ..construction.points import as_points
 from ..errors import InputError, UnsupportedCurveError

@@ -32,7 +32,7 @@ from functools import cached_property
 
 import sympy
 
-from ...construction.basis import U, basis_functions
+from ...construction.basis import u as U, basis_functions
 from ...construction.collocation import solve_banded
 from ...construction.curve import Curve
 from ...errors import UnsupportedCurveError
