@@ -23,7 +23,7 @@ from hypothesis import event, given, settings
 from hypothesis import strategies as st
 
 from symnurbs import interpolate
-from symnurbs.construction.decide import forced_value
+from symnurbs.construction.zeros import forced_value
 from symnurbs.construction.exact_decision import is_zero_exactly
 from symnurbs.construction.points import as_points
 from symnurbs.construction.symmetry import find_reversal

@@ -173,9 +173,8 @@ def test_no_import_cycles_at_module_level():
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "two cycles through lazy and TYPE_CHECKING imports (issue 21, item 6): checking "
-    "explain -> derive_basis, derive_data, derive_system -> explain; construction "
-    "values -> decide -> exact_decision -> values, and curve -> values (TYPE_CHECKING) -> curve"))
+    "one cycle through lazy imports (issue 21, item 6): checking "
+    "explain -> derive_basis, derive_data, derive_system -> explain"))
 def test_no_import_cycles():
     """Every import counts (in functions and under TYPE_CHECKING too): a cycle
     there ties the modules together however late one of them imports."""

@@ -25,10 +25,11 @@ import mpmath
 import pytest
 
 import reference
-import symnurbs.construction.decide as decide
 import symnurbs.construction.values as values
+import symnurbs.construction.zeros as zeros
 from symnurbs import cli, interpolate
-from symnurbs.construction.decide import forced_value
+from symnurbs.construction.refs import ValueRef
+from symnurbs.construction.zeros import forced_value
 from symnurbs.kernel.real import UndecidedZero
 from test_structural_zeros import check, compare, run_json
 
@@ -63,7 +64,7 @@ def test_horizontal_segment_at_degree_1(h, tmp_path):
     data = json.loads(out)
     compare(data, reference.reference_curve(SEGMENT, 1, h, "average", "unit", dps=50))
     assert data["coordinates"][2]["numerators"][1][1] == ZERO  # y is constant on the span from Q_2 to Q_3
-    assert forced_zero(SEGMENT, 1, h, "average", "unit", ("numerator", 2, 1, 1))
+    assert forced_zero(SEGMENT, 1, h, "average", "unit", ValueRef.numerator(2, 1, 1))
     # with centroid weights the span's y is 1·den there: tied to the denominator
     check(SEGMENT, 1, h, "average", "centroid", tmp_path)
 
@@ -76,7 +77,7 @@ def test_equal_chords_in_3d_at_degree_1(tmp_path):
     compare(data, reference.reference_curve(EQUAL_CHORDS, 1, "centripetal", "centroid", "unit", dps=50))
     # x_i = 2i in uniform parameters: x(u) = 18u, its constant coefficients 0 on every span
     assert all(piece["numerators"][0][0] == ZERO for piece in data["coordinates"])
-    assert forced_zero(EQUAL_CHORDS, 1, "centripetal", "centroid", "unit", ("numerator", 3, 0, 0))
+    assert forced_zero(EQUAL_CHORDS, 1, "centripetal", "centroid", "unit", ValueRef.numerator(3, 0, 0))
 
 
 HALF = [(0, 0), (1, 3), (3, 1), (2, 5)]
@@ -89,7 +90,7 @@ def test_point_symmetry_about_a_centre_at_degree_4(tmp_path):
     middle = len(data["coordinates"]) // 2  # 2·a_4 = t·den_4 and den_4 = 0 with equal weights
     assert data["coordinates"][middle]["numerators"][0][4] == ZERO
     assert data["coordinates"][middle]["numerators"][1][4] == ZERO
-    assert forced_zero(POINT_SYMMETRIC, 4, "chord", "average", "unit", ("numerator", middle, 1, 4))
+    assert forced_zero(POINT_SYMMETRIC, 4, "chord", "average", "unit", ValueRef.numerator(middle, 1, 4))
 
 
 def mirrored_about_x_1(count):
@@ -105,7 +106,7 @@ def test_mirrored_about_x_1_at_degree_2(count, tmp_path):
     compare(data, reference.reference_curve(points, 2, "chord", "average", "unit", dps=50))
     middle = len(data["coordinates"]) // 2  # x(1-u) + x(u) = 2: the u² coefficient of x is 0
     assert data["coordinates"][middle]["numerators"][0][2] == ZERO
-    assert forced_zero(points, 2, "chord", "average", "unit", ("numerator", middle, 0, 2))
+    assert forced_zero(points, 2, "chord", "average", "unit", ValueRef.numerator(middle, 0, 2))
 
 
 # decimal data mirrored about x = 1 (random, seeds 100 and 101): before the equal-weight
@@ -144,7 +145,7 @@ def test_tie_decided_exactly_without_the_structure(tmp_path, monkeypatch):
     """With the structure switched off, P_2.y = 17/8 arrives as a certified value
     whose enclosures straddle the tie 2.125: decided as the exact question
     P_2.y - 2.125 = 0 (one transposed solve), then rounded to even: 2.12."""
-    monkeypatch.setattr(decide, "_structural_value", lambda numbers, where: None)
+    monkeypatch.setattr(zeros, "_by_structure", lambda numbers, ref: None)
     status, out, err = run(["interpolate", "--degree", "1", "--param", "chord", "--knots", "average",
                             "--weights", "unit", "--digits", "3"], tmp_path, TIE_POINTS)
     assert status == 0, err
@@ -165,10 +166,10 @@ def test_tie_decided_exactly_without_the_structure(tmp_path, monkeypatch):
 def out_of_reach(monkeypatch):
     """Every exact decision switched off: the structure, symmetry, the value's own
     test and the whole curve's exact construction."""
-    monkeypatch.setattr(decide, "_structural_value", lambda numbers, where: None)
-    monkeypatch.setattr(decide, "is_zero_exactly", lambda inputs, where, offset=None: None)
+    monkeypatch.setattr(zeros, "_by_structure", lambda numbers, ref: None)
+    monkeypatch.setattr(zeros, "_by_symmetry", lambda numbers, ref: None)
+    monkeypatch.setattr(zeros, "is_zero_exactly", lambda inputs, ref, offset=None: None)
     monkeypatch.setattr(values.CertifiedNumbers, "exact_construction", property(lambda self: None))
-    monkeypatch.setattr(values.Numbers, "reversal", None)
 
 
 def test_out_of_reach_still_prints_everything(out_of_reach, tmp_path):
@@ -260,7 +261,7 @@ def test_tie_of_a_deferred_value_without_the_structure(monkeypatch):
     """Rational parameters and knots with centroid weights (fourth roots): P_2.y =
     17/8 is a deferred value whose enclosures straddle 2.125; its own exact test of
     P_2.y - 17/8 = 0 decides it without the whole curve's exact form."""
-    monkeypatch.setattr(decide, "_structural_value", lambda numbers, where: None)
+    monkeypatch.setattr(zeros, "_by_structure", lambda numbers, ref: None)
     curve = interpolate(TIE_POINTS, 1, "uniform", "uniform", "centroid")
     value = curve.control_points[2][1]
     assert value.decimal(3) == "2.12" and value.decimal_places(2) == "2.12"

@@ -24,7 +24,6 @@ from ..kernel.rationals import fraction, mpq
 from .basis import nonempty_spans, span_polynomials
 from .collocation import check_schoenberg_whitney, collocation, construct, locate_parameters
 from .curve import Curve
-from .decide import reversal_of
 from .structure import find_structure
 from .exact_decision import ExactInputs
 from .exact_solve import rational_construction, root_sum_construction
@@ -43,6 +42,7 @@ from .values import (
 )
 from .vector_values import vector_values, weight_values
 from .weights import weight_radicands
+from .zeros import reversal_of
 
 __all__ = ["interpolate"]
 
@@ -96,6 +96,14 @@ def interpolate(
     check_schoenberg_whitney(rows, p, show)
 
     common = (qs, p, rows, spans, radicands)
+    # what the zero decision reads (construction.zeros), each made on first use
+    decisions = dict(
+        reversal=reversal_of(qs, p, radicands, parameters=None if isinstance(parametrization, str) else hq,
+                             knots=None if isinstance(knots, str) else uq),
+        structure=cache(lambda: find_structure(
+            qs, p, radicands, hq, uq, knots if isinstance(knots, str) else None,
+            knot_enclosures=cache(lambda prec: enclose_forms(u_forms, prec)), exact_knots=lambda: exact.knots)),
+    )
     if rational:
         space = RootBasis()
         space.classify(Fraction(1))  # class 0 is the rationals, with representative 1
@@ -103,7 +111,7 @@ def interpolate(
         wq = [w.rational_value() for w in ws]
         if all(x is not None for x in wq):
             construction = over_rationals(rational_construction(hq, uq, wq, qs, p, rows, spans), space)
-            data = ExactNumbers(*common, construction=construction, weights=ws)
+            data = ExactNumbers(*common, construction=construction, weights=ws, **decisions)
         else:
             band = rational_band(hq, uq, n + 1, p, rows)
             data = DeferredNumbers(
@@ -115,6 +123,8 @@ def interpolate(
                     *common, compute=rational_enclosures(band, uq, radicands, qs, p, spans),
                     guard=lambda: forecast_guard(band, radicands, qs),
                 ),
+                exact_inputs=cache(lambda: ExactInputs(band, uq, ws, qs, p, spans)),  # RootSum weights on the band
+                **decisions,
             )
     else:
         equal = radicands[0] if all(r == radicands[0] for r in radicands) else None
@@ -135,24 +145,16 @@ def interpolate(
         exact_denominators = None
         if equal is None and uq is not None:
             exact_denominators = lambda: _root_sum_denominators(uq, radicands, p, spans)  # noqa: E731
-        data = CertifiedNumbers(*common, compute=compute, exact_compute=exact_compute, equal_weight=equal,
-                                exact_denominators=exact_denominators)
+        data = CertifiedNumbers(
+            *common, compute=compute, exact_compute=exact_compute, equal_weight=equal,
+            exact_denominators=exact_denominators,
+            exact_inputs=cache(lambda: _field_inputs(qs, p, parametrization, knots, hq, uq, radicands, rows, spans)),
+            **decisions,
+        )
         try:  # fail early on anything but precision, at the precision 15 digits try first (kept for them)
             data.at(precisions(15)[0])
         except PrecisionTooLow:
             pass  # the decimals raise the precision themselves
-    data.reversal = reversal_of(
-        qs, p, radicands,
-        parameters=None if isinstance(parametrization, str) else hq,
-        knots=None if isinstance(knots, str) else uq,
-    )
-    data.structure = cache(lambda: find_structure(
-        qs, p, radicands, hq, uq, knots if isinstance(knots, str) else None,
-        knot_enclosures=cache(lambda prec: enclose_forms(u_forms, prec)), exact_knots=lambda: exact.knots))
-    if isinstance(data, DeferredNumbers):  # RootSum weights on the rational band
-        data.exact_inputs = cache(lambda: ExactInputs(band, uq, ws, qs, p, spans))
-    elif not rational:
-        data.exact_inputs = cache(lambda: _field_inputs(qs, p, parametrization, knots, hq, uq, radicands, rows, spans))
 
     return Curve(
         points=tuple(tuple(to_sympy(c) for c in q) for q in qs),

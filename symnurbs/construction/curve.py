@@ -1,5 +1,6 @@
 """The interpolating curve C(u) = Σ R_{i,p}(u) P_i (thesis Def. 6, eq. (4)) and its
-exact coordinate functions (section 3.6, eq. (20)–(21)).
+exact coordinate functions (section 3.6, eq. (20)–(21)), one
+:class:`~symnurbs.construction.span_function.SpanFunction` per nonempty span.
 
 A :class:`Curve` is immutable and holds the construction's inputs as exact SymPy
 numbers; its derived numbers come from one of the back-ends of
@@ -11,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import TYPE_CHECKING, Any, Callable, Sequence
+from typing import TYPE_CHECKING, Any
 
 import sympy
 
@@ -21,66 +22,13 @@ from ..kernel.order import compare
 from ..kernel.real import Real, to_fraction, to_sympy
 from .basis import basis_functions, interval_piecewise, variable
 from .collocation import construct
+from .span_function import SpanFunction
 from .weights import centroid, exact_weight
 
 if TYPE_CHECKING:
     from .values import Numbers
 
 __all__ = ["Curve", "SpanFunction", "register_export"]
-
-
-@dataclass(frozen=True, eq=False)
-class SpanFunction(LatexDisplay):
-    """The coordinate functions on one nonempty span, in the thesis's form (3)–(4):
-    x_d(u) = numerators[d](u) / denominator(u), with denominator Σ N_{i,p}(u)·w_i
-    and numerators Σ N_{i,p}(u)·w_i·P_i; coefficients in ascending powers of u.
-
-    ``span`` is the pair of knots (exact SymPy numbers); it may be given as a
-    function that returns it, called on first use (irrational knots are long
-    SymPy expressions that certified coefficients never need)."""
-
-    _span: tuple[sympy.Expr, sympy.Expr] | Callable[[], tuple[sympy.Expr, sympy.Expr]]
-    numerators: tuple[tuple[Real, ...], ...]
-    denominator: tuple[Real, ...]
-
-    @property
-    def span(self) -> tuple[sympy.Expr, sympy.Expr]:
-        span = self._span
-        if callable(span):
-            span = tuple(span())
-            object.__setattr__(self, "_span", span)
-        return span
-
-    def __eq__(self, other) -> bool:
-        if not isinstance(other, SpanFunction):
-            return NotImplemented
-        return (self.span, self.numerators, self.denominator) == (other.span, other.numerators, other.denominator)
-
-    def __hash__(self) -> int:
-        return hash((self.span, self.numerators, self.denominator))
-
-    @property
-    def is_exact(self) -> bool:
-        """True when every coefficient, numerators and denominator, is exact."""
-        return all(c.is_exact for c in self.denominator) and all(c.is_exact for n in self.numerators for c in n)
-
-    def expressions(self, symbol: sympy.Symbol | None = None) -> tuple[sympy.Expr, ...]:
-        """The exact rational functions x(u), y(u)(, z(u)) on this span, in
-        ``symbol`` (default :data:`symnurbs.u`)."""
-        x = variable(symbol)
-        if not self.is_exact:
-            raise UnsupportedCurveError("this span's coefficients are certified decimals, not exact (irrational H or U)")
-        den = _as_polynomial(self.denominator, x)
-        return tuple(_as_polynomial(num, x) / den for num in self.numerators)
-
-    def __repr__(self) -> str:
-        a, b = self.span
-        return f"SpanFunction(span=({a}, {b}), dimension={len(self.numerators)}, degree={len(self.denominator) - 1})"
-
-
-
-def _as_polynomial(coefficients: Sequence[Real], u: sympy.Symbol) -> sympy.Expr:
-    return sympy.Add(*[c.exact * u**k for k, c in enumerate(coefficients)])
 
 
 #: Curve methods a higher layer provides: symnurbs.io.export registers to_geomdl,
@@ -333,7 +281,3 @@ class Curve(LatexDisplay):
             f"parametrization={self.parametrization!r}, knot_vector={self.knot_vector!r}, "
             f"weighting={self.weighting!r}, {kind})"
         )
-
-
-
-# -- the numbers behind a curve ---------------------------------------------

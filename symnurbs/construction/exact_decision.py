@@ -27,8 +27,11 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Sequence
 
+from ..kernel.polynomials import quotient_derivative
+from ..kernel.radical_field import FieldTooLarge, RadicalField
 from .basis import span_polynomials
 from .collocation import solve_banded
+from .refs import ValueRef, as_ref
 
 __all__ = ["ExactInputs", "transposed_solve", "is_zero_exactly", "derivative_is_zero"]
 
@@ -76,33 +79,31 @@ def _span_coefficients(inputs: ExactInputs, s: int, e: int) -> dict[int, Any]:
     return out
 
 
-def is_zero_exactly(inputs: ExactInputs, where: tuple, offset: Fraction | None = None) -> bool | None:
-    """Whether the value at ``where`` is zero, exactly; None for a kind this
-    cannot decide.  ``where`` as in :func:`~symnurbs.construction.decide.forced_value`,
-    plus ("basis" | "rational", r, c) for the matrix entries.  With ``offset``
-    t: whether the value equals the rational t (a rounding tie, say), by the
-    zero test of value - t (of X_i - t·w_i for a control point P_i = X_i/w_i)."""
-    kind = where[0]
+def is_zero_exactly(inputs: ExactInputs, where: ValueRef | tuple, offset: Fraction | None = None) -> bool | None:
+    """Whether the value at ``where`` (a :class:`~symnurbs.construction.refs.ValueRef`)
+    is zero, exactly; None for a kind this cannot decide (a derivative).  With
+    ``offset`` t: whether the value equals the rational t (a rounding tie, say),
+    by the zero test of value - t (of X_i - t·w_i for a control point P_i = X_i/w_i)."""
+    ref = as_ref(where)
+    kind = ref.kind
     band, w = inputs.band, inputs.weights
     zero = w[0] * 0
     if kind in ("basis", "rational"):
         if offset is not None:
             return None
-        _, r, c = where
+        r, c = ref.index, ref.power
         lo, values = band[r]
         return not (lo <= c < lo + len(values)) or _zero(values[c - lo])
+    d = ref.coordinate
     if kind == "denominator":
-        _, s, _, e = where
         total = zero
-        for i, c in _span_coefficients(inputs, s, e).items():
+        for i, c in _span_coefficients(inputs, ref.index, ref.power).items():
             total = total + w[i] * c
         return _zero(_minus(total, offset))
-    if kind in ("homogeneous", "control point"):
-        _, i, d = where
-        g = {i: band[0][1][0] / band[0][1][0]}  # the exact 1 of the band's number type
+    if ref.is_point:
+        g = {ref.index: band[0][1][0] / band[0][1][0]}  # the exact 1 of the band's number type
     elif kind == "numerator":
-        _, s, d, e = where
-        g = _span_coefficients(inputs, s, e)
+        g = _span_coefficients(inputs, ref.index, ref.power)
     else:
         return None
     band_zero = band[0][1][0] * 0
@@ -120,7 +121,7 @@ def is_zero_exactly(inputs: ExactInputs, where: tuple, offset: Fraction | None =
                 at_h = at_h + w[lo + k] * v
         total = total + at_h * (y[r] * q)
     if offset is not None and kind == "control point":
-        return _zero(total - w[where[1]] * offset)
+        return _zero(total - w[ref.index] * offset)
     return _zero(_minus(total, offset))
 
 
@@ -144,9 +145,6 @@ def derivative_is_zero(numerator, denominator, x, order: int) -> bool | None:
     coefficients that are :class:`~symnurbs.kernel.radicals.RootSum` values: by
     Leibniz's rule in :class:`~symnurbs.kernel.radical_field.RadicalField`
     arithmetic (None past its budget)."""
-    from ..kernel.radical_field import FieldTooLarge, RadicalField
-    from .values import derivative_enclosure
-
     field = RadicalField()
 
     def lift(value):
@@ -157,8 +155,8 @@ def derivative_is_zero(numerator, denominator, x, order: int) -> bool | None:
         return total * Fraction(1, value.denominator)
 
     try:
-        value = derivative_enclosure([lift(c) for c in numerator], [lift(c) for c in denominator],
-                                     field.constant(Fraction(x)), order)
+        value = quotient_derivative([lift(c) for c in numerator], [lift(c) for c in denominator],
+                                    field.constant(Fraction(x)), order)
     except FieldTooLarge:
         return None
     return value.is_zero()

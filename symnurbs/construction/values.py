@@ -27,35 +27,43 @@ from ..kernel.rationals import MPQ, fraction, mpq
 from ..kernel.real import (
     DeferredReal, Real, enclose_expr, fraction_of, precisions,
 )
-from .basis import span_polynomials, variable
 from ..kernel.radical_field import FieldTooLarge
-from .collocation import (
-    SolvedSystem,
-    Lazy,
-    Row,
-    collocation,
-    MAX_GUARD,
-    solve_and_combine,
-)
-from .curve import SpanFunction
-from .decide import CertifiedValue, forced_value
-from .exact_decision import derivative_is_zero, is_zero_exactly
+from .basis import span_polynomials, variable
+from .collocation import MAX_GUARD, Lazy, Row, SolvedSystem, collocation, solve_and_combine
+from .decide import CertifiedValue
 from .points import Point
+from .refs import ValueRef
+from .span_function import SpanFunction
+from .zeros import derivative_is_zero, forced_value, own_test
 
 __all__ = ["Numbers", "ExactNumbers", "DeferredNumbers", "CertifiedNumbers", "DeferredValue",
-           "over_rationals", "rational_band", "forecast_guard", "rational_enclosures", "derivative_enclosure"]
+           "over_rationals", "rational_band", "forecast_guard", "rational_enclosures"]
 
 
 class Numbers:
-    """Derived numbers of a curve as :class:`Real` values."""
+    """Derived numbers of a curve as :class:`Real` values.
 
-    def __init__(self, points, degree, rows, spans, radicands, exact: bool):
+    What the zero decision (:mod:`~symnurbs.construction.zeros`) reads is given
+    whole to the constructor, as functions answering on first call: ``reversal``
+    the curve's reversal symmetry (:func:`~symnurbs.construction.zeros.reversal_of`),
+    ``structure`` the data's structure
+    (:func:`~symnurbs.construction.structure.find_structure`), ``exact_inputs``
+    the inputs of one value's own exact test
+    (:class:`~symnurbs.construction.exact_decision.ExactInputs`); each may be None.
+    """
+
+    def __init__(self, points, degree, rows, spans, radicands, exact: bool, *,
+                 reversal: Callable[[], Any] | None = None, structure: Callable[[], Any] | None = None,
+                 exact_inputs: Callable[[], Any] | None = None):
         self.points: tuple[Point, ...] = points
         self.degree = degree
         self.rows: tuple[Row, ...] = rows
         self.spans: tuple[int, ...] = spans
         self.radicands = radicands
         self.exact = exact
+        self.reversal = reversal
+        self.structure = structure
+        self.exact_inputs = exact_inputs
 
     def basis_entry(self, r: int, c: int) -> Real:
         if c not in self.rows[r].nonzero(self.degree):
@@ -72,38 +80,36 @@ class Numbers:
             return Real.rational(self.points[i][d])
         return self._control_point(i, d)
 
-    #: The curve's reversal symmetry, or None (:func:`~symnurbs.construction.decide.reversal_of`).
-    reversal: Callable[[], Any] | None = None
-    #: The data's structure (:func:`~symnurbs.construction.structure.find_structure`), or None.
-    structure: Callable[[], Any] | None = None
-
-    def value_at(self, where: tuple) -> Real:
-        """The value at ``where`` (named as in
-        :func:`~symnurbs.construction.decide.forced_value`)."""
-        kind = where[0]
+    def value_at(self, ref: ValueRef) -> Real:
+        """The value at ``ref`` (a control point, a coefficient or a derivative)."""
+        kind = ref.kind
         if kind == "control point":
-            return self.control_point(*where[1:])
+            return self.control_point(ref.index, ref.coordinate)
         if kind == "homogeneous":
-            return self.homogeneous(*where[1:])
+            return self.homogeneous(ref.index, ref.coordinate)
         if kind == "derivative":
-            return self.derivative_at(*where[1:])
-        return self._coefficient(*where[1:])
-    #: The exact inputs of one value's zero test, or None
-    #: (:class:`~symnurbs.construction.exact_decision.ExactInputs`).
-    exact_inputs: Callable[[], Any] | None = None
+            return self.derivative_at(ref.index, ref.coordinate, ref.at, ref.order)
+        return self._coefficient(ref.index, ref.coordinate, ref.power)
 
-    def _forced(self, where: tuple, make: Callable[[], Real]) -> Real:
-        """The value at ``where`` exactly where the construction fixes it
-        (:func:`~symnurbs.construction.decide.forced_value`), else ``make()``."""
-        forced = forced_value(self, where)
+    def _forced(self, ref: ValueRef, make: Callable[[], Real]) -> Real:
+        """The value at ``ref`` exactly where the construction fixes it
+        (:func:`~symnurbs.construction.zeros.forced_value`), else ``make()``."""
+        forced = forced_value(self, ref)
         return forced if forced is not None else make()
 
 
 class ExactNumbers(Numbers):
-    def __init__(self, *args, construction: SolvedSystem, weights):
-        super().__init__(*args, exact=True)
-        self.c = construction
+    """Rational H and U: every value exact, read from the system solved in RootSums
+    (``construction``; :class:`DeferredNumbers` solves it on first use instead)."""
+
+    def __init__(self, *args, construction: SolvedSystem | None, weights, **decisions):
+        super().__init__(*args, exact=True, **decisions)
+        self._construction = construction
         self.w = weights  # RootSum per weight
+
+    @property
+    def c(self) -> SolvedSystem:
+        return self._construction
 
     def _value(self, r, c):
         lo, values = self.c.band[r]
@@ -136,7 +142,7 @@ class ExactNumbers(Numbers):
         )
 
     def derivative_at(self, s, d, x, order):
-        return self._forced(("derivative", s, d, x, order), lambda: self._derivative_at(s, d, x, order))
+        return self._forced(ValueRef.derivative(s, d, x, order), lambda: self._derivative_at(s, d, x, order))
 
     def _derivative_at(self, s, d, x, order):
         nums, den = self.c.pieces[s]
@@ -147,7 +153,8 @@ class ExactNumbers(Numbers):
             rational = [c.rational_value() for c in nums[d]] + [c.rational_value() for c in den]
             if all(c is not None for c in rational):  # rational weights: the derivative is rational
                 split = len(nums[d])
-                return Real.rational(derivative_enclosure(rational[:split], rational[split:], fraction_of(x), order))
+                return Real.rational(_poly.quotient_derivative(rational[:split], rational[split:], fraction_of(x),
+                                                               order))
         u = variable(None)
         numerator = sympy.Add(*[c.to_sympy() * u**k for k, c in enumerate(nums[d])])
         denominator = sympy.Add(*[c.to_sympy() * u**k for k, c in enumerate(den)])
@@ -156,7 +163,7 @@ class ExactNumbers(Numbers):
             return sympy.diff(numerator / denominator, u, order).subs(u, x)
 
         def enclose(prec):
-            return derivative_enclosure(
+            return _poly.quotient_derivative(
                 [c.enclose(prec) for c in nums[d]], [c.enclose(prec) for c in den], enclose_expr(x, prec), order)
 
         zero = None
@@ -182,9 +189,8 @@ class DeferredNumbers(ExactNumbers):
     interval solve per precision (O(n) work) without it.
     """
 
-    def __init__(self, *args, build, band, weights, certified: CertifiedNumbers):
-        Numbers.__init__(self, *args, exact=True)
-        self.w = weights
+    def __init__(self, *args, build, band, weights, certified: CertifiedNumbers, **decisions):
+        super().__init__(*args, construction=None, weights=weights, **decisions)
         self._build = build
         self._band = band
         self._certified = certified
@@ -196,7 +202,7 @@ class DeferredNumbers(ExactNumbers):
         return [sum((self.w[lo + k] * v for k, v in enumerate(values)), zero) for lo, values in self._band]
 
     @cached_property
-    def c(self) -> SolvedSystem:
+    def c(self) -> SolvedSystem:  # the exact construction, Θ(n²) terms: built on first use
         return self._build()
 
     def _value(self, r, c):
@@ -207,14 +213,16 @@ class DeferredNumbers(ExactNumbers):
         return Real.quotient(self.w[c] * self._value(r, c), self._at_h[r])
 
     def homogeneous(self, i, d):
-        return self._forced(("homogeneous", i, d), lambda: DeferredValue(self, "homogeneous", i, d))
+        ref = ValueRef.homogeneous(i, d)
+        return self._forced(ref, lambda: DeferredValue(self, ref))
 
     def _control_point(self, i, d):
-        return self._forced(("control point", i, d), lambda: DeferredValue(self, "control point", i, d))
+        ref = ValueRef.control_point(i, d)
+        return self._forced(ref, lambda: DeferredValue(self, ref))
 
     def _coefficient(self, s, d, e):
-        kind = "denominator" if d is None else "numerator"
-        return self._forced((kind, s, d, e), lambda: DeferredValue(self, kind, s, d, e))
+        ref = ValueRef.coefficient(s, d, e)
+        return self._forced(ref, lambda: DeferredValue(self, ref))
 
     def coordinates(self, spans):
         order, dimension = self.degree + 1, len(self.points[0])
@@ -228,7 +236,7 @@ class DeferredNumbers(ExactNumbers):
         )
 
     def derivative_at(self, s, d, x, order):
-        return self._forced(("derivative", s, d, x, order), lambda: Real.deferred(
+        return self._forced(ValueRef.derivative(s, d, x, order), lambda: Real.deferred(
             lambda: ExactNumbers._derivative_at(self, s, d, x, order),
             self._certified.derivative_at(s, d, x, order).enclosure,
         ))
@@ -236,46 +244,42 @@ class DeferredNumbers(ExactNumbers):
 
 class DeferredValue(DeferredReal):
     """One deferred value of a :class:`DeferredNumbers` curve, known by where
-    it sits: a homogeneous control point or control point (i, d), or a
-    coefficient e of span s's numerator d or denominator (d None).  It holds no
-    callables, so a curve's thousands of values stay single objects."""
+    it sits (its :class:`~symnurbs.construction.refs.ValueRef`: a homogeneous
+    control point or control point, or a coefficient of a span's numerator or
+    denominator).  It holds no callables, so a curve's thousands of values stay
+    single objects."""
 
-    __slots__ = ("_numbers", "_kind", "_where")
+    __slots__ = ("_numbers", "_ref")
 
-    def __init__(self, numbers: DeferredNumbers, kind: str, *where):
+    def __init__(self, numbers: DeferredNumbers, ref: ValueRef):
         super().__init__(None, None)
-        self._numbers, self._kind, self._where = numbers, kind, where
+        self._numbers, self._ref = numbers, ref
 
     def _build(self) -> Real:
-        numbers, where = self._numbers, self._where
-        if self._kind == "homogeneous":
-            return ExactNumbers.homogeneous(numbers, *where)
-        if self._kind == "control point":
-            return ExactNumbers._control_point(numbers, *where)
-        s, d, e = where
-        nums, den = numbers.c.pieces[s]
-        return Real.from_root_sum(den[e] if d is None else nums[d][e])
+        numbers, ref = self._numbers, self._ref
+        if ref.kind == "homogeneous":
+            return ExactNumbers.homogeneous(numbers, ref.index, ref.coordinate)
+        if ref.kind == "control point":
+            return ExactNumbers._control_point(numbers, ref.index, ref.coordinate)
+        nums, den = numbers.c.pieces[ref.index]
+        return Real.from_root_sum(den[ref.power] if ref.coordinate is None else nums[ref.coordinate][ref.power])
 
     def _decide_zero(self) -> bool | None:
-        inputs = self._numbers.exact_inputs
-        return None if inputs is None else is_zero_exactly(inputs(), (self._kind, *self._where))
+        return own_test(self._numbers, self._ref)
 
     def _equals_rational(self, t: Fraction) -> bool | None:
         """Whether the value is exactly t (a rounding tie): the zero test of value - t."""
-        inputs = self._numbers.exact_inputs
-        return None if inputs is None else is_zero_exactly(inputs(), (self._kind, *self._where), offset=t)
+        return own_test(self._numbers, self._ref, offset=t)
 
     def _enclose_at(self, prec: int) -> Interval:
         k, w = self._numbers._certified.at(prec)
-        if self._kind == "homogeneous":
-            i, d = self._where
-            return k.homogeneous[i][d]
-        if self._kind == "control point":
-            i, d = self._where
-            return k.homogeneous[i][d] / w[i]
-        s, d, e = self._where
-        nums, den = k.pieces[s]
-        return den[e] if d is None else nums[d][e]
+        ref = self._ref
+        if ref.kind == "homogeneous":
+            return k.homogeneous[ref.index][ref.coordinate]
+        if ref.kind == "control point":
+            return k.homogeneous[ref.index][ref.coordinate] / w[ref.index]
+        nums, den = k.pieces[ref.index]
+        return den[ref.power] if ref.coordinate is None else nums[ref.coordinate][ref.power]
 
 
 def over_rationals(c: SolvedSystem, space: RootBasis) -> SolvedSystem:
@@ -371,8 +375,8 @@ class CertifiedNumbers(Numbers):
 
     def __init__(self, *args, compute, guard: Callable[[], int] | None = None,
                  exact_compute: Callable[[], Any] | None = None, equal_weight: Fraction | None = None,
-                 exact_denominators: Callable[[], Any] | None = None):
-        super().__init__(*args, exact=False)
+                 exact_denominators: Callable[[], Any] | None = None, **decisions):
+        super().__init__(*args, exact=False, **decisions)
         self._compute = compute
         self._exact_denominators_fn = exact_denominators
         self._guard_fn = guard
@@ -446,7 +450,7 @@ class CertifiedNumbers(Numbers):
 
         return Real.from_expr(exact_weight(r))
 
-    def _real(self, extract, exact_extract=None, where: tuple | None = None) -> Real:
+    def _real(self, extract, exact_extract=None, where: ValueRef | None = None) -> Real:
         """A value from ``extract(k, w)`` (or ``extract(prec, k, w)`` with
         ``exact_extract(k, w)`` given), on interval and on exact constructions."""
         if where is not None:
@@ -460,7 +464,7 @@ class CertifiedNumbers(Numbers):
     def _basis_entry(self, r, c):
         if r in (0, len(self.points) - 1):
             return Real.rational(1)  # the only nonzero entry of the first and last rows
-        return self._real(lambda k, w: k.band[r][1][c - k.band[r][0]], where=("basis", r, c))
+        return self._real(lambda k, w: k.band[r][1][c - k.band[r][0]], where=ValueRef.entry("basis", r, c))
 
     def _rational_entry(self, r, c):
         if self.equal_weight is not None:
@@ -468,17 +472,17 @@ class CertifiedNumbers(Numbers):
         if r in (0, len(self.points) - 1):
             return Real.rational(1)
         return self._real(lambda k, w: k.band[r][1][c - k.band[r][0]] * w[c] / k.denominators_at_h[r],
-                          where=("rational", r, c))
+                          where=ValueRef.entry("rational", r, c))
 
     def homogeneous(self, i, d):
         if self.equal_weight is not None:
-            return self._real(lambda k, w: k.homogeneous[i][d] * w[i], where=("homogeneous", i, d))
-        return self._real(lambda k, w: k.homogeneous[i][d], where=("homogeneous", i, d))
+            return self._real(lambda k, w: k.homogeneous[i][d] * w[i], where=ValueRef.homogeneous(i, d))
+        return self._real(lambda k, w: k.homogeneous[i][d], where=ValueRef.homogeneous(i, d))
 
     def _control_point(self, i, d):
         if self.equal_weight is not None:
-            return self._real(lambda k, w: k.homogeneous[i][d], where=("control point", i, d))
-        return self._real(lambda k, w: k.homogeneous[i][d] / w[i], where=("control point", i, d))
+            return self._real(lambda k, w: k.homogeneous[i][d], where=ValueRef.control_point(i, d))
+        return self._real(lambda k, w: k.homogeneous[i][d] / w[i], where=ValueRef.control_point(i, d))
 
     def _coefficient(self, s, d, e):
         if d is None:
@@ -486,10 +490,10 @@ class CertifiedNumbers(Numbers):
                 return self._weight if e == 0 else Real.rational(0)
             if self._exact_denominators_fn is not None:
                 return Real.from_root_sum(self._exact_denominators[s][e])
-            return self._real(lambda k, w: k.pieces[s][1][e], where=("denominator", s, None, e))
+            return self._real(lambda k, w: k.pieces[s][1][e], where=ValueRef.denominator(s, e))
         if self.equal_weight is not None:
-            return self._real(lambda k, w: k.pieces[s][0][d][e] * w[0], where=("numerator", s, d, e))
-        return self._real(lambda k, w: k.pieces[s][0][d][e], where=("numerator", s, d, e))
+            return self._real(lambda k, w: k.pieces[s][0][d][e] * w[0], where=ValueRef.numerator(s, d, e))
+        return self._real(lambda k, w: k.pieces[s][0][d][e], where=ValueRef.numerator(s, d, e))
 
     def coordinates(self, spans):
         p = self.degree
@@ -512,13 +516,13 @@ class CertifiedNumbers(Numbers):
         def exact(k, w):
             if not x.is_Rational:
                 return None
-            return derivative_enclosure(k.pieces[s][0][d], self._denominator(k, s), fraction_of(x), order)
+            return _poly.quotient_derivative(k.pieces[s][0][d], self._denominator(k, s), fraction_of(x), order)
 
         return self._real(
-            lambda prec, k, w: derivative_enclosure(
+            lambda prec, k, w: _poly.quotient_derivative(
                 k.pieces[s][0][d], self._denominator(k, s), enclose_expr(x, prec), order),
             exact,
-            where=("derivative", s, d, x, order),
+            where=ValueRef.derivative(s, d, x, order),
         )
 
 
@@ -527,19 +531,3 @@ class CertifiedNumbers(Numbers):
 #: covers them).
 _RAISES, _SLACK = 4, 8
 
-
-def derivative_enclosure(num, den, x, order):
-    """x^(k) from num = den·x by Leibniz: x^(k) = (num^(k) - Σ_{j=1}^{k} C(k,j) den^(j) x^(k-j)) / den."""
-    nums, dens = [tuple(num)], [tuple(den)]
-    for _ in range(order):
-        nums.append(_poly.derivative(nums[-1]))
-        dens.append(_poly.derivative(dens[-1]))
-    n_at = [_poly.evaluate(a, x) for a in nums]
-    d_at = [_poly.evaluate(a, x) for a in dens]
-    values = []
-    for k in range(order + 1):
-        acc = n_at[k]
-        for j in range(1, k + 1):
-            acc = acc - d_at[j] * values[k - j] * math.comb(k, j)
-        values.append(acc / d_at[0])
-    return values[order]

@@ -6,6 +6,7 @@ SymPy numbers or anything else with ring operations.
 
 from __future__ import annotations
 
+import math
 from typing import Any, Sequence
 
 Poly = tuple
@@ -76,3 +77,22 @@ def local(a: Poly, start: Any, width: Any) -> Poly:
     """q(t) = a(start + width·t): a span's polynomial in its local parameter t ∈ [0, 1]
     (better conditioned than the global powers of u on short spans)."""
     return tuple(c * width**k for k, c in enumerate(taylor_shift(a, start)))
+
+
+def quotient_derivative(num: Poly, den: Poly, x: Any, order: int) -> Any:
+    """The ``order``-th derivative of num/den at x, from num = den·f by Leibniz:
+    f^(k) = (num^(k) - Σ_{j=1}^{k} C(k,j) den^(j) f^(k-j)) / den, in the
+    coefficients' own arithmetic (exact, intervals, …; den(x) != 0)."""
+    nums, dens = [tuple(num)], [tuple(den)]
+    for _ in range(order):
+        nums.append(derivative(nums[-1]))
+        dens.append(derivative(dens[-1]))
+    n_at = [evaluate(a, x) for a in nums]
+    d_at = [evaluate(a, x) for a in dens]
+    values: list = []
+    for k in range(order + 1):
+        acc = n_at[k]
+        for j in range(1, k + 1):
+            acc = acc - d_at[j] * values[k - j] * math.comb(k, j)
+        values.append(acc / d_at[0])
+    return values[order]

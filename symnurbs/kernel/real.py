@@ -331,6 +331,24 @@ class Real(RealProtocol, LatexDisplay):
         self._rational, self._zero = t, t == 0
         return True
 
+    # -- a hook for subclasses that decide exactly by their own means --------------
+    def settle(self, *, rational: Fraction | None = None, zero: bool | None = None) -> None:
+        """Record what an exact decision proved about this value: that it is the
+        rational ``rational``, or (``zero``) whether it is zero -- a proven zero
+        is the rational 0.  Nothing given records nothing.  For the subclasses
+        whose values decide themselves (the construction's certified values)."""
+        if rational is not None:
+            self._rational, self._zero = Fraction(rational), rational == 0
+        elif zero is not None:
+            if zero:
+                self._rational = Fraction(0)
+            self._zero = zero
+
+    @property
+    def known_zero(self) -> bool | None:
+        """Whether the value is zero as far as proven so far (None: undecided); computes nothing."""
+        return self._zero
+
     def decimal_places(self, places: int) -> str:
         """Correctly rounded to ``places`` digits after the decimal point, every
         digit proven (see :func:`round_places`): the endpoints of an enclosure
