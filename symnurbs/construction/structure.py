@@ -40,7 +40,7 @@ import sympy
 from ..errors import CertificationError
 from ..kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow
 from ..kernel.order import compare
-from ..kernel.real import Real, UndecidedZero, certified_decimal, precisions
+from ..kernel.real import DeferredReal, Real, UndecidedZero, certified_decimal, precisions
 from .symmetry import _gauss_jordan
 
 __all__ = ["Structure", "AffineValue", "find_structure", "affine_relations", "polynomial_fit", "blossom"]
@@ -284,24 +284,22 @@ class BlossomValue(Real):
 
     @property
     def is_exact(self) -> bool:
-        return self._rational is not None
+        return self.fraction is not None
 
     def exact_text(self) -> str | None:
-        return super().exact_text() if self._rational is not None else None
+        return super().exact_text() if self.fraction is not None else None
 
     def is_zero(self) -> bool | None:
-        if self._zero is None:
+        if self.known_zero is None:
             for prec in precisions(15)[:2]:
                 try:
-                    if not self._enclose(prec).contains_zero():
-                        self._zero = False
+                    if not self.enclosure(prec).contains_zero():
+                        self.settle(zero=False)
                         return False
                 except PrecisionTooLow:
                     continue
-            self._zero = compare(self.exact, 0) == 0
-            if self._zero:
-                self._rational = Fraction(0)
-        return self._zero
+            self.settle(zero=compare(self.exact, 0) == 0)
+        return self.known_zero
 
     def decimal(self, digits: int = 15) -> str:
         try:
@@ -327,16 +325,15 @@ class AffineValue(Real):
 
     def _known(self) -> Fraction | None:
         """The rational value, once the base's is known (without building anything)."""
-        if self._rational is None:
+        if self.fraction is None:
             base = self._base
-            q = base._rational
-            made = getattr(base, "_made", None)
-            if q is None and made is not None:
-                q = made._rational
+            if isinstance(base, DeferredReal):  # its exact form, if built
+                q = base.fraction if base.is_built else None
+            else:
+                q = base.fraction
             if q is not None:
-                self._rational = self._a * q + self._b
-                self._zero = self._rational == 0
-        return self._rational
+                self.settle(rational=self._a * q + self._b)
+        return self.fraction
 
     @property
     def exact(self) -> sympy.Expr | None:
@@ -361,32 +358,30 @@ class AffineValue(Real):
         return f"({self._a})*({text})" + (f" + ({self._b})" if self._b else "")
 
     def is_zero(self) -> bool | None:
-        if self._zero is None and self._known() is None:
+        if self.known_zero is None and self._known() is None:
             if self._b == 0:
                 zero = self._base.is_zero()
             else:
                 zero = self._base._equals_rational(-self._b / self._a)
-            if zero:
-                self._rational = Fraction(0)
-            self._zero = zero
-        return self._zero
+            self.settle(zero=zero)
+        return self.known_zero
 
     def _equals_rational(self, t: Fraction) -> bool | None:
         return self._base._equals_rational((t - self._b) / self._a)
 
     def decimal(self, digits: int = 15) -> str:
-        if self._known() is not None or self._zero:
+        if self._known() is not None or self.known_zero:
             return Real.decimal(self, digits)
         try:
             return Real.decimal(self, digits)
         except CertificationError as error:
             if not hasattr(error, "bound") or self.is_zero() is None:
                 raise
-        if self._known() is not None or self._zero:
+        if self._known() is not None or self.known_zero:
             return Real.decimal(self, digits)
         for prec in precisions(digits):  # proven nonzero: refine until the digits separate
             try:
-                text = certified_decimal(self._enclose(prec), digits)
+                text = certified_decimal(self.enclosure(prec), digits)
             except PrecisionTooLow:
                 continue
             if text is not None:
