@@ -13,6 +13,7 @@ from hypothesis import given, settings, strategies as st
 
 import symnurbs
 from symnurbs.kernel.interval import Interval
+from symnurbs.kernel.domain import RootSums
 from symnurbs.kernel.radicals import RootBasis
 from symnurbs.construction.collocation import construct
 from symnurbs.kernel.real import Real
@@ -34,7 +35,7 @@ def generic(curve):
     uq = [Fraction(int(v.p), int(v.q)) for v in curve.knots]
     space = RootBasis()
     ws = [space.root(r) for r in d.radicands]
-    return construct(hq, uq, ws, d.points, curve.degree, d.rows, d.spans)
+    return construct(hq, uq, ws, d.points, curve.degree, d.rows, d.spans, RootSums(space))
 
 
 def exact(values):

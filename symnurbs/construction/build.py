@@ -15,6 +15,7 @@ from typing import Literal, Sequence
 import sympy
 
 from ..errors import DegenerateDataError, MethodError
+from ..kernel.domain import FRACTIONS, Intervals, RadicalNumbers, RootSums
 from ..kernel.root_forms import FORMS, Const, FormOrder, Undecided, enclose_forms, rational_values
 from ..kernel.interval import Interval, PrecisionTooLow
 from ..kernel.order import compare
@@ -123,7 +124,7 @@ def interpolate(
                     *common, compute=rational_enclosures(band, uq, radicands, qs, p, spans),
                     guard=lambda: forecast_guard(band, radicands, qs),
                 ),
-                exact_inputs=cache(lambda: ExactInputs(band, uq, ws, qs, p, spans)),  # RootSum weights on the band
+                exact_inputs=cache(lambda: ExactInputs(band, uq, ws, qs, p, spans, RootSums(space), FRACTIONS)),
                 **decisions,
             )
     else:
@@ -132,10 +133,10 @@ def interpolate(
         def compute(prec):
             h_iv, u_iv = _enclosures(h_forms, u_forms, prec)
             w_iv = [Interval.enclose(r, prec).sqrt().sqrt() for r in radicands]
+            domain = Intervals(prec)
             if equal is None:
-                return construct(h_iv, u_iv, w_iv, qs, p, rows, spans), w_iv
-            one = Interval.enclose(1, prec)
-            return construct(h_iv, u_iv, [one] * len(w_iv), qs, p, rows, spans), w_iv
+                return construct(h_iv, u_iv, w_iv, qs, p, rows, spans, domain), w_iv
+            return construct(h_iv, u_iv, [domain.one] * len(w_iv), qs, p, rows, spans, domain), w_iv
 
         def exact_compute():
             hs = None if isinstance(parametrization, str) else tuple(to_sympy(h) for h in hq)
@@ -226,15 +227,16 @@ def _field_construction(qs, p, parametrization, knots, hs, us, radicands, rows, 
     weights are equal, as the enclosures run)."""
     field, h, u, w = _field_vectors(qs, p, parametrization, knots, hs, us, radicands)
     unit = w if equal is None else [field.constant(Fraction(1))] * len(w)
-    return construct(h, u, unit, qs, p, rows, spans), w
+    return construct(h, u, unit, qs, p, rows, spans, RadicalNumbers(field)), w
 
 
 def _field_inputs(qs, p, parametrization, knots, hq, uq, radicands, rows, spans) -> ExactInputs:
     """The exact inputs of one value's zero test on an irrational path: N(H), U
     and w in :class:`RadicalField` arithmetic (no solve)."""
     field, h, u, w = _field_vectors(qs, p, parametrization, knots, hq, uq, radicands)
-    band, _, _ = collocation(h, u, [field.constant(Fraction(1))] * len(w), [()] * len(w), p, rows)
-    return ExactInputs(band, u, w, qs, p, spans)
+    domain = RadicalNumbers(field)
+    band, _, _ = collocation(h, u, [domain.one] * len(w), [()] * len(w), p, rows, domain)
+    return ExactInputs(band, u, w, qs, p, spans, domain, domain)
 
 
 class _ExactVectors:

@@ -11,7 +11,8 @@ come out linear in the weights, and the weights never enter an inversion
 pivoting is stable and, once the Schoenberg–Whitney condition holds, never meets a
 zero pivot (de Boor, A Practical Guide to Splines, XIII).
 
-The construction below is generic in its number type: ``Fraction`` with
+The construction below is generic in its number type, named by the
+:class:`~symnurbs.kernel.domain.Domain` every function is given: ``Fraction`` with
 :class:`~symnurbs.kernel.radicals.RootSum` weights on rational parameter and knot
 vectors, :class:`~symnurbs.kernel.interval.Interval` everywhere for certified decimals
 (where the solve is not interval elimination, whose widths grow along the band on
@@ -32,7 +33,7 @@ from typing import Any, Callable
 
 from ..errors import SingularSystemError
 from ..kernel import polynomials as _poly
-from ..kernel.interval import Interval
+from ..kernel.domain import Domain
 from ..kernel.verified_band import verified_solve
 from .basis import basis_values, span_polynomials
 
@@ -101,23 +102,25 @@ def check_schoenberg_whitney(
             )
 
 
-def solve_banded(rows: list[tuple[int, list]], rhs: list[list]) -> list[list]:
+def solve_banded(rows: list[tuple[int, list]], rhs: list[list], domain: Domain) -> list[list]:
     """Solve A·X = B for a banded A given row by row as (first column, values),
     rows sorted by first column, each row's last column non-decreasing, by
-    Gaussian elimination without pivoting.  ``rhs`` holds one list per row."""
+    Gaussian elimination without pivoting.  ``rhs`` holds one list per row;
+    ``domain`` decides which entries are zero (a zero pivot, a step to skip)."""
+    is_zero = domain.is_zero
     a = [(lo, list(values)) for lo, values in rows]
     b = [list(r) for r in rhs]
     size = len(a)
     for k in range(size):
         lo_k, row_k = a[k]
         pivot = row_k[k - lo_k]
-        if _is_zero(pivot):
+        if is_zero(pivot):
             raise SingularSystemError(f"zero pivot in row {k} of the collocation system")
         r = k + 1
         while r < size and a[r][0] <= k:
             lo_r, row_r = a[r]
             factor = row_r[k - lo_r] / pivot
-            if not _is_zero(factor):
+            if not is_zero(factor):
                 for c in range(k + 1, lo_k + len(row_k)):
                     row_r[c - lo_r] = row_r[c - lo_r] - factor * row_k[c - lo_k]
                 b[r] = [x - y * factor for x, y in zip(b[r], b[k])]
@@ -128,7 +131,7 @@ def solve_banded(rows: list[tuple[int, list]], rhs: list[list]) -> list[list]:
         acc = b[k]
         for c in range(k + 1, lo_k + len(row_k)):
             coefficient = row_k[c - lo_k]
-            if not _is_zero(coefficient):
+            if not is_zero(coefficient):
                 acc = [s - t * coefficient for s, t in zip(acc, x[c])]
         pivot = row_k[k - lo_k]
         x[k] = [s / pivot for s in acc]
@@ -138,11 +141,6 @@ def solve_banded(rows: list[tuple[int, list]], rhs: list[list]) -> list[list]:
 #: The most extra bits the certified solve ever adds to its working precision
 #: (see :class:`~symnurbs.construction.values.CertifiedNumbers`).
 MAX_GUARD = 1024
-
-
-def _is_zero(value: Any) -> bool:
-    check = getattr(value, "is_point_zero", None)
-    return check() if check is not None else value == 0
 
 
 @dataclass(frozen=True)
@@ -157,11 +155,12 @@ class SolvedSystem:
     pieces: tuple[tuple[tuple[tuple, ...], tuple], ...]  # per span: (numerators, denominator)
 
 
-def collocation(hs, us, ws, points, degree: int, rows: Sequence[Row]) -> tuple[list, list, list]:
+def collocation(hs, us, ws, points, degree: int, rows: Sequence[Row], domain: Domain) -> tuple[list, list, list]:
     """The band of N(H) (first column, values) per row, W(h_r) = Σ_k N_k(h_r) w_k,
-    and the right-hand sides W(h_r)·Q_r of N·(D·P) = diag(W(h))·Q."""
+    and the right-hand sides W(h_r)·Q_r of N·(D·P) = diag(W(h))·Q, in ``domain``
+    (the weights' numbers)."""
     p = degree
-    zero = ws[0] * 0
+    zero = domain.zero
     band, at_h, rhs = [], [], []
     for r, row in enumerate(rows):
         values = basis_values(us, row.span, p, hs[r], at_knots=row.at_knots)
@@ -175,28 +174,31 @@ def collocation(hs, us, ws, points, degree: int, rows: Sequence[Row]) -> tuple[l
     return band, at_h, rhs
 
 
-def construct(hs, us, ws, points, degree: int, rows: Sequence[Row], spans: Sequence[int]) -> SolvedSystem:
-    """Collocation matrix, solution and coordinate functions for one number type
-    (in intervals the coordinate functions are formed span by span on first use)."""
-    band, at_h, rhs = collocation(hs, us, ws, points, degree, rows)
-    if _is_interval(rhs):
+def construct(hs, us, ws, points, degree: int, rows: Sequence[Row], spans: Sequence[int], domain: Domain
+              ) -> SolvedSystem:
+    """Collocation matrix, solution and coordinate functions in ``domain`` (in an
+    inexact one, intervals, the coordinate functions are formed span by span on
+    first use)."""
+    band, at_h, rhs = collocation(hs, us, ws, points, degree, rows, domain)
+    if not domain.exact:
         polys: Sequence = Lazy(len(spans), lambda s: span_polynomials(us, spans[s], degree)[degree])
     else:
         polys = [span_polynomials(us, j, degree)[degree] for j in spans]
-    return solve_and_combine(band, at_h, rhs, polys, ws, degree, spans)
+    return solve_and_combine(band, at_h, rhs, polys, ws, degree, spans, domain)
 
 
-def solve_and_combine(band, at_h, rhs, polys: Sequence, ws, degree: int, spans: Sequence[int]) -> SolvedSystem:
+def solve_and_combine(band, at_h, rhs, polys: Sequence, ws, degree: int, spans: Sequence[int], domain: Domain
+                      ) -> SolvedSystem:
     """Solve N·(D·P) = diag(W(h))·Q and form the coordinate functions (20)–(21)
     on each span from its basis polynomials ``polys[s]`` (N_{j-p,p}..N_{j,p} for
-    the span j = spans[s]).  In intervals the solve is verified
-    (:func:`~symnurbs.kernel.verified_band.verified_solve`: N is totally
+    the span j = spans[s]).  In an inexact ``domain`` (intervals) the solve is
+    verified (:func:`~symnurbs.kernel.verified_band.verified_solve`: N is totally
     positive) and the coordinate functions are formed span by span on first
     use, since decimals of control points need none of them."""
     p = degree
-    zero = ws[0] * 0
-    interval = _is_interval(rhs)
-    homogeneous = verified_solve(band, rhs) if interval else solve_banded(band, rhs)
+    zero = domain.zero
+    interval = not domain.exact
+    homogeneous = verified_solve(band, rhs) if interval else solve_banded(band, rhs, domain)
     dimension = len(rhs[0]) if rhs else 0
 
     def piece(s: int):
@@ -211,10 +213,6 @@ def solve_and_combine(band, at_h, rhs, polys: Sequence, ws, degree: int, spans: 
 
     pieces = Lazy(len(spans), piece) if interval else tuple(piece(s) for s in range(len(spans)))
     return SolvedSystem(tuple(band), tuple(at_h), tuple(tuple(x) for x in homogeneous), pieces)
-
-
-def _is_interval(rhs) -> bool:
-    return bool(rhs) and bool(rhs[0]) and isinstance(rhs[0][0], Interval)
 
 
 class Lazy(Sequence):

@@ -18,6 +18,7 @@ import sympy
 
 from ..errors import CertificationError, EvaluationError, UnsupportedCurveError
 from ..kernel.display import LatexDisplay
+from ..kernel.domain import EX
 from ..kernel.order import compare
 from ..kernel.real import Real, to_fraction, to_sympy
 from .basis import basis_functions, interval_piecewise, variable
@@ -266,7 +267,7 @@ class Curve(LatexDisplay):
             return tuple(tuple(c.exact for c in p) for p in self.control_points)
         data = self._data
         construction = construct(
-            self.parameters, self.knots, list(self.weights), data.points, self.degree, data.rows, data.spans
+            self.parameters, self.knots, list(self.weights), data.points, self.degree, data.rows, data.spans, EX
         )
         n = len(self.points) - 1
         return tuple(

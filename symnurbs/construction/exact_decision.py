@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Sequence
 
+from ..kernel.domain import Domain
 from ..kernel.polynomials import quotient_derivative
 from ..kernel.radical_field import FieldTooLarge, RadicalField
 from .basis import span_polynomials
@@ -40,7 +41,8 @@ __all__ = ["ExactInputs", "transposed_solve", "is_zero_exactly", "derivative_is_
 class ExactInputs:
     """The exact inputs of the value formulas: the band of N(H) as (first
     column, values) per row, the knots, the weights, the data points and the
-    spans, in one exact number type (Fractions and RootSums, or RadicalNumbers)."""
+    spans; the band and the knots in ``band_domain``, the weights in ``domain``
+    (Fractions and RootSums, or RadicalNumbers for both)."""
 
     band: Sequence[tuple[int, Sequence[Any]]]
     knots: Sequence[Any]
@@ -48,10 +50,13 @@ class ExactInputs:
     points: Sequence[Sequence]
     degree: int
     spans: Sequence[int]
+    domain: Domain
+    band_domain: Domain
 
 
-def transposed_solve(band: Sequence[tuple[int, Sequence[Any]]], rhs: dict[int, Any], zero: Any) -> list:
-    """y with Nᵀ·y = g for N given by its band rows and g by its nonzero entries."""
+def transposed_solve(band: Sequence[tuple[int, Sequence[Any]]], rhs: dict[int, Any], domain: Domain) -> list:
+    """y with Nᵀ·y = g for N given by its band rows and g by its nonzero entries, in ``domain``."""
+    zero = domain.zero
     size = len(band)
     columns: list[list] = [[] for _ in range(size)]
     firsts = [size] * size
@@ -64,7 +69,7 @@ def transposed_solve(band: Sequence[tuple[int, Sequence[Any]]], rhs: dict[int, A
                 columns[c].append(zero)
             columns[c].append(v)
     rows = [(firsts[c], tuple(columns[c])) for c in range(size)]
-    solution = solve_banded(rows, [[rhs.get(c, zero)] for c in range(size)])
+    solution = solve_banded(rows, [[rhs.get(c, zero)] for c in range(size)], domain)
     return [row[0] for row in solution]
 
 
@@ -87,57 +92,47 @@ def is_zero_exactly(inputs: ExactInputs, where: ValueRef | tuple, offset: Fracti
     ref = as_ref(where)
     kind = ref.kind
     band, w = inputs.band, inputs.weights
-    zero = w[0] * 0
+    domain, band_domain = inputs.domain, inputs.band_domain
+    zero = domain.zero
     if kind in ("basis", "rational"):
         if offset is not None:
             return None
         r, c = ref.index, ref.power
         lo, values = band[r]
-        return not (lo <= c < lo + len(values)) or _zero(values[c - lo])
+        return not (lo <= c < lo + len(values)) or band_domain.is_zero(values[c - lo])
     d = ref.coordinate
     if kind == "denominator":
         total = zero
         for i, c in _span_coefficients(inputs, ref.index, ref.power).items():
             total = total + w[i] * c
-        return _zero(_minus(total, offset))
+        return domain.is_zero(_minus(domain, total, offset))
     if ref.is_point:
-        g = {ref.index: band[0][1][0] / band[0][1][0]}  # the exact 1 of the band's number type
+        g = {ref.index: band_domain.one}
     elif kind == "numerator":
         g = _span_coefficients(inputs, ref.index, ref.power)
     else:
         return None
-    band_zero = band[0][1][0] * 0
-    y = transposed_solve(band, g, band_zero)
+    y = transposed_solve(band, g, band_domain)
     total = zero
     for r, (lo, values) in enumerate(band):
-        if _zero(y[r]):
+        if band_domain.is_zero(y[r]):
             continue
         q = inputs.points[r][d]
         if not q:
             continue
         at_h = zero
         for k, v in enumerate(values):
-            if not _zero(v):
+            if not band_domain.is_zero(v):
                 at_h = at_h + w[lo + k] * v
         total = total + at_h * (y[r] * q)
     if offset is not None and kind == "control point":
-        return _zero(total - w[ref.index] * offset)
-    return _zero(_minus(total, offset))
+        return domain.is_zero(total - w[ref.index] * offset)
+    return domain.is_zero(_minus(domain, total, offset))
 
 
-def _minus(value, t: Fraction | None):
-    """value - t in value's own number type (RootSum or RadicalNumber)."""
-    if not t:
-        return value
-    basis = getattr(value, "basis", None)
-    return value - (basis.constant(Fraction(t)) if basis is not None else Fraction(t))
-
-
-def _zero(x) -> bool:
-    check = getattr(x, "is_zero", None)
-    if check is not None:
-        return bool(check())
-    return x == 0
+def _minus(domain: Domain, value, t: Fraction | None):
+    """value - t in ``domain``."""
+    return value - domain.convert(t) if t else value
 
 
 def derivative_is_zero(numerator, denominator, x, order: int) -> bool | None:

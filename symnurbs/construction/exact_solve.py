@@ -38,6 +38,7 @@ from typing import Sequence
 
 from ..kernel import polynomials as _poly
 from ..kernel.banded_sweep import solve_banded_sweep
+from ..kernel.domain import QQ
 from ..kernel.fraction_free import integral_rows
 from ..kernel.rationals import MPQ, coprime, fraction, gcd, mpq
 from .basis import span_polynomials
@@ -89,7 +90,7 @@ def rational_construction(
     p = degree
     h, u, w = [mpq(x) for x in hs], [mpq(x) for x in us], [mpq(x) for x in ws]
     q = [tuple(mpq(c) for c in point) for point in points]
-    band, at_h, rhs = collocation(h, u, w, q, p, rows)
+    band, at_h, rhs = collocation(h, u, w, q, p, rows, QQ)
     d, solution = solve_banded_sweep(*integral_rows(band, rhs))
     zero = MPQ(0)
     pieces = []
@@ -134,7 +135,7 @@ def root_sum_construction(
     cls = [column[next(iter(w.terms))] for w in weights]
     h, u = [mpq(x) for x in hs], [mpq(x) for x in us]
     count, width, dimension = len(points), len(classes), len(points[0])
-    band, _, _ = collocation(h, u, [MPQ(1)] * count, [()] * count, p, rows)
+    band, _, _ = collocation(h, u, [MPQ(1)] * count, [()] * count, p, rows, QQ)
     at_h, rows_int, rhs_int = [], [], []
     for (lo, values), point in zip(band, points):
         # the row scaled to integers, its right-hand side sparse: at most p+1 classes per coordinate

@@ -20,6 +20,7 @@ from typing import Any, Callable
 import sympy
 
 from ..kernel import polynomials as _poly
+from ..kernel.domain import QQ, Intervals
 from ..kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow
 from ..kernel.verified_band import relative_bits
 from ..kernel.radicals import RootBasis, RootSum
@@ -302,7 +303,7 @@ def over_rationals(c: SolvedSystem, space: RootBasis) -> SolvedSystem:
 
 def rational_band(hq, uq, count: int, p: int, rows) -> list[tuple[int, tuple[Fraction, ...]]]:
     """N(H) exactly, row by row as (first column, values), for rational H and U."""
-    band, _, _ = collocation([mpq(h) for h in hq], [mpq(u) for u in uq], [MPQ(1)] * count, [()] * count, p, rows)
+    band, _, _ = collocation([mpq(h) for h in hq], [mpq(u) for u in uq], [MPQ(1)] * count, [()] * count, p, rows, QQ)
     return [(lo, tuple(fraction(v) for v in values)) for lo, values in band]
 
 
@@ -347,7 +348,7 @@ def rational_enclosures(band_q, uq, radicands, qs, p, spans):
             at_h.append(w_h)
             rhs.append([w_h * x for x in q])
         polys = Lazy(len(spans), lambda s: [enclose(poly) for poly in polys_q[s]])
-        return solve_and_combine(band, at_h, rhs, polys, w_iv, p, spans), w_iv
+        return solve_and_combine(band, at_h, rhs, polys, w_iv, p, spans, Intervals(prec)), w_iv
 
     return compute
 

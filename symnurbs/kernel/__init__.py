@@ -15,6 +15,7 @@
 * :mod:`~symnurbs.kernel.verified_band` -- verified enclosures of the solution of banded
   totally nonnegative systems (point solve, interval residual, bound on |A⁻¹|);
 * :mod:`~symnurbs.kernel.arithmetic` -- the operations that differ between number types;
+* :mod:`~symnurbs.kernel.domain` -- the number domains the construction's generic solve runs in;
 * :mod:`~symnurbs.kernel.real` -- exact input numbers, certified decimals and
   :class:`Real`, the value type of every derived number;
 * :mod:`~symnurbs.kernel.decimal_text` -- correctly rounded decimal text of exact rationals;

@@ -34,6 +34,7 @@ import sympy
 
 from ...construction.basis import u as U, basis_functions
 from ...construction.collocation import solve_banded
+from ...kernel.domain import EX
 from ...construction.curve import Curve
 from ...errors import UnsupportedCurveError
 
@@ -124,7 +125,7 @@ class SymbolicCurve:
             rows.append((nonzero[0], r[nonzero[0]:nonzero[-1] + 1]))
         points = [[_q(c) for c in q] for q in curve.points]
         rhs = [[matrix[i][j] * points[i][d] for d in range(dim) for j in range(size)] for i in range(size)]
-        x = solve_banded(rows, rhs)
+        x = solve_banded(rows, rhs, EX)
         return [[[x[k][d * size + j] for j in range(size)] for k in range(size)] for d in range(dim)]
 
     def _form(self, coefficients) -> sympy.Expr:
