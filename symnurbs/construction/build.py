@@ -15,6 +15,7 @@ from typing import Literal, Sequence
 import sympy
 
 from ..errors import DegenerateDataError, MethodError
+from ..kernel.domain import FRACTIONS, Intervals, RadicalNumbers, RootSums
 from ..kernel.root_forms import FORMS, Const, FormOrder, Undecided, enclose_forms, rational_values
 from ..kernel.interval import Interval, PrecisionTooLow
 from ..kernel.order import compare
@@ -24,7 +25,6 @@ from ..kernel.rationals import fraction, mpq
 from .basis import nonempty_spans, span_polynomials
 from .collocation import check_schoenberg_whitney, collocation, construct, locate_parameters
 from .curve import Curve
-from .decide import reversal_of
 from .structure import find_structure
 from .exact_decision import ExactInputs
 from .exact_solve import rational_construction, root_sum_construction
@@ -43,6 +43,7 @@ from .values import (
 )
 from .vector_values import vector_values, weight_values
 from .weights import weight_radicands
+from .zeros import reversal_of
 
 __all__ = ["interpolate"]
 
@@ -96,6 +97,14 @@ def interpolate(
     check_schoenberg_whitney(rows, p, show)
 
     common = (qs, p, rows, spans, radicands)
+    # what the zero decision reads (construction.zeros), each made on first use
+    decisions = dict(
+        reversal=reversal_of(qs, p, radicands, parameters=None if isinstance(parametrization, str) else hq,
+                             knots=None if isinstance(knots, str) else uq),
+        structure=cache(lambda: find_structure(
+            qs, p, radicands, hq, uq, knots if isinstance(knots, str) else None,
+            knot_enclosures=cache(lambda prec: enclose_forms(u_forms, prec)), exact_knots=lambda: exact.knots)),
+    )
     if rational:
         space = RootBasis()
         space.classify(Fraction(1))  # class 0 is the rationals, with representative 1
@@ -103,7 +112,7 @@ def interpolate(
         wq = [w.rational_value() for w in ws]
         if all(x is not None for x in wq):
             construction = over_rationals(rational_construction(hq, uq, wq, qs, p, rows, spans), space)
-            data = ExactNumbers(*common, construction=construction, weights=ws)
+            data = ExactNumbers(*common, construction=construction, weights=ws, **decisions)
         else:
             band = rational_band(hq, uq, n + 1, p, rows)
             data = DeferredNumbers(
@@ -115,6 +124,8 @@ def interpolate(
                     *common, compute=rational_enclosures(band, uq, radicands, qs, p, spans),
                     guard=lambda: forecast_guard(band, radicands, qs),
                 ),
+                exact_inputs=cache(lambda: ExactInputs(band, uq, ws, qs, p, spans, RootSums(space), FRACTIONS)),
+                **decisions,
             )
     else:
         equal = radicands[0] if all(r == radicands[0] for r in radicands) else None
@@ -122,10 +133,10 @@ def interpolate(
         def compute(prec):
             h_iv, u_iv = _enclosures(h_forms, u_forms, prec)
             w_iv = [Interval.enclose(r, prec).sqrt().sqrt() for r in radicands]
+            domain = Intervals(prec)
             if equal is None:
-                return construct(h_iv, u_iv, w_iv, qs, p, rows, spans), w_iv
-            one = Interval.enclose(1, prec)
-            return construct(h_iv, u_iv, [one] * len(w_iv), qs, p, rows, spans), w_iv
+                return construct(h_iv, u_iv, w_iv, qs, p, rows, spans, domain), w_iv
+            return construct(h_iv, u_iv, [domain.one] * len(w_iv), qs, p, rows, spans, domain), w_iv
 
         def exact_compute():
             hs = None if isinstance(parametrization, str) else tuple(to_sympy(h) for h in hq)
@@ -135,24 +146,16 @@ def interpolate(
         exact_denominators = None
         if equal is None and uq is not None:
             exact_denominators = lambda: _root_sum_denominators(uq, radicands, p, spans)  # noqa: E731
-        data = CertifiedNumbers(*common, compute=compute, exact_compute=exact_compute, equal_weight=equal,
-                                exact_denominators=exact_denominators)
+        data = CertifiedNumbers(
+            *common, compute=compute, exact_compute=exact_compute, equal_weight=equal,
+            exact_denominators=exact_denominators,
+            exact_inputs=cache(lambda: _field_inputs(qs, p, parametrization, knots, hq, uq, radicands, rows, spans)),
+            **decisions,
+        )
         try:  # fail early on anything but precision, at the precision 15 digits try first (kept for them)
             data.at(precisions(15)[0])
         except PrecisionTooLow:
             pass  # the decimals raise the precision themselves
-    data.reversal = reversal_of(
-        qs, p, radicands,
-        parameters=None if isinstance(parametrization, str) else hq,
-        knots=None if isinstance(knots, str) else uq,
-    )
-    data.structure = cache(lambda: find_structure(
-        qs, p, radicands, hq, uq, knots if isinstance(knots, str) else None,
-        knot_enclosures=cache(lambda prec: enclose_forms(u_forms, prec)), exact_knots=lambda: exact.knots))
-    if isinstance(data, DeferredNumbers):  # RootSum weights on the rational band
-        data.exact_inputs = cache(lambda: ExactInputs(band, uq, ws, qs, p, spans))
-    elif not rational:
-        data.exact_inputs = cache(lambda: _field_inputs(qs, p, parametrization, knots, hq, uq, radicands, rows, spans))
 
     return Curve(
         points=tuple(tuple(to_sympy(c) for c in q) for q in qs),
@@ -224,15 +227,16 @@ def _field_construction(qs, p, parametrization, knots, hs, us, radicands, rows, 
     weights are equal, as the enclosures run)."""
     field, h, u, w = _field_vectors(qs, p, parametrization, knots, hs, us, radicands)
     unit = w if equal is None else [field.constant(Fraction(1))] * len(w)
-    return construct(h, u, unit, qs, p, rows, spans), w
+    return construct(h, u, unit, qs, p, rows, spans, RadicalNumbers(field)), w
 
 
 def _field_inputs(qs, p, parametrization, knots, hq, uq, radicands, rows, spans) -> ExactInputs:
     """The exact inputs of one value's zero test on an irrational path: N(H), U
     and w in :class:`RadicalField` arithmetic (no solve)."""
     field, h, u, w = _field_vectors(qs, p, parametrization, knots, hq, uq, radicands)
-    band, _, _ = collocation(h, u, [field.constant(Fraction(1))] * len(w), [()] * len(w), p, rows)
-    return ExactInputs(band, u, w, qs, p, spans)
+    domain = RadicalNumbers(field)
+    band, _, _ = collocation(h, u, [domain.one] * len(w), [()] * len(w), p, rows, domain)
+    return ExactInputs(band, u, w, qs, p, spans, domain, domain)
 
 
 class _ExactVectors:

@@ -38,10 +38,11 @@ from typing import Sequence
 
 from ..kernel import polynomials as _poly
 from ..kernel.banded_sweep import solve_banded_sweep
+from ..kernel.domain import QQ
 from ..kernel.fraction_free import integral_rows
 from ..kernel.rationals import MPQ, coprime, fraction, gcd, mpq
 from .basis import span_polynomials
-from .collocation import Construction, Row, collocation
+from .collocation import SolvedSystem, Row, collocation
 
 __all__ = ["rational_construction", "root_sum_construction"]
 
@@ -83,13 +84,13 @@ def _lowest(n: int, d: int) -> Fraction:
 def rational_construction(
     hs: Sequence[Fraction], us: Sequence[Fraction], ws: Sequence[Fraction],
     points: Sequence[Sequence[Fraction]], degree: int, rows: Sequence[Row], spans: Sequence[int],
-) -> Construction:
+) -> SolvedSystem:
     """:func:`~symnurbs.interpolation.construct` for rational H, U and w; every
     number of the result is a ``Fraction``."""
     p = degree
     h, u, w = [mpq(x) for x in hs], [mpq(x) for x in us], [mpq(x) for x in ws]
     q = [tuple(mpq(c) for c in point) for point in points]
-    band, at_h, rhs = collocation(h, u, w, q, p, rows)
+    band, at_h, rhs = collocation(h, u, w, q, p, rows, QQ)
     d, solution = solve_banded_sweep(*integral_rows(band, rhs))
     zero = MPQ(0)
     pieces = []
@@ -103,7 +104,7 @@ def rational_construction(
             tuple(_lowest(values[k], common) for common, values in by_power) for k in range(len(points[0]))
         )
         pieces.append((numerators, tuple(fraction(c) for c in denominator)))
-    return Construction(
+    return SolvedSystem(
         tuple((lo, tuple(fraction(v) for v in values)) for lo, values in band),
         tuple(fraction(x) for x in at_h),
         tuple(tuple(_lowest(y, d) for y in row) for row in solution),
@@ -114,7 +115,7 @@ def rational_construction(
 def root_sum_construction(
     hs: Sequence[Fraction], us: Sequence[Fraction], weights: Sequence, space,
     points: Sequence[Sequence[Fraction]], degree: int, rows: Sequence[Row], spans: Sequence[int],
-) -> Construction:
+) -> SolvedSystem:
     """:func:`~symnurbs.interpolation.construct` for rational H and U with
     weights in the Q-span of fourth roots (``weights`` are RootSums of one term
     each, over ``space``).
@@ -134,7 +135,7 @@ def root_sum_construction(
     cls = [column[next(iter(w.terms))] for w in weights]
     h, u = [mpq(x) for x in hs], [mpq(x) for x in us]
     count, width, dimension = len(points), len(classes), len(points[0])
-    band, _, _ = collocation(h, u, [MPQ(1)] * count, [()] * count, p, rows)
+    band, _, _ = collocation(h, u, [MPQ(1)] * count, [()] * count, p, rows, QQ)
     at_h, rows_int, rhs_int = [], [], []
     for (lo, values), point in zip(band, points):
         # the row scaled to integers, its right-hand side sparse: at most p+1 classes per coordinate
@@ -174,7 +175,7 @@ def root_sum_construction(
             for e in range(p + 1)
         )
         pieces.append((numerators, denominator))
-    return Construction(
+    return SolvedSystem(
         tuple((lo, tuple(fraction(v) for v in values)) for lo, values in band),
         at_h, homogeneous, tuple(pieces),
     )
