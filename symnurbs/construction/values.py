@@ -22,6 +22,7 @@ import sympy
 from ..kernel import polynomials as _poly
 from ..kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow
 from ..kernel.verified_band import relative_bits
+from ..kernel.verified_float import VerifiedControlPoints
 from ..kernel.radicals import RootBasis, RootSum
 from ..kernel.rationals import MPQ, fraction, mpq
 from ..kernel.real import (
@@ -199,6 +200,10 @@ class DeferredNumbers(ExactNumbers):
     def c(self) -> Construction:
         return self._build()
 
+    @cached_property
+    def verified(self) -> VerifiedControlPoints:
+        return VerifiedControlPoints(self._band, self.radicands, self.points)
+
     def _value(self, r, c):
         lo, values = self._band[r]
         return values[c - lo]
@@ -245,6 +250,13 @@ class DeferredValue(DeferredReal):
     def __init__(self, numbers: DeferredNumbers, kind: str, *where):
         super().__init__(None, None)
         self._numbers, self._kind, self._where = numbers, kind, where
+
+    def decimal(self, digits: int = 15) -> str:
+        if self._kind == "control point":  # verified floating point first (kernel.verified_float, NumPy)
+            text = self._numbers.verified.decimal(*self._where, digits)
+            if text is not None:
+                return text
+        return super().decimal(digits)
 
     def _build(self) -> Real:
         numbers, where = self._numbers, self._where
