@@ -25,6 +25,7 @@ import banded_reference  # noqa: E402
 import reference  # noqa: E402
 import symnurbs  # noqa: E402
 from symnurbs.kernel import verified_float  # noqa: E402
+from symnurbs.kernel.decimal_text import format_decimal, round_significant  # noqa: E402
 from symnurbs.kernel.real import DeferredReal  # noqa: E402
 from symnurbs.kernel.verified_float import VerifiedControlPoints, certified_digits, fourth_root  # noqa: E402
 
@@ -195,6 +196,37 @@ def test_certified_digits_refuses_a_straddle():
     assert certified_digits(0.0, 0.0, 0.0, 15) is None
 
 
+def test_certified_digits_below_a_decade():
+    """0.99999999999999997 rounds to 1.00000000000000, but 0.99999999999999937 to
+    0.999999999999999: the cell of 10^14·10^-14 ends at 1 − 5e-16, not 1 − 5e-15."""
+    assert certified_digits(1.0, -3e-17, 1e-17, 15) == "1.00000000000000"
+    assert certified_digits(1.0, -3e-17, 6e-16, 15) is None
+    assert certified_digits(-1.0, 3e-17, 6e-16, 15) is None
+
+
+def test_certified_digits_agree_with_exact_rounding():
+    """Whatever it certifies, both ends of the interval round to (exactly, with
+    Fractions and round_significant); and it certifies the clear cases."""
+    rng = np.random.default_rng(7)
+    certified = 0
+    for _ in range(3000):
+        hi = float(rng.choice([-1, 1]) * 10.0 ** rng.uniform(-30, 30))
+        lo = hi * float(rng.uniform(-1, 1)) * 2.0**-53
+        radius = abs(hi) * 10.0 ** float(rng.uniform(-32, -12))
+        digits = int(rng.integers(1, 20))
+        text = certified_digits(hi, lo, radius, digits)
+        centre = Fraction(hi) + Fraction(lo)
+        ends = [format_decimal(round_significant(centre + t * Fraction(radius), digits), digits) for t in (-1, 1)]
+        if text is not None:
+            certified += 1
+            assert ends == [text, text]
+        elif radius < abs(hi) * 10.0 ** (-digits - 3) and ends[0] == ends[1]:
+            near = [format_decimal(round_significant(centre + t * Fraction(radius) * 10**3, digits), digits)
+                    for t in (-1, 1)]
+            assert near[0] != near[1]  # refused only within a thousand radii of a boundary
+    assert certified > 1500
+
+
 def reference_digits(x: Fraction) -> str:
     with mpmath.workdps(60):
         return mpmath.nstr(mpmath.mpf(x.numerator) / x.denominator, 15, strip_zeros=False)
@@ -204,8 +236,9 @@ def test_a_straddling_value_takes_the_interval_path(monkeypatch):
     """One enclosure widened across a rounding boundary: that value alone falls
     back, and every digit still equals the interval path's."""
     fast = symnurbs.interpolate(wave(30), 3, "uniform", "uniform", "centroid")
-    ph, pl, z = enclosure(fast)
-    z[7, 1] = abs(ph[7, 1]) * 1e-13
+    enclosure(fast)
+    ph, pl, z = fast._data.verified._lists
+    z[7][1] = abs(ph[7][1]) * 1e-13
     asked = []
     real = VerifiedControlPoints.decimal
 

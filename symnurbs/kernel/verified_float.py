@@ -46,7 +46,7 @@ import math
 from fractions import Fraction
 from typing import Sequence
 
-from .decimal_text import format_decimal, round_significant
+from .decimal_text import format_decimal
 
 try:  # optional: the `fast` extra
     import numpy as _np
@@ -173,7 +173,10 @@ class _Band:
 
     def solve(self, rhs):
         if self._scipy is not None:
-            return self._scipy((self.lower, self.upper), self.ab, rhs, check_finite=False)
+            try:
+                return self._scipy((self.lower, self.upper), self.ab, rhs, check_finite=False)
+            except (ValueError, ArithmeticError) as error:  # numpy.linalg.LinAlgError is a ValueError
+                raise _Unverified(f"the float solve failed: {error}") from None
         return self._lu_solve(rhs)
 
     def _factor(self):
@@ -249,6 +252,7 @@ class VerifiedControlPoints:
             if _np is not None:
                 try:
                     self._result = _enclose(*self._inputs)
+                    self._lists = tuple(a.tolist() for a in self._result)  # Python floats index faster
                 except (OverflowError, ZeroDivisionError, _Unverified):
                     self._result = None
             self._inputs = None
@@ -262,8 +266,8 @@ class VerifiedControlPoints:
         box = self.enclosure()
         if box is None:
             return None
-        ph, pl, z = box
-        return certified_digits(float(ph[i, d]), float(pl[i, d]), float(z[i, d]), digits)
+        ph, pl, z = self._lists
+        return certified_digits(ph[i][d], pl[i][d], z[i][d], digits)
 
 
 class _Unverified(ArithmeticError):
@@ -273,17 +277,42 @@ class _Unverified(ArithmeticError):
 def certified_digits(hi: float, lo: float, radius: float, digits: int) -> str | None:
     """The ``digits``-digit rounding of every x in [hi + lo − radius, hi + lo + radius],
     or None when that interval is not strictly inside one rounding cell (or
-    reaches zero).  Exact rational arithmetic on the binary floats."""
+    reaches zero).  Exact integer arithmetic on the binary floats."""
     if not (hi and math.isfinite(hi) and math.isfinite(lo) and math.isfinite(radius)) or radius * 4 >= abs(hi):
         return None
-    centre = Fraction(hi) + Fraction(lo)
-    sign, mantissa, e = round_significant(centre, digits)
-    low, high = abs(centre) - Fraction(radius), abs(centre) + Fraction(radius)
-    cell = Fraction(10) ** e / 2
-    # strictly inside ((M − 1/2)·10^e, (M + 1/2)·10^e): the lower edge of a decade is narrower, so this is safe
-    if not ((2 * mantissa - 1) * cell < low and high < (2 * mantissa + 1) * cell):
+    (mh, eh), (ml, el), (mr, er) = _binary(hi), _binary(lo), _binary(radius)
+    e = min(eh, el, er)
+    centre = (mh << (eh - e)) + (ml << (el - e))
+    sign, centre = (-1, -centre) if centre < 0 else (1, centre)
+    low, high = centre - (mr << (er - e)), centre + (mr << (er - e))  # all times 2^e
+    if low <= 0:
         return None
-    return format_decimal((sign, mantissa, e), digits)
+    top = 10**digits
+    k = math.floor(math.log10(abs(hi))) - digits + 1  # the exponent of the last digit, to within one
+    for _ in range(3):
+        a, b = (1 << max(e, 0)) * 10 ** max(-k, 0), (1 << max(-e, 0)) * 10 ** max(k, 0)  # 2^e / 10^k = a/b
+        mantissa = (2 * centre * a + b) // (2 * b)  # the rounding of the centre, halves up
+        if mantissa < top // 10:
+            k -= 1
+        elif mantissa >= top:
+            k += 1
+        else:
+            break
+    else:  # pragma: no cover - log10 is never off by more than one
+        return None
+    index_low, rest_low = divmod(2 * low * a + b, 2 * b)
+    index_high = (2 * high * a + b) // (2 * b)
+    if not (index_low == index_high == mantissa and rest_low):
+        return None  # across a boundary (M ± 1/2)·10^k, or on one
+    if mantissa == top // 10 and not 20 * low * a > (2 * top - 1) * b:
+        return None  # below a decade the cell ends at (M − 1/20)·10^k: finer digits there
+    return format_decimal((sign, mantissa, k), digits)
+
+
+def _binary(x: float) -> tuple[int, int]:
+    """(m, e) with x = m·2^e exactly."""
+    num, den = x.as_integer_ratio()
+    return num, 1 - den.bit_length()
 
 
 def _dd_array(values):
@@ -301,10 +330,11 @@ def _check_range(*arrays):
 
 
 def _enclose(band, radicands, points):
-    inputs, ph, pl = prepare(band, radicands, points)
-    r1, bound = inputs.residual(ph, pl)
-    m = (_np.abs(r1) + bound) * _SAFE
-    return ph, pl, inputs.bound(m)
+    with _np.errstate(all="ignore"):  # an overflow to inf or a nan fails the range checks, never the proof
+        inputs, ph, pl = prepare(band, radicands, points)
+        r1, bound = inputs.residual(ph, pl)
+        m = (_np.abs(r1) + bound) * _SAFE
+        return ph, pl, inputs.bound(m)
 
 
 def prepare(band, radicands, points):
