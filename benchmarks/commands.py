@@ -169,24 +169,30 @@ def _scipy_seconds(n: int) -> float:
 def case_14(sizes, repeat: int) -> list[Result]:
     """Every control point certified to 15 digits (uniform H and U, centroid
     weights), each size in a process of its own, against SciPy's float solve;
-    the targets of 10^5 points: ≤ 60 s and ≤ 1 GB."""
+    the targets of 10^5 points: ≤ 60 s and ≤ 1 GB.  The same with averaging
+    knots, for information: there the system is well conditioned and verified
+    floating point (kernel.verified_float) certifies every value; on uniform
+    knots the control points grow to about 10^843 at 12,800 points and the
+    solve loses 163 bits (docs/performance.md, case 14), beyond a double-double."""
     from .growth import measure
 
     rows = []
-    for n in sizes.moonshot_points:
-        ours = measure("uniform-control", n, sizes.timeout)
-        peer = _scipy_seconds(n)
-        name = f"14 {n:,} pts, 15 digits of every control point vs scipy make_interp_spline"
-        if ours.value is None:
-            rows.append(Result(name, None, peer, ours.failure, "(info)", None))
-            continue
-        last = n == sizes.moonshot_points[-1]
-        rows.append(Result(name, ours.value, peer, f"{ours.value / peer:.3g}× slower",
-                           "≤ 60 s" if last else "(info)", ours.value <= 60 if last else None))
-    n = sizes.moonshot_points[-1]
-    peak = measure("uniform-control", n, sizes.timeout, memory=True)
-    rows.append(Result(f"14 peak memory {n:,} pts, 15 digits of every control point", None, None,
-                       peak.failure or "tracemalloc peak", "≤ 1 GB",
-                       None if peak.value is None else peak.value <= 2**30,
-                       cells=("—" if peak.value is None else f"{peak.value / 2**20:.0f} MB", "—")))
+    peers: dict[int, float] = {}
+    last = sizes.moonshot_points[-1]
+    for knots, task in (("uniform", "uniform-control"), ("average", "average-control")):
+        for n in sizes.moonshot_points:
+            ours = measure(task, n, sizes.timeout)
+            peer = peers[n] if n in peers else peers.setdefault(n, _scipy_seconds(n))
+            name = f"14 {n:,} pts, {knots} U, 15 digits of every control point vs scipy make_interp_spline"
+            if ours.value is None:
+                rows.append(Result(name, None, peer, ours.failure, "(info)", None))
+                continue
+            target = knots == "uniform" and n == last
+            rows.append(Result(name, ours.value, peer, f"{ours.value / peer:.3g}× slower",
+                               "≤ 60 s" if target else "(info)", ours.value <= 60 if target else None))
+        peak = measure(task, last, sizes.timeout, memory=True)
+        rows.append(Result(f"14 peak memory {last:,} pts, {knots} U, 15 digits of every control point", None, None,
+                           peak.failure or "tracemalloc peak", "≤ 1 GB",
+                           None if peak.value is None else peak.value <= 2**30,
+                           cells=("—" if peak.value is None else f"{peak.value / 2**20:.0f} MB", "—")))
     return rows

@@ -38,6 +38,7 @@ def answer_characters(data) -> int:
 #: name -> task(data); "unit-answer" is counted, the others timed
 TASKS = {
     "uniform-control": _control_points("uniform", "uniform"),
+    "average-control": _control_points("uniform", "average"),
     "chord-control": _control_points("chord", "average"),
     "unit-objects": _unit_objects,
     "unit-answer": answer_characters,

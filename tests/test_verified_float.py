@@ -20,6 +20,7 @@ import mpmath
 import pytest
 
 np = pytest.importorskip("numpy")
+pytest.importorskip("scipy")
 
 import banded_reference  # noqa: E402
 import reference  # noqa: E402
@@ -254,28 +255,37 @@ def test_a_straddling_value_takes_the_interval_path(monkeypatch):
     assert digits == interval_path(symnurbs.interpolate(wave(30), 3, "uniform", "uniform", "centroid"))
 
 
-def test_without_numpy_the_interval_path_answers(monkeypatch):
-    monkeypatch.setattr(verified_float, "_np", None)
-    curve = symnurbs.interpolate(wave(30), 3, "uniform", "uniform", "centroid")
-    assert curve._data.verified.enclosure() is None
-    digits = [c.decimal(15) for p in curve.control_points for c in p]
-    assert curve._data._certified._cache != {}
-    monkeypatch.undo()
-    assert digits == [c.decimal(15) for p in symnurbs.interpolate(wave(30), 3, "uniform", "uniform",
-                                                                   "centroid").control_points for c in p]
-
-
-def test_without_scipy_the_own_banded_lu_solves(monkeypatch):
+def refuse(monkeypatch, package):
     import builtins
 
     real_import = builtins.__import__
 
-    def no_scipy(name, *args, **kwargs):
-        if name.startswith("scipy"):
+    def refusing(name, *args, **kwargs):
+        if name == package or name.startswith(package + "."):
             raise ImportError(name)
         return real_import(name, *args, **kwargs)
 
-    monkeypatch.setattr(builtins, "__import__", no_scipy)
+    monkeypatch.setattr(builtins, "__import__", refusing)
+
+
+def test_without_numpy_the_interval_path_answers(monkeypatch):
+    monkeypatch.setattr(verified_float, "_np", None)  # not imported yet
+    refuse(monkeypatch, "numpy")
+    curve = symnurbs.interpolate(wave(30), 3, "uniform", "uniform", "centroid")
+    assert curve._data.verified.enclosure() is None
+    digits = [c.decimal(15) for p in curve.control_points for c in p]
+    assert curve._data._certified._cache != {}
+    assert verified_float._np is False  # looked for once, not found
+    monkeypatch.undo()
+    monkeypatch.setattr(verified_float, "_np", None)
+    fast = symnurbs.interpolate(wave(30), 3, "uniform", "uniform", "centroid")
+    assert digits == [c.decimal(15) for p in fast.control_points for c in p]
+    assert fast._data._certified._cache == {}
+
+
+def test_without_scipy_the_own_banded_lu_solves(monkeypatch):
+    refuse(monkeypatch, "scipy")
+    monkeypatch.setattr(verified_float, "_SCIPY_ROWS", 0)  # SciPy would be asked at any size
     curve = symnurbs.interpolate(wave(60), 3, "uniform", "average", "centroid")
     digits = [c.decimal(15) for p in curve.control_points for c in p]
     monkeypatch.undo()

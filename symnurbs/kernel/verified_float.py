@@ -48,10 +48,9 @@ from typing import Sequence
 
 from .decimal_text import format_decimal
 
-try:  # optional: the `fast` extra
-    import numpy as _np
-except ImportError:  # pragma: no cover - exercised by monkeypatching in the tests
-    _np = None
+#: NumPy (the `fast` extra), imported on first use so that importing symnurbs stays
+#: light: None before, False where it is not installed.
+_np = None
 
 __all__ = ["VerifiedControlPoints", "available", "prepare", "certified_digits", "MAX_DIGITS"]
 
@@ -65,13 +64,23 @@ _SAFE, _TINY = 1.0 + 2.0**-40, 2.0**-1000
 _LOW, _HIGH = 2.0**-300, 2.0**300
 #: Bits of the weights' integer fourth roots.
 _ROOT_BITS = 112
+#: Systems from this many rows on are solved by SciPy's LAPACK band solver when SciPy is installed.
+_SCIPY_ROWS = 5000
 #: Decimals asked for beyond this many digits go to the interval path.
 MAX_DIGITS = 24
 
 
 def available() -> bool:
     """Whether NumPy is importable (the verified float path can run at all)."""
-    return _np is not None
+    global _np
+    if _np is None:
+        try:
+            import numpy
+        except ImportError:
+            _np = False
+        else:
+            _np = numpy
+    return _np is not False
 
 
 def gamma(k: int) -> float:
@@ -164,10 +173,12 @@ class _Band:
         rows = _np.broadcast_to(_np.arange(self.size)[:, None], cols.shape)
         self.ab = _np.zeros((self.lower + self.upper + 1, self.size))
         self.ab[self.upper + rows - cols, cols] = values
-        try:
-            from scipy.linalg import solve_banded
-        except ImportError:
-            solve_banded = None
+        solve_banded = None
+        if self.size >= _SCIPY_ROWS:  # below, importing SciPy costs more than the solves in Python
+            try:
+                from scipy.linalg import solve_banded
+            except ImportError:
+                pass
         self._scipy = solve_banded
         self._lu = None
 
@@ -249,7 +260,7 @@ class VerifiedControlPoints:
         inputs out of range, the proof failed)."""
         if not self._done:
             self._done = True
-            if _np is not None:
+            if available():
                 try:
                     self._result = _enclose(*self._inputs)
                     self._lists = tuple(a.tolist() for a in self._result)  # Python floats index faster
@@ -261,7 +272,7 @@ class VerifiedControlPoints:
     def decimal(self, i: int, d: int, digits: int) -> str | None:
         """P_i,d correctly rounded to ``digits`` significant digits where the
         enclosure proves them, else None (the caller's interval path decides)."""
-        if _np is None or not 1 <= digits <= MAX_DIGITS:
+        if not 1 <= digits <= MAX_DIGITS:
             return None
         box = self.enclosure()
         if box is None:
