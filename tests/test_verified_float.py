@@ -31,6 +31,19 @@ from symnurbs.kernel.real import DeferredReal  # noqa: E402
 from symnurbs.kernel.verified_float import VerifiedControlPoints, certified_digits, fourth_root  # noqa: E402
 
 
+@pytest.fixture(autouse=True)
+def every_size(monkeypatch):
+    """The float path at every size (by default it leaves small systems to the interval path)."""
+    monkeypatch.setattr(verified_float, "MIN_ROWS", 0)
+
+
+def test_small_systems_take_the_interval_path(monkeypatch):
+    monkeypatch.setattr(verified_float, "MIN_ROWS", 100)
+    curve = symnurbs.interpolate(wave(99), 3, "uniform", "average", "centroid")
+    assert curve.control_points[5][1].decimal(15) == interval_path(curve)[11]
+    assert curve._data.verified._done is False  # never computed
+
+
 def wave(n):
     """The benchmark's data: x_i = i, y_i = (7 i² mod 13)/3."""
     return [(Fraction(i), Fraction((7 * i * i) % 13, 3)) for i in range(n)]
@@ -278,6 +291,7 @@ def test_without_numpy_the_interval_path_answers(monkeypatch):
     assert verified_float._np is False  # looked for once, not found
     monkeypatch.undo()
     monkeypatch.setattr(verified_float, "_np", None)
+    monkeypatch.setattr(verified_float, "MIN_ROWS", 0)
     fast = symnurbs.interpolate(wave(30), 3, "uniform", "uniform", "centroid")
     assert digits == [c.decimal(15) for p in fast.control_points for c in p]
     assert fast._data._certified._cache == {}
@@ -290,4 +304,5 @@ def test_without_scipy_the_own_banded_lu_solves(monkeypatch):
     digits = [c.decimal(15) for p in curve.control_points for c in p]
     monkeypatch.undo()
     assert curve._data._certified._cache == {}
+    monkeypatch.setattr(verified_float, "MIN_ROWS", 0)
     assert digits == interval_path(symnurbs.interpolate(wave(60), 3, "uniform", "average", "centroid"))

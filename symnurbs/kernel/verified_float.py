@@ -52,7 +52,7 @@ from .decimal_text import format_decimal
 #: light: None before, False where it is not installed.
 _np = None
 
-__all__ = ["VerifiedControlPoints", "available", "prepare", "certified_digits", "MAX_DIGITS"]
+__all__ = ["VerifiedControlPoints", "available", "prepare", "certified_digits", "MAX_DIGITS", "MIN_ROWS"]
 
 #: The unit roundoff of IEEE double, round to nearest.
 UNIT = 2.0**-53
@@ -64,6 +64,8 @@ _SAFE, _TINY = 1.0 + 2.0**-40, 2.0**-1000
 _LOW, _HIGH = 2.0**-300, 2.0**300
 #: Bits of the weights' integer fourth roots.
 _ROOT_BITS = 112
+#: Smaller systems are left to the interval path (fast there; importing NumPy is not).
+MIN_ROWS = 100
 #: Systems from this many rows on are solved by SciPy's LAPACK band solver when SciPy is installed.
 _SCIPY_ROWS = 5000
 #: Decimals asked for beyond this many digits go to the interval path.
@@ -251,6 +253,7 @@ class VerifiedControlPoints:
 
     def __init__(self, band: Sequence, radicands: Sequence[Fraction], points: Sequence[Sequence[Fraction]]):
         self._inputs = (band, radicands, points)
+        self._rows = len(band)
         self._result = None
         self._done = False
 
@@ -272,7 +275,7 @@ class VerifiedControlPoints:
     def decimal(self, i: int, d: int, digits: int) -> str | None:
         """P_i,d correctly rounded to ``digits`` significant digits where the
         enclosure proves them, else None (the caller's interval path decides)."""
-        if not 1 <= digits <= MAX_DIGITS:
+        if not 1 <= digits <= MAX_DIGITS or self._rows < MIN_ROWS:
             return None
         box = self.enclosure()
         if box is None:
