@@ -306,3 +306,19 @@ def test_without_scipy_the_own_banded_lu_solves(monkeypatch):
     assert curve._data._certified._cache == {}
     monkeypatch.setattr(verified_float, "MIN_ROWS", 0)
     assert digits == interval_path(symnurbs.interpolate(wave(60), 3, "uniform", "average", "centroid"))
+
+
+def test_enclosures_of_control_points_come_from_the_float_path_where_tight_enough():
+    data = wave(40)
+    curve = symnurbs.interpolate(data, 3, "uniform", "average", "centroid")
+    expected = reference.reference_curve(data, 3, "uniform", "average", "centroid", dps=40)["control_points"]
+    value = curve.control_points[17][1]
+    box = value.enclosure(80)
+    assert curve._data._certified._cache == {}  # no interval construction
+    assert box.prec == 80
+    assert Fraction(box.hi - box.lo) <= abs(box.lo) * Fraction(1, 2**80)
+    with mpmath.workdps(60):
+        lo, hi = (mpmath.mpf(x.numerator) / x.denominator for x in (box.lo, box.hi))
+        assert lo <= mpmath.mpf(expected[17][1]) <= hi
+    finer = value.enclosure(400)  # beyond a double-double: the interval path
+    assert curve._data._certified._cache != {} and finer.prec >= 400

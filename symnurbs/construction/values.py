@@ -278,6 +278,10 @@ class DeferredValue(DeferredReal):
         return None if inputs is None else is_zero_exactly(inputs(), (self._kind, *self._where), offset=t)
 
     def _enclose_at(self, prec: int) -> Interval:
+        if self._kind == "control point":  # the verified float enclosure, where it is that tight
+            box = self._numbers.verified.interval(*self._where, prec)
+            if box is not None:
+                return box
         k, w = self._numbers._certified.at(prec)
         if self._kind == "homogeneous":
             i, d = self._where

@@ -46,7 +46,10 @@ import math
 from fractions import Fraction
 from typing import Sequence
 
+from mpmath.libmp import from_float, mpf_add, mpf_sub, round_ceiling, round_floor
+
 from .decimal_text import format_decimal
+from .interval import Interval
 
 #: NumPy (the `fast` extra), imported on first use so that importing symnurbs stays
 #: light: None before, False where it is not installed.
@@ -282,6 +285,20 @@ class VerifiedControlPoints:
             return None
         ph, pl, z = self._lists
         return certified_digits(ph[i][d], pl[i][d], z[i][d], digits)
+
+
+    def interval(self, i: int, d: int, prec: int) -> Interval | None:
+        """P_i,d as an :class:`Interval` where its enclosure is within 2^-prec of
+        its magnitude (else None: the caller's interval path is tighter)."""
+        if self._rows < MIN_ROWS or self.enclosure() is None:
+            return None
+        ph, pl, z = self._lists
+        hi, lo, radius = ph[i][d], pl[i][d], z[i][d]
+        if not (math.isfinite(radius) and radius <= abs(hi) * 2.0**-prec):
+            return None
+        centre = mpf_add(from_float(hi), from_float(lo), 0)  # exact
+        return Interval((mpf_sub(centre, from_float(radius), prec + 64, round_floor),
+                         mpf_add(centre, from_float(radius), prec + 64, round_ceiling)), prec)
 
 
 class _Unverified(ArithmeticError):
