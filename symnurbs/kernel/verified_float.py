@@ -381,9 +381,19 @@ def prepare(band, radicands, points):
     if cols.min() < 0 or cols.max() >= size:
         raise _Unverified("a band entry outside the matrix")
 
-    nh, nl, en = (a.reshape(size, width) for a in _dd_array([v for _, values in band for v in values]))
+    # a pilot solve in plain floats (N and Q correctly rounded, w to float accuracy): a
+    # solution beyond the range of the analysis is refused before the costly conversions
+    entries = [v for _, values in band for v in values]
+    coordinates = [c for q in points for c in q]
+    pilot = _np.array([float(v) for v in entries]).reshape(size, width) * _np.array(
+        [float(r) ** 0.25 for r in radicands])[cols]
+    solver = _Band(cols, pilot)
+    p0 = solver.solve(pilot.sum(axis=1)[:, None] * _np.array([float(c) for c in coordinates]).reshape(size, dim))
+    _check_range(p0)
+
+    nh, nl, en = (a.reshape(size, width) for a in _dd_array(entries))
     wh, wl, ew = _np.array([fourth_root(r) for r in radicands], dtype=float).T
-    qh, ql, eq = (a.reshape(size, dim) for a in _dd_array([c for q in points for c in q]))
+    qh, ql, eq = (a.reshape(size, dim) for a in _dd_array(coordinates))
     _check_range(nh, wh, qh)
 
     # c = N_rk·w_k as ch + cl, |c − (ch + cl)| ≤ ec
@@ -394,9 +404,7 @@ def prepare(band, radicands, points):
     absn, absw = _np.abs(nh) + _np.abs(nl), _np.abs(whc) + _np.abs(wlc)
     ec = (absn * ewc + absw * en + en * ewc + UNIT * (_np.abs(t3) + _np.abs(t4) + _np.abs(t5))
           + gamma(3) * (_np.abs(t2) + _np.abs(t3) + _np.abs(t4) + _np.abs(t5)) + 8 * _TINY) * _SAFE
-    inputs = _Inputs(cols, ch, cl, ec, qh, ql, eq, _Band(cols, ch))
-
-    p0 = inputs.solver.solve(ch.sum(axis=1)[:, None] * qh)
+    inputs = _Inputs(cols, ch, cl, ec, qh, ql, eq, solver)  # the pilot's factors serve the refinement and the bound
     r0, _ = inputs.residual(p0, _np.zeros_like(p0))
     ph, pl = two_sum(p0, inputs.solver.solve(r0))  # one step of refinement: P̃ = ph + pl exactly
     small = _np.abs(ph) < _LOW  # the candidate is ours to choose: tiny parts become exact zeros
