@@ -14,11 +14,13 @@ in IEEE double arithmetic, vectorised in NumPy:
 
 1. the exact inputs as double-doubles with rigorous error bounds: N_rk and Q_r
    (Fractions: hi correctly rounded, lo the correctly rounded remainder, error
-   ≤ u·|lo|), w_k from the integer fourth root t = ⌊(r_k·2^(4s))^(1/4)⌋ (w_k ∈
-   [t, t+1]·2^-s exactly), u = 2^-53;
-2. a float solve of A·P = b (LAPACK's banded solver when SciPy is present, else a
-   banded LU without pivoting, which a TN matrix needs none of), then one step of
-   iterative refinement with the residual in double-double;
+   ≤ u·|lo|), w_k = (a/b)^(1/4) from the integer fourth root
+   t = ⌊(a·b³·2^(4s))^(1/4)⌋ (w_k ∈ [t, t+1]/(b·2^s) exactly), u = 2^-53;
+2. a pilot solve of A·P = b in plain floats (LAPACK's banded solver from 5,000
+   rows when SciPy is present, else a banded LU without pivoting, which a TN
+   matrix needs none of) — a solution beyond the range of the analysis stops
+   here —, then one step of iterative refinement with the residual in
+   double-double;
 3. the residual r_r = Σ_k A_rk·(Q_r − P̃_k) of the refined P̃ = ph + pl: the
    differences by TwoSum, the products by TwoProduct (Dekker–Veltkamp
    splitting), the sum by Ogita–Rump–Oishi's Sum2, whose error is ≤ u·|s| +
@@ -37,7 +39,12 @@ in IEEE double arithmetic, vectorised in NumPy:
 The values it cannot certify (an enclosure across a rounding boundary or around
 zero, magnitudes outside [2^-300, 2^300], a failed proof) are left to the
 interval path: :meth:`VerifiedControlPoints.decimal` returns None.  Without
-NumPy the class reports nothing and every value takes that path.
+NumPy the class reports nothing and every value takes that path.  The radius
+is about Skeel's componentwise condition times u², so a double-double certifies
+15 digits while the solve loses fewer than about 50 bits: averaging knots at any
+length measured (10⁵ points), uniform knots on uneven sites only up to about a
+thousand points (their control points grow exponentially: docs/performance.md,
+case 14).
 """
 
 from __future__ import annotations
