@@ -23,6 +23,7 @@ from ..kernel import polynomials as _poly
 from ..kernel.domain import QQ, Intervals
 from ..kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow
 from ..kernel.verified_band import relative_bits
+from ..kernel.verified_float import VerifiedControlPoints
 from ..kernel.radicals import RootBasis, RootSum
 from ..kernel.rationals import MPQ, fraction, mpq
 from ..kernel.real import (
@@ -206,6 +207,10 @@ class DeferredNumbers(ExactNumbers):
     def c(self) -> SolvedSystem:  # the exact construction, Θ(n²) terms: built on first use
         return self._build()
 
+    @cached_property
+    def verified(self) -> VerifiedControlPoints:
+        return VerifiedControlPoints(self._band, self.radicands, self.points)
+
     def _value(self, r, c):
         lo, values = self._band[r]
         return values[c - lo]
@@ -256,6 +261,13 @@ class DeferredValue(DeferredReal):
         super().__init__(None, None)
         self._numbers, self._ref = numbers, ref
 
+    def decimal(self, digits: int = 15) -> str:
+        if self._kind == "control point":  # verified floating point first (kernel.verified_float, NumPy)
+            text = self._numbers.verified.decimal(*self._where, digits)
+            if text is not None:
+                return text
+        return super().decimal(digits)
+
     def _build(self) -> Real:
         numbers, ref = self._numbers, self._ref
         if ref.kind == "homogeneous":
@@ -273,6 +285,10 @@ class DeferredValue(DeferredReal):
         return own_test(self._numbers, self._ref, offset=t)
 
     def _enclose_at(self, prec: int) -> Interval:
+        if self._kind == "control point":  # the verified float enclosure, where it is that tight
+            box = self._numbers.verified.interval(*self._where, prec)
+            if box is not None:
+                return box
         k, w = self._numbers._certified.at(prec)
         ref = self._ref
         if ref.kind == "homogeneous":
