@@ -262,8 +262,9 @@ class DeferredValue(DeferredReal):
         self._numbers, self._ref = numbers, ref
 
     def decimal(self, digits: int = 15) -> str:
-        if self._kind == "control point":  # verified floating point first (kernel.verified_float, NumPy)
-            text = self._numbers.verified.decimal(*self._where, digits)
+        ref = self._ref
+        if ref.kind == "control point":  # verified floating point first (kernel.verified_float, NumPy)
+            text = self._numbers.verified.decimal(ref.index, ref.coordinate, digits)
             if text is not None:
                 return text
         return super().decimal(digits)
@@ -285,12 +286,12 @@ class DeferredValue(DeferredReal):
         return own_test(self._numbers, self._ref, offset=t)
 
     def _enclose_at(self, prec: int) -> Interval:
-        if self._kind == "control point":  # the verified float enclosure, where it is that tight
-            box = self._numbers.verified.interval(*self._where, prec)
+        ref = self._ref
+        if ref.kind == "control point":  # the verified float enclosure, where it is that tight
+            box = self._numbers.verified.interval(ref.index, ref.coordinate, prec)
             if box is not None:
                 return box
         k, w = self._numbers._certified.at(prec)
-        ref = self._ref
         if ref.kind == "homogeneous":
             return k.homogeneous[ref.index][ref.coordinate]
         if ref.kind == "control point":
