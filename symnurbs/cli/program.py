@@ -18,7 +18,6 @@ from typing import Sequence
 from ..construction import thesis
 from ..construction.basis import basis_functions
 from ..construction.build import interpolate
-from ..construction.curve import Curve
 from ..construction.knots import KNOT_METHODS
 from ..construction.parameters import PARAMETRIZATIONS
 from ..construction.weights import WEIGHTINGS
@@ -27,9 +26,10 @@ from ..io import text
 from ..kernel import notation
 from ..kernel.notation import sub
 from ..io.data_files import decimal_commas, read_points
+from ..io.describe import coordinate_lines, describe, exact_values, vector_relation
 from ..io.advice import construction_warnings
 from ..io.json_contract import curve_to_dict
-from ..io.progress import Progress, ticking
+from ..io.progress import Progress
 from .args import int_in_range
 from .symbolic import symbolic_dict, symbolic_text
 
@@ -155,91 +155,6 @@ def _run_interpolate(args) -> int:
     return 0
 
 
-def describe(curve: Curve, digits: int, progress: Progress | None = None) -> str:
-    """A readable account of one construction (``progress`` counts its values)."""
-    if progress is not None:
-        progress.phase("certifying and writing values", _value_count(curve))
-    d = digits
-    out = [
-        f"{curve!r}",
-        "",
-        "data points Q_i:",
-        *[f"  {sub('Q', i)} = {text.point(q, d)}" for i, q in enumerate(ticking(curve.points, progress))],
-        f"parameter vector H ({curve.parametrization}) {_vector_relation(curve.parameter_values, d)}",
-        f"knot vector U ({curve.knot_vector}) {_vector_relation(curve.knot_values, d)}",
-        *_weight_lines(curve, d),
-        "control points P_i:",
-        *[f"  {sub('P', i)} {_vector_relation(p, d, text.point)}"
-          for i, p in enumerate(ticking(curve.control_points, progress))],
-        "coordinate functions on each span:",
-        *_coordinate_lines(curve, d, progress),
-        "",
-    ]
-    return "\n".join(out)
-
-
-_AXES = "xyzw"
-
-
-def exact_values(curve: Curve, digits: int, progress: Progress | None = None) -> str:
-    """Every value of one construction on a line ``ID = VALUE``: the ids of
-    ``symnurbs check``, the exact value in its plain-math notation, so that
-    ``symnurbs check --data FILE [the same options] ID VALUE`` says ``exact``.  A
-    value that exists only as a certified decimal is ``ID ≈ DECIMAL``."""
-    axes = "xyz" if curve.dimension <= 3 else [f"c{k}" for k in range(curve.dimension)]
-    out = [
-        f"# {curve!r}",
-        "# ID = VALUE: exact, in the notation of `symnurbs check ID VALUE` (with --data FILE and the same options)",
-    ]
-    if not curve.is_exact:
-        out.append(
-            f"# H or U is irrational: control points and coordinate coefficients exist only as certified decimals, "
-            f"written ID ≈ DECIMAL ({digits} significant digits, every one proven); the library's "
-            "curve.exact_control_points() builds exact control points"
-        )
-
-    if progress is not None:
-        n, dim, order = len(curve.points), curve.dimension, curve.degree + 1
-        progress.phase("writing exact values", n * dim + n + len(curve.knot_values) + dim + n + n * dim
-                       + len(curve.span_values) * (dim + 1) * order)
-
-    def line(name: str, value) -> str:
-        if progress is not None:
-            progress.tick()
-        exact = text.exact(value)
-        return f"{name} = {exact}" if exact is not None else f"{name} ≈ {text.show(value, digits)}"
-
-    out += [line(f"Q[{i}].{axes[d]}", c) for i, q in enumerate(curve.points) for d, c in enumerate(q)]
-    out += [line(f"H[{i}]", h) for i, h in enumerate(curve.parameter_values)]
-    out += [line(f"U[{i}]", u) for i, u in enumerate(curve.knot_values)]
-    out += [line(f"T.{axes[d]}", c) for d, c in enumerate(curve.centroid)]
-    out += [line(f"w[{i}]", w) for i, w in enumerate(curve.weight_values)]
-    out += [line(f"P[{i}].{axes[d]}", c) for i, p in enumerate(curve.control_points) for d, c in enumerate(p)]
-    for s, (piece, (a, b)) in enumerate(zip(curve.coordinates(), curve.span_values)):
-        where = f"@[{text.exact(a)},{text.exact(b)}]" if a.is_rational and b.is_rational else f"@{s}"
-        for d, numerator in enumerate(piece.numerators):
-            out += [line(f"{axes[d]}(u){where}.u^{k}", c) for k, c in enumerate(numerator)]
-        out += [line(f"x(u){where}.den.u^{k}", c) for k, c in enumerate(piece.denominator)]
-    out.append("")
-    return "\n".join(out)
-
-
-def _value_count(curve: Curve) -> int:
-    """Points, control points and spans: the units a long account is counted in."""
-    return 2 * len(curve.points) + len(curve.span_values)
-
-
-def _coordinate_lines(curve: Curve, digits: int, progress: Progress | None = None) -> list[str]:
-    lines = []
-    spans = curve.coordinates()
-    for s, (piece, (a, b)) in enumerate(ticking(zip(spans, curve.span_values), progress)):
-        where = text.interval(a, b, closed=s == len(spans) - 1)
-        for axis, num in zip(_AXES if curve.dimension <= 4 else [f"x{k}" for k in range(curve.dimension)], piece.numerators):
-            relation = "=" if all(text.shown_exact(c) for c in (*num, *piece.denominator)) else "≈"
-            lines.append(f"  {axis}(u) {relation} {text.quotient(num, piece.denominator, digits)},  u ∈ {where}")
-    return lines
-
-
 def _run_thesis(args) -> int:
     if args.report or args.format:
         from ..checking.report import run
@@ -265,7 +180,7 @@ def _run_thesis(args) -> int:
     ]
     labels = {"uniform": "H_u", "chord": "H_t", "centripetal": "H_d"}
     for name, curve in curves.items():
-        out.append(f"  {labels[name]} ({name}) {_vector_relation(curve.parameters, d)}")
+        out.append(f"  {labels[name]} ({name}) {vector_relation(curve.parameters, d)}")
     out += ["", "3.2 Uniform knot vector (eq. (18))", f"  U = {text.vector(uniform.knots, d)}", ""]
     out.append("3.3 B-spline basis functions N_{i,k} (eq. (1)–(2)), per nonempty span")
     levels = basis_functions(uniform.knots, uniform.degree, lower=True)
@@ -297,19 +212,10 @@ def _run_thesis(args) -> int:
              for i in range(len(uniform.points))]
     out.append(notation.matrix(cells, [sub("P", i) for i in range(len(uniform.points))], list(curves), indent=2))
     out += ["", "3.6 Coordinate functions x(u), y(u) of the uniform-parameter curve (eq. (20)–(21))"]
-    out += _coordinate_lines(uniform, d)
+    out += coordinate_lines(uniform, d)
     out.append("")
     sys.stdout.write("\n".join(out))
     return 0
-
-
-def _weight_lines(curve: Curve, digits: int) -> list[str]:
-    """The weights: one vector when rational, else one a line, exact with the decimal beside it."""
-    weights = curve.weight_values
-    if all(text.shown_exact(w) for w in weights):
-        return [f"weights w ({curve.weighting}) = {text.vector(weights, digits)}"]
-    return [f"weights w_i ({curve.weighting}):",
-            *[f"  {sub('w', i)} = {text.value(w, digits)}" for i, w in enumerate(weights)]]
 
 
 def _flagged(document) -> int:
@@ -319,11 +225,6 @@ def _flagged(document) -> int:
     if isinstance(document, list):
         return sum(_flagged(v) for v in document)
     return 0
-
-
-def _vector_relation(values, digits: int, write=text.vector) -> str:
-    """``= (exact; …)``, or ``≈ (…)`` when an entry is written as a decimal."""
-    return f"{'=' if all(text.shown_exact(v) for v in values) else '≈'} {write(values, digits)}"
 
 
 def _indent(block: str, spaces: int) -> str:

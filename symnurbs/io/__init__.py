@@ -2,6 +2,7 @@
 
 * :mod:`~symnurbs.io.data_files` -- points from CSV or JSON text;
 * :mod:`~symnurbs.io.text` -- plain text in the thesis's notation;
+* :mod:`~symnurbs.io.describe` -- ``interpolate``'s accounts of a curve (readable, and ``--exact``'s ID = VALUE lines);
 * :mod:`~symnurbs.io.json_contract` -- the JSON contract of ``--format json``;
 * :mod:`~symnurbs.io.latex` -- LaTeX formulas and documents (it registers the
   LaTeX display of :mod:`symnurbs.kernel.display`);
