@@ -173,8 +173,7 @@ def test_no_import_cycles_at_module_level():
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "two cycles through lazy and TYPE_CHECKING imports (issue 21, item 6): checking "
-    "explain -> derive_basis, derive_data, derive_system -> explain; construction "
+    "cycles through lazy and TYPE_CHECKING imports (issue 21, item 6): construction "
     "values -> decide -> exact_decision -> values, and curve -> values (TYPE_CHECKING) -> curve"))
 def test_no_import_cycles():
     """Every import counts (in functions and under TYPE_CHECKING too): a cycle

@@ -5,16 +5,17 @@ from __future__ import annotations
 
 import sympy
 
-from ..construction.basis import U, nonempty_spans
-from ..kernel.notation import simplified
-from ..kernel.order import compare
+from ..construction.basis import nonempty_spans, span_polynomials, u as U
+from ..kernel.rationals import MPQ, rational as to_rational
 from ..kernel.real import Real
-from .derive_data import groups, parameters_of, weight_values
-from .explain import PieceValue, Step, from_terms, poly_latex, poly_text, relation, show, show_latex, u_terms
+from .derive_data import curve_parameters, groups, weight_values
+from .derive_rows import system_of, tidy
+from .steps import (PieceValue, Step, from_terms, poly_latex, poly_text, polynomial_of, relation, show, show_latex,
+                    u_terms)
 from .quantities import Construction, _spans
 from .verdicts import as_real, exact_sign
 
-__all__ = ["span_triangle", "recursion_steps", "basis", "rational", "matrix", "span_of", "knot_spans",
+__all__ = ["span_triangle", "recursion_steps", "basis", "rational", "matrix", "knot_spans",
            "curve_weights", "is_zero", "coefficient_step"]
 
 
@@ -61,33 +62,19 @@ def knot_spans(construction: Construction, qid: str, param: str | None, g: dict)
 
 def span_triangle(knots, j: int, k: int) -> dict:
     """{(t, l): N_{t,l} on the span [u_j, u_{j+1})} for l = 0..k and the t with
-    N_{t,l} possibly nonzero there (t = j-l..j); every other N_{t,l} is 0 there."""
-    table = {(j, 0): sympy.S.One}
+    N_{t,l} possibly nonzero there (t = j-l..j); every other N_{t,l} is 0 there.
+    The construction's own triangular scheme of eq. (2)
+    (:func:`~symnurbs.construction.basis.span_polynomials`, in the ground-type
+    rationals on rational knots as :func:`~symnurbs.construction.basis.basis_functions`
+    runs it), written as polynomials in u."""
     rational = all(sympy.sympify(x).is_Rational for x in knots)
-    for level in range(1, k + 1):
-        for t in range(j - level, j + 1):
-            if rational:
-                table[(t, level)] = _clean(_term(knots, t, level, table)[2])
-            else:
-                table[(t, level)] = _flat_term(knots, t, level, table)
+    work = [MPQ(int(x.p), int(x.q)) for x in map(sympy.sympify, knots)] if rational else knots
+    table = {}
+    for l, level in enumerate(span_polynomials(work, j, k)):
+        for offset, poly in enumerate(level):
+            terms = {e: (to_rational(c) if rational else sympy.sympify(c)) for e, c in enumerate(poly)}
+            table[(j - l + offset, l)] = from_terms(terms)
     return table
-
-
-def _flat_term(knots, t: int, l: int, table: dict) -> sympy.Expr:
-    """N_{t,l} by (2) on irrational knots, as Σ c_k u^k with unexpanded coefficients."""
-    out: dict[int, sympy.Expr] = {}
-    for side in (0, 1):
-        lo, hi = (t, t + l) if side == 0 else (t + 1, t + l + 1)
-        lower = table.get((t + side, l - 1), sympy.S.Zero)
-        d = knots[hi] - knots[lo]
-        if lower == 0 or is_zero(d):
-            continue
-        # side 0: (u - u_t)/d, side 1: (u_{t+l+1} - u)/d
-        a, sign = (knots[t], 1) if side == 0 else (knots[t + l + 1], -1)
-        for k, c in u_terms(lower).items():
-            out[k + 1] = out.get(k + 1, sympy.S.Zero) + sign * c / d
-            out[k] = out.get(k, sympy.S.Zero) - sign * a * c / d
-    return from_terms(out)
 
 
 def combination(pairs) -> sympy.Expr:
@@ -116,11 +103,6 @@ def _term(knots, t: int, l: int, table: dict):
 
 def _is_rational(x) -> bool:
     return getattr(x, "is_Rational", False) is True
-
-
-def _is_sum_of_radicals(x) -> bool:
-    """A SymPy sum whose terms have rational coefficients (what :func:`simplified` tidies)."""
-    return isinstance(x, sympy.Basic) and all(t.as_coeff_Mul()[0].is_Rational for t in sympy.Add.make_args(x))
 
 
 def _s(x) -> str:
@@ -279,6 +261,8 @@ def curve_weights(construction: Construction, steps: list, summary: bool = True)
 def rational(qid, construction):
     g, i, p, knots, spans, steps = _opening(qid, construction, "p")
     ws = curve_weights(construction, steps)
+    curve = construction.curve(groups(qid)[1])
+    coordinates = curve.coordinates()
     steps.append(Step(f"eq. (3): R_{i},{p}(u) = w_{i}·N_{i},{p}(u) / Σ_j w_j·N_j,{p}(u); on the span ⟨u_s, u_(s+1)) "
                       f"only N_(s-{p}),{p} … N_s,{p} are nonzero",
                       rf"R_{{{i},{p}}}(u) = \frac{{w_{{{i}}} N_{{{i},{p}}}(u)}}{{\sum_j w_j N_{{j,{p}}}(u)}}", None))
@@ -287,15 +271,14 @@ def rational(qid, construction):
         table = span_triangle(knots, j, p)
         piece_span = PieceValue((knots[j], knots[j + 1]), closed, sympy.S.Zero, index=j)
         where = piece_span.span_text()
-        terms = []
         for t in range(j - p, j + 1):
             n_t = table.get((t, p), sympy.S.Zero)
             steps.append(Step(f"N_{t},{p} = {poly_text(n_t)} on {where} (recursion (2); explain N[{t},{p}]@{s})",
                               rf"N_{{{t},{p}}}(u) {relation(n_t)} {poly_latex(n_t)}", n_t))
-            terms.append((t, n_t))
-        denominator = combination((ws[t], n_t) for t, n_t in terms)
-        numerator = combination([(ws[i], table.get((i, p), sympy.S.Zero))]) if j - p <= i <= j else sympy.S.Zero
-        steps.append(Step(f"numerator w_{i}·N_{i},{p} = {show(ws[i])}·({poly_text(table.get((i, p), 0))}) = "
+        n_i = table.get((i, p), sympy.S.Zero) if j - p <= i <= j else sympy.S.Zero
+        numerator = combination([(ws[i], n_i)])
+        denominator = polynomial_of(coordinates[s].denominator)  # the curve's own Σ_t w_t·N_t,p
+        steps.append(Step(f"numerator w_{i}·N_{i},{p} = {show(ws[i])}·({poly_text(n_i)}) = "
                           f"{poly_text(numerator)}",
                           rf"w_{{{i}}} N_{{{i},{p}}}(u) {relation(numerator)} {poly_latex(numerator)}", numerator))
         steps.append(Step(f"denominator Σ_(t={j - p}..{j}) w_t·N_t,{p} = {poly_text(denominator)}",
@@ -325,17 +308,6 @@ def coefficient_step(steps, pieces, g: dict, name: str):
     return steps, value
 
 
-def span_of(knots, h) -> tuple[int, int, bool]:
-    """(knot index j, span index s, last) of the nonempty span containing h
-    (half-open, the last closed)."""
-    nonempty = nonempty_spans(knots)
-    for s, j in enumerate(nonempty):
-        last = s == len(nonempty) - 1
-        if compare(knots[j], h) <= 0 and (compare(h, knots[j + 1]) < 0 or last):
-            return j, s, last
-    raise AssertionError(f"h = {h} outside the knots")  # pragma: no cover  (h in [0, 1])
-
-
 def matrix(qid, construction):
     _, param, g = groups(qid)
     r, c = int(g["r"]), int(g["c"])
@@ -344,38 +316,44 @@ def matrix(qid, construction):
     p = curve.degree
     knots = tuple(sympy.sympify(u) for u in curve.knots)
     steps = []
-    hs = parameters_of(construction, name, [])
-    h = hs[r]
+    h = curve_parameters(construction, name)[r]
     steps.append(Step(f"h_{r} = {show(h)} ({name} parametrization, explain H[{name}][{r}])",
                       rf"h_{{{r}}} = {show_latex(h)}", h))
     steps.append(Step(f"knot vector U = ({', '.join(_s(u) for u in knots)})",
                       knots_latex(knots), knots))
-    ws = curve_weights(construction, steps)
-    j, s, last = span_of(knots, h)
+    curve_weights(construction, steps)
+    system = system_of(construction, param)
+    j = system.spans[r]
+    nonempty = nonempty_spans(knots)
+    s, last = nonempty.index(j), j == nonempty[-1]
     steps.append(Step(f"h_{r} lies in the span ⟨u_{j}, u_{j + 1}{'⟩' if last else ')'} = ⟨{_s(knots[j])}, "
                       f"{_s(knots[j + 1])}{'⟩' if last else ')'} (span @{s}): only N_{j - p},{p} … N_{j},{p} are nonzero",
                       rf"h_{{{r}}} \in \langle u_{{{j}}}, u_{{{j + 1}}})", None))
     table = span_triangle(knots, j, p)
-    values = {}
+    values = system.rows[r]  # N_{t,p}(h_r): the construction's values
     for t in range(j - p, j + 1):
         poly = table.get((t, p), sympy.S.Zero)
-        values[t] = _clean(poly.subs(U, h)) if poly != 0 else sympy.S.Zero
         steps.append(Step(f"N_{t},{p}(h_{r}) = [{poly_text(poly)}] at u = {show(h)} = {show(values[t])}",
                           rf"N_{{{t},{p}}}(h_{{{r}}}) = {show_latex(values[t])}", values[t]))
-    total = _clean(sum((ws[t] * v for t, v in values.items()), sympy.S.Zero))
+    total = system.at_h[r]
     steps.append(Step(f"W(h_{r}) = Σ_(t={j - p}..{j}) w_t·N_t,{p}(h_{r}) = {show(total)}",
                       rf"W(h_{{{r}}}) = \sum_{{t={j - p}}}^{{{j}}} w_t N_{{t,{p}}}(h_{{{r}}}) = {show_latex(total)}",
                       total))
-    if c in values and not is_zero(values[c]):
-        value = ws[c] * values[c] / total
-        if not isinstance(value, Real) and not value.is_Rational and _is_sum_of_radicals(total):
-            value = simplified(value)  # the common denominator of W multiplied out
+    value = tidy(curve.rational_matrix[r][c])  # the curve's own R_{c,p}(h_r)
+    if c in values and not _zero(values[c]):
         middle = f" = w_{c}·({_s(values[c])}) / W(h_{r})" if _is_rational(values[c]) else ""
         steps.append(Step(f"eq. (3): R_{c},{p}(h_{r}) = w_{c}·N_{c},{p}(h_{r}) / W(h_{r}){middle} = {show(value)}",
                           rf"R_{{{c},{p}}}(h_{{{r}}}) = \frac{{w_{{{c}}} N_{{{c},{p}}}(h_{{{r}}})}}{{W(h_{{{r}}})}} = "
                           rf"{show_latex(value)}", value))
     else:
-        value = sympy.S.Zero
         steps.append(Step(f"N_{c},{p}(h_{r}) = 0, so R_{c},{p}(h_{r}) = 0 (eq. (3))",
                           rf"R_{{{c},{p}}}(h_{{{r}}}) = 0", value))
     return steps, value
+
+
+def _zero(x) -> bool:
+    """Whether an entry of the construction is exactly 0 (rational zero; a certified entry is nonzero
+    unless the construction made it exact)."""
+    if isinstance(x, Real):
+        return x.fraction == 0
+    return x == 0

@@ -12,10 +12,10 @@ from ..construction.points import as_points
 from ..construction.weights import centroid as centroid_of
 from ..kernel.notation import ratio, simplified, sum_text
 from ..kernel.real import to_sympy
-from .explain import Step, show, show_latex
+from .steps import Step, show, show_latex
 from .quantities import _AXES, _FORMS, _NAME, Construction
 
-__all__ = ["groups", "point", "parameter", "knot", "centroid", "weight", "parameters_of", "points_of",
+__all__ = ["groups", "point", "parameter", "curve_parameters", "knot", "centroid", "weight", "parameters_of", "points_of",
            "centroid_point", "weight_values", "MAX_LISTED"]
 
 #: Longest list shown element by element (longer ones show their ends).
@@ -133,13 +133,19 @@ def parameters_of(construction: Construction, name: str, steps: list | None = No
     return hs
 
 
+def curve_parameters(construction: Construction, name: str) -> tuple:
+    """H of the curve of the parametrization ``name``: the construction's own exact
+    values, each quotient written as a reader would (:func:`~symnurbs.kernel.notation.simplified`)."""
+    return tuple(simplified(h) for h in construction.curve(name).parameters)
+
+
 def parameter(qid, construction):
     _, param, g = groups(qid)
     name = param or construction.parametrization
     i = int(g["i"])
     steps = []
     hs = parameters_of(construction, name, steps)
-    value = hs[i]
+    value = curve_parameters(construction, name)[i]
     n = len(hs) - 1
     if name in ("chord", "centripetal") and 0 < i < n and name not in dict(construction.parameter_values):
         steps.append(Step(f"h_{i} = S_{i} / L = {show(value)}", rf"h_{{{i}}} = \frac{{S_{{{i}}}}}{{L}} = {show_latex(value)}", value))
@@ -229,7 +235,7 @@ def knot(qid, construction):
     i = int(g["i"])
     steps = []
     us, inner = knots_of(construction, name, steps)
-    value = us[i]
+    value = simplified(construction.curve(name).knots[i])  # the curve's own
     p = construction.degree
     if i in inner:
         steps.append(Step(inner[i][0], inner[i][1], value))
@@ -292,7 +298,7 @@ def weight_values(construction: Construction, steps: list | None = None, index: 
     ws = []
     for i, q in enumerate(qs):
         r = _distance2(q, t)
-        ws.append(sympy.root(r, 4))
+        ws.append(sympy.root(r, 4) if construction.centroid is not None else curve.weights[i])  # the curve's own
         if i == index:
             steps.append(Step(f"|Q_{i}T|^2 = {_sq_text(q, t)} = {r}", rf"|Q_{{{i}}}T|^2 = {_sq_latex(q, t)} = {sympy.latex(r)}", r))
             steps.append(Step(f"|Q_{i}T| = sqrt({r}) = {show(sympy.sqrt(r))}", rf"|Q_{{{i}}}T| = \sqrt{{{sympy.latex(r)}}} = {show_latex(sympy.sqrt(r))}", sympy.sqrt(r)))

@@ -101,10 +101,14 @@ def check_schoenberg_whitney(
             )
 
 
-def solve_banded(rows: list[tuple[int, list]], rhs: list[list]) -> list[list]:
+def solve_banded(rows: list[tuple[int, list]], rhs: list[list], log: list | None = None) -> list[list]:
     """Solve A·X = B for a banded A given row by row as (first column, values),
     rows sorted by first column, each row's last column non-decreasing, by
-    Gaussian elimination without pivoting.  ``rhs`` holds one list per row."""
+    Gaussian elimination without pivoting.  ``rhs`` holds one list per row.
+
+    ``log``, if given, receives every operation, for ``symnurbs explain``:
+    ``("eliminate", r, k, factor, {column: entry of row r}, B_r)`` after row r
+    lost its entry in column k, and ``("back", k, [(column, entry)], pivot, X_k)``."""
     a = [(lo, list(values)) for lo, values in rows]
     b = [list(r) for r in rhs]
     size = len(a)
@@ -121,6 +125,9 @@ def solve_banded(rows: list[tuple[int, list]], rhs: list[list]) -> list[list]:
                 for c in range(k + 1, lo_k + len(row_k)):
                     row_r[c - lo_r] = row_r[c - lo_r] - factor * row_k[c - lo_k]
                 b[r] = [x - y * factor for x, y in zip(b[r], b[k])]
+                if log is not None:
+                    log.append(("eliminate", r, k, factor,
+                                {c: row_r[c - lo_r] for c in range(k + 1, lo_r + len(row_r))}, tuple(b[r])))
             r += 1
     x: list[list] = [None] * size  # type: ignore[list-item]
     for k in range(size - 1, -1, -1):
@@ -132,6 +139,9 @@ def solve_banded(rows: list[tuple[int, list]], rhs: list[list]) -> list[list]:
                 acc = [s - t * coefficient for s, t in zip(acc, x[c])]
         pivot = row_k[k - lo_k]
         x[k] = [s / pivot for s in acc]
+        if log is not None:
+            log.append(("back", k, [(c, row_k[c - lo_k]) for c in range(k + 1, lo_k + len(row_k))
+                                    if not _is_zero(row_k[c - lo_k])], pivot, tuple(x[k])))
     return x
 
 
