@@ -10,7 +10,10 @@
   :mod:`~symnurbs.checking.diagnose_slips`: slips in the sums of H, U and T);
 * :mod:`~symnurbs.checking.explain` -- :func:`explain`, a derivation step by step, with
   :mod:`~symnurbs.checking.derive_data` (H, U, T, w), :mod:`~symnurbs.checking.derive_basis`
-  (N, R, matrix entries) and :mod:`~symnurbs.checking.derive_system` (P, x(u));
+  (N, R, matrix entries) and :mod:`~symnurbs.checking.derive_system` (P, x(u)), whose rows
+  and elimination :mod:`~symnurbs.checking.derive_rows` takes from the construction, and
+  :mod:`~symnurbs.checking.steps` (the steps' values and writers; imports run steps ←
+  derive_* ← explain);
 * :mod:`~symnurbs.checking.report` -- the thesis line by line, with its errata, and
   :mod:`~symnurbs.checking.prose_claims` (computed by :mod:`~symnurbs.checking.prose_checks`)
   -- its statements beyond numbers and formulas: matrix structure, terms of sums, clamped ends.

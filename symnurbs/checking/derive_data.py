@@ -4,6 +4,7 @@ T (eq. (13)) and the weights w_i (Def. 13), for :func:`symnurbs.checking.explain
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import lru_cache
 
 import sympy
 
@@ -133,6 +134,7 @@ def parameters_of(construction: Construction, name: str, steps: list | None = No
     return hs
 
 
+@lru_cache(maxsize=32)
 def curve_parameters(construction: Construction, name: str) -> tuple:
     """H of the curve of the parametrization ``name``: the construction's own exact
     values, each quotient written as a reader would (:func:`~symnurbs.kernel.notation.simplified`)."""

@@ -10,7 +10,7 @@ weights) and are solved by :func:`symnurbs.construction.collocation.solve_banded
 whose log gives the steps; on irrational H or U the entries are the curve's own
 certified :class:`Real`\\ s (``curve.basis_matrix``, ``curve.weight_values``) and
 the same elimination runs on their enclosures, one interval run per precision,
-every logged value a certified :class:`Real` (a point interval is an exact value).
+every logged value a certified :class:`Real` (one that is a point interval, exactly that rational).
 """
 
 from __future__ import annotations
@@ -147,8 +147,9 @@ def _certified_system(curve, p: int, n: int) -> System:
         shape = run(128)
 
         def real(where, value):
-            if value.is_point_zero():
-                return sympy.S.Zero
+            lo = value.lo
+            if lo == value.hi:  # a point interval encloses one number: the value is exactly it
+                return sympy.Rational(lo.numerator, lo.denominator)
             return Real.certified(lambda prec: where(run(prec)))
 
         out = []
