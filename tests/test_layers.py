@@ -172,9 +172,6 @@ def test_no_import_cycles_at_module_level():
     assert not _cycles(_import_graph(module_level_only=True))
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "one cycle through lazy imports (issue 21, item 6): checking "
-    "explain -> derive_basis, derive_data, derive_system -> explain"))
 def test_no_import_cycles():
     """Every import counts (in functions and under TYPE_CHECKING too): a cycle
     there ties the modules together however late one of them imports."""
