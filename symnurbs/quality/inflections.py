@@ -23,7 +23,7 @@ from ..kernel import polynomials
 from ..kernel.interval import Interval, PrecisionTooLow, ladder
 from ..kernel.order import compare
 from ..kernel.real import enclose_expr, fraction_of
-from .numeric_form import determinant_polynomial, exponent2, length_exponent, speed_polynomial
+from .numeric_form import determinant_polynomial, enclose, exponent2, length_exponent, speed_polynomial
 
 __all__ = ["Inflections", "inflections", "polygon_turning_changes", "curvature_numerators", "curvature_expressions",
            "traverses_polygon"]
@@ -232,9 +232,18 @@ def _collinear(points) -> bool:
 def _curvature_continuity(curve: Curve) -> list[bool]:
     """For each knot between two nonempty spans: is κ continuous there (C², that is
     degree − multiplicity ≥ 2)?"""
-    out = []
+    out, knots = [], curve.knots
     for _, b in curve.spans[:-1]:
-        multiplicity = sum(1 for u in curve.knots if compare(u, b) == 0)
+        at = next((i for i, u in enumerate(knots) if u is b), None)
+        if at is None:
+            multiplicity = sum(1 for u in knots if compare(u, b) == 0)
+        else:  # the knots are sorted: the ones equal to b are the run around b itself
+            lo = hi = at
+            while lo > 0 and compare(knots[lo - 1], b) == 0:
+                lo -= 1
+            while hi + 1 < len(knots) and compare(knots[hi + 1], b) == 0:
+                hi += 1
+            multiplicity = hi - lo + 1
         out.append(curve.degree - multiplicity >= 2)
     return out
 
@@ -341,7 +350,7 @@ def _certified_signs(f, prec: int, origin):
         return None
     if all(c.contains_zero() for c in d):
         raise _Undecided("the signed curvature cannot be separated from zero on a span (straight there?)")
-    a_iv, b_iv = (enclose_expr(sympy.sympify(x), prec) for x in f.span)
+    a_iv, b_iv = (enclose(x, prec) for x in f.span)
     start, c = _end_sign(d, a_iv, b_iv, +1)
     end, e = _end_sign(d, b_iv, a_iv, -1)
     first, last, changes, where = _subdivide(d, c, e, prec, 0)
@@ -517,7 +526,7 @@ def _positive_along(f, e, prec: int, origin) -> bool | None:
     den = tuple(c.enclosure(prec) for c in f.denominator)
     nums = [tuple(c.enclosure(prec) - w * o for c, w in zip(num, den)) for num, o in zip(f.numerators, origin)]
     m = _along(nums, den, e)
-    a_iv, b_iv = (enclose_expr(sympy.sympify(x), prec) for x in f.span)
+    a_iv, b_iv = (enclose(x, prec) for x in f.span)
     return _positive_on(m, a_iv.lo, b_iv.hi, (a_iv.hi, b_iv.lo), 0)
 
 

@@ -109,7 +109,7 @@ class MethodResult:
         if q is None:
             return None
         if key == "inflection_excess":
-            return None if q.inflections is None else q.inflections.excess
+            return None if q.inflections is None else _count(q.inflections.excess)
         if key == "max_control_deviation":
             return _mid(q.max_control_deviation.value)
         if key == "speed_ratio":
@@ -373,10 +373,16 @@ def _inflection_dict(q: Quality) -> dict:
     if f is None:
         return {"value": None, "curve": None, "polygon": None, "method": "not planar"}
     return {
-        "value": f.excess, "curve": f.curve, "polygon": f.polygon, "method": f.method,
+        "value": _count(f.excess), "curve": _count(f.curve), "polygon": _count(f.polygon), "method": f.method,
         "certified": f.certified, "reason": f.reason,
         "locations": [[decimal_of_fraction(lo, 6), decimal_of_fraction(hi, 6)] for lo, hi in f.locations],
     }
+
+
+def _count(n):
+    """A count as a Python int (SymPy's exact root counting gives SymPy integers,
+    which JSON cannot write), None as None."""
+    return None if n is None else int(n)
 
 
 def _agreement_dict(a: Agreement) -> dict:

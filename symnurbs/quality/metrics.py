@@ -215,7 +215,7 @@ def arc_length(curve) -> Estimate:
     if _along_polygon(data):
         return Estimate(data.unscale(data.polygon_length), mpf(0), _ALONG + ", so L_curve = L_polygon")
     with mp.workdps(WORKING_DIGITS):
-        value, error = _sum(integrate(p.speed, mpf(0), mpf(1)) for p in data.pieces)
+        value, error = _sum(integrate(p.speed, mpf(0), mpf(1), fixed=p.speed_raw) for p in data.pieces)
     return Estimate(data.unscale(value), data.unscale(error), quadrature_method())
 
 
@@ -253,7 +253,7 @@ def bending_energy(curve) -> Estimate:
         # split at the extrema of the speed: κ peaks where the curve nearly stops
         # (near-coincident data), and quadrature resolves a peak at an end of its interval
         value, error = _sum(
-            integrate(p.curvature_squared_speed, lo, hi)
+            integrate(p.curvature_squared_speed, lo, hi, fixed=p.curvature_raw)
             for p in data.pieces
             for cuts in [[mpf(0)] + [from_fixed(t) for t in _speed_critical(p)] + [mpf(1)]]
             for lo, hi in zip(cuts, cuts[1:])
@@ -341,7 +341,8 @@ def polygon_distance(curve, length: Estimate | None = None) -> tuple[Estimate, E
             for lo, hi, state in _smooth_pieces(piece, polyline, data.parameters):
                 d = lambda t, p=piece, s=state: from_fixed(polyline.distance(p.point_fixed(to_fixed(t)), s))  # noqa: E731
                 v, e = integrate(lambda t, p=piece, s=state: _distance_speed(p, polyline, s, t), lo, hi,
-                                 floor=piece.unshift_speed(DISTANCE_RESOLUTION))
+                                 floor=piece.unshift_speed(DISTANCE_RESOLUTION),
+                                 fixed=lambda x, p=piece, s=state: _distance_speed_raw(p, polyline, s, x))
                 total, error = total + v, error + e
                 best = max(best, _maximize(d, lo, hi))
         # ∫ d ds has dimension length², L_curve length: the mean is a length
@@ -356,6 +357,11 @@ def polygon_distance(curve, length: Estimate | None = None) -> tuple[Estimate, E
 def _distance_speed(piece: SpanForm, polyline: _Polyline, state, t: mpf) -> mpf:
     x = to_fixed(t)
     return piece.unshift_speed(from_fixed(fx_mul(polyline.distance(piece.point_fixed(x), state), piece.speed_fixed(x))))
+
+
+def _distance_speed_raw(piece: SpanForm, polyline: _Polyline, state, x: int) -> tuple[int, int]:
+    """:func:`_distance_speed` at the fixed-point x, as ``(m, e)`` of m·2^e (exact)."""
+    return fx_mul(polyline.distance(piece.point_fixed(x), state), piece.speed_fixed(x)), piece.length_shift - FIX
 
 
 def _smooth_pieces(piece: SpanForm, polyline: _Polyline, parameters) -> list:

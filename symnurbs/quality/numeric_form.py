@@ -33,9 +33,10 @@ from ..construction.curve import Curve
 from ..kernel import polynomials
 from ..kernel.interval import Interval
 from ..kernel.real import Real, enclose_expr, fraction_of
+from .quadrature import tanh_sinh
 
 __all__ = ["COEFFICIENT_BITS", "WORKING_DIGITS", "FIX", "NumericForm", "SpanForm", "numeric", "span_form",
-           "length_exponent", "exponent2",
+           "length_exponent", "exponent2", "enclose",
            "polygon_length", "speed_polynomial", "determinant_polynomial", "integrate", "quadrature_method",
            "to_mpf", "midpoint", "jet", "float_jet", "to_fixed", "from_fixed", "fx_eval", "fx_mul",
            "fx_div", "fx_sqrt", "DISTANCE_RESOLUTION"]
@@ -170,6 +171,21 @@ class SpanForm:
         """A value of the dimension of :meth:`speed_fixed` in the data's unit (exact)."""
         return mpmath.ldexp(x, self.length_shift)
 
+    def speed_raw(self, t: int) -> tuple[int, int]:
+        """:meth:`speed` at the fixed-point t as ``(m, e)``, value m·2^e (exact)."""
+        return self.speed_fixed(t), self.length_shift - FIX
+
+    def curvature_raw(self, x: int) -> tuple[int, int] | None:
+        """:meth:`curvature_squared_speed` at the fixed-point x as ``(m, e)``, value
+        m·2^e (exact), or None for +∞."""
+        a, w = fx_eval(self._a, x), fx_eval(self._den, x)
+        denominator = a * a * fx_sqrt(a)
+        if denominator <= 0:
+            return None
+        w2 = w * w
+        d2 = sum(d * d for d in (fx_eval(dp, x) for dp in self._d))
+        return (d2 * w2 * w2) // denominator, -3 * FIX - self.length_shift
+
     def speed(self, t: mpf) -> mpf:
         """|dC/dt| = sqrt(A)/W² (divide by the width for |dC/du|)."""
         return self.unshift_speed(from_fixed(self.speed_fixed(to_fixed(t))))
@@ -211,7 +227,7 @@ class NumericForm:
         with mp.workdps(WORKING_DIGITS + 40):
             self.pieces = tuple(span_form(f, self.scale, self.origin) for f in curve.coordinates())
             self.points = tuple(tuple((to_mpf((c - o) / unit)) for c, o in zip(q, self.origin)) for q in data)
-            self.parameters = tuple(midpoint(enclose_expr(h, COEFFICIENT_BITS)) for h in curve.parameters)
+            self.parameters = tuple(midpoint(enclose(h, COEFFICIENT_BITS)) for h in curve.parameters)
             self.polygon_length = mpmath.ldexp(midpoint(polygon_length(curve).enclosure(COEFFICIENT_BITS)),
                                                -self.scale)
 
@@ -219,6 +235,24 @@ class NumericForm:
         """A unit-size value of dimension length^power in the data's own units:
         x·2^(power·scale), exactly (lengths 1, bending energy and curvature −1)."""
         return x if x is None or not mpmath.isfinite(x) else mpmath.ldexp(x, power * self.scale)
+
+
+#: Enclosures of the exact knots, parameters and span ends, shared by the nine
+#: methods of a comparison (three share each knot vector and each H) and by the
+#: metrics of one curve; enclose_expr is a pure function of (expression, bits).
+_ENCLOSURES: dict = {}
+
+
+def enclose(expr, prec: int) -> Interval:
+    """``enclose_expr(expr, prec)``, remembered (the same interval)."""
+    expr = sympy.sympify(expr)
+    key = (expr, prec)
+    box = _ENCLOSURES.get(key)
+    if box is None:
+        if len(_ENCLOSURES) > 4096:
+            _ENCLOSURES.clear()
+        box = _ENCLOSURES[key] = enclose_expr(expr, prec)
+    return box
 
 
 def exponent2(x: Fraction) -> int:
@@ -244,7 +278,7 @@ def span_form(f, scale: int = 0, origin: Sequence[Fraction] | None = None) -> Sp
     origin = origin or (Fraction(0),) * len(f.numerators)
     far = max((exponent2(abs(o)) for o in origin if o), default=scale)
     bits = COEFFICIENT_BITS + max(0, far - scale)  # the bits the subtraction cancels
-    a, b = (midpoint(enclose_expr(sympy.sympify(x), COEFFICIENT_BITS)) for x in f.span)
+    a, b = (midpoint(enclose(x, COEFFICIENT_BITS)) for x in f.span)
     den = tuple(c.enclosure(bits) for c in f.denominator)
     numerators = tuple(
         tuple(midpoint(c.enclosure(bits) - w * o if o else c.enclosure(bits)) for c, w in zip(num, den))
@@ -269,23 +303,32 @@ def numeric(curve) -> NumericForm:
     return _NUMERIC[curve]
 
 
-def integrate(function: Callable[[mpf], mpf], lo: mpf, hi: mpf, depth: int = 0,
-              floor: mpf | None = None) -> tuple[mpf, mpf]:
+def integrate(function: Callable[[mpf], mpf] | None, lo: mpf, hi: mpf, depth: int = 0,
+              floor: mpf | None = None, fixed: Callable[[int], tuple[int, int] | None] | None = None
+              ) -> tuple[mpf, mpf]:
     """∫_lo^hi by tanh–sinh quadrature with its error estimate, halving the interval
     while the estimate is above 10^-(WORKING_DIGITS − 5) relative, or above
     ``floor`` × (hi − lo) absolutely where the integrand is no better resolved (a
-    distance in fixed point, 2^-(FIX/2) after the square root)."""
+    distance in fixed point, 2^-(FIX/2) after the square root).
+
+    ``fixed``, if given, is the integrand in fixed point (the node t as the integer
+    t·2^FIX → ``(m, e)`` of the value m·2^e, None for +∞), integrated by
+    :func:`~symnurbs.quality.quadrature.tanh_sinh`: the numbers ``mpmath.quad`` gives
+    for the same integrand as an mpf function, several times faster."""
     if hi <= lo:
         return mpf(0), mpf(0)
-    value, error = mpmath.quad(function, [lo, hi], error=True)
+    if fixed is not None:
+        value, error = tanh_sinh(fixed, lo, hi, FIX)
+    else:
+        value, error = mpmath.quad(function, [lo, hi], error=True)
     tolerance = mpf(10) ** (5 - WORKING_DIGITS) * (abs(value) + mpf(10) ** -WORKING_DIGITS)
     if floor is not None:
         tolerance = max(tolerance, floor * (hi - lo))
     if error <= tolerance or depth >= 12:
         return value, error
     m = (lo + hi) / 2
-    v1, e1 = integrate(function, lo, m, depth + 1, floor)
-    v2, e2 = integrate(function, m, hi, depth + 1, floor)
+    v1, e1 = integrate(function, lo, m, depth + 1, floor, fixed)
+    v2, e2 = integrate(function, m, hi, depth + 1, floor, fixed)
     return v1 + v2, e1 + e2
 
 
