@@ -122,6 +122,22 @@ def test_compare_equals_the_command_line(client, tmp_path):
     assert answer == printed
 
 
+def test_compare_in_parts_is_the_same_bytes(client, tmp_path):
+    """The server measures the nine methods in parts on its two workers and joins
+    them: the bytes of the one-process job, and the command line's document."""
+    from symnurbs.web.jobs import compare_job
+
+    points = [["0", "0"], ["1", "2"], ["3", "5/2"], ["4", "0"], ["6", "1"]]
+    body = {"points": points, "degree": 2, "weights": "centroid"}
+    r = client.post("/api/compare", json=body)
+    assert r.status_code == 200
+    assert r.content == compare_job({"points": points, "degree": 2, "weights": "centroid"})[1]
+    printed = cli(["compare", write_csv(tmp_path, points), "--degree", "2", "--format", "json"])
+    document = json.loads(printed)
+    document["data"]["source"] = "the request body"
+    assert r.text == json.dumps(document, indent=1, ensure_ascii=False) + "\n"
+
+
 def test_evaluate_and_panel_agree_with_the_library(client):
     import symnurbs
     from symnurbs.io import latex
@@ -290,5 +306,6 @@ def test_preview_is_the_contracts_decimals(client):
     decimals = lambda xs: [x["decimal"] for x in xs]  # noqa: E731
     assert preview["knots"] == decimals(full["knots"]) and preview["weights"] == decimals(full["weights"])
     assert preview["control_points"] == [decimals(p) for p in full["control_points"]]
-    assert preview["coordinates"] == [{"span": decimals(c["span"]), "numerators": [decimals(n) for n in c["numerators"]],
-                                       "denominator": decimals(c["denominator"])} for c in full["coordinates"]]
+    # no span coefficients: the page draws from these (geometry.js coordinatesOf, tested in the browser)
+    assert set(preview) == {"degree", "dimension", "knots", "weights", "control_points"}
+    assert preview["degree"] == full["degree"] == 3 and preview["dimension"] == 2

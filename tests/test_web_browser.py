@@ -218,6 +218,61 @@ def test_nine_methods_with_metrics(session):
     driver.find_element("id", "show-methods").click()
 
 
+def test_nine_methods_table_is_the_compare_document(session):
+    """The metrics beside the overlay are the numbers of ``symnurbs compare``: the
+    table the page got is the library's comparison document, and every cell shows
+    its value and rank."""
+    from symnurbs.quality.methods import compare_methods, comparison_to_dict
+
+    driver, _, _ = session
+    points = [["0", "0"], ["1", "2"], ["3", "2"], ["4", "0"], ["6", "1"]]
+    reset(driver, points=points, degree=2)
+    driver.find_element("id", "show-methods").click()
+    wait_for(driver, "window.symnurbs.methods()", "the nine methods' table", limit=300)
+    table = driver.execute_script("return window.symnurbs.methods().table")
+    expected = comparison_to_dict(compare_methods(points, 2, "centroid"), 6)
+    expected["data"]["source"] = "the request body"
+    assert table == expected
+    cells = driver.execute_script("return [...document.querySelectorAll('#metrics tr[data-method]')]"
+                                  ".map(r => [...r.querySelectorAll('td')].slice(3).map(td => td.textContent))")
+    for row, method in zip(cells, expected["methods"]):
+        if method["metrics"]:
+            keys = [m["key"] for m in expected["metrics"]]
+            assert row == [f"{method['metrics'][k]['value']} [{method['metrics'][k]['rank']}]" for k in keys]
+    driver.find_element("id", "show-methods").click()
+
+
+@pytest.mark.parametrize("points, degree, param, weights", [
+    (THESIS, 3, "uniform", "centroid"),
+    ([["0", "0", "0"], ["1", "2", "1"], ["3", "2", "-1"], ["4", "0", "2"], ["6", "1", "0"], ["7", "3", "1"]], 3,
+     "centripetal", "centroid"),
+    ([[str(i), str((i * 7) % 11)] for i in range(50)], 3, "chord", "unit"),
+])
+def test_the_drawn_curve_is_the_librarys(session, points, degree, param, weights):
+    """The page draws from /api/preview's certified decimals of knots, weights and
+    control points (span polynomials by the Cox-de Boor recursion in floating point,
+    geometry.js coordinatesOf); the drawn C(u) is the library's to drawing accuracy."""
+    driver, _, _ = session
+    body = {"points": points, "degree": degree, "parametrization": param, "knots": "uniform", "weights": weights}
+    us = [k / 37 for k in range(38)]
+    drawn = driver.execute_async_script(
+        "const [body, us, done] = arguments; const G = window.symnurbsGeometry;"
+        "fetch('/api/preview', {method: 'POST', body: JSON.stringify(body), headers: {'Content-Type': 'application/json'}})"
+        ".then(r => r.json()).then(pv => { const spans = G.coordinatesOf(pv).map(G.spanOf);"
+        "done(us.map(u => { const j = Math.max(0, spans.findIndex((s, k) => (u >= s.a && u < s.b) || k === spans.length - 1));"
+        "return G.evalSpan(spans[j], u).C; })); })", body, us)
+    curve = curve_of(body)
+    assert len(curve.coordinates()) == len(driver.execute_async_script(
+        "const [body, done] = arguments;"
+        "fetch('/api/preview', {method: 'POST', body: JSON.stringify(body), headers: {'Content-Type': 'application/json'}})"
+        ".then(r => r.json()).then(pv => done(window.symnurbsGeometry.coordinatesOf(pv)))", body))
+    extent = max(max(float(sympy.Rational(q[d])) for q in points) - min(float(sympy.Rational(q[d])) for q in points)
+                 for d in range(len(points[0])))
+    for u, c in zip(us, drawn):
+        exact = [float(x.decimal(17)) for x in curve(sympy.Rational(*u.as_integer_ratio()))]  # the very u drawn
+        assert max(abs(a - b) for a, b in zip(c, exact)) < 1e-9 * extent, (u, c, exact)
+
+
 def test_hover_shows_certified_values_and_explain_steps(session):
     from selenium.webdriver import ActionChains
 

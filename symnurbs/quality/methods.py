@@ -48,6 +48,9 @@ __all__ = [
     "Agreement",
     "Comparison",
     "compare_methods",
+    "measure_methods",
+    "method_parts",
+    "joined_comparison",
     "failure_cause",
     "comparison_to_dict",
 ]
@@ -167,13 +170,53 @@ class Comparison:
 def compare_methods(points: Sequence[Sequence], degree: int = thesis.DEGREE, weights: str = "centroid") -> Comparison:
     """Build, measure and rank the nine methods of Table 2 (``thesis.METHODS``) on
     ``points`` (the thesis uses degree 3 and centroid weights)."""
-    methods = tuple(_build(number, knots, param, points, degree, weights)
-                    for number, (knots, param) in thesis.METHODS.items())
+    methods = measure_methods(points, degree, weights)
     curve = next((m.curve for m in methods if m.curve is not None), None)
     exact_points = curve.points if curve is not None else _exact_points(points)
-    ranks = {metric.key: _ranks(methods, metric.key) for metric in METRICS}
+    ranks = {metric.key: _ranks({m.number: m.value(metric.key) for m in methods}) for metric in METRICS}
     agreement = {key: _agreement(r) for key, r in ranks.items()}
     return Comparison(exact_points, degree, weights, methods, ranks, agreement)
+
+
+def measure_methods(points: Sequence[Sequence], degree: int = thesis.DEGREE, weights: str = "centroid",
+                    numbers: Sequence[int] | None = None) -> tuple[MethodResult, ...]:
+    """The methods ``numbers`` of Table 2 (default all nine, in table order) built
+    and measured, unranked: a part of :func:`compare_methods`, which processes can
+    share (:func:`method_parts`, :func:`joined_comparison`)."""
+    chosen = thesis.METHODS if numbers is None else {n: thesis.METHODS[n] for n in sorted(numbers)}
+    return tuple(_build(number, knots, param, points, degree, weights) for number, (knots, param) in chosen.items())
+
+
+def method_parts(methods: Sequence[MethodResult], digits: int = 6) -> list[dict]:
+    """Measured methods as plain data (JSON): each one's entry of
+    :func:`comparison_to_dict` without its ranks, and the exact binary values it is
+    ranked by, so that :func:`joined_comparison` gives the same document."""
+    return [{"entry": _method_dict(m, {}, digits),
+             "values": {metric.key: _plain_value(m.value(metric.key)) for metric in METRICS}} for m in methods]
+
+
+def joined_comparison(points: Sequence[Sequence], degree: int, weights: str, parts: Sequence[dict]) -> dict:
+    """:func:`comparison_to_dict` of the comparison whose methods are ``parts``
+    (:func:`method_parts` of :func:`measure_methods`, in any grouping): the same
+    ranks, agreement and numbers, byte for byte."""
+    parts = sorted(parts, key=lambda p: p["entry"]["number"])
+    ranks = {metric.key: _ranks({p["entry"]["number"]: _value_of(p["values"][metric.key]) for p in parts})
+             for metric in METRICS}
+    agreement = {key: _agreement(r) for key, r in ranks.items()}
+    return _document(_exact_points(points), degree, weights, [p["entry"] for p in parts], ranks, agreement)
+
+
+def _plain_value(v):
+    """A ranked value as JSON: an int, null, or an mpf's exact (sign, mantissa, exponent, bits) as strings."""
+    if v is None or isinstance(v, int):
+        return v
+    return [str(x) for x in v._mpf_]
+
+
+def _value_of(v):
+    if v is None or isinstance(v, int):
+        return v
+    return mpmath.mp.make_mpf(tuple(int(x) for x in v))
 
 
 def _exact_points(points):
@@ -221,9 +264,10 @@ def _build(number, knots, param, points, degree, weights) -> MethodResult:
     return MethodResult(number, knots, param, curve, measure(curve))
 
 
-def _ranks(methods, key: str) -> dict[int, int]:
-    """Competition ranks (1, 2, 2, 4, …), lower value first; methods without a value unranked."""
-    values = {m.number: m.value(key) for m in methods if m.value(key) is not None}
+def _ranks(values: dict) -> dict[int, int]:
+    """Competition ranks (1, 2, 2, 4, …) of {method number: value}, lower value
+    first; methods without a value (None) unranked."""
+    values = {n: v for n, v in values.items() if v is not None}
     order = sorted(values, key=lambda n: values[n])
     ranks: dict[int, int] = {}
     for position, number in enumerate(order):
@@ -316,20 +360,31 @@ def comparison_to_dict(comparison: Comparison, digits: int = 6) -> dict:
     A method without a curve has ``status`` ``"singular"``, ``"degenerate"`` or
     ``"too_few_points"``, ``cause`` (:func:`failure_cause`), the exception's message
     as ``error`` and ``metrics`` null; a method with one has status ``"ok"``."""
+    return _document(comparison.points, comparison.degree, comparison.weights,
+                     [_method_dict(m, {}, digits) for m in comparison.methods], comparison.ranks, comparison.agreement)
+
+
+def _document(points, degree: int, weights: str, entries: list[dict], ranks, agreement) -> dict:
+    """The JSON of :func:`comparison_to_dict` from the methods' entries (without
+    ranks: they are put in here, last in each metric, as ``_method_dict`` would)."""
+    for entry in entries:
+        for key, metric in (entry["metrics"] or {}).items():
+            if key in ranks:
+                metric["rank"] = ranks[key].get(entry["number"])
     return {
         "data": {
-            "points": [[_coordinate_text(c) for c in q] for q in comparison.points],
-            "degree": comparison.degree,
-            "weights": comparison.weights,
+            "points": [[_coordinate_text(c) for c in q] for q in points],
+            "degree": degree,
+            "weights": weights,
         },
         "metrics": [
             {"key": m.key, "label": m.label, "definition": m.definition, "kind": m.kind, "better": "lower"}
             for m in METRICS
         ],
         "thesis_groups": {g: [n for n in thesis.METHODS if THESIS_GROUPS[n] == g] for g in GROUP_ORDER},
-        "methods": [_method_dict(m, comparison.ranks, digits) for m in comparison.methods],
-        "rankings": {key: sorted(r, key=lambda n: (r[n], n)) for key, r in comparison.ranks.items()},
-        "agreement": {key: _agreement_dict(a) for key, a in comparison.agreement.items()},
+        "methods": entries,
+        "rankings": {key: sorted(r, key=lambda n: (r[n], n)) for key, r in ranks.items()},
+        "agreement": {key: _agreement_dict(a) for key, a in agreement.items()},
     }
 
 

@@ -19,6 +19,8 @@ over the time budget a 503; a request replaced by a newer one from the same tab
 
 from __future__ import annotations
 
+import asyncio
+import json
 from contextlib import asynccontextmanager
 from pathlib import Path
 
@@ -135,6 +137,18 @@ _ENDPOINTS = {
 }
 
 
+async def _compare(pool: WorkerPool, args: dict):
+    """The nine methods measured in parts, one per worker at once, then joined: the
+    bytes of the ``compare`` job (``tests/test_web_api.py`` holds them equal)."""
+    numbers = list(range(1, 10))
+    groups = [numbers[k::pool.size] for k in range(min(pool.size, len(numbers)))]
+    if len(groups) < 2:
+        return await pool.run("compare", args)
+    answers = await asyncio.gather(*[pool.run("compare_part", {**args, "methods": g}) for g in groups])
+    parts = [part for _, data in answers for part in json.loads(data)]
+    return await pool.run("compare_join", {**args, "parts": parts})
+
+
 def _extension(args: dict) -> str:
     what = args["format"]
     return {"json": ".json", "latex": ".tex"}.get(what) or FORMATS[what].extension
@@ -174,7 +188,10 @@ def create_app(source: Source | None = None, *, workers: int = 2, budget: float 
             kind = "curve" if name == "preview" else name
             key = (tab[:100], kind) if tab and kind in ("curve", "panel", "evaluate") else None
             try:
-                content_type, data = await pool.run(name, args, key=key)
+                if name == "compare":
+                    content_type, data = await _compare(pool, args)
+                else:
+                    content_type, data = await pool.run(name, args, key=key)
             except JobError as error:
                 return _error(400, error.kind, str(error), checks.field_of(error.kind), rid)
             except Overtime:

@@ -28,7 +28,7 @@ from ..io.data_files import parse_table
 from ..io.export.formats import FORMATS, export
 from ..io.json_contract import curve_to_dict
 from ..kernel.real import Real, to_fraction
-from ..quality.methods import compare_methods, comparison_to_dict
+from ..quality.methods import compare_methods, comparison_to_dict, joined_comparison, measure_methods, method_parts
 
 __all__ = ["JOBS", "run_job", "DIGITS"]
 
@@ -69,10 +69,12 @@ def curve_job(args: dict):
 
 def preview_job(args: dict):
     """What the page draws before the exact forms are ready: the certified decimals
-    (``DIGITS`` significant digits) of the knots, weights, control points and span
-    coefficients, as plain strings.  Not the JSON contract (that is ``curve``): no
-    exact text, which on irrational paths runs to megabytes (50 points with centroid
-    weights: 5 MB) and takes most of the time."""
+    (``DIGITS`` significant digits) of the knots, weights and control points, as
+    plain strings.  Not the JSON contract (that is ``curve``): no exact text, which
+    on irrational paths runs to megabytes (50 points with centroid weights: 5 MB)
+    and takes most of the time, and no span coefficients: the page draws the curve
+    from these by the Cox–de Boor recursion in floating point (``geometry.js``,
+    ``coordinatesOf``), for the picture only."""
     curve = _curve(args)
     d = lambda v: v.decimal(DIGITS)  # noqa: E731
     return _json({
@@ -80,10 +82,6 @@ def preview_job(args: dict):
         "knots": [d(Real.from_expr(u)) for u in curve.knots],
         "weights": [d(Real.from_expr(w)) for w in curve.weights],
         "control_points": [[d(c) for c in p] for p in curve.control_points],
-        "coordinates": [{"span": [d(Real.from_expr(a)), d(Real.from_expr(b))],
-                         "numerators": [[d(c) for c in num] for num in piece.numerators],
-                         "denominator": [d(c) for c in piece.denominator]}
-                        for piece, (a, b) in zip(curve.coordinates(), curve.spans)],
     })
 
 
@@ -99,6 +97,21 @@ def compare_job(args: dict):
     the source (``the request body``)."""
     comparison = compare_methods(args["points"], args["degree"], weights=args["weights"])
     out = comparison_to_dict(comparison, COMPARE_DIGITS)
+    out["data"]["source"] = "the request body"
+    return _json(out, ensure_ascii=False)
+
+
+def compare_part_job(args: dict):
+    """The methods ``args["methods"]`` of the comparison, measured, as plain data
+    (:func:`symnurbs.quality.methods.method_parts`): the server measures the nine
+    in parts on its workers at once and joins them (``compare_join``)."""
+    methods = measure_methods(args["points"], args["degree"], args["weights"], args["methods"])
+    return _json(method_parts(methods, COMPARE_DIGITS))
+
+
+def compare_join_job(args: dict):
+    """``compare``'s answer from the parts of ``compare_part``: the same bytes."""
+    out = joined_comparison(args["points"], args["degree"], args["weights"], args["parts"])
     out["data"]["source"] = "the request body"
     return _json(out, ensure_ascii=False)
 
@@ -215,7 +228,8 @@ def thesis_job(args: dict):
     return _json({"points": [[str(c) for c in q] for q in thesis.POINTS]})
 
 
-JOBS = {"curve": curve_job, "preview": preview_job, "explain": explain_job, "compare": compare_job, "evaluate": evaluate_job,
+JOBS = {"curve": curve_job, "preview": preview_job, "explain": explain_job, "compare": compare_job,
+        "compare_part": compare_part_job, "compare_join": compare_join_job, "evaluate": evaluate_job,
         "panel": panel_job, "download": download_job, "parse": parse_job, "thesis": thesis_job}
 
 

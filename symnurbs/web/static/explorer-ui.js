@@ -16,7 +16,7 @@
     $("metrics").textContent = "computing the nine methods…";
     document.querySelector('.error[data-for="methods"]').textContent = "";
     const curves = Promise.all(Object.values(METHODS).map(([knots, parametrization]) =>
-      post("/api/curve", { ...input, knots, parametrization, weights })));
+      post("/api/preview", { ...input, knots, parametrization, weights })));  // drawn from the decimals
     const [table, answers] = await Promise.all([post("/api/compare", { points: input.points, degree: input.degree, weights }), curves]);
     if (my !== methodsSeq) return;
     if (table.status !== 200) {
@@ -24,7 +24,8 @@
       $("metrics").textContent = "";
       return;
     }
-    S.methods = { table: table.data, curves: answers.map((a) => (a.status === 200 ? a.data : null)),
+    S.methods = { table: table.data,
+                  curves: answers.map((a) => (a.status === 200 ? { ...a.data, coordinates: G.coordinatesOf(a.data) } : null)),
                   ms: performance.now() - t0 };
     drawMetrics(); draw();
   }

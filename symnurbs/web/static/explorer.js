@@ -123,6 +123,7 @@
       return;
     }
     S.shown = pv.data; showErrors(null);
+    if (!S.shown.coordinates) S.shown.coordinates = G.coordinatesOf(S.shown);  // the span polynomials, for drawing
     draw();
     S.timings.push(performance.now() - t0);
     performance.mark(`symnurbs-redrawn-${seq}`);

@@ -3,7 +3,8 @@
 // page shows as a value comes from the server, exact or certified.
 "use strict";
 (function () {
-  const dec = (num) => parseFloat(typeof num === "string" ? num : num.decimal);  // a preview's string or a num
+  // a preview's string, a num of the contract, or a number computed here
+  const dec = (num) => (typeof num === "number" ? num : parseFloat(typeof num === "string" ? num : num.decimal));
 
   // One span of the contract: {span: [a, b], numerators: [[c_0..c_p] per axis], denominator}.
   function spanOf(piece) {
@@ -33,6 +34,47 @@
       C.push(c); C1.push(c1); C2.push(c2);
     }
     return { C, C1, C2 };
+  }
+
+  // The span polynomials (ascending powers of u) of the curve, for drawing: from the
+  // certified decimals of the knots, weights and control points of /api/preview, in
+  // floating point, by the Cox-de Boor recursion on polynomials (N_{j,p} on span i is a
+  // polynomial of degree p), in the form of the contract's "coordinates" (numbers).
+  function coordinatesOf(shown) {
+    const U = shown.knots.map(dec), w = shown.weights.map(dec), P = shown.control_points.map((q) => q.map(dec));
+    const p = shown.degree, dim = P[0].length, out = [];
+    const axpy = (acc, f, poly, c0, c1) => {  // acc += f * poly * (c0 + c1 u)
+      for (let k = 0; k < poly.length; k++) {
+        acc[k] += f * c0 * poly[k];
+        acc[k + 1] += f * c1 * poly[k];
+      }
+    };
+    for (let i = p; i < U.length - p - 1; i++) {
+      if (!(U[i] < U[i + 1])) continue;
+      let N = [[1]];  // N[j - (i - d)] = N_{j,d} for j = i - d .. i
+      for (let d = 1; d <= p; d++) {
+        const M = [];
+        for (let j = i - d; j <= i; j++) {
+          const acc = new Array(d + 1).fill(0);
+          const left = N[j - (i - d + 1)], right = N[j + 1 - (i - d + 1)];
+          const l = U[j + d] - U[j], r = U[j + d + 1] - U[j + 1];
+          if (left && l > 0) axpy(acc, 1 / l, left, -U[j], 1);
+          if (right && r > 0) axpy(acc, 1 / r, right, U[j + d + 1], -1);
+          M.push(acc);
+        }
+        N = M;
+      }
+      const den = new Array(p + 1).fill(0), num = [...Array(dim)].map(() => new Array(p + 1).fill(0));
+      N.forEach((poly, k) => {
+        const j = i - p + k;
+        poly.forEach((c, e) => {
+          den[e] += w[j] * c;
+          for (let a = 0; a < dim; a++) num[a][e] += w[j] * P[j][a] * c;
+        });
+      });
+      out.push({ span: [U[i], U[i + 1]], numerators: num, denominator: den });
+    }
+    return out;
   }
 
   // Samples {u, C, C1, C2} of the whole curve, `per` per span.
@@ -100,6 +142,6 @@
     return slash < 0 ? parseFloat(t) : parseFloat(t.slice(0, slash)) / parseFloat(t.slice(slash + 1));
   }
 
-  window.symnurbsGeometry = { dec, spanOf, evalSpan, sampleCurve, curvatureVector, basisAll, rationalAll, gridText,
+  window.symnurbsGeometry = { dec, spanOf, evalSpan, sampleCurve, coordinatesOf, curvatureVector, basisAll, rationalAll, gridText,
                               numberValue };
 })();
