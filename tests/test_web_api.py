@@ -309,3 +309,28 @@ def test_preview_is_the_contracts_decimals(client):
     # no span coefficients: the page draws from these (geometry.js coordinatesOf, tested in the browser)
     assert set(preview) == {"degree", "dimension", "knots", "weights", "control_points"}
     assert preview["degree"] == full["degree"] == 3 and preview["dimension"] == 2
+
+
+def test_a_new_curve_of_a_tab_ends_its_panel_but_not_another_tabs():
+    """A drag's new curve (preview or exact) ends the same tab's panel and hover value
+    computations, which are of the old curve (409); another tab's go on."""
+    import httpx
+
+    app = create_app(allowed_hosts=None, budget=120)
+    fifty = {"points": [[str(i), str((i * 7) % 11)] for i in range(50)], "span": "20", "digits": None}
+
+    async def scenario():
+        async with app.router.lifespan_context(app):
+            transport = httpx.ASGITransport(app=app)
+            async with httpx.AsyncClient(transport=transport, base_url="http://127.0.0.1") as c:
+                mine = asyncio.ensure_future(c.post("/api/panel", json=fifty, headers={"X-Symnurbs-Tab": "a"}))
+                other = asyncio.ensure_future(c.post("/api/panel", json=fifty, headers={"X-Symnurbs-Tab": "b"}))
+                await asyncio.sleep(0.3)
+                preview = await c.post("/api/preview", json={"points": P4, "degree": 1},
+                                       headers={"X-Symnurbs-Tab": "a"})
+                return await mine, await other, preview
+
+    mine, other, preview = asyncio.run(scenario())
+    assert preview.status_code == 200
+    assert mine.status_code == 409 and mine.json()["error"] == "Superseded"
+    assert other.status_code == 200 and other.json()["span"] == 20

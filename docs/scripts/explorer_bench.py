@@ -7,9 +7,12 @@ a short move, and reads the page's own timings: performance.now() from the momen
 the moved input is sent to the moment the curve, the polygon and the basis plots
 are redrawn from the certified decimals (``window.symnurbs.timings()``), and to the
 moment the exact forms (the JSON contract) are in (``exactTimings()``).  Beside each median it prints the time
-the library alone takes for the same construction in this process (interpolate and
-the JSON writer), so that the ratio says what the web layer adds on a loaded
-machine.  The nine-method overlay is timed from the toggle to its table.
+the library alone takes in this process for the worker's job behind the redraw
+(``/api/preview``) and for the exact forms (interpolate and the JSON writer), so that
+the ratios say what the web layer adds on a loaded machine; ``preview answered`` is
+the drag → the preview's answer in, before drawing.  The nine-method overlay is
+timed from the toggle to its table, beside ``compare_methods`` alone (wall and CPU
+time: the machine is shared).
 """
 
 from __future__ import annotations
@@ -41,6 +44,23 @@ def library_ms(points) -> float:
     return statistics.median(times)
 
 
+def preview_ms(points) -> float | None:
+    """The worker's job behind the redraw (/api/preview), in this process, fresh each time."""
+    try:
+        from symnurbs.web import jobs
+    except ImportError:
+        return None
+    times = []
+    for k in range(5):
+        moved = [list(q) for q in points]  # a new curve each time, as in a drag
+        moved[len(points) // 2][1] = f"{moved[len(points) // 2][1]}.{k + 1}1"
+        t = time.perf_counter()
+        jobs.preview_job({"points": moved, "degree": 3, "parametrization": "uniform", "knots": "uniform",
+                          "weights": "centroid"})
+        times.append((time.perf_counter() - t) * 1000)
+    return statistics.median(times)
+
+
 def drags(driver, points, count: int) -> list[float]:
     from selenium.webdriver import ActionChains
 
@@ -55,13 +75,15 @@ def drags(driver, points, count: int) -> list[float]:
         dx = 6 if j % 2 == 0 else -6
         ActionChains(driver).move_to_element(point).click_and_hold().move_by_offset(dx, dx).release().perform()
         settle(driver)
+    answered = driver.execute_script("return window.symnurbs.previewTimings ? window.symnurbs.previewTimings() : []")
     return (driver.execute_script("return window.symnurbs.timings()")[before:],
-            driver.execute_script("return window.symnurbs.exactTimings()")[exact_before:])
+            driver.execute_script("return window.symnurbs.exactTimings()")[exact_before:], answered[before:])
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--drags", type=int, default=15)
+    parser.add_argument("--no-methods", action="store_true", help="skip the nine-method overlay")
     args = parser.parse_args()
     from selenium import webdriver
 
@@ -73,15 +95,18 @@ def main() -> int:
         sets = {"thesis, 9 points": [[str(c) for c in q] for q in thesis.POINTS],
                 "50 points": [[str(i), str((i * 7) % 11)] for i in range(50)]}
         print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}")
-        print("| data | drags | drag → redrawn, median (ms) | min | → exact forms, median (ms) | library alone, "
-              "median (ms) | ratio redrawn / library |")
-        print("|---|---|---|---|---|---|---|")
+        print("| data | drags | drag → redrawn, median (ms) | min | preview answered (ms) | → exact forms, "
+              "median (ms) | preview job alone (ms) | interpolate + JSON alone (ms) |")
+        print("|---|---|---|---|---|---|---|---|")
         for name, points in sets.items():
-            ms, exact = drags(driver, points, args.drags)
-            lib = library_ms(points)
+            ms, exact, answered = drags(driver, points, args.drags)
+            lib, job = library_ms(points), preview_ms(points)
             med = statistics.median(ms)
-            print(f"| {name} | {len(ms)} | {med:.0f} | {min(ms):.0f} | {statistics.median(exact):.0f} | {lib:.0f} | "
-                  f"{med / lib:.1f} |")
+            print(f"| {name} | {len(ms)} | {med:.0f} | {min(ms):.0f} | "
+                  f"{statistics.median(answered) if answered else float('nan'):.0f} | "
+                  f"{statistics.median(exact):.0f} | {job if job is not None else float('nan'):.0f} | {lib:.0f} |")
+        if args.no_methods:
+            return 0
         driver.execute_script("window.symnurbs.setInput(arguments[0])", {"points": sets["thesis, 9 points"],
                               "degree": 3, "parametrization": "uniform", "knots": "uniform", "weights": "centroid"})
         settle(driver)
@@ -94,8 +119,11 @@ def main() -> int:
 
         compare_methods(thesis.POINTS, 3)
         lib = (time.perf_counter() - t) * 1000
-        print(f"| nine methods + metrics, thesis | 1 | {ms:.0f} | {ms:.0f} | – | {lib:.0f} (compare_methods) | "
-              f"{ms / lib:.1f} |")
+        cpu = time.process_time()
+        compare_methods(thesis.POINTS, 3)
+        cpu = (time.process_time() - cpu) * 1000
+        print(f"| nine methods + metrics, thesis | 1 | {ms:.0f} | {ms:.0f} | – | – | "
+              f"compare_methods {lib:.0f} wall, {cpu:.0f} CPU | |")
         print(f"load average after: {os.getloadavg()[0]:.1f}")
     finally:
         driver.quit()

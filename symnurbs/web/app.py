@@ -187,6 +187,11 @@ def create_app(source: Source | None = None, *, workers: int = 2, budget: float 
             # one tab's newer curve (its decimals or its exact forms) ends the older one's computation
             kind = "curve" if name == "preview" else name
             key = (tab[:100], kind) if tab and kind in ("curve", "panel", "evaluate") else None
+            if key is not None and kind == "curve":
+                # a new curve of this tab: its panel and the value under the cursor are
+                # of the old one; their computations would only slow the new curve down
+                pool.cancel((key[0], "panel"))
+                pool.cancel((key[0], "evaluate"))
             try:
                 if name == "compare":
                     content_type, data = await _compare(pool, args)

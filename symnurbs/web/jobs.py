@@ -79,8 +79,10 @@ def preview_job(args: dict):
     d = lambda v: v.decimal(DIGITS)  # noqa: E731
     return _json({
         "degree": curve.degree, "dimension": curve.dimension,
-        "knots": [d(Real.from_expr(u)) for u in curve.knots],
-        "weights": [d(Real.from_expr(w)) for w in curve.weights],
+        # the certified values (weight_values from the radicands: the exact SymPy weights
+        # r_i^(1/4) cost SymPy's factoring of every radicand, most of a 50-point preview)
+        "knots": [d(u) for u in curve.knot_values],
+        "weights": [d(w) for w in curve.weight_values],
         "control_points": [[d(c) for c in p] for p in curve.control_points],
     })
 

@@ -103,6 +103,13 @@ class WorkerPool:
         self._workers.append(fresh)
         self._idle.put_nowait(fresh)
 
+    def cancel(self, key) -> None:
+        """End the job running (or waiting) under ``key``, if any: it raises
+        :class:`Superseded`."""
+        running = self._running.get(key)
+        if running is not None and not running.done():
+            running.set_result(None)
+
     async def run(self, name: str, args: dict, key=None, budget: float | None = None):
         """The result of job ``name``; raises :class:`JobError`, :class:`Overtime`
         or :class:`Superseded`."""

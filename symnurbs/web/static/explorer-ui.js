@@ -54,7 +54,7 @@
     const body = { ...clone(S.resultInput), span: S.span, digits: digits === "" ? null : +digits, symbolic: $("symbolic").checked };
     if (S.span >= S.result.coordinates.length) body.span = S.span = 0;
     const r = await post("/api/panel", body, true);
-    if (my !== panelSeq) return;
+    if (my !== panelSeq || r.status === 409) return;  // 409: a newer curve of this tab ended it; its own panel follows
     document.querySelector('.error[data-for="panel"]').textContent = r.status === 200 ? "" : `${r.data.error}: ${r.data.message}`;
     if (r.status === 200) drawPanel(r.data);
   }
@@ -196,6 +196,7 @@
     error: () => S.error,
     timings: () => S.timings.slice(),
     exactTimings: () => S.exactTimings.slice(),
+    previewTimings: () => S.previewTimings.slice(),  // drag → the preview's answer in (before drawing)
     methods: () => (S.methods ? { table: S.methods.table, ms: S.methods.ms } : null),
     setInput: (input) => { Object.assign(S.input, clone(input)); syncControls(); draw(); schedule(); },
     hover: (u) => setHover(u),

@@ -19,7 +19,7 @@
     input: { points: [], degree: 3, parametrization: "uniform", knots: "uniform", weights: "centroid" },
     result: null, resultInput: null, error: null,
     seq: 0, inFlight: false, dirty: false, pending: 0,
-    span: 0, hoverU: null, panels: {}, methods: null, samples: [], drag: null, timings: [], exactTimings: [], shown: null,
+    span: 0, hoverU: null, panels: {}, methods: null, samples: [], drag: null, timings: [], previewTimings: [], exactTimings: [], shown: null,
   };
   const clone = (x) => JSON.parse(JSON.stringify(x));
   const el = (name, attrs, parent) => {
@@ -115,6 +115,7 @@
     const t0 = performance.now();
     setStatus("computing…");
     const pv = await post("/api/preview", input, true);
+    const answered = performance.now() - t0;
     S.inFlight = false;
     if (seq !== S.seq || pv.answered !== pv.rid || pv.status === 409) { if (S.dirty) schedule(); return; }
     if (pv.status !== 200) {
@@ -126,6 +127,7 @@
     if (!S.shown.coordinates) S.shown.coordinates = G.coordinatesOf(S.shown);  // the span polynomials, for drawing
     draw();
     S.timings.push(performance.now() - t0);
+    S.previewTimings.push(answered);
     performance.mark(`symnurbs-redrawn-${seq}`);
     setStatus(`${input.points.length} points, redrawn in ${Math.round(performance.now() - t0)} ms; exact forms…`);
     if (S.dirty) { schedule(); return; }  // a newer input: skip this one's exact forms
@@ -182,7 +184,9 @@
     };
   }
 
-  function draw() {
+  // The whole page from S.input and S.shown; `moving`: only the views and the table
+  // (a point being dragged: the curve and its basis functions wait for their preview).
+  function draw(moving) {
     const dim = S.input.points[0].length;
     const views = viewsOf(dim);
     const host = $("views");
@@ -197,10 +201,10 @@
       const svg = el("svg", { class: "view", xmlns: SVG }, host);
       attachView(svg);
     }
-    S.samples = S.shown ? G.sampleCurve(S.shown, 48) : [];
+    if (S.sampled !== S.shown) { S.samples = S.shown ? G.sampleCurve(S.shown, 48) : []; S.sampled = S.shown; }
     const box = bounds(dim);
     views.forEach(([a, b], v) => drawView(host.children[v], a, b, box));
-    drawBasis();
+    if (moving !== true) drawBasis();
     drawTable();
   }
 
@@ -211,7 +215,8 @@
     svg._frame = f;
     el("rect", { x: 0, y: 0, width: "100%", height: "100%", fill: "#ffffff", class: "background" }, svg);
     el("text", { x: 8, y: 16, "font-size": 12, fill: "#667" }, svg).textContent = `${AXES[a]}–${AXES[b]} view`;
-    const path = (pts, attrs) => el("polyline", { points: pts.map((q) => f.to(q).join(",")).join(" "), fill: "none", ...attrs }, svg);
+    const px = (q) => { const [X, Y] = f.to(q); return `${X.toFixed(1)},${Y.toFixed(1)}`; };  // a tenth of a pixel
+    const path = (pts, attrs) => el("polyline", { points: pts.map(px).join(" "), fill: "none", ...attrs }, svg);
     const data = S.input.points.map((q) => q.map(G.numberValue));
     path(data, { stroke: "#bbb", "stroke-dasharray": "3 3", "stroke-width": 1 });
     if (S.methods && $("show-methods").checked) {
@@ -308,7 +313,7 @@
         const q = S.input.points[d.index];
         q[d.a] = G.gridText(x, step); q[d.b] = G.gridText(y, step);
         d.moved = true;
-        draw();
+        draw(true);
         schedule();
       } else if (!d) {
         hoverCurve(svg, ev);
@@ -377,11 +382,13 @@
     drawBasis();
     if (u === null) return;
     const s = sampleAt(u);
-    if (s && s.span !== S.span) { S.span = s.span; X.loadPanel(); }
     const my = ++hoverSeq;
-    // the certified value once the cursor rests (120 ms), never while a curve is computed
+    // the span's panel and the certified value once the cursor rests (120 ms), never
+    // while a curve is computed or a point dragged (a drag starts with the pointer on
+    // a data point, which lies on the curve: its panel would compete with the preview)
     await new Promise((done) => setTimeout(done, 120));
     if (my !== hoverSeq || S.inFlight || S.drag || !S.resultInput || JSON.stringify(S.resultInput) !== JSON.stringify(S.input)) return;
+    if (s && s.span !== S.span) { S.span = s.span; X.loadPanel(); }
     const uText = G.gridText(Math.min(1, Math.max(0, u)), 1e-4);
     const r = await post("/api/evaluate", { ...clone(S.resultInput), u: uText }, true);
     if (my !== hoverSeq || r.status !== 200) return;
@@ -403,8 +410,18 @@
     const k = Number.isInteger(chosen) ? Math.min(chosen, p) : p;
     const W = 800, H = 170, top = 8, bottom = 150;
     const X = (u) => 10 + u * (W - 20), Y = (v) => bottom - v * (bottom - top);
-    for (const [id, fn, count] of [["basis", (u) => G.basisAll(knots, k, u), knots.length - 1 - k],
-                                     ["rational", (u) => G.rationalAll(knots, p, w, u), w.length]]) {
+    const us = [];
+    for (let j = 0; j <= 400; j++) us.push(j / 400);
+    knots.forEach((u) => { if (u > 0 && u < 1) us.push(u - 1e-9, u); });
+    us.sort((x, y) => x - y);
+    // N_{i,p} once per u (R_{i,p} from them), N_{i,k} only for another k
+    const Np = us.map((u) => G.basisAll(knots, p, u));
+    const Nk = k === p ? Np : us.map((u) => G.basisAll(knots, k, u));
+    const R = Np.map((N) => {
+      const Wu = N.reduce((t, x, i) => t + x * w[i], 0);
+      return N.map((x, i) => (Wu > 0 ? x * w[i] / Wu : 0));
+    });
+    for (const [id, values, count, deg] of [["basis", Nk, knots.length - 1 - k, k], ["rational", R, w.length, p]]) {
       const svg = $(id);
       el("rect", { x: 0, y: 0, width: W, height: H, fill: "#fff" }, svg);
       if (S.hoverU !== null) {
@@ -416,15 +433,13 @@
       }
       knots.forEach((u) => el("line", { x1: X(u), x2: X(u), y1: bottom, y2: bottom + 6, stroke: "#c03" }, svg));
       el("line", { x1: X(0), x2: X(1), y1: bottom, y2: bottom, stroke: "#999" }, svg);
-      const us = [];
-      for (let j = 0; j <= 400; j++) us.push(j / 400);
-      knots.forEach((u) => { if (u > 0 && u < 1) us.push(u - 1e-9, u); });
-      us.sort((x, y) => x - y);
-      const values = us.map(fn);
       for (let i = 0; i < count; i++) {
-        el("polyline", { points: us.map((u, j) => `${X(u)},${Y(values[j][i])}`).join(" "), fill: "none",
-                         stroke: METHOD_COLORS[i % 9], "stroke-width": 1.5, class: `${id}-function`,
-                         "data-index": i }, svg);
+        // each function over its support [u_i, u_{i+deg+1}] only: it is 0 elsewhere (the axis)
+        const lo = knots[i], hi = knots[Math.min(i + deg + 1, knots.length - 1)];
+        const pts = [];
+        us.forEach((u, j) => { if (u >= lo && u <= hi) pts.push(`${X(u).toFixed(1)},${Y(values[j][i]).toFixed(1)}`); });
+        el("polyline", { points: pts.join(" "), fill: "none", stroke: METHOD_COLORS[i % 9], "stroke-width": 1.5,
+                         class: `${id}-function`, "data-index": i }, svg);
       }
       el("text", { x: 12, y: H - 2, "font-size": 11, fill: "#667" }, svg).textContent = "u = 0";
       el("text", { x: W - 40, y: H - 2, "font-size": 11, fill: "#667" }, svg).textContent = "u = 1";
