@@ -151,12 +151,30 @@ class SpanForm:
         self._den, self._a = fixed(self.denominator), fixed(self.a_poly)
         self._d = tuple(fixed(d) for d in self.d_polys)
         self.critical: list[int] | None = None  # extrema of the speed (quality.metrics)
+        # W(t) and A(t) at the fixed-point nodes already met: the speed, κ²·speed and
+        # the distance integrands (and the speed's extrema) meet the same nodes
+        self._w_at: dict[int, int] = {}
+        self._a_at: dict[int, int] = {}
 
     def u(self, t: mpf) -> mpf:
         return self.a + self.width * t
 
+    def w_fixed(self, t: int) -> int:
+        """W(t) in fixed point, remembered."""
+        w = self._w_at.get(t)
+        if w is None:
+            w = self._w_at[t] = fx_eval(self._den, t)
+        return w
+
+    def a_fixed(self, t: int) -> int:
+        """A(t) in fixed point, remembered."""
+        a = self._a_at.get(t)
+        if a is None:
+            a = self._a_at[t] = fx_eval(self._a, t)
+        return a
+
     def point_fixed(self, t: int) -> list[int]:
-        w = fx_eval(self._den, t)
+        w = self.w_fixed(t)
         return [fx_div(fx_eval(n, t), w) for n in self._num]
 
     def point(self, t: mpf) -> list[mpf]:
@@ -164,8 +182,8 @@ class SpanForm:
 
     def speed_fixed(self, t: int) -> int:
         """|dC/dt|·2^-length_shift in fixed point (see :meth:`unshift_speed`)."""
-        w = fx_eval(self._den, t)
-        return fx_div(fx_sqrt(fx_eval(self._a, t)), fx_mul(w, w))
+        w = self.w_fixed(t)
+        return fx_div(fx_sqrt(self.a_fixed(t)), fx_mul(w, w))
 
     def unshift_speed(self, x: mpf) -> mpf:
         """A value of the dimension of :meth:`speed_fixed` in the data's unit (exact)."""
@@ -178,7 +196,7 @@ class SpanForm:
     def curvature_raw(self, x: int) -> tuple[int, int] | None:
         """:meth:`curvature_squared_speed` at the fixed-point x as ``(m, e)``, value
         m·2^e (exact), or None for +∞."""
-        a, w = fx_eval(self._a, x), fx_eval(self._den, x)
+        a, w = self.a_fixed(x), self.w_fixed(x)
         denominator = a * a * fx_sqrt(a)
         if denominator <= 0:
             return None
