@@ -84,6 +84,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--drags", type=int, default=15)
     parser.add_argument("--no-methods", action="store_true", help="skip the nine-method overlay")
+    parser.add_argument("--method-runs", type=int, default=3, help="toggles of the nine-method overlay")
     args = parser.parse_args()
     from selenium import webdriver
 
@@ -107,12 +108,20 @@ def main() -> int:
                   f"{statistics.median(exact):.0f} | {job if job is not None else float('nan'):.0f} | {lib:.0f} |")
         if args.no_methods:
             return 0
-        driver.execute_script("window.symnurbs.setInput(arguments[0])", {"points": sets["thesis, 9 points"],
-                              "degree": 3, "parametrization": "uniform", "knots": "uniform", "weights": "centroid"})
-        settle(driver)
-        driver.find_element("id", "show-methods").click()
-        wait_for(driver, "window.symnurbs.methods()", "the nine methods", limit=600)
-        ms = driver.execute_script("return window.symnurbs.methods().ms")
+        runs = []
+        for r in range(args.method_runs):  # the thesis data, then Q_4 moved by r/1000: nothing cached
+            points = [list(q) for q in sets["thesis, 9 points"]]
+            if r:
+                points[4][1] = f"{5 + r / 1000:g}"
+            driver.execute_script("window.symnurbs.setInput(arguments[0])", {"points": points, "degree": 3,
+                                  "parametrization": "uniform", "knots": "uniform", "weights": "centroid"})
+            settle(driver)
+            driver.find_element("id", "show-methods").click()
+            wait_for(driver, "window.symnurbs.methods()", "the nine methods", limit=600)
+            runs.append(driver.execute_script("return window.symnurbs.methods().ms"))
+            driver.find_element("id", "show-methods").click()
+            settle(driver)
+        ms = statistics.median(runs)
         t = time.perf_counter()
         symnurbs.io.json_contract  # noqa: B018
         from symnurbs.quality.methods import compare_methods
@@ -122,7 +131,7 @@ def main() -> int:
         cpu = time.process_time()
         compare_methods(thesis.POINTS, 3)
         cpu = (time.process_time() - cpu) * 1000
-        print(f"| nine methods + metrics, thesis | 1 | {ms:.0f} | {ms:.0f} | – | – | "
+        print(f"| nine methods + metrics, thesis | {len(runs)} | {ms:.0f} | {min(runs):.0f} | – | – | "
               f"compare_methods {lib:.0f} wall, {cpu:.0f} CPU | |")
         print(f"load average after: {os.getloadavg()[0]:.1f}")
     finally:
