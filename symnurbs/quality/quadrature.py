@@ -29,6 +29,7 @@ from mpmath.libmp import finf, from_int, from_man_exp, fzero, mpf_add, mpf_div, 
 __all__ = ["tanh_sinh", "fixed_nodes"]
 
 _NODES: dict = {}
+_SEEN: set = set()
 
 
 def fixed_nodes(lo: mpf, hi: mpf, degree: int, prec: int, fix: int) -> list[tuple[int, tuple]]:
@@ -57,9 +58,16 @@ def fixed_nodes(lo: mpf, hi: mpf, degree: int, prec: int, fix: int) -> list[tupl
                           mpf_mul(c, w._mpf_, work, "n")) for x, w in standard]
         finally:
             mp.prec = orig
-        if len(_NODES) > 20000:
-            _NODES.clear()
-        _NODES[key] = nodes
+        # kept from the second use of an interval on (as mpmath does): [0, 1] and the
+        # speed's extrema recur, the distance's pieces mostly not; bounded in memory
+        if key in _SEEN:
+            if len(_NODES) > 512:
+                _NODES.clear()
+            _NODES[key] = nodes
+        else:
+            if len(_SEEN) > 8192:
+                _SEEN.clear()
+            _SEEN.add(key)
     return nodes
 
 
