@@ -144,7 +144,11 @@ async def _compare(pool: WorkerPool, args: dict):
     groups = [numbers[k::pool.size] for k in range(min(pool.size, len(numbers)))]
     if len(groups) < 2:
         return await pool.run("compare", args)
-    answers = await asyncio.gather(*[pool.run("compare_part", {**args, "methods": g}) for g in groups])
+    answers = await asyncio.gather(*[pool.run("compare_part", {**args, "methods": g}) for g in groups],
+                                   return_exceptions=True)
+    for answer in answers:  # a bad degree fails every part alike: the first one's error is the answer
+        if isinstance(answer, BaseException):
+            raise answer
     parts = [part for _, data in answers for part in json.loads(data)]
     return await pool.run("compare_join", {**args, "parts": parts})
 
