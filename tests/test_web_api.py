@@ -122,6 +122,22 @@ def test_compare_equals_the_command_line(client, tmp_path):
     assert answer == printed
 
 
+def test_compare_in_parts_is_the_same_bytes(client, tmp_path):
+    """The server measures the nine methods in parts on its two workers and joins
+    them: the bytes of the one-process job, and the command line's document."""
+    from symnurbs.web.jobs import compare_job
+
+    points = [["0", "0"], ["1", "2"], ["3", "5/2"], ["4", "0"], ["6", "1"]]
+    body = {"points": points, "degree": 2, "weights": "centroid"}
+    r = client.post("/api/compare", json=body)
+    assert r.status_code == 200
+    assert r.content == compare_job({"points": points, "degree": 2, "weights": "centroid"})[1]
+    printed = cli(["compare", write_csv(tmp_path, points), "--degree", "2", "--format", "json"])
+    document = json.loads(printed)
+    document["data"]["source"] = "the request body"
+    assert r.text == json.dumps(document, indent=1, ensure_ascii=False) + "\n"
+
+
 def test_evaluate_and_panel_agree_with_the_library(client):
     import symnurbs
     from symnurbs.io import latex
@@ -290,5 +306,31 @@ def test_preview_is_the_contracts_decimals(client):
     decimals = lambda xs: [x["decimal"] for x in xs]  # noqa: E731
     assert preview["knots"] == decimals(full["knots"]) and preview["weights"] == decimals(full["weights"])
     assert preview["control_points"] == [decimals(p) for p in full["control_points"]]
-    assert preview["coordinates"] == [{"span": decimals(c["span"]), "numerators": [decimals(n) for n in c["numerators"]],
-                                       "denominator": decimals(c["denominator"])} for c in full["coordinates"]]
+    # no span coefficients: the page draws from these (geometry.js coordinatesOf, tested in the browser)
+    assert set(preview) == {"degree", "dimension", "knots", "weights", "control_points"}
+    assert preview["degree"] == full["degree"] == 3 and preview["dimension"] == 2
+
+
+def test_a_new_curve_of_a_tab_ends_its_panel_but_not_another_tabs():
+    """A drag's new curve (preview or exact) ends the same tab's panel and hover value
+    computations, which are of the old curve (409); another tab's go on."""
+    import httpx
+
+    app = create_app(allowed_hosts=None, budget=120)
+    fifty = {"points": [[str(i), str((i * 7) % 11)] for i in range(50)], "span": "20", "digits": None}
+
+    async def scenario():
+        async with app.router.lifespan_context(app):
+            transport = httpx.ASGITransport(app=app)
+            async with httpx.AsyncClient(transport=transport, base_url="http://127.0.0.1") as c:
+                mine = asyncio.ensure_future(c.post("/api/panel", json=fifty, headers={"X-Symnurbs-Tab": "a"}))
+                other = asyncio.ensure_future(c.post("/api/panel", json=fifty, headers={"X-Symnurbs-Tab": "b"}))
+                await asyncio.sleep(0.3)
+                preview = await c.post("/api/preview", json={"points": P4, "degree": 1},
+                                       headers={"X-Symnurbs-Tab": "a"})
+                return await mine, await other, preview
+
+    mine, other, preview = asyncio.run(scenario())
+    assert preview.status_code == 200
+    assert mine.status_code == 409 and mine.json()["error"] == "Superseded"
+    assert other.status_code == 200 and other.json()["span"] == 20
