@@ -10,8 +10,7 @@ messages about a value all name it by that place.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
-from typing import Any, Literal
+from typing import Any, Literal, NamedTuple
 
 __all__ = ["ValueRef", "as_ref", "KINDS"]
 
@@ -23,9 +22,9 @@ KINDS = ("control point", "homogeneous", "numerator", "denominator", "derivative
 _COORDINATES = "xyz"
 
 
-@dataclass(frozen=True, slots=True)
-class ValueRef:
-    """The place of one derived value.  Made by the class methods:
+class ValueRef(NamedTuple):
+    """The place of one derived value (an immutable named tuple: a curve makes
+    one per value, so it is as cheap as a tuple).  Made by the class methods:
 
     * ``control_point(i, d)`` -- P_i's coordinate d; ``homogeneous(i, d)`` -- of w_i·P_i;
     * ``numerator(s, d, e)`` / ``denominator(s, e)`` -- the u^e coefficient of
@@ -86,7 +85,7 @@ class ValueRef:
 
     def with_coordinate(self, d: int) -> ValueRef:
         """The same value of coordinate d."""
-        return replace(self, coordinate=d)
+        return self._replace(coordinate=d)
 
     def describe(self) -> str:
         """The value in words, for a message: ``P_3.y``, ``the u^2 coefficient of
