@@ -145,7 +145,7 @@ def test_tie_decided_exactly_without_the_structure(tmp_path, monkeypatch):
     """With the structure switched off, P_2.y = 17/8 arrives as a certified value
     whose enclosures straddle the tie 2.125: decided as the exact question
     P_2.y - 2.125 = 0 (one transposed solve), then rounded to even: 2.12."""
-    monkeypatch.setattr(zeros, "_by_structure", lambda numbers, ref: None)
+    monkeypatch.setattr(zeros, "_by_structure", lambda numbers, ref, kind: None)
     status, out, err = run(["interpolate", "--degree", "1", "--param", "chord", "--knots", "average",
                             "--weights", "unit", "--digits", "3"], tmp_path, TIE_POINTS)
     assert status == 0, err
@@ -166,8 +166,8 @@ def test_tie_decided_exactly_without_the_structure(tmp_path, monkeypatch):
 def out_of_reach(monkeypatch):
     """Every exact decision switched off: the structure, symmetry, the value's own
     test and the whole curve's exact construction."""
-    monkeypatch.setattr(zeros, "_by_structure", lambda numbers, ref: None)
-    monkeypatch.setattr(zeros, "_by_symmetry", lambda numbers, ref: None)
+    monkeypatch.setattr(zeros, "_by_structure", lambda numbers, ref, kind: None)
+    monkeypatch.setattr(zeros, "_by_symmetry", lambda numbers, ref, kind: None)
     monkeypatch.setattr(zeros, "is_zero_exactly", lambda inputs, ref, offset=None: None)
     monkeypatch.setattr(values.CertifiedNumbers, "exact_construction", property(lambda self: None))
 
@@ -261,7 +261,7 @@ def test_tie_of_a_deferred_value_without_the_structure(monkeypatch):
     """Rational parameters and knots with centroid weights (fourth roots): P_2.y =
     17/8 is a deferred value whose enclosures straddle 2.125; its own exact test of
     P_2.y - 17/8 = 0 decides it without the whole curve's exact form."""
-    monkeypatch.setattr(zeros, "_by_structure", lambda numbers, ref: None)
+    monkeypatch.setattr(zeros, "_by_structure", lambda numbers, ref, kind: None)
     curve = interpolate(TIE_POINTS, 1, "uniform", "uniform", "centroid")
     value = curve.control_points[2][1]
     assert value.decimal(3) == "2.12" and value.decimal_places(2) == "2.12"

@@ -20,6 +20,7 @@ Kind = Literal["control point", "homogeneous", "numerator", "denominator", "deri
 KINDS = ("control point", "homogeneous", "numerator", "denominator", "derivative", "basis", "rational")
 
 _COORDINATES = "xyz"
+_new = tuple.__new__
 
 
 class ValueRef(NamedTuple):
@@ -44,34 +45,36 @@ class ValueRef(NamedTuple):
     at: Any = None
     order: int = 0
 
+    # (the class methods fill all six fields through tuple.__new__: a curve makes
+    # one ValueRef per value, and this is twice as fast as the keyword constructor)
     @classmethod
     def control_point(cls, i: int, d: int) -> ValueRef:
-        return cls("control point", i, d)
+        return _new(cls, ("control point", i, d, None, None, 0))
 
     @classmethod
     def homogeneous(cls, i: int, d: int) -> ValueRef:
-        return cls("homogeneous", i, d)
+        return _new(cls, ("homogeneous", i, d, None, None, 0))
 
     @classmethod
     def numerator(cls, s: int, d: int, e: int) -> ValueRef:
-        return cls("numerator", s, d, e)
+        return _new(cls, ("numerator", s, d, e, None, 0))
 
     @classmethod
     def denominator(cls, s: int, e: int) -> ValueRef:
-        return cls("denominator", s, None, e)
+        return _new(cls, ("denominator", s, None, e, None, 0))
 
     @classmethod
     def coefficient(cls, s: int, d: int | None, e: int) -> ValueRef:
         """The numerator's coefficient for a coordinate d, the denominator's for d None."""
-        return cls("denominator", s, None, e) if d is None else cls("numerator", s, d, e)
+        return _new(cls, ("denominator", s, None, e, None, 0) if d is None else ("numerator", s, d, e, None, 0))
 
     @classmethod
     def derivative(cls, s: int, d: int, x, order: int) -> ValueRef:
-        return cls("derivative", s, d, at=x, order=order)
+        return _new(cls, ("derivative", s, d, None, x, order))
 
     @classmethod
     def entry(cls, kind: Literal["basis", "rational"], r: int, c: int) -> ValueRef:
-        return cls(kind, r, power=c)
+        return _new(cls, (kind, r, None, c, None, 0))
 
     @property
     def is_point(self) -> bool:

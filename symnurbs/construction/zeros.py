@@ -40,6 +40,8 @@ from .structure import AffineValue, Structure
 from .symmetry import Reversal, find_reversal, symmetric_path
 from .weights import exact_weight
 
+_POINTS, _COEFFICIENTS = ("control point", "homogeneous"), ("numerator", "denominator")
+
 __all__ = ["CurveValues", "forced_value", "own_test", "derivative_is_zero", "reversal_of"]
 
 
@@ -75,14 +77,15 @@ def reversal_of(points, degree: int, radicands, parameters=None, knots=None) -> 
 def forced_value(numbers: CurveValues, where: ValueRef | tuple) -> Real | None:
     """The exact value at ``where`` when the construction, the data's structure
     or symmetry fixes it without a solve (steps 1–3 of the module docstring), else None."""
-    ref = as_ref(where)
-    if ref.is_coefficient and ref.index == 0 and ref.power == 0:  # C(0) = Q_0, the first span starts at 0
+    ref = where if type(where) is ValueRef else as_ref(where)
+    kind = ref.kind
+    if ref.index == 0 and ref.power == 0 and kind in _COEFFICIENTS:  # C(0) = Q_0, the first span starts at 0
         d = ref.coordinate
         return _weight_times(numbers, 0, Fraction(1) if d is None else numbers.points[0][d])
-    structural = _by_structure(numbers, ref)
+    structural = _by_structure(numbers, ref, kind)
     if structural is not None:
         return structural
-    return _by_symmetry(numbers, ref)
+    return _by_symmetry(numbers, ref, kind)
 
 
 def own_test(numbers: CurveValues, where: ValueRef, offset: Fraction | None = None) -> bool | None:
@@ -98,13 +101,12 @@ def own_test(numbers: CurveValues, where: ValueRef, offset: Fraction | None = No
         return None
 
 
-def _by_symmetry(numbers: CurveValues, ref: ValueRef) -> Real | None:
+def _by_symmetry(numbers: CurveValues, ref: ValueRef, kind: str) -> Real | None:
     reversal = numbers.reversal
     symmetry = reversal() if reversal is not None else None
     if symmetry is None:
         return None
-    kind = ref.kind
-    if ref.is_point:
+    if kind in _POINTS:
         i = ref.index
         value = symmetry.control_point(i, ref.coordinate)
         if value is None:
@@ -112,7 +114,7 @@ def _by_symmetry(numbers: CurveValues, ref: ValueRef) -> Real | None:
         if kind == "control point" or value == 0:
             return Real.rational(value)
         return _weight_times(numbers, i, value)
-    if ref.is_coefficient:
+    if kind in _COEFFICIENTS:
         if symmetry.coefficient_is_zero(ref.index, len(numbers.spans), ref.coordinate, ref.power):
             return Real.rational(0)
         return None
@@ -125,7 +127,7 @@ def _by_symmetry(numbers: CurveValues, ref: ValueRef) -> Real | None:
     return None
 
 
-def _by_structure(numbers: CurveValues, ref: ValueRef) -> Real | None:
+def _by_structure(numbers: CurveValues, ref: ValueRef, kind: str) -> Real | None:
     """The value at ``ref`` where the data's structure fixes it
     (:mod:`~symnurbs.construction.structure`: affine relations, polynomial
     precision, P = Q at degree 1 with knots at the parameters), else None."""
@@ -133,8 +135,8 @@ def _by_structure(numbers: CurveValues, ref: ValueRef) -> Real | None:
     structure = find() if find is not None else None
     if structure is None:
         return None
-    kind, d = ref.kind, ref.coordinate
-    if ref.is_point:
+    d = ref.coordinate
+    if kind in _POINTS:
         i = ref.index
         value = structure.control_point(i, d)
         if value is None:
