@@ -10,8 +10,7 @@ messages about a value all name it by that place.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
-from typing import Any, Literal
+from typing import Any, Literal, NamedTuple
 
 __all__ = ["ValueRef", "as_ref", "KINDS"]
 
@@ -21,11 +20,12 @@ Kind = Literal["control point", "homogeneous", "numerator", "denominator", "deri
 KINDS = ("control point", "homogeneous", "numerator", "denominator", "derivative", "basis", "rational")
 
 _COORDINATES = "xyz"
+_new = tuple.__new__
 
 
-@dataclass(frozen=True, slots=True)
-class ValueRef:
-    """The place of one derived value.  Made by the class methods:
+class ValueRef(NamedTuple):
+    """The place of one derived value (an immutable named tuple: a curve makes
+    one per value, so it is as cheap as a tuple).  Made by the class methods:
 
     * ``control_point(i, d)`` -- P_i's coordinate d; ``homogeneous(i, d)`` -- of w_i·P_i;
     * ``numerator(s, d, e)`` / ``denominator(s, e)`` -- the u^e coefficient of
@@ -45,34 +45,36 @@ class ValueRef:
     at: Any = None
     order: int = 0
 
+    # (the class methods fill all six fields through tuple.__new__: a curve makes
+    # one ValueRef per value, and this is twice as fast as the keyword constructor)
     @classmethod
     def control_point(cls, i: int, d: int) -> ValueRef:
-        return cls("control point", i, d)
+        return _new(cls, ("control point", i, d, None, None, 0))
 
     @classmethod
     def homogeneous(cls, i: int, d: int) -> ValueRef:
-        return cls("homogeneous", i, d)
+        return _new(cls, ("homogeneous", i, d, None, None, 0))
 
     @classmethod
     def numerator(cls, s: int, d: int, e: int) -> ValueRef:
-        return cls("numerator", s, d, e)
+        return _new(cls, ("numerator", s, d, e, None, 0))
 
     @classmethod
     def denominator(cls, s: int, e: int) -> ValueRef:
-        return cls("denominator", s, None, e)
+        return _new(cls, ("denominator", s, None, e, None, 0))
 
     @classmethod
     def coefficient(cls, s: int, d: int | None, e: int) -> ValueRef:
         """The numerator's coefficient for a coordinate d, the denominator's for d None."""
-        return cls("denominator", s, None, e) if d is None else cls("numerator", s, d, e)
+        return _new(cls, ("denominator", s, None, e, None, 0) if d is None else ("numerator", s, d, e, None, 0))
 
     @classmethod
     def derivative(cls, s: int, d: int, x, order: int) -> ValueRef:
-        return cls("derivative", s, d, at=x, order=order)
+        return _new(cls, ("derivative", s, d, None, x, order))
 
     @classmethod
     def entry(cls, kind: Literal["basis", "rational"], r: int, c: int) -> ValueRef:
-        return cls(kind, r, power=c)
+        return _new(cls, (kind, r, None, c, None, 0))
 
     @property
     def is_point(self) -> bool:
@@ -86,7 +88,7 @@ class ValueRef:
 
     def with_coordinate(self, d: int) -> ValueRef:
         """The same value of coordinate d."""
-        return replace(self, coordinate=d)
+        return self._replace(coordinate=d)
 
     def describe(self) -> str:
         """The value in words, for a message: ``P_3.y``, ``the u^2 coefficient of
