@@ -10,18 +10,20 @@ from fractions import Fraction
 import mpmath
 import reference
 
+from observe import forbid
 from symnurbs import interpolate
 from symnurbs.cli.program import describe
+from symnurbs.construction.exact_solve import root_sum_construction
 
 
 def _points(n):
     return [(i, Fraction((7 * i * i) % 13, 3)) for i in range(n)]
 
 
-def test_text_of_1000_points_builds_no_exact_form():
+def test_text_of_1000_points_builds_no_exact_form(monkeypatch):
+    forbid(monkeypatch, root_sum_construction, "the whole curve's exact form was built for the text")
     curve = interpolate(_points(1000), 3)
     text = describe(curve, 15)
-    assert "c" not in vars(curve._data)  # DeferredNumbers.c: the whole-curve exact construction
     lines = text.splitlines()
     assert sum(line.startswith("  P_") for line in lines) == 1000
     assert sum(line.startswith("  x(u) ≈ ") for line in lines) == 997  # decimals: ≈

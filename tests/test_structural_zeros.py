@@ -19,8 +19,10 @@ import mpmath
 import pytest
 
 import reference
+from observe import forbid_exact_decisions, replace
 from symnurbs import cli, interpolate
 from symnurbs.construction.structure import affine_relations, blossom, polynomial_fit
+from symnurbs.construction.symmetry import find_reversal
 from test_json_vs_reference import DIGITS, ref_decimal
 
 TINY = mpmath.mpf("1e-40")
@@ -135,16 +137,19 @@ def test_affine_relations_in_3d_with_every_option(shape, tmp_path):
         compare(run_json(points, 2, parametrization, knots, weights, tmp_path), ref)
 
 
-def test_a_blossom_on_irrational_knots_that_is_zero(tmp_path):
+def test_a_blossom_on_irrational_knots_that_is_zero(tmp_path, monkeypatch):
     """x_i = i - 4 on mirrored data (centroid knots mirrored, irrational): the middle
     control point's x is the blossom of 8u - 4 at knots averaging 1/2, exactly 0 --
     decided on its exact value, not by a bound."""
     ys = [0, 2, F(7, 2), 1, 3, 1, F(7, 2), 2, 0]
     points = [(i - 4, y) for i, y in enumerate(ys)]
-    curve = interpolate(points, 3, "uniform", "centroid", "unit")
-    middle = curve._data.structure().control_point(4, 0)
-    assert middle.is_zero() is True and middle.decimal(15) == "0"
-    assert curve._data.structure().control_point(3, 0).is_zero() is False
+    with monkeypatch.context() as patch:
+        replace(patch, find_reversal, lambda *args, **kwargs: None)  # the structure alone, not the symmetry
+        curve = interpolate(points, 3, "uniform", "centroid", "unit")
+        forbid_exact_decisions(patch)
+        middle = curve.control_points[4][0]
+        assert middle.is_zero() is True and middle.decimal(15) == "0" and middle.exact == 0
+        assert curve.control_points[3][0].is_zero() is False
     data = run_json(points, 3, "uniform", "centroid", "unit", tmp_path)
     assert data["control_points"][4][0] == {"exact": "0", "decimal": "0"}
     compare(data, reference.reference_curve(points, 3, "uniform", "centroid", "unit", dps=50))

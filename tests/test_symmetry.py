@@ -16,6 +16,7 @@ import reference
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from observe import forbid_exact_decisions
 from symnurbs import interpolate
 from symnurbs.errors import SymnurbsError
 from symnurbs.construction.points import as_points
@@ -132,18 +133,20 @@ def test_middle_control_point_on_the_mirror_line_is_exact():
         assert abs(ref["control_points"][3][0] - 4) < mpmath.mpf(10) ** (5 - DPS)
 
 
-def test_middle_span_zeros_are_exact_and_cheap():
+def test_middle_span_zeros_are_exact_and_cheap(monkeypatch):
     """The reliability issue's symmetric case (centripetal parameters, centroid knots
     and weights): the u³ coefficients of y's numerator and of the denominator on
     the middle span are exact zeros, found without any exact construction."""
     points = SYMMETRIC["mirror"]
     curve = interpolate(points, 3, "centripetal", "centroid", "centroid")
+    forbid_exact_decisions(monkeypatch)  # no RadicalField build, no per-value exact test
     pieces = curve.coordinates()
     middle = pieces[len(pieces) // 2]
     assert len(pieces) % 2 == 1
+    assert middle.numerators[1][3].fraction == 0  # fixed before any question is asked of it
     assert middle.numerators[1][3].exact == 0 and middle.numerators[1][3].is_zero()
     assert middle.denominator[3].exact == 0
-    assert curve._data.__dict__.get("exact_construction") is None  # the RadicalField build never ran
+    assert middle.numerators[0][3].is_zero() is False  # x's is not fixed, and enclosures tell it
 
 
 def test_first_span_constants_are_exact():

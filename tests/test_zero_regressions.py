@@ -28,8 +28,9 @@ import reference
 import symnurbs.construction.decide as decide
 import symnurbs.construction.values as values
 from symnurbs import cli, interpolate
-from symnurbs.construction.decide import forced_value
 from symnurbs.kernel.real import UndecidedZero
+from observe import forbid, forbid_exact_decisions, public_value
+from symnurbs.construction.exact_solve import root_sum_construction
 from test_structural_zeros import check, compare, run_json
 
 ZERO = {"exact": "0", "decimal": "0"}
@@ -44,10 +45,14 @@ def run(args, tmp_path, points):
     return status, out.getvalue(), err.getvalue()
 
 
-def forced_zero(points, degree, h, u, w, where) -> bool:
-    """Whether the structure (not a search) fixes the value at ``where`` to 0."""
-    value = forced_value(interpolate(points, degree, h, u, w)._data, where)
-    return value is not None and value.is_zero() is True
+def forced_zero(points, degree, h, u, w, where, monkeypatch) -> bool:
+    """Whether the structure (not a search) fixes the public value at ``where`` to 0:
+    it is the rational 0 before any question is asked of it, and stays so with
+    every exact zero decision forbidden."""
+    curve = interpolate(points, degree, h, u, w)
+    forbid_exact_decisions(monkeypatch)
+    value = public_value(curve, where)
+    return value.fraction == 0 and value.is_zero() is True and value.decimal(15) == "0"
 
 
 # -- issue 26 item 4 ---------------------------------------------------------------------
@@ -56,14 +61,14 @@ SEGMENT = [(0, 0), (6, 2), (9, 1), (12, 1), (13, 5), (19, 6), (22, 2), (25, 5)] 
 
 
 @pytest.mark.parametrize("h", ["chord", "centripetal"])
-def test_horizontal_segment_at_degree_1(h, tmp_path):
+def test_horizontal_segment_at_degree_1(h, tmp_path, monkeypatch):
     status, out, err = run(["interpolate", "--degree", "1", "--param", h, "--knots", "average", "--weights", "unit",
                             "--format", "json", "--digits", "12"], tmp_path, SEGMENT)
     assert status == 0 and err == ""  # every value decided: no warning
     data = json.loads(out)
     compare(data, reference.reference_curve(SEGMENT, 1, h, "average", "unit", dps=50))
     assert data["coordinates"][2]["numerators"][1][1] == ZERO  # y is constant on the span from Q_2 to Q_3
-    assert forced_zero(SEGMENT, 1, h, "average", "unit", ("numerator", 2, 1, 1))
+    assert forced_zero(SEGMENT, 1, h, "average", "unit", ("numerator", 2, 1, 1), monkeypatch)
     # with centroid weights the span's y is 1·den there: tied to the denominator
     check(SEGMENT, 1, h, "average", "centroid", tmp_path)
 
@@ -71,25 +76,25 @@ def test_horizontal_segment_at_degree_1(h, tmp_path):
 EQUAL_CHORDS = [(2 * i, *((0, 0), (2, 1))[i % 2]) for i in range(10)]  # every chord (2, ±2, ±1): length 3
 
 
-def test_equal_chords_in_3d_at_degree_1(tmp_path):
+def test_equal_chords_in_3d_at_degree_1(tmp_path, monkeypatch):
     data = run_json(EQUAL_CHORDS, 1, "centripetal", "centroid", "unit", tmp_path)
     compare(data, reference.reference_curve(EQUAL_CHORDS, 1, "centripetal", "centroid", "unit", dps=50))
     # x_i = 2i in uniform parameters: x(u) = 18u, its constant coefficients 0 on every span
     assert all(piece["numerators"][0][0] == ZERO for piece in data["coordinates"])
-    assert forced_zero(EQUAL_CHORDS, 1, "centripetal", "centroid", "unit", ("numerator", 3, 0, 0))
+    assert forced_zero(EQUAL_CHORDS, 1, "centripetal", "centroid", "unit", ("numerator", 3, 0, 0), monkeypatch)
 
 
 HALF = [(0, 0), (1, 3), (3, 1), (2, 5)]
 POINT_SYMMETRIC = HALF + [(1, 2)] + [(2 - x, 4 - y) for x, y in reversed(HALF)]  # about C = (1, 2)
 
 
-def test_point_symmetry_about_a_centre_at_degree_4(tmp_path):
+def test_point_symmetry_about_a_centre_at_degree_4(tmp_path, monkeypatch):
     data = run_json(POINT_SYMMETRIC, 4, "chord", "average", "unit", tmp_path)
     compare(data, reference.reference_curve(POINT_SYMMETRIC, 4, "chord", "average", "unit", dps=50))
     middle = len(data["coordinates"]) // 2  # 2·a_4 = t·den_4 and den_4 = 0 with equal weights
     assert data["coordinates"][middle]["numerators"][0][4] == ZERO
     assert data["coordinates"][middle]["numerators"][1][4] == ZERO
-    assert forced_zero(POINT_SYMMETRIC, 4, "chord", "average", "unit", ("numerator", middle, 1, 4))
+    assert forced_zero(POINT_SYMMETRIC, 4, "chord", "average", "unit", ("numerator", middle, 1, 4), monkeypatch)
 
 
 def mirrored_about_x_1(count):
@@ -99,13 +104,13 @@ def mirrored_about_x_1(count):
 
 
 @pytest.mark.parametrize("count", [15, 21])
-def test_mirrored_about_x_1_at_degree_2(count, tmp_path):
+def test_mirrored_about_x_1_at_degree_2(count, tmp_path, monkeypatch):
     points = mirrored_about_x_1(count)
     data = run_json(points, 2, "chord", "average", "unit", tmp_path)
     compare(data, reference.reference_curve(points, 2, "chord", "average", "unit", dps=50))
     middle = len(data["coordinates"]) // 2  # x(1-u) + x(u) = 2: the u² coefficient of x is 0
     assert data["coordinates"][middle]["numerators"][0][2] == ZERO
-    assert forced_zero(points, 2, "chord", "average", "unit", ("numerator", middle, 0, 2))
+    assert forced_zero(points, 2, "chord", "average", "unit", ("numerator", middle, 0, 2), monkeypatch)
 
 
 # decimal data mirrored about x = 1 (random, seeds 100 and 101): before the equal-weight
@@ -261,11 +266,11 @@ def test_tie_of_a_deferred_value_without_the_structure(monkeypatch):
     17/8 is a deferred value whose enclosures straddle 2.125; its own exact test of
     P_2.y - 17/8 = 0 decides it without the whole curve's exact form."""
     monkeypatch.setattr(decide, "_structural_value", lambda numbers, where: None)
+    forbid(monkeypatch, root_sum_construction, "the whole curve's exact form was built for a tie")
     curve = interpolate(TIE_POINTS, 1, "uniform", "uniform", "centroid")
     value = curve.control_points[2][1]
     assert value.decimal(3) == "2.12" and value.decimal_places(2) == "2.12"
     assert value.fraction == F(17, 8)
-    assert not curve._data.__dict__.get("c")  # the whole curve's exact construction was never built
     ref = reference.reference_curve(TIE_POINTS, 1, "uniform", "uniform", "centroid", dps=50)
     with mpmath.workdps(60):
         assert abs(ref["control_points"][2][1] - mpmath.mpf(17) / 8) < mpmath.mpf("1e-40")

@@ -1,0 +1,90 @@
+"""Public observables for tests that guard an internal fast path.
+
+A test that must show "the whole curve's exact form is never built" or "one
+construction per precision" watches a public function of the package instead of
+a curve's private state: :func:`forbid` makes the function raise, :func:`record`
+counts its calls.  The function is replaced wherever the package holds it (its
+own module and every module that imported it by name), so the watch does not
+depend on how the package imports it.
+"""
+
+from __future__ import annotations
+
+import sys
+from typing import Any, Callable
+
+
+def _holders(original) -> list[tuple[Any, str]]:
+    """(module, name) of every loaded symnurbs module attribute that is ``original``."""
+    out = []
+    for name, module in list(sys.modules.items()):
+        if module is None or not (name == "symnurbs" or name.startswith("symnurbs.")):
+            continue
+        for attr, value in list(vars(module).items()):
+            if value is original:
+                out.append((module, attr))
+    return out
+
+
+def replace(monkeypatch, original: Callable, replacement: Callable) -> None:
+    """Replace ``original`` by ``replacement`` in every symnurbs module holding it."""
+    holders = _holders(original)
+    assert holders, f"{original!r} is held by no symnurbs module"
+    for module, attr in holders:
+        monkeypatch.setattr(module, attr, replacement)
+
+
+def forbid(monkeypatch, original: Callable, what: str) -> None:
+    """Make every call of ``original`` fail the test with ``what``."""
+
+    def refuse(*args, **kwargs):
+        raise AssertionError(f"{what} ({original.__module__}.{original.__qualname__} was called)")
+
+    replace(monkeypatch, original, refuse)
+
+
+def record(monkeypatch, original: Callable) -> list[tuple[tuple, dict]]:
+    """Let ``original`` run, and return the list that receives each call's (args, kwargs)."""
+    calls: list[tuple[tuple, dict]] = []
+
+    def recorded(*args, **kwargs):
+        calls.append((args, kwargs))
+        return original(*args, **kwargs)
+
+    replace(monkeypatch, original, recorded)
+    return calls
+
+
+def forbid_exact_decisions(monkeypatch) -> None:
+    """From now on no value may be decided by an exact computation: neither one
+    value's own zero test (:mod:`symnurbs.construction.exact_decision`) nor the
+    whole curve's exact form (the RootSum construction of a deferred curve, any
+    :class:`~symnurbs.kernel.radical_field.RadicalField` arithmetic).  Values
+    that come out exact must then be fixed by the construction itself."""
+    from symnurbs.construction.exact_decision import derivative_is_zero, is_zero_exactly
+    from symnurbs.construction.exact_solve import root_sum_construction
+    from symnurbs.kernel.radical_field import RadicalField
+
+    forbid(monkeypatch, is_zero_exactly, "a value's own exact zero test ran")
+    forbid(monkeypatch, derivative_is_zero, "a derivative's exact zero test ran")
+    forbid(monkeypatch, root_sum_construction, "the whole curve's exact RootSum form was built")
+
+    def no_field(self, *args, **kwargs):
+        raise AssertionError("exact RadicalField arithmetic ran")
+
+    monkeypatch.setattr(RadicalField, "__init__", no_field)
+
+
+def public_value(curve, where: tuple):
+    """The public :class:`~symnurbs.Real` at ``where``: ("control point", i, d),
+    ("homogeneous", i, d), ("numerator", s, d, e) or ("denominator", s, None, e),
+    read from ``curve.control_points``, ``homogeneous_control_points`` and
+    ``coordinates()``."""
+    kind = where[0]
+    if kind == "control point":
+        return curve.control_points[where[1]][where[2]]
+    if kind == "homogeneous":
+        return curve.homogeneous_control_points[where[1]][where[2]]
+    s, d, e = where[1:]
+    piece = curve.coordinates()[s]
+    return piece.denominator[e] if kind == "denominator" else piece.numerators[d][e]
