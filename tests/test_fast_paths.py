@@ -7,16 +7,19 @@
 """
 
 from fractions import Fraction
+from typing import Callable
 
 import pytest
+import sympy
 from hypothesis import given, settings, strategies as st
 
 import symnurbs
 from symnurbs.kernel.interval import Interval
 from symnurbs.kernel.radicals import RootBasis
-from symnurbs.construction.collocation import construct
+from symnurbs.construction.collocation import Row, construct, solve_and_combine
 from symnurbs.kernel.real import Real
 
+from observe import record, replace
 from strategies import curves_data
 
 
@@ -27,18 +30,73 @@ def build(points, degree, knots, weights):
         return None
 
 
+def rows_by_search(hs, us, degree):
+    """Where each h_r falls, by a linear search over the knots (not the package's
+    bisection): its nonempty span j (u_j <= h_r < u_{j+1}, the last one closed),
+    how many of u_j, u_{j-1}, ... (at most ``degree``) equal h_r, and h_r = u_m."""
+    spans = [j for j in range(len(us) - 1) if us[j] < us[j + 1]]
+    rows = []
+    for h in hs:
+        if h >= us[-1]:
+            rows.append(Row(spans[-1], 0, at_end=True))
+            continue
+        j = max(j for j in spans if us[j] <= h)
+        mu = 0
+        while mu < degree and us[j - mu] == h:
+            mu += 1
+        rows.append(Row(j, mu))
+    return spans, rows
+
+
 def generic(curve):
-    """The construction by the generic routine, over RootSums (the reference)."""
-    d = curve._data
-    hq = [Fraction(int(v.p), int(v.q)) for v in curve.parameters]
-    uq = [Fraction(int(v.p), int(v.q)) for v in curve.knots]
+    """The construction by the generic routine, over RootSums (the reference),
+    from the curve's public H, U, w and points only."""
+    hq = [v.fraction for v in curve.parameter_values]
+    uq = [v.fraction for v in curve.knot_values]
+    assert None not in hq and None not in uq  # a rational path
+    radicands = [Fraction(str(w**4)) for w in curve.weights]
+    points = [tuple(Fraction(str(c)) for c in q) for q in curve.points]
+    spans, rows = rows_by_search(hq, uq, curve.degree)
     space = RootBasis()
-    ws = [space.root(r) for r in d.radicands]
-    return construct(hq, uq, ws, d.points, curve.degree, d.rows, d.spans)
+    ws = [space.root(r) for r in radicands]
+    return construct(hq, uq, ws, points, curve.degree, rows, spans)
 
 
 def exact(values):
     return [v.to_sympy() for v in values]
+
+
+def public(values):
+    return [v.exact for v in values]
+
+
+def same(ours, reference):
+    """Exact equality of SymPy values: equal, or a difference that expands to 0."""
+    return len(ours) == len(reference) and all(
+        a == b or sympy.expand(a - b) == 0 for a, b in zip(ours, reference))
+
+
+def assert_same_construction(curve):
+    """The curve's public exact values -- w_i·P_i, each span's numerator and
+    denominator coefficients, and R(H) -- equal the generic construction's."""
+    reference = generic(curve)
+    for row, ref_row in zip(curve.homogeneous_control_points, reference.homogeneous, strict=True):
+        assert same(public(row), exact(ref_row))
+    for piece, (ref_nums, ref_den) in zip(curve.coordinates(), reference.pieces, strict=True):
+        assert same(public(piece.denominator), exact(ref_den))
+        for num, ref_num in zip(piece.numerators, ref_nums, strict=True):
+            assert same(public(num), exact(ref_num))
+    radicands = [Fraction(str(w**4)) for w in curve.weights]
+    space = RootBasis()
+    ws = [space.root(r) for r in radicands]
+    for r, (lo, values) in enumerate(reference.band):  # R_{c,p}(h_r) = N_{c,p}(h_r)·w_c / W(h_r)
+        row = curve.rational_matrix[r]
+        for c in range(len(row)):
+            if lo <= c < lo + len(values) and values[c - lo]:
+                expected = (ws[c] * values[c - lo]).to_sympy() / reference.denominators_at_h[r].to_sympy()
+                assert row[c].exact == expected or sympy.radsimp(row[c].exact - expected) == 0, (r, c)
+            else:
+                assert row[c].is_zero() is True, (r, c)
 
 
 @settings(max_examples=25, deadline=None)
@@ -49,20 +107,7 @@ def test_rational_construction_equals_the_generic_one(data, knots, explicit):
     curve = build(points, degree, knots, weights)
     if curve is None:
         return
-    ours, reference = curve._data.c, generic(curve)
-    assert [exact(row) for row in ours.homogeneous] == [exact(row) for row in reference.homogeneous]
-    for (nums, den), (ref_nums, ref_den) in zip(ours.pieces, reference.pieces):
-        assert exact(den) == exact(ref_den)
-        assert [exact(n) for n in nums] == [exact(n) for n in ref_nums]
-
-
-def assert_same_construction(curve):
-    ours, reference = curve._data.c, generic(curve)
-    assert [exact(row) for row in ours.homogeneous] == [exact(row) for row in reference.homogeneous]
-    assert exact(ours.denominators_at_h) == exact(reference.denominators_at_h)
-    for (nums, den), (ref_nums, ref_den) in zip(ours.pieces, reference.pieces):
-        assert exact(den) == exact(ref_den)
-        assert [exact(n) for n in nums] == [exact(n) for n in ref_nums]
+    assert_same_construction(curve)
 
 
 @settings(max_examples=20, deadline=None)
@@ -152,7 +197,14 @@ def test_fast_paths_keep_the_thesis_numbers(weights):
             assert curve.homogeneous_control_points[i][d].exact == value.to_sympy()
 
 
-def test_measured_guard_chooses_one_working_precision():
+def _watch_constructions(monkeypatch) -> Callable[[], list[int]]:
+    """From now on, the working precision of every interval construction (that of
+    the weights' enclosures handed to the banded solve), as a function to ask."""
+    calls = record(monkeypatch, solve_and_combine)  # (band, at_h, rhs, polys, ws, degree, spans)
+    return lambda: [args[4][0].prec for args, _ in calls]
+
+
+def test_measured_guard_chooses_one_working_precision(monkeypatch):
     """On a long curve the verified interval solve loses tens of bits; the guard
     adds them to the first precision tried, so 15 certified digits come from one
     construction.  Without a first guess the first construction measures the
@@ -163,28 +215,28 @@ def test_measured_guard_chooses_one_working_precision():
     points = [(Fraction(i), Fraction((7 * i * i) % 13, 3)) for i in range(300)]
     sample = [(i, d) for i in (0, 1, 150, 298, 299) for d in (0, 1)]
 
-    def run(first_guess):
-        curve = symnurbs.interpolate(points, 3)
-        certified = curve._data._certified
-        if first_guess is not None:
-            certified._guard_fn = lambda: first_guess
-        precisions = []
-        compute = certified._compute
-        certified._compute = lambda prec: precisions.append(prec) or compute(prec)
-        return [curve.control_points[i][d].decimal(15) for i, d in sample], certified, precisions
+    def run(guess):
+        with monkeypatch.context() as patch:
+            if guess is not None:
+                replace(patch, first_guess, lambda size: guess)
+            curve = symnurbs.interpolate(points, 3)
+            runs = _watch_constructions(patch)
+            digits = [curve.control_points[i][d].decimal(15) for i, d in sample]
+            curve.control_points[1][0].enclosure(400)  # a later precision: 400 + the measured guard
+            return digits, runs()
 
-    digits, guessed, runs = run(None)
-    assert len(runs) == 1 and len(guessed._cache) == 1
-    unguessed_digits, unguessed, unguessed_runs = run(0)
+    digits, runs = run(None)
+    assert len(runs) == 2  # one construction for the 15 digits, one for the 400 bits
+    assert runs[1] - 400 < first_guess(300)  # measured: the first guess was generous
+    unguessed_digits, unguessed_runs = run(0)
     assert unguessed_digits == digits
-    assert len(unguessed_runs) == 2 and unguessed_runs[1] > unguessed_runs[0] == 89
-    assert unguessed._guard == unguessed_runs[1] - 89 > 20
-    assert guessed._guard < first_guess(300)  # measured: the first guess was generous
-    unguessed.at(178)
-    assert unguessed_runs[2] == 178 + unguessed._guard
+    assert len(unguessed_runs) == 3 and unguessed_runs[1] > unguessed_runs[0] == 89
+    guard = unguessed_runs[1] - 89
+    assert guard > 20
+    assert unguessed_runs[2] == 400 + guard
 
 
-def test_measured_guard_ignores_exact_zeros():
+def test_measured_guard_ignores_exact_zeros(monkeypatch):
     """Symmetric data: the middle control point has x = 0 exactly, an enclosure
     containing zero at every precision; the measured loss must not take it for
     a loss of all precision, and the value is decided exactly."""
@@ -192,4 +244,6 @@ def test_measured_guard_ignores_exact_zeros():
     curve = symnurbs.interpolate(points, 3)
     assert curve.control_points[10][0] == 0
     assert [c.decimal(15) for row in curve.control_points for c in row]
-    assert curve._data._certified._guard < 30  # the measured loss: a few bits, not the zero's "all"
+    runs = _watch_constructions(monkeypatch)
+    curve.control_points[9][0].enclosure(400)
+    assert len(runs()) == 1 and runs()[0] - 400 < 30  # the measured loss: a few bits, not the zero's "all"
