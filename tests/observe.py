@@ -88,3 +88,42 @@ def public_value(curve, where: tuple):
     s, d, e = where[1:]
     piece = curve.coordinates()[s]
     return piece.denominator[e] if kind == "denominator" else piece.numerators[d][e]
+
+
+def assert_zeros_decided_per_value(monkeypatch, build: Callable[[], Any], truth: dict) -> int:
+    """Every public value's ``is_zero()`` equals ``truth`` ({where: zero?}, from the
+    whole curve's exact construction), with nothing fixed by the construction
+    (``decide.forced_value`` answers None, the clamped ends aside) and the whole
+    curve's exact form forbidden: each value that its enclosures cannot separate
+    from zero is decided by its own exact test.  ``build()`` makes the curve under
+    these rules.  Returns how many zeros were decided."""
+    from symnurbs.construction import collocation
+    from symnurbs.construction.decide import forced_value
+    from symnurbs.construction.exact_solve import root_sum_construction
+    from symnurbs.kernel.interval import Interval
+
+    construct = collocation.construct
+
+    def intervals_only(hs, us, ws, *args):
+        if not isinstance(ws[0], Interval):
+            raise AssertionError("the whole curve's exact construction ran")
+        return construct(hs, us, ws, *args)
+
+    with monkeypatch.context() as patch:
+        replace(patch, forced_value, lambda numbers, where: None)
+        forbid(patch, root_sum_construction, "the whole curve's exact RootSum form was built")
+        replace(patch, construct, intervals_only)
+        curve = build()
+        for where, zero in truth.items():
+            assert zero_decision(public_value(curve, where)) is zero, where
+    return sum(truth.values())
+
+
+def zero_decision(value) -> bool | None:
+    """Whether a public value is proven zero (True), proven nonzero (False), or
+    neither (None).  ``Real.is_zero()`` of a nonzero rational is None, so a
+    nonzero ``fraction`` counts as proven nonzero."""
+    zero = value.is_zero()
+    if zero is None and value.is_rational:
+        return value.fraction == 0
+    return zero

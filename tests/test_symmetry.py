@@ -16,11 +16,12 @@ import reference
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from observe import forbid_exact_decisions
+from observe import assert_zeros_decided_per_value, forbid_exact_decisions
 from symnurbs import interpolate
 from symnurbs.errors import SymnurbsError
 from symnurbs.construction.points import as_points
 from symnurbs.construction.symmetry import find_reversal
+from whole_curve import exact_inputs, whole_curve_zeros
 
 DPS = 60
 
@@ -202,39 +203,23 @@ def test_mirrored_random_data(half, h, u):
 
 # -- the per-value exact zero test (construction/exact_decision.py) -----------------
 
-def _whole_curve_zeros(curve):
-    """{where: zero?} from the exact construction of the whole curve."""
-    data = curve._data
-    if hasattr(data, "exact_construction"):
-        k, _ = data.exact_construction
-        homogeneous, pieces = k.homogeneous, k.pieces
-    else:  # deferred: the RootSum construction
-        homogeneous, pieces = data.c.homogeneous, data.c.pieces
-    out = {}
-    for i, row in enumerate(homogeneous):
-        for d, x in enumerate(row):
-            out[("homogeneous", i, d)] = x.is_zero()
-    for s, (nums, den) in enumerate(pieces):
-        for d, num in enumerate(nums):
-            for e, x in enumerate(num):
-                out[("numerator", s, d, e)] = x.is_zero()
-        for e, x in enumerate(den):
-            out[("denominator", s, None, e)] = x.is_zero()
-    return out
-
-
 @pytest.mark.parametrize("name, h, u", [
     ("mirror-odd", "chord", "uniform"), ("mirror-odd", "uniform", "uniform"), ("point", "centripetal", "average"),
     ("tilted", "chord", "centroid"), ("mirror", "uniform", "average"), ("space", "chord", "average"),
 ])
-def test_per_value_zero_test_agrees_with_the_whole_construction(name, h, u):
+def test_per_value_zero_test_agrees_with_the_whole_construction(name, h, u, monkeypatch):
     """The zero test of one value (one transposed banded solve) against the exact
-    construction of the whole curve, on every value, zeros by symmetry included."""
+    construction of the whole curve, on every value, zeros by symmetry included:
+    with nothing forced, every public value's is_zero() is its own test's answer
+    (or its enclosures'), and must be the whole curve's."""
     from symnurbs.construction.exact_decision import is_zero_exactly
 
-    curve = interpolate(SYMMETRIC[name], 3 if len(SYMMETRIC[name]) > 3 else 2, h, u, "centroid")
-    inputs = curve._data.exact_inputs()
-    expected = _whole_curve_zeros(curve)
+    points = SYMMETRIC[name]
+    degree = 3 if len(points) > 3 else 2
+    curve = interpolate(points, degree, h, u, "centroid")
+    expected = whole_curve_zeros(curve, h, u)
     assert any(expected.values())  # the data have zeros to find
+    inputs = exact_inputs(curve, h, u)  # N(H), U, w in exact arithmetic, made by the test
     for where, zero in expected.items():
         assert is_zero_exactly(inputs, where) == zero, where
+    assert_zeros_decided_per_value(monkeypatch, lambda: interpolate(points, degree, h, u, "centroid"), expected)
