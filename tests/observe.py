@@ -13,6 +13,8 @@ from __future__ import annotations
 import sys
 from typing import Any, Callable
 
+import pytest
+
 
 def _holders(original) -> list[tuple[Any, str]]:
     """(module, name) of every loaded symnurbs module attribute that is ``original``."""
@@ -34,11 +36,15 @@ def replace(monkeypatch, original: Callable, replacement: Callable) -> None:
         monkeypatch.setattr(module, attr, replacement)
 
 
+class Forbidden(AssertionError):
+    """A forbidden function was called."""
+
+
 def forbid(monkeypatch, original: Callable, what: str) -> None:
     """Make every call of ``original`` fail the test with ``what``."""
 
     def refuse(*args, **kwargs):
-        raise AssertionError(f"{what} ({original.__module__}.{original.__qualname__} was called)")
+        raise Forbidden(f"{what} ({original.__module__}.{original.__qualname__} was called)")
 
     replace(monkeypatch, original, refuse)
 
@@ -70,9 +76,44 @@ def forbid_exact_decisions(monkeypatch) -> None:
     forbid(monkeypatch, root_sum_construction, "the whole curve's exact RootSum form was built")
 
     def no_field(self, *args, **kwargs):
-        raise AssertionError("exact RadicalField arithmetic ran")
+        raise Forbidden("exact RadicalField arithmetic ran")
 
     monkeypatch.setattr(RadicalField, "__init__", no_field)
+
+
+def public_values(curve) -> dict[tuple, Any]:
+    """{where: value} of every public value :func:`public_value` reads."""
+    out = {}
+    for i, (P, WP) in enumerate(zip(curve.control_points, curve.homogeneous_control_points)):
+        for d, (x, wx) in enumerate(zip(P, WP)):
+            out[("control point", i, d)], out[("homogeneous", i, d)] = x, wx
+    for s, piece in enumerate(curve.coordinates()):
+        for e, x in enumerate(piece.denominator):
+            out[("denominator", s, None, e)] = x
+        for d, num in enumerate(piece.numerators):
+            for e, x in enumerate(num):
+                out[("numerator", s, d, e)] = x
+    return out
+
+
+def fixed_by_construction(values: dict) -> set:
+    """The keys of ``values`` (public values of one curve) that the construction
+    fixes: known to 400 bits with no construction run at all (no interval
+    solve, no exact zero test, no exact form of the whole curve).  A value the
+    curve computes needs a construction at 400 bits plus its guard."""
+    from symnurbs.construction.collocation import solve_and_combine
+
+    out = set()
+    with pytest.MonkeyPatch.context() as patch:
+        forbid_exact_decisions(patch)
+        forbid(patch, solve_and_combine, "a construction ran")
+        for where, value in values.items():
+            try:
+                value.enclosure(400)
+            except Forbidden:
+                continue
+            out.add(where)
+    return out
 
 
 def public_value(curve, where: tuple):

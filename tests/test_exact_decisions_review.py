@@ -6,7 +6,7 @@ construction/symmetry.py) and the per-value exact zero test
 
 A value symnurbs declares zero must be below 1e-45 relative in the reference
 (computed at 60 digits); a value it declares rational must equal the reference
-value to that accuracy; a value it fixes through ``forced_value`` likewise.
+value to that accuracy; a value the construction fixes (known with no construction run) likewise.
 Derivatives come from the reference's span polynomials, differentiated in mpmath
 (one-sided from the right, as ``Curve.derivative`` is at an interior knot)."""
 
@@ -22,12 +22,14 @@ import sympy
 from hypothesis import event, given, settings
 from hypothesis import strategies as st
 
+from observe import fixed_by_construction, public_values
 from symnurbs import interpolate
-from symnurbs.construction.decide import forced_value
 from symnurbs.construction.exact_decision import is_zero_exactly
 from symnurbs.construction.points import as_points
 from symnurbs.construction.symmetry import find_reversal
 from symnurbs.errors import SymnurbsError
+from symnurbs.kernel.undecided import UndecidedZero
+from whole_curve import exact_inputs, whole_curve_zeros
 
 DPS = 60
 TINY = mpmath.mpf(10) ** -45
@@ -111,7 +113,7 @@ def ref_derivative(ref, x, order):
 
 
 def _reference_values(curve, ref):
-    """{where: (reference value, scale)} for every value forced_value may fix."""
+    """{where: (reference value, scale)} for every value the construction may fix."""
     out = {}
     D = curve.dimension
     cp_scale = max(abs(x) for P in ref["control_points"] for x in P) + 1
@@ -145,27 +147,42 @@ def _close(value, expected, scale):
 
 
 def _check_forced(curve, ref):
-    """Every value forced_value fixes agrees with the reference; returns how many."""
-    data = curve._data
-    count = 0
-    for where, (expected, scale) in _reference_values(curve, ref).items():
-        if where[0] in ("control point", "homogeneous") and where[1] in (0, len(curve.points) - 1):
-            continue  # handled before forced_value (P_0 = Q_0, P_n = Q_n)
-        forced = forced_value(data, where)
-        if forced is None:
-            continue
-        count += 1
-        assert _close(forced, expected, scale), (where, forced.exact, expected)
-    return count
+    """Every value the construction fixes (known with no construction run:
+    :func:`observe.fixed_by_construction`) agrees with the reference; returns how
+    many there are, the clamped ends P_0 = Q_0, P_n = Q_n aside."""
+    values = public_values(curve)
+    ends = (0, len(curve.points) - 1)
+    values = {where: v for where, v in values.items()
+              if not (where[0] in ("control point", "homogeneous") and where[1] in ends)}
+    vals = _reference_values(curve, ref)
+    fixed = fixed_by_construction(values)
+    for where in fixed:
+        expected, scale = vals[where]
+        assert _close(values[where], expected, scale), (where, values[where].exact, expected)
+    if all(u.is_rational for u in curve.knot_values):
+        # Σ N_i(u)·w_i depends on U and w only: on rational knots every denominator is exact
+        # (RootSums), computed, not fixed; only den_0(0) = w_0 counts (C(0) = Q_0)
+        fixed = {where for where in fixed if where[0] != "denominator" or where[1:] == (0, None, 0)}
+    return len(fixed)
 
 
-def _check_public(curve, ref):
+def _fully_rational(curve) -> bool:
+    """Rational H, U and w: every value is an exact rational, fixed or not."""
+    return curve.is_exact and all(w.is_Rational for w in curve.weights)
+
+
+def _check_public(curve, ref, undecided: list | None = None):
     """Every public value (control points, span coefficients) declared zero or
-    rational agrees with the reference, and every other value's 15 digits do."""
+    rational agrees with the reference, and every other value's 15 digits do.
+    With a list ``undecided``, a zero out of reach of the exact decisions (the
+    documented outcome past their budget, docs/zeros.md) is allowed where the
+    reference's value is 0 within the proven bound, and its place is appended;
+    without it every value must be decided."""
     vals = _reference_values(curve, ref)
     checked = []
-    for i, P in enumerate(curve.control_points):
+    for i, (P, WP) in enumerate(zip(curve.control_points, curve.homogeneous_control_points)):
         checked += [(v, ("control point", i, d)) for d, v in enumerate(P)]
+        checked += [(v, ("homogeneous", i, d)) for d, v in enumerate(WP)]
     for s, piece in enumerate(curve.coordinates()):
         checked += [(v, ("denominator", s, None, e)) for e, v in enumerate(piece.denominator)]
         checked += [(v, ("numerator", s, d, e)) for d, num in enumerate(piece.numerators) for e, v in enumerate(num)]
@@ -178,7 +195,15 @@ def _check_public(curve, ref):
             elif value.is_rational:
                 assert _close(value, expected, scale), (where, value.fraction, expected)
             else:
-                text = value.decimal(15)
+                try:
+                    text = value.decimal(15)
+                except UndecidedZero as error:
+                    if undecided is None:
+                        raise
+                    assert abs(expected) <= TINY * scale and abs(expected) <= mpmath.mpf(error.bound.numerator) / \
+                        error.bound.denominator, (where, "flagged as a zero out of reach", expected)
+                    undecided.append(where)
+                    continue
                 assert abs(mpmath.mpf(text) - expected) <= abs(expected) * mpmath.mpf(10) ** -14, (where, text, expected)
 
 
@@ -256,11 +281,12 @@ def test_explicit_vectors(h, u, w, is_mirrored):
     points = SYMMETRIC["five"]
     curve, ref = _build(points, 2, h, u, w)
     assert curve is not None
-    data = curve._data
-    assert (data.reversal() is not None) == is_mirrored
     forced = _check_forced(curve, ref)
-    if not is_mirrored:
-        assert forced <= curve.dimension + 1  # only C(0) = Q_0
+    if not _fully_rational(curve):  # (there every value is exact: fixed or computed, the same)
+        if is_mirrored:
+            assert forced > curve.dimension + 1  # the reversal fixes values beyond C(0) = Q_0
+        else:
+            assert forced <= curve.dimension + 1  # only C(0) = Q_0
     _check_public(curve, ref)
 
 
@@ -289,8 +315,7 @@ def test_a_non_isometric_involution_forces_nothing():
     points = [(0, 0), (1, 0), (1, 3), (0, 2)]
     assert find_reversal(as_points(points), 2) is None
     curve, ref = _build(points, 2, "centripetal", "centroid", "centroid")
-    assert curve._data.reversal() is None
-    assert _check_forced(curve, ref) == curve.dimension + 1
+    assert _check_forced(curve, ref) == curve.dimension + 1  # C(0) = Q_0 only: no reversal
     _check_public(curve, ref)
 
 
@@ -366,28 +391,6 @@ def test_zero_derivative_on_rational_paths_is_decided(w, order, d):
 
 # -- the per-value zero test against the whole curve's exact construction ------------
 
-def _whole_curve_zeros(curve):
-    data = curve._data
-    if hasattr(data, "exact_construction"):
-        k, _ = data.exact_construction
-        homogeneous, pieces = k.homogeneous, k.pieces
-    else:
-        homogeneous, pieces = data.c.homogeneous, data.c.pieces
-    out = {}
-    for i, row in enumerate(homogeneous):
-        for d, x in enumerate(row):
-            out[("homogeneous", i, d)] = x.is_zero()
-            out[("control point", i, d)] = x.is_zero()
-    for s, (nums, den) in enumerate(pieces):
-        for d, num in enumerate(nums):
-            for e, x in enumerate(num):
-                out[("numerator", s, d, e)] = x.is_zero()
-        if getattr(data, "equal_weight", None) is None:
-            for e, x in enumerate(den):
-                out[("denominator", s, None, e)] = x.is_zero()
-    return out
-
-
 small = st.integers(-4, 4)
 
 
@@ -454,11 +457,12 @@ def _try_build(points, p, h, u, w):
 def test_per_value_zero_test_matches_the_whole_curve(args):
     points, p, h, u, w = args
     curve = _try_build(points, p, h, u, w)
-    if curve is None or curve._data.exact_inputs is None:
+    if curve is None:
         return
-    inputs = curve._data.exact_inputs()
-    event(f"zeros: {sum(_whole_curve_zeros(curve).values()) > 0}")
-    for where, zero in _whole_curve_zeros(curve).items():
+    inputs = exact_inputs(curve, h, u)  # N(H), U, w in exact arithmetic, made by the test
+    truth = whole_curve_zeros(curve, h, u)
+    event(f"zeros: {sum(truth.values()) > 0}")
+    for where, zero in truth.items():
         assert is_zero_exactly(inputs, where) == zero, where
 
 
@@ -474,12 +478,27 @@ def test_random_forced_values_agree_with_reference(args):
     except ValueError:
         return
     forced = _check_forced(curve, ref)
-    event(f"{type(curve._data).__name__}, symmetric: {curve._data.reversal() is not None}, "
-          f"forced beyond C(0): {forced > curve.dimension + 1}")
-    _check_public(curve, ref)
+    event(f"{'exact' if curve.is_exact else 'certified'}, forced beyond C(0): {forced > curve.dimension + 1}")
+    undecided = []
+    _check_public(curve, ref, undecided)  # past the budget a zero may stay undecided: see the test below
+    event(f"zeros out of reach: {len(undecided)}")
     mid = any(sympy.simplify(k - HALF) == 0 for k in curve.knots)
-    if curve._data.__class__.__name__ == "CertifiedNumbers" and not mid:
+    if not curve.is_exact and not mid:  # irrational H or U
         _check_derivatives(curve, ref, range(1, p + 1))
+
+
+@pytest.mark.xfail(strict=True, raises=UndecidedZero, reason="a known gap: the zero is past the field's budget")
+def test_a_denominator_with_equal_weights_in_its_window_is_constant():
+    """Weights (2, 1, 1, 1, 1, 1) at degree 4: on span 1 the window N_1..N_5 has
+    equal weights 1, so the denominator there is Σ N_i = 1 and its u^1..u^4
+    coefficients are exactly 0 -- fixed by U and w alone.  Centripetal parameters
+    with averaging knots put 6 coprime fourth-root bases into the field, past its
+    budget, so the decision stays out of reach (flagged, never a wrong value:
+    test_random_forced_values_agree_with_reference allows it).  This test says
+    when the construction fixes such a zero."""
+    points = [(-3, 1), (4, -3), (2, -2), (2, 4), (-4, -1), (1, 1)]
+    curve = interpolate(points, 4, "centripetal", "average", [2, 1, 1, 1, 1, 1])
+    assert [c.decimal(15) for c in curve.coordinates()[1].denominator] == ["1", "0", "0", "0", "0"]
 
 
 # -- the field arithmetic under base refinement ---------------------------------------
