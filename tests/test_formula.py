@@ -135,9 +135,9 @@ def test_refuses_deep_nesting_without_a_recursion_error():
 
 
 def test_errors_are_symnurbs_errors():
-    with pytest.raises(SymnurbsError):
+    with pytest.raises(SymnurbsError, match=r"^unknown name 'import' at position 1: only the variable u and sqrt"):
         parse("import os")
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"^unknown name 'os' at position 1: only the variable u and sqrt"):
         parse("os.system")
 
 

@@ -99,7 +99,8 @@ def _sweep_checks(rows, rhs):
     size = len(rows)
     a, b = dense(rows, size), sympy.Matrix(rhs)
     if a.det() == 0:
-        with pytest.raises(SingularSystemError):
+        with pytest.raises(SingularSystemError, match=r"^(row|column) \d+ of the matrix is zero$|"
+                                                      r"^the matrix is singular \(its determinant is zero\)$"):
             solve_banded_sweep(rows, rhs)
         return
     d, y = solve_banded_sweep(rows, rhs)

@@ -163,8 +163,8 @@ def test_sympify_of_a_certified_only_value_says_how_to_get_it(certified):
     message = str(info.value)
     assert "only a certified decimal" in message and ".decimal(" in message and ".enclosure(" in message
     assert x.decimal(15) in message
-    with pytest.raises(CertifiedOnlyError):
-        sympy.Matrix(chord_curve().control_points)
+    with pytest.raises(CertifiedOnlyError, match=rf"^the value ≈{re.escape(x.decimal(15))} has only a certified decimal"):
+        sympy.Matrix(chord_curve().control_points)  # P_1.x, the first entry without an exact form
 
 
 # -- arithmetic ------------------------------------------------------------------

@@ -386,7 +386,7 @@ def test_schoenberg_whitney_failure_raises():
 
 def test_repeated_consecutive_points_with_chord_raise():
     pts = [[0, 0], [1, 1], [1, 1], [2, 0], [3, 1]]
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="^collocation system is numerically singular$"):
         ref.reference_curve(pts, 2, "chord", "uniform")
 
 

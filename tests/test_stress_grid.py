@@ -451,11 +451,12 @@ def test_too_few_points_is_a_degree_error(tmp_path):
 
 
 def test_degenerate_data_is_refused():
-    with pytest.raises(DegenerateDataError):  # the middle point is the centroid: weight 0
+    # the middle point is the centroid: weight 0
+    with pytest.raises(DegenerateDataError, match=r"^zero weight: Q_1 = \[1, 1\] is the centroid T of the data"):
         interpolate([(0, 0), (1, 1), (2, 2)], 2)
-    with pytest.raises(DegenerateDataError):  # a zero chord
+    with pytest.raises(DegenerateDataError, match=r"^zero chord: Q_1 and Q_2 are the same point \[1, 1\]; "):
         interpolate([(0, 0), (1, 1), (1, 1), (2, 0)], 2, "chord")
-    with pytest.raises(DegenerateDataError):
+    with pytest.raises(DegenerateDataError, match=r"^all 4 points are equal to \[5, 5\]$"):
         interpolate([(5, 5)] * 4, 2)
 
 

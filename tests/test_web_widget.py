@@ -45,7 +45,7 @@ def test_bad_input_keeps_the_curve_and_says_why():
                               "message": "degree 5 needs at least 6 points (p+1), got 4; "
                                          + explorer.error["message"].split("; ", 1)[1]}
     assert explorer.curve is before
-    with pytest.raises(DegreeError):
+    with pytest.raises(DegreeError, match=r"^degree 3 needs at least 4 points \(p\+1\), got 2; with 2 points use degree 1$"):
         symnurbs.explore([(0, 0), (1, 1)], degree=3)
 
 

@@ -134,13 +134,13 @@ def test_printed_decimals_in_r():
 
 
 def test_split_is_grammar_only():
-    with pytest.raises(FormulaSyntaxError):
+    with pytest.raises(FormulaSyntaxError, match=r"^unknown name '__import__' at position 1: only the variable u "):
         split_pieces("__import__('os') on [0,1]")
     with pytest.raises(FormulaSyntaxError, match="no interval"):
         split_pieces("6u")
     with pytest.raises(FormulaSyntaxError, match="cannot read the interval"):
         split_pieces("6u on [u, 1)")
-    with pytest.raises(QuantityError):
+    with pytest.raises(QuantityError, match=r"^'N\[1,2\]@\[0,1/3\]' is not a whole function: use N\[i,k\], "):
         check_function("N[1,2]@[0,1/3]", "6u on [0,1/3)")
 
 
