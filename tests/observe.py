@@ -168,3 +168,22 @@ def zero_decision(value) -> bool | None:
     if zero is None and value.is_rational:
         return value.fraction == 0
     return zero
+
+
+def same_refusal(reference_error: ValueError) -> tuple[type, str]:
+    """The symnurbs error and message pattern for input that the mpmath reference
+    (tests/reference.py) refuses with ``reference_error``: the same problem,
+    naming the same value."""
+    import re
+
+    from symnurbs.errors import DegenerateDataError, SingularSystemError
+
+    text = str(reference_error)
+    weight = re.match(r"zero centroid weight: point Q_(\d+) is the centroid", text)
+    if weight:
+        return DegenerateDataError, rf"^zero weight: Q_{weight[1]} = \[[^]]*\] is the centroid T of the data"
+    singular = re.search(r"Schoenberg-Whitney condition fails: h_(\d+) = ", text)
+    if singular:
+        i = singular[1]
+        return SingularSystemError, rf"Schoenberg–Whitney condition u_{i} < h_{i} < u_\d+ fails for i = {i}: "
+    raise AssertionError(f"no known symnurbs refusal for the reference's {text!r}")

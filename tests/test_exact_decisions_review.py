@@ -22,7 +22,7 @@ import sympy
 from hypothesis import event, given, settings
 from hypothesis import strategies as st
 
-from observe import fixed_by_construction, public_values
+from observe import fixed_by_construction, public_values, same_refusal
 from symnurbs import interpolate
 from symnurbs.construction.exact_decision import is_zero_exactly
 from symnurbs.construction.points import as_points
@@ -226,8 +226,9 @@ SAMPLE = [c for k, c in enumerate(CASES) if k % 7 == 0 or (c[2], c[3], c[4]) == 
 def _build(points, p, h, u, w):
     try:
         ref = _reference(points, p, h, u, w)
-    except ValueError:
-        with pytest.raises(SymnurbsError):
+    except ValueError as error:  # the reference refuses: so must symnurbs, for the same reason
+        kind, message = same_refusal(error)
+        with pytest.raises(kind, match=message):
             interpolate(points, p, h, u, w)
         return None, None
     return interpolate(points, p, h, u, w), ref

@@ -16,9 +16,8 @@ import reference
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from observe import assert_zeros_decided_per_value, forbid_exact_decisions
+from observe import assert_zeros_decided_per_value, forbid_exact_decisions, same_refusal
 from symnurbs import interpolate
-from symnurbs.errors import SymnurbsError
 from symnurbs.construction.points import as_points
 from symnurbs.construction.symmetry import find_reversal
 from whole_curve import exact_inputs, whole_curve_zeros
@@ -102,8 +101,9 @@ def test_symmetric_values_agree_with_reference(name, p, h, u, w):
     points = SYMMETRIC[name]
     try:
         ref = _reference(points, p, h, u, w)
-    except ValueError:  # the reference refuses (a singular system): so must symnurbs
-        with pytest.raises(SymnurbsError):
+    except ValueError as error:  # the reference refuses (a zero weight, a singular system): so must symnurbs
+        kind, message = same_refusal(error)
+        with pytest.raises(kind, match=message):
             interpolate(points, p, h, u, w)
         return
     curve = interpolate(points, p, h, u, w)
