@@ -292,3 +292,58 @@ def test_fast_root_sums_equal_sympys_construction_on_a_curve():
         _same(value.exact, theirs)
         checked += 1
     assert checked > 100
+
+
+def test_fast_root_sums_with_unit_integer_and_half_coefficients():
+    """Coefficients 1, -1, 1/2, integers and their products with the radicals'
+    own rational factors (12/5 → sqrt(2)·3^(1/4)·5^(3/4)/5) in every order."""
+    rng = random.Random(7)
+    basis = RootBasis()
+    radicands = [Fraction(r) for r in ("2", "3", "12/5", "1/2", "45", "5/8", "3/4", "7/3", "1/3", "6", "16", "81/16",
+                                       "2/9", "50", "1/12")]
+    roots = [basis.root(r) for r in radicands]
+    picks = [Fraction(1), Fraction(-1), Fraction(1, 2), Fraction(-1, 2), Fraction(2), Fraction(-3), Fraction(5, 12),
+             Fraction(12, 5), Fraction(4), Fraction(-5, 2)]
+    for _ in range(600):
+        value = basis.zero()
+        for _ in range(rng.randint(1, 8)):
+            value = value + rng.choice(roots) * rng.choice(picks)
+        _same(value.to_sympy(), _normal(value))
+
+
+def test_fast_quotients_equal_sympys_division():
+    """A sum over one term (the shape of the coordinate functions' values) is
+    assembled directly; every other shape goes through SymPy's division."""
+    from symnurbs.kernel import sympy_build
+
+    rng = random.Random(3)
+    basis = RootBasis()
+    radicands = [Fraction(rng.randint(1, 300), rng.randint(1, 40)) for _ in range(30)]
+    radicands += [Fraction(r) for r in ("2", "12/5", "1/2", "5/8", "16", "45", "1/81")]
+    roots = [basis.root(r) for r in radicands]
+    coefficients = [Fraction(1), Fraction(-1), Fraction(1, 2), Fraction(7, 3), Fraction(-10**30 - 1, 17)]
+    fast = 0
+    for _ in range(300):
+        num = basis.zero()
+        for _ in range(rng.randint(1, 9)):
+            num = num + rng.choice(roots) * Fraction(rng.randint(-10**9, 10**9), rng.randint(1, 10**5))
+        den = rng.choice(roots) * rng.choice(coefficients)
+        if rng.random() < 0.2:  # a sum in the denominator too
+            den = den + rng.choice(roots) * Fraction(rng.randint(1, 99), 7)
+        if den.is_zero() or num.is_zero():
+            continue
+        a, b = num.to_sympy(), den.to_sympy()
+        fast += a.is_Add and not b.is_Add and not b.is_Rational
+        _same(sympy_build.quotient(a, b), _normal(num) / _normal(den))
+    assert fast > 150
+
+
+def test_fast_root_sums_without_the_raw_constructor(monkeypatch):
+    """The fallback (SymPy's own constructors, where its objects' slots differ
+    from what the raw construction sets) gives the same values."""
+    from symnurbs.kernel import sympy_build
+
+    assert sympy_build._term.__name__ == "raw"  # the fast path is the one in use with this SymPy
+    monkeypatch.setattr(sympy_build, "_term", lambda p, q, rest: sympy.Mul(sympy.Rational(p, q), *rest))
+    test_fast_root_sums_with_unit_integer_and_half_coefficients()
+    test_fast_root_sums_equal_sympys_construction_on_a_curve()

@@ -20,6 +20,7 @@ from ..errors import CertificationError, InputError
 from .decimal_text import (  # noqa: F401  (re-exported: the decimal text of exact rationals)
     _floor_log10, decimal_of_fraction, format_decimal, fraction_text, int_text, round_places, round_significant,
 )
+from . import sympy_build
 from .display import LatexDisplay
 from .interval import MAX_PRECISION, Interval, PrecisionTooLow, ladder
 from .real_protocol import _UNDECIDED, CertifiedOnlyError, RealProtocol, register
@@ -225,7 +226,7 @@ class Real(RealProtocol, LatexDisplay):
         if proportional is not None:
             return cls(rational=proportional)
         return cls(
-            exact_fn=lambda: num.to_sympy() / den.to_sympy(),
+            exact_fn=lambda: sympy_build.quotient(num.to_sympy(), den.to_sympy()),
             enclose=lambda prec: num.enclose(prec) / den.enclose(prec),
             zero=False,
             ratio=(num, den),
