@@ -6,8 +6,9 @@ reported as "did not finish in N s" instead of hanging the run.
   uniform parameters t(12,800)/t(3,200) ≤ 4.6, chord-length parameters
   (averaging knots) t(3,200)/t(800) ≤ 4.6, and the peak traced memory (tracemalloc)
   at each size, which should grow linearly;
-- case 12: unit weights, the exact objects, t(800)/t(200) ≤ 1.3 × the growth of
-  the written answer (characters of ``exact_text()`` over every control point and
+- case 12: unit weights, the exact objects, and the objects with their text
+  (``exact_text()`` of every value), t(800)/t(200) ≤ 1.3 × the growth of the
+  written answer (characters of ``exact_text()`` over every control point and
   coefficient).
 """
 
@@ -104,17 +105,23 @@ def case_10(sizes, repeat: int) -> list[Result]:
 
 
 def case_12(sizes, repeat: int) -> list[Result]:
+    """Two rows: the exact objects, and the objects with their written text
+    (``exact_text()`` of every value), each against the growth of that text."""
     small, large = sizes.growth
-    name = f"12 unit w growth {large}/{small} pts, exact objects vs the written answer's growth"
-    t = medians("unit-objects", (small, large), repeat, sizes.timeout)
     chars = {n: measure("unit-answer", n, sizes.timeout, key="characters") for n in (small, large)}
-    if any(o.value is None for o in (*t.values(), *chars.values())):
-        failed = next(f"{n:,} pts: {o.failure}" for d in (t, chars) for n, o in d.items() if o.value is None)
-        return [Result(name, t[large].value, t[small].value, failed, "≤ 1.3 × answer", False)]
-    growth = t[large].value / t[small].value
-    answer = chars[large].value / chars[small].value
-    return [Result(name, t[large].value, t[small].value, f"t({large})/t({small}) = {growth:.3g}",
-                   f"≤ 1.3 × {answer:.3g} = {1.3 * answer:.3g}", growth <= 1.3 * answer,
-                   (f"the written answer (exact_text() of every control point and coefficient, unit w) has "
-                    f"{chars[small].value:,} characters at {small} points and {chars[large].value:,} at {large}: "
-                    f"it grows {answer:.3g}×",))]
+    rows = []
+    for task, what in (("unit-objects", "exact objects"), ("unit-text", "exact objects + exact_text() of all")):
+        name = f"12 unit w growth {large}/{small} pts, {what} vs the written answer's growth"
+        t = medians(task, (small, large), repeat, sizes.timeout)
+        if any(o.value is None for o in (*t.values(), *chars.values())):
+            failed = next(f"{n:,} pts: {o.failure}" for d in (t, chars) for n, o in d.items() if o.value is None)
+            rows.append(Result(name, t[large].value, t[small].value, failed, "≤ 1.3 × answer", False))
+            continue
+        growth = t[large].value / t[small].value
+        answer = chars[large].value / chars[small].value
+        rows.append(Result(name, t[large].value, t[small].value, f"t({large})/t({small}) = {growth:.3g}",
+                           f"≤ 1.3 × {answer:.3g} = {1.3 * answer:.3g}", growth <= 1.3 * answer,
+                           (f"the written answer (exact_text() of every control point and coefficient, unit w) "
+                            f"has {chars[small].value:,} characters at {small} points and {chars[large].value:,} "
+                            f"at {large}: it grows {answer:.3g}×",) if task == "unit-objects" else ()))
+    return rows

@@ -29,6 +29,12 @@ def _unit_objects(data):
     return exact_objects(symnurbs.interpolate(data, 3, weights="unit"))
 
 
+def _unit_text(data):
+    """The exact objects and their written text: ``exact_text()`` of every
+    control point and coefficient (what ``interpolate --exact`` writes)."""
+    return [v.exact_text() for v in every_value(symnurbs.interpolate(data, 3, weights="unit"))]
+
+
 def answer_characters(data) -> int:
     """The size of the written exact answer of a unit-weight curve: characters of
     ``exact_text()`` over every control point and coefficient."""
@@ -40,6 +46,7 @@ TASKS = {
     "uniform-control": _control_points("uniform", "uniform"),
     "chord-control": _control_points("chord", "average"),
     "unit-objects": _unit_objects,
+    "unit-text": _unit_text,
     "unit-answer": answer_characters,
 }
 

@@ -140,5 +140,20 @@ def labelled_matrix(rows: Sequence[Sequence], places: int, row_labels: Sequence[
 
 
 def quotient(numerator: Sequence, denominator: Sequence, digits: int) -> str:
-    """N(u) / D(u) as polynomials, or N(u) alone when D is 1 (unit weights)."""
-    return notation.quotient(polynomial(numerator, digits), polynomial(denominator, digits))
+    """N(u) / D(u) as polynomials, or N(u) alone when D is 1 (unit weights).
+
+    The denominator is shared by every coordinate of a span: its text is kept
+    for the next call with the same sequence (the same object; values are
+    immutable), so a span's D(u) is written once, not once per axis."""
+    global _last_denominator
+    last = _last_denominator
+    if last is not None and last[0] is denominator and last[1] == digits:
+        below = last[2]
+    else:
+        below = polynomial(denominator, digits)
+        _last_denominator = (denominator, digits, below)
+    return notation.quotient(polynomial(numerator, digits), below)
+
+
+#: (the denominator sequence, digits, its text) of the last :func:`quotient`
+_last_denominator: tuple | None = None
