@@ -43,7 +43,7 @@ def csv_samples(curve, samples: int = 101) -> str:
     curve = numbers.checked_curve(curve)
     if isinstance(samples, bool) or not isinstance(samples, int) or not 2 <= samples <= MAX_SAMPLES:
         raise InputError(f"samples must be an integer from 2 to {MAX_SAMPLES}, got {samples!r}")
-    low, high = Fraction(numbers.double(curve.knots[0])), Fraction(numbers.double(curve.knots[-1]))
+    low, high = (Fraction(x) for x in numbers.bounds(curve))
     lines = [",".join(["u", *_axes(curve.dimension)])]
     for k in range(samples):
         u = low + (high - low) * Fraction(k, samples - 1)
@@ -66,7 +66,7 @@ def svg_drawing(curve, *, polygons: bool = False, name: str = "curve") -> str:
     """An SVG drawing of the curve (and, with ``polygons``, of its data and control polygons)."""
     curve = numbers.checked_curve(curve)
     data = numbers.spans(curve)
-    path = [p[:2] for p in _sampled(data, [numbers.double(h) for h in curve.parameters])]
+    path = [p[:2] for p in _sampled(data, [numbers.double(h) for h in curve.parameter_values])]
     given = [[float(c) for c in q[:2]] for q in curve.points]
     controls = [p[:2] for p in numbers.control_points(curve)] if polygons else []
     every = path + given + controls

@@ -53,17 +53,19 @@ def checked_curve(curve, *, max_dimension: int | None = None, target: str = "thi
 
 
 def knots(curve: Curve) -> list[float]:
-    """The full clamped knot vector u_0, ..., u_m (m = n + p + 1)."""
-    return [double(u) for u in curve.knots]
+    """The full clamped knot vector u_0, ..., u_m (m = n + p + 1), read from
+    ``curve.knot_values`` (certified from the construction's forms; the SymPy
+    ``curve.knots`` of chord-length parameters have Θ(n²) terms)."""
+    return [double(u) for u in curve.knot_values]
 
 
 def weights(curve: Curve) -> list[float]:
-    return [double(w) for w in curve.weights]
+    return [double(w) for w in curve.weight_values]
 
 
 def is_weighted(curve: Curve) -> bool:
     """False when every weight is exactly 1 (a plain B-spline)."""
-    return any(w != 1 for w in curve.weights)
+    return any(not w.is_rational or w.fraction != 1 for w in curve.weight_values)
 
 
 def control_points(curve: Curve) -> list[list[float]]:
@@ -78,7 +80,8 @@ def homogeneous_points(curve: Curve) -> list[list[float]]:
 
 def bounds(curve: Curve) -> tuple[float, float]:
     """The domain [u_0, u_m] as doubles."""
-    return double(curve.knots[0]), double(curve.knots[-1])
+    u = curve.knot_values
+    return double(u[0]), double(u[-1])
 
 
 @dataclass(frozen=True)
