@@ -28,7 +28,7 @@ from ..kernel import notation
 from ..kernel.notation import sub
 from ..io.data_files import decimal_commas, read_points
 from ..io.advice import construction_warnings
-from ..io.json_contract import curve_to_dict
+from ..io.json_contract import curve_to_dict, dumps as json_text
 from ..io.progress import Progress, ticking
 from .args import int_in_range
 from .symbolic import symbolic_dict, symbolic_text
@@ -143,7 +143,7 @@ def _run_interpolate(args) -> int:
             output = exact_values(curve, args.digits, progress) if args.exact else describe(curve, args.digits,
                                                                                               progress)
     if args.format == "json":  # after the progress line is gone
-        json.dump(document, sys.stdout, indent=1)
+        sys.stdout.write(json_text(document))  # json.dump(document, indent=1), character for character
         output = "\n"
         flagged = _flagged(document)
     else:
