@@ -8,7 +8,10 @@ uniform, chord-length and centripetal parameters with centroid and unit
 weights; JSON from 400 points with ``--irrational decimal`` (the exact strings
 of fourth-root values grow as n³: 3.7 GB at 400 points); unit weights up to
 2,000 points (their exact answer grows quadratically: 300 MB of text at 2,000).
-The growth t(10,000)/t(2,000) of the certified rows is held to ≤ 5.5.
+The growth t(10,000)/t(2,000) of the certified rows is held to ≤ 5.5.  Each
+row also gives the same ratio in CPU seconds (the command's user + system time
+against the API's ``process_time`` + ``import sympy``'s), which other jobs on a
+shared machine inflate much less than wall time.
 
 ``python -m benchmarks.commands api FORMAT N PARAM WEIGHTS IRRATIONAL`` is the
 API side: it prints ``{"seconds": t}``.
@@ -17,6 +20,7 @@ API side: it prints ``{"seconds": t}``.
 from __future__ import annotations
 
 import json
+import resource
 import statistics
 import subprocess
 import sys
@@ -36,15 +40,15 @@ def _data_file(directory: Path, n: int) -> Path:
     return path
 
 
-def api(fmt: str, n: int, parametrization: str, weights: str, irrational: bool) -> float:
+def api(fmt: str, n: int, parametrization: str, weights: str, irrational: bool) -> tuple[float, float]:
     """The same values through the API: every value's certified decimal (15
     digits) or exact rational text, and, for JSON with exact strings, every exact
-    string; the seconds it takes, from the points on."""
+    string; the wall and CPU seconds it takes, from the points on."""
     import symnurbs
     from symnurbs.kernel.real import DeferredReal, fraction_text
 
     data = [(i, f"{(7 * i * i) % 13}/3") for i in range(n)]
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     curve = symnurbs.interpolate(data, 3, parametrization, "average", weights)
     values = [c for q in curve.points for c in q]
     values += [*curve.parameter_values, *curve.knot_values, *curve.weight_values]
@@ -63,11 +67,21 @@ def api(fmt: str, n: int, parametrization: str, weights: str, irrational: bool) 
             fraction_text(real.fraction)
         else:
             real.decimal(15)
-    return time.perf_counter() - start
+    return time.perf_counter() - start, time.process_time() - cpu
+
+
+#: CPU seconds (user + system) of the last command :func:`_run` ran to its end
+_last_cpu: list[float] = [0.0]
+
+
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def _run(argv: list[str], timeout: float) -> float | str:
-    start = time.perf_counter()
+    """Wall seconds of a command (its CPU seconds in ``_last_cpu``)."""
+    start, cpu = time.perf_counter(), _children_cpu()
     try:
         done = subprocess.run(argv, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                               timeout=timeout)
@@ -75,10 +89,16 @@ def _run(argv: list[str], timeout: float) -> float | str:
         return f"did not finish in {timeout:g} s"
     if done.returncode != 0:
         return "failed: " + ((done.stderr.strip().splitlines() or ["no message"])[-1])[:120]
+    _last_cpu[0] = _children_cpu() - cpu
     return time.perf_counter() - start
 
 
-def _api_seconds(fmt, n, parametrization, weights, irrational, timeout) -> float | str:
+def _cpu_run(argv: list[str], timeout: float) -> tuple[float, float] | str:
+    wall = _run(argv, timeout)
+    return wall if isinstance(wall, str) else (wall, _last_cpu[0])
+
+
+def _api_seconds(fmt, n, parametrization, weights, irrational, timeout) -> tuple[float, float] | str:
     argv = [sys.executable, "-m", "benchmarks.commands", "api", fmt, str(n), parametrization, weights,
             "1" if irrational else "0"]
     try:
@@ -87,20 +107,23 @@ def _api_seconds(fmt, n, parametrization, weights, irrational, timeout) -> float
         return f"did not finish in {timeout:g} s"
     if done.returncode != 0:
         return "failed: " + ((done.stderr.strip().splitlines() or ["no message"])[-1])[:120]
-    return json.loads(done.stdout.strip().splitlines()[-1])["seconds"]
+    answer = json.loads(done.stdout.strip().splitlines()[-1])
+    return answer["seconds"], answer["cpu"]
 
 
-def _median(values: list) -> float | str:
-    numbers = [v for v in values if isinstance(v, float)]
-    return statistics.median(numbers) if len(numbers) == len(values) else next(v for v in values
-                                                                                if not isinstance(v, float))
+def _median(values: list) -> tuple[float, float] | str:
+    """(median wall, median CPU seconds) of (wall, CPU) pairs, or the first failure."""
+    failed = [v for v in values if isinstance(v, str)]
+    if failed:
+        return failed[0]
+    return statistics.median(v[0] for v in values), statistics.median(v[1] for v in values)
 
 
 def case_13(sizes, repeat: int) -> list[Result]:
     counts = sizes.command_points
     timeout = sizes.timeout
     rounds = lambda n: repeat if n <= 400 else 1  # noqa: E731
-    sympy_cold = statistics.median(_run([sys.executable, "-c", "import sympy"], timeout) for _ in range(3))
+    sympy_cold, sympy_cpu = _median([_cpu_run([sys.executable, "-c", "import sympy"], timeout) for _ in range(3)])
     results, certified = [], {}
     with tempfile.TemporaryDirectory() as tmp:
         for fmt in ("text", "json"):
@@ -116,7 +139,7 @@ def case_13(sizes, repeat: int) -> list[Result]:
                                 "--param", parametrization, "--knots", "average", "--weights", weights,
                                 "--format", fmt, "--quiet"] + ([] if irrational or fmt == "text"
                                                               else ["--irrational", "decimal"])
-                        ours = _median([_run(argv, timeout) for _ in range(rounds(n))])
+                        ours = _median([_cpu_run(argv, timeout) for _ in range(rounds(n))])
                         theirs = _median([_api_seconds(fmt, n, parametrization, weights, irrational, timeout)
                                           for _ in range(rounds(n))])
                         name = (f"13 interpolate {n:,} pts {fmt}{'' if irrational or fmt == 'text' else ' (--irrational decimal)'}, "
@@ -125,10 +148,12 @@ def case_13(sizes, repeat: int) -> list[Result]:
                             results.append(Result(name, None, None, ours if isinstance(ours, str) else theirs,
                                                   "≤ 1.5×", False))
                             continue
+                        (ours, ours_cpu), (theirs, theirs_cpu) = ours, theirs
                         peer = theirs + sympy_cold
                         ratio = ours / peer
-                        results.append(Result(name, ours, peer, f"{ratio:.3g}× API + import", "≤ 1.5×",
-                                              ratio <= 1.5))
+                        cpu = ours_cpu / (theirs_cpu + sympy_cpu)  # CPU: less inflated by other jobs' load
+                        results.append(Result(name, ours, peer, f"{ratio:.3g}× API + import (CPU {cpu:.3g}×)",
+                                              "≤ 1.5×", ratio <= 1.5))
                         if weights == "centroid":
                             certified[(fmt, parametrization, n)] = ours
         small, large = sizes.command_growth
@@ -144,7 +169,8 @@ def case_13(sizes, repeat: int) -> list[Result]:
 if __name__ == "__main__":
     if sys.argv[1] == "api":
         fmt, n, parametrization, weights, irrational = sys.argv[2:7]
-        print(json.dumps({"seconds": api(fmt, int(n), parametrization, weights, irrational == "1")}))
+        wall, cpu = api(fmt, int(n), parametrization, weights, irrational == "1")
+        print(json.dumps({"seconds": wall, "cpu": cpu}))
 
 
 # -- 14. the moonshot: 10^5 points against SciPy (issue 20, item 6) ----------------------------
