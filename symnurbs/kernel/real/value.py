@@ -18,6 +18,7 @@ import sympy
 
 from ...errors import InputError
 from ..decimal_text import decimal_of_fraction, fraction_text, round_places
+from .. import sympy_build
 from ..display import LatexDisplay
 from ..interval import Interval, PrecisionTooLow, at_rising_precision
 from ..undecided import UndecidedZero, tie_of
@@ -173,7 +174,7 @@ class Real(RealProtocol, LatexDisplay):
         if proportional is not None:
             return cls(rational=proportional)
         return cls(
-            exact_fn=lambda: num.to_sympy() / den.to_sympy(),
+            exact_fn=lambda: sympy_build.quotient(num.to_sympy(), den.to_sympy()),
             enclose=lambda prec: num.enclose(prec) / den.enclose(prec),
             zero=False,
             ratio=(num, den),
