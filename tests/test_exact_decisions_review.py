@@ -22,7 +22,7 @@ import sympy
 from hypothesis import event, given, settings
 from hypothesis import strategies as st
 
-from observe import fixed_by_construction, public_values, same_refusal
+from observe import fixed_by_construction, forbid_exact_decisions, public_values, same_refusal
 from symnurbs import interpolate
 from symnurbs.construction.exact_decision import is_zero_exactly
 from symnurbs.construction.points import as_points
@@ -488,18 +488,45 @@ def test_random_forced_values_agree_with_reference(args):
         _check_derivatives(curve, ref, range(1, p + 1))
 
 
-@pytest.mark.xfail(strict=True, raises=UndecidedZero, reason="a known gap: the zero is past the field's budget")
-def test_a_denominator_with_equal_weights_in_its_window_is_constant():
+def test_a_denominator_with_equal_weights_in_its_window_is_constant(monkeypatch):
     """Weights (2, 1, 1, 1, 1, 1) at degree 4: on span 1 the window N_1..N_5 has
     equal weights 1, so the denominator there is Σ N_i = 1 and its u^1..u^4
-    coefficients are exactly 0 -- fixed by U and w alone.  Centripetal parameters
-    with averaging knots put 6 coprime fourth-root bases into the field, past its
-    budget, so the decision stays out of reach (flagged, never a wrong value:
-    test_random_forced_values_agree_with_reference allows it).  This test says
-    when the construction fixes such a zero."""
+    coefficients are exactly 0 -- fixed by U and w alone (the partition of
+    unity), never by the field arithmetic: centripetal parameters with averaging
+    knots put 6 coprime fourth-root bases into the field, past its budget, and
+    before the rule this zero stayed undecided after 40 s."""
     points = [(-3, 1), (4, -3), (2, -2), (2, 4), (-4, -1), (1, 1)]
     curve = interpolate(points, 4, "centripetal", "average", [2, 1, 1, 1, 1, 1])
-    assert [c.decimal(15) for c in curve.coordinates()[1].denominator] == ["1", "0", "0", "0", "0"]
+    forbid_exact_decisions(monkeypatch)
+    assert [c.exact for c in curve.coordinates()[1].denominator] == [1, 0, 0, 0, 0]
+
+
+@pytest.mark.parametrize("parametrization, knots", [("chord", "average"), ("centripetal", "centroid"),
+                                                    ("uniform", "uniform")])
+def test_equal_weights_in_a_window_fix_that_span_s_denominator(monkeypatch, parametrization, knots):
+    """On every span whose p + 1 weights are equal the denominator is that weight,
+    by the partition of unity; checked against the reference's own basis
+    functions: Σ w_i N_{i,p}(u) at a point inside the span is w."""
+    points = [(0, 0), (1, 3), (3, 4), (5, 2), (6, 5), (8, 6), (9, 1), (11, 2)]
+    weights = [3, 1, 1, 1, 1, 1, 2, 2]
+    p = 3
+    curve = interpolate(points, p, parametrization, knots, weights)
+    knots_ref = reference.knot_vector([tuple(map(F, q)) for q in points], p, knots, parametrization, dps=50)
+    spans = [j for j in range(len(knots_ref) - 1) if knots_ref[j] < knots_ref[j + 1]]
+    forbid_exact_decisions(monkeypatch)
+    checked = 0
+    for j, piece in zip(spans, curve.coordinates()):
+        window = weights[j - p:j + 1]
+        if len(set(window)) != 1:
+            assert piece.denominator[p].decimal(15) != "0"  # elsewhere W(u) is not constant
+            continue
+        assert [c.exact for c in piece.denominator] == [window[0]] + [0] * p
+        with mpmath.workdps(50):
+            u = (knots_ref[j] + knots_ref[j + 1]) / 2
+            total = sum(weights[i] * reference.basis_function(i, p, knots_ref, u) for i in range(len(points)))
+            assert abs(total - window[0]) < mpmath.mpf(10) ** -40
+        checked += 1
+    assert checked == 2  # the spans [u_4, u_5) and [u_5, u_6): their windows w_1..w_4 and w_2..w_5 are all 1
 
 
 # -- the field arithmetic under base refinement ---------------------------------------

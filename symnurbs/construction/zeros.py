@@ -6,7 +6,8 @@ order they are tried:
 
 1. **Fixed by the construction** (:func:`forced_value`, no solve): the first
    span starts at u = 0, where C(0) = Q_0, so the constant coefficients of its
-   numerators are w_0·Q_0 and of its denominator w_0;
+   numerators are w_0·Q_0 and of its denominator w_0; on a span whose p + 1
+   weights are equal the denominator is that weight (the partition of unity);
 2. **fixed by the data's structure** (:mod:`~symnurbs.construction.structure`,
    decided once per curve): affine relations of the data, polynomial precision,
    P = Q at degree 1 with the knots at the parameters;
@@ -49,6 +50,7 @@ class CurveValues(Protocol):
     """What the zero decision reads of a curve's number back-end."""
 
     points: Sequence[Sequence[Fraction]]
+    degree: int
     spans: Sequence[int]
     radicands: Sequence[Fraction]
     #: the curve's reversal symmetry on first call, or None (:func:`reversal_of`)
@@ -82,10 +84,26 @@ def forced_value(numbers: CurveValues, where: ValueRef | tuple) -> Real | None:
     if ref.index == 0 and ref.power == 0 and kind in _COEFFICIENTS:  # C(0) = Q_0, the first span starts at 0
         d = ref.coordinate
         return _weight_times(numbers, 0, Fraction(1) if d is None else numbers.points[0][d])
+    if kind == "denominator":
+        constant = _constant_denominator(numbers, ref)
+        if constant is not None:
+            return constant
     structural = _by_structure(numbers, ref, kind)
     if structural is not None:
         return structural
     return _by_symmetry(numbers, ref, kind)
+
+
+def _constant_denominator(numbers: CurveValues, ref: ValueRef) -> Real | None:
+    """A denominator coefficient on a span whose p + 1 weights are equal: there
+    W(u) = Σ_{i=j-p}^{j} w_i·N_{i,p}(u) = w·Σ N_{i,p}(u) = w, by the partition of
+    unity, so its constant coefficient is w and every other one is 0 -- whatever the
+    other spans' weights (equal weights everywhere are the special case R = N)."""
+    j, p = numbers.spans[ref.index], numbers.degree
+    window = numbers.radicands[j - p:j + 1]
+    if any(r != window[0] for r in window):
+        return None
+    return _weight_times(numbers, j, Fraction(1)) if ref.power == 0 else Real.rational(0)
 
 
 def own_test(numbers: CurveValues, where: ValueRef, offset: Fraction | None = None) -> bool | None:
