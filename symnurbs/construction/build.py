@@ -17,7 +17,7 @@ import sympy
 from ..errors import DegenerateDataError, MethodError
 from ..kernel.domain import FRACTIONS, Intervals, RadicalNumbers, RootSums
 from ..kernel.root_forms import FORMS, Const, FormOrder, Undecided, enclose_forms, rational_values
-from ..kernel.interval import Interval, PrecisionTooLow
+from ..kernel.interval import Interval, at_rising_precision
 from ..kernel.order import compare
 from ..kernel.radicals import RootBasis
 from ..kernel.real import Real, fraction_of, fraction_text, precisions, to_sympy
@@ -152,10 +152,9 @@ def interpolate(
             exact_inputs=cache(lambda: _field_inputs(qs, p, parametrization, knots, hq, uq, radicands, rows, spans)),
             **decisions,
         )
-        try:  # fail early on anything but precision, at the precision 15 digits try first (kept for them)
-            data.at(precisions(15)[0])
-        except PrecisionTooLow:
-            pass  # the decimals raise the precision themselves
+        # fail early on anything but precision, at the precision 15 digits try first (kept for
+        # them); a precision too low passes: the decimals raise the precision themselves
+        at_rising_precision(data.at, precisions=precisions(15)[:1])
 
     return Curve(
         points=tuple(tuple(to_sympy(c) for c in q) for q in qs),

@@ -14,9 +14,8 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import Any, Callable, Protocol
 
-from ..errors import CertificationError
-from ..kernel.interval import Interval, PrecisionTooLow
-from ..kernel.real import MAX_PRECISION, Real, UndecidedZero, certified_decimal, precisions, tie_of
+from ..kernel.interval import Interval, at_rising_precision
+from ..kernel.real import Real, UndecidedZero, certified_decimal, precisions, tie_of
 from .refs import ValueRef
 from .zeros import CurveValues, own_test
 
@@ -70,20 +69,18 @@ class CertifiedValue(Real):
         known = self.known_zero
         if known is not None:
             return known
-        for count, prec in enumerate(precisions(15)):
-            if count > _ZERO_TRIES:
-                break
-            try:
-                box = self.enclosure(prec)
-            except PrecisionTooLow:
-                continue
+
+        def separated(prec: int) -> bool | None:
+            box = self.enclosure(prec)
             if box.is_point_zero():  # an exact zero of the interval arithmetic
                 self.settle(zero=True)
                 return True
             if not box.contains_zero():
                 self.settle(zero=False)
                 return False
-        return self._decide()
+            return None
+
+        return at_rising_precision(separated, precisions=precisions(15)[:_ZERO_TRIES + 1], decide=self._decide)
 
     def decimal(self, digits: int = 15) -> str:
         if self.fraction is not None or self.known_zero is not None:
@@ -108,22 +105,25 @@ class CertifiedValue(Real):
     def _decimal_known(self, digits: int) -> str:
         if self.fraction is not None or self.known_zero:
             return Real.decimal(self, digits)
+        # proven nonzero: refine until the digits separate.  Not Real._certified: the tie
+        # is asked of the first enclosure at twice the first precision that excludes zero
+        # (there, of the first tight one), so the two may ask at different precisions.
+        tried = precisions(digits)
         asked = False
-        for prec in precisions(digits):  # proven nonzero: refine until the digits separate
-            try:
-                box = self.enclosure(prec)
-                text = certified_decimal(box, digits)
-            except PrecisionTooLow:
-                continue
+
+        def attempt(prec: int) -> str | None:
+            nonlocal asked
+            box = self.enclosure(prec)
+            text = certified_decimal(box, digits)
             if text is not None:
                 return text
-            if not asked and not box.contains_zero() and box.prec >= 2 * precisions(digits)[0]:
+            if not asked and not box.contains_zero() and box.prec >= 2 * tried[0]:
                 asked = True
                 if self._on_tie(tie_of(box, digits=digits)):
                     return Real.decimal(self, digits)
-        raise CertificationError(
-            f"could not certify {digits} significant digits of a nonzero value within {MAX_PRECISION} bits"
-        )
+            return None
+
+        return at_rising_precision(attempt, precisions=tried, what=f"{digits} significant digits of a nonzero value")
 
 
 #: Precisions beyond the first that :meth:`CertifiedValue.is_zero` tries before deciding exactly.

@@ -38,7 +38,7 @@ from typing import Any, Callable, Sequence
 import sympy
 
 from ..errors import CertificationError
-from ..kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow
+from ..kernel.interval import Interval, at_rising_precision
 from ..kernel.order import compare
 from ..kernel.real import DeferredReal, Real, UndecidedZero, certified_decimal, precisions
 from .symmetry import _gauss_jordan
@@ -291,14 +291,9 @@ class BlossomValue(Real):
 
     def is_zero(self) -> bool | None:
         if self.known_zero is None:
-            for prec in precisions(15)[:2]:
-                try:
-                    if not self.enclosure(prec).contains_zero():
-                        self.settle(zero=False)
-                        return False
-                except PrecisionTooLow:
-                    continue
-            self.settle(zero=compare(self.exact, 0) == 0)
+            self.settle(zero=at_rising_precision(
+                lambda prec: None if self.enclosure(prec).contains_zero() else False,
+                precisions=precisions(15)[:2], decide=lambda: compare(self.exact, 0) == 0))
         return self.known_zero
 
     def decimal(self, digits: int = 15) -> str:
@@ -379,15 +374,9 @@ class AffineValue(Real):
                 raise
         if self._known() is not None or self.known_zero:
             return Real.decimal(self, digits)
-        for prec in precisions(digits):  # proven nonzero: refine until the digits separate
-            try:
-                text = certified_decimal(self.enclosure(prec), digits)
-            except PrecisionTooLow:
-                continue
-            if text is not None:
-                return text
-        raise CertificationError(
-            f"could not certify {digits} significant digits of a nonzero value within {MAX_PRECISION} bits")
+        return at_rising_precision(  # proven nonzero: refine until the digits separate
+            lambda prec: certified_decimal(self.enclosure(prec), digits), precisions=precisions(digits),
+            what=f"{digits} significant digits of a nonzero value")
 
     def decimal_places(self, places: int) -> str:
         self._known()

@@ -21,7 +21,7 @@ import sympy
 
 from ..kernel import polynomials as _poly
 from ..kernel.domain import QQ, Intervals
-from ..kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow
+from ..kernel.interval import MAX_PRECISION, Interval, PrecisionTooLow, at_rising_precision
 from ..kernel.verified_band import relative_bits
 from ..kernel.verified_float import VerifiedControlPoints
 from ..kernel.radicals import RootBasis, RootSum
@@ -170,10 +170,8 @@ class ExactNumbers(Numbers):
 
         zero = None
         if x.is_Rational:  # decided only if the enclosures cannot separate the value from zero
-            try:
-                separated = not enclose(precisions(15)[0]).contains_zero()
-            except PrecisionTooLow:
-                separated = False
+            separated = at_rising_precision(
+                lambda prec: not enclose(prec).contains_zero(), precisions=precisions(15)[:1]) is True
             zero = False if separated else derivative_is_zero(nums[d], den, fraction_of(x), order)
         if zero:
             return Real.rational(0)
@@ -423,6 +421,8 @@ class CertifiedNumbers(Numbers):
         """``compute`` at prec + guard, with the precision raised while the
         verified solve cannot bound its error (``PrecisionTooLow``) or the
         measured loss leaves fewer than ``prec`` bits."""
+        # Not the certification loop (at_rising_precision): it raises the working precision
+        # above the one asked for by a measured guard, and a failure is its result (cached).
         working = prec + self._guard
         result: Any = None
         for _ in range(_RAISES):
