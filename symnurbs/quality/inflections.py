@@ -20,7 +20,7 @@ from ..construction.curve import Curve
 from ..construction.points import as_points
 from ..errors import InputError, UnsupportedCurveError
 from ..kernel import polynomials
-from ..kernel.interval import Interval, PrecisionTooLow, ladder
+from ..kernel.interval import Interval, PrecisionTooLow, at_rising_precision, ladder
 from ..kernel.order import compare
 from ..kernel.real import enclose_expr, fraction_of
 from .numeric_form import determinant_polynomial, enclose, exponent2, length_exponent, speed_polynomial
@@ -207,7 +207,7 @@ def inflections(curve: Curve) -> Inflections | None:
     # lower corner first, at the extra bits the subtraction cancels (data far from 0)
     origin, extra = _origin(data)
     reason = None
-    for prec in _INFLECTION_BITS:
+    for prec in _INFLECTION_BITS:  # not at_rising_precision: an undecided count reports the last failure's reason
         try:
             spans = [_certified_signs(f, prec + extra, origin) for f in functions]
             return _combine(spans, smooth, polygon, f"certified: interval Bernstein subdivision at {prec} bits")
@@ -448,16 +448,12 @@ def traverses_polygon(curve: Curve) -> bool | None:
     if not _collinear(data) or any(_dot(e, chords[0]) <= 0 for e in chords):
         return None  # zero chords or a polygon turning back: not decided here
     origin, extra = _origin(data)
-    for prec in _INFLECTION_BITS:
-        try:
-            results = [_positive_along(f, chords[0], prec + extra, origin) for f in functions]
-        except PrecisionTooLow:
-            continue
-        if False in results:
-            return False
-        if all(results):
-            return True
-    return None
+
+    def decided(prec: int) -> bool | None:
+        results = [_positive_along(f, chords[0], prec + extra, origin) for f in functions]
+        return False if False in results else True if all(results) else None
+
+    return at_rising_precision(decided, precisions=_INFLECTION_BITS)
 
 
 def _polygon_itself(curve: Curve) -> bool:

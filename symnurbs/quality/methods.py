@@ -124,7 +124,7 @@ def _mid(x: Real) -> mpmath.mpf:
     """The midpoint of an enclosure of x whose width is at most 2^-100 of |x|, at
     rising precision (x = |P_i − Q_i| of data far from 0 cancels many bits)."""
     box = None
-    for prec in ladder(COEFFICIENT_BITS, MAX_PRECISION):
+    for prec in ladder(COEFFICIENT_BITS, MAX_PRECISION):  # not at_rising_precision: the last box answers too
         try:
             box = x.enclosure(prec)
         except PrecisionTooLow:

@@ -515,7 +515,7 @@ def _certain_argmax(values: Sequence[Real]) -> int:
     values that cannot be separated at the highest precision, the first."""
     candidates = list(range(len(values)))
     enclosed = False
-    for prec in ladder(64, 4096, factor=4):
+    for prec in ladder(64, 4096, factor=4):  # not at_rising_precision: it narrows a set, the survivors answer
         try:  # near-coincident data: the interval solve may need more bits than 64
             boxes = [values[i].enclosure(prec) for i in candidates]
         except PrecisionTooLow:
