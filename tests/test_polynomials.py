@@ -49,3 +49,26 @@ def test_small_cases_by_hand():
     assert poly.taylor_shift((0, 0, one), one) == (1, 2, 1)  # (1 + t)^2
     assert poly.local((0, 0, one), one, two) == (1, 4, 4)  # (1 + 2t)^2
     assert poly.linear_combination([(one,), (0, one, one)], [two, three], Fraction(0)) == (2, 3, 3)
+
+
+@settings(max_examples=40, deadline=None)
+@given(coefficients, coefficients, st.fractions(max_denominator=7, min_value=-3, max_value=3),
+       st.integers(min_value=0, max_value=4))
+def test_quotient_derivative_is_sympys(num, den, x, order):
+    """The order-th derivative of num/den at x, by Leibniz's rule in exact
+    rationals, against SymPy's differentiation of the quotient."""
+    pn, pd = as_sympy(num), as_sympy(den)
+    at = sympy.Rational(x.numerator, x.denominator)
+    if pd.subs(u, at) == 0:
+        return
+    expected = sympy.diff(pn / pd, u, order).subs(u, at)
+    assert poly.quotient_derivative(num, den, x, order) == expected
+
+
+def test_quotient_derivative_by_hand():
+    one = Fraction(1)
+    # 1/(1 + u) at 1: 1/2, -1/4, 2/8, -6/16
+    assert [poly.quotient_derivative((one,), (one, one), one, k) for k in range(4)] == \
+        [Fraction(1, 2), Fraction(-1, 4), Fraction(1, 4), Fraction(-3, 8)]
+    # u²/1 at 3: 9, 6, 2, 0
+    assert [poly.quotient_derivative((0, 0, one), (one,), Fraction(3), k) for k in range(4)] == [9, 6, 2, 0]
