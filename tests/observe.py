@@ -162,12 +162,8 @@ def assert_zeros_decided_per_value(monkeypatch, build: Callable[[], Any], truth:
 
 def zero_decision(value) -> bool | None:
     """Whether a public value is proven zero (True), proven nonzero (False), or
-    neither (None).  ``Real.is_zero()`` of a nonzero rational is None, so a
-    nonzero ``fraction`` counts as proven nonzero."""
-    zero = value.is_zero()
-    if zero is None and value.is_rational:
-        return value.fraction == 0
-    return zero
+    neither (None), as ``Real.is_zero()`` says."""
+    return value.is_zero()
 
 
 def same_refusal(reference_error: ValueError) -> tuple[type, str]:

@@ -202,3 +202,11 @@ def test_settle_records_a_decision_and_known_zero_reads_it_without_computing():
     d = DeferredReal(lambda: pytest.fail("built"), lambda prec: pytest.fail("enclosed"))
     d.settle(zero=True)
     assert d.is_built and d.is_zero() and d.decimal(3) == "0"
+
+
+def test_a_rational_knows_whether_it_is_zero():
+    """Real.rational(q).is_zero() is the answer (no decision left open)."""
+    assert Real.rational(4).is_zero() is False
+    assert Real.rational(Fraction(-1, 3)).is_zero() is False
+    assert Real.rational(0).is_zero() is True
+    assert Real.from_expr(sympy.Rational(7, 2)).is_zero() is False

@@ -137,7 +137,7 @@ class Real(RealProtocol, LatexDisplay):
         self._exact = exact
         self._exact_fn = exact_fn
         self._enclose = enclose
-        self._zero = True if rational == 0 and rational is not None else zero
+        self._zero = (rational == 0) if rational is not None else zero  # a rational knows whether it is 0
         self._memo_exact: sympy.Expr | None = None  # exact_fn's value, once asked
         self._memo_rationality: tuple | None = None
 
