@@ -17,7 +17,7 @@ import sympy
 
 from . import numbers
 
-__all__ = ["c_body", "js_body", "python_body", "PYTHON_EVALUATE_OPENING"]
+__all__ = ["c_body", "js_body", "python_body", "js_constants", "JS_EVALUATE_OPENING", "PYTHON_EVALUATE_OPENING"]
 
 
 def _number(x: float) -> sympy.Float:
@@ -89,15 +89,33 @@ def c_body(curve, name: str) -> list[str]:
     ]
 
 
+def js_constants(dimension: int, low: float, high: float) -> list[str]:
+    """The generated ES module's exported ``dimension``, ``low`` and ``high``, of
+    both forms (power and B-spline)."""
+    from sympy.printing.jscode import jscode
+
+    return [f"export const dimension = {dimension};",
+            f"export const low = {jscode(_number(low))};",
+            f"export const high = {jscode(_number(high))};"]
+
+
+#: The opening of the generated ES module's ``evaluate(u)`` of both forms: a u
+#: that is not a number in [low, high] refused with a RangeError.
+JS_EVALUATE_OPENING = [
+    "export function evaluate(u) {",
+    "  if (typeof u !== 'number' || !(u >= low && u <= high)) {",
+    "    throw new RangeError(`u must lie in [${low}, ${high}], got ${u}`);",
+    "  }",
+]
+
+
 def js_body(curve) -> list[str]:
     from sympy.printing.jscode import jscode
 
     knots, points, (low, high) = _data(curve)
     p, d, n = curve.degree, curve.dimension, len(points)
     return [
-        f"export const dimension = {d};",
-        f"export const low = {jscode(_number(low))};",
-        f"export const high = {jscode(_number(high))};",
+        *js_constants(d, low, high),
         "const knots = [",
         "  " + _rows(knots, jscode, indent="  "),
         "];",
@@ -106,10 +124,7 @@ def js_body(curve) -> list[str]:
         *["  [" + ", ".join(jscode(_number(x)) for x in point) + "]," for point in points],
         "];",
         "",
-        "export function evaluate(u) {",
-        "  if (typeof u !== 'number' || !(u >= low && u <= high)) {",
-        "    throw new RangeError(`u must lie in [${low}, ${high}], got ${u}`);",
-        "  }",
+        *JS_EVALUATE_OPENING,
         f"  let lo = {p};",
         f"  let hi = {n - 1};",
         "  while (lo < hi) {",
