@@ -12,7 +12,6 @@ from typing import Literal, Sequence
 import sympy
 
 from ...errors import LatexError
-from ...kernel.interval import Interval
 from ...kernel.real import Real, enclose_expr, fraction_of
 from ...kernel.real import as_real as _as_real
 from .layout import LINE, Constants, Named, width
@@ -108,19 +107,7 @@ def _has_symbols(expr: sympy.Basic) -> bool:
 def _enclose(expr: sympy.Expr, prec: int):
     """:func:`~symnurbs.kernel.real.enclose_expr`, each shared subexpression
     enclosed once per precision."""
-    if expr.is_Add:
-        total = Interval.enclose(0, prec)
-        for term in expr.args:
-            total = total + _enclose(term, prec)
-        return total
-    if expr.is_Mul:
-        product = Interval.enclose(1, prec)
-        for factor in expr.args:
-            product = product * _enclose(factor, prec)
-        return product
-    if expr.is_Pow and expr.exp.is_Integer:
-        return _enclose(expr.base, prec) ** int(expr.exp)
-    return enclose_expr(expr, prec)
+    return enclose_expr(expr, prec, part=_enclose)
 
 
 def remembered(enclose):

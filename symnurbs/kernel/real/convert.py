@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from decimal import Decimal
 from fractions import Fraction
+from typing import Callable
 
 import sympy
 
@@ -67,23 +68,27 @@ def to_sympy(value: Fraction | int) -> sympy.Rational:
     return sympy.Rational(value.numerator, value.denominator)
 
 
-def enclose_expr(expr: sympy.Expr, prec: int) -> Interval:
+def enclose_expr(expr: sympy.Expr, prec: int, part: Callable[[sympy.Expr, int], Interval] | None = None) -> Interval:
     """A rigorous enclosure of a real radical expression (rationals, sums,
-    products, integer powers and roots of index 2^k) at ``prec`` bits."""
+    products, integer powers and roots of index 2^k) at ``prec`` bits.  The
+    parts of a sum, product or power are enclosed by ``part`` (this function
+    itself by default; a memoised caller passes its own, so that shared
+    subexpressions are enclosed once)."""
+    sub = enclose_expr if part is None else part
     if expr.is_Rational:
         return Interval.enclose(fraction_of(expr), prec)
     if expr.is_Add:
         total = Interval.enclose(0, prec)
         for term in expr.args:
-            total = total + enclose_expr(term, prec)
+            total = total + sub(term, prec)
         return total
     if expr.is_Mul:
         product = Interval.enclose(1, prec)
         for factor in expr.args:
-            product = product * enclose_expr(factor, prec)
+            product = product * sub(factor, prec)
         return product
     if expr.is_Pow and expr.exp.is_Rational:
-        base = enclose_expr(expr.base, prec)
+        base = sub(expr.base, prec)
         p, q = int(expr.exp.p), int(expr.exp.q)
         while q % 2 == 0:
             base = base.sqrt()
